@@ -1,0 +1,37 @@
+/*
+** numerics.h - small numerical helpers shared by components and controllers.
+*/
+#ifndef HEVSIM_NUMERICS_H
+#define HEVSIM_NUMERICS_H
+
+#include "hevsim/status.h"
+
+static inline double hev_clamp(double v, double lo, double hi)
+{
+    return v < lo ? lo : (v > hi ? hi : v);
+}
+
+static inline double hev_sign(double v)
+{
+    return (v > 0.0) - (v < 0.0);
+}
+
+typedef double (*hev_scalar_fn)(double x, void *ctx);
+
+/*
+** Brent's method: a root of f in [a, b], where f(a) and f(b) differ in sign
+** (or one is zero). Converges to |b - a| <= tol (absolute) within max_iter
+** iterations. Returns HEV_ERR_ARG if the root is not bracketed,
+** HEV_ERR_NUMERIC if it does not converge.
+*/
+hev_status hev_root_brent(hev_scalar_fn f, void *ctx, double a, double b,
+                          double tol, int max_iter, double *root);
+
+/*
+** Exact step of a first-order lag driven by a constant input over dt:
+** x' = (u*gain - x)/tau  ->  x(dt) = x*e + gain*u*(1 - e), e = exp(-dt/tau).
+** tau <= 0 means no lag (returns gain*u).
+*/
+double hev_lag_step(double x, double u_gain, double tau, double dt);
+
+#endif /* HEVSIM_NUMERICS_H */

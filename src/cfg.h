@@ -1,0 +1,101 @@
+/*
+** cfg.h - private: reading component and vehicle files (YAML, libfyaml).
+**
+** Every getter reports failures as "file:line:col: key.path: what is wrong"
+** through the hev_error given to hev_cfg_open(), and returns its status.
+** A getter with required == false leaves *out untouched when the key is
+** absent, so callers fill defaults first and then read.
+** Values are read in the file's units and multiplied by `scale` to SI
+** (e.g. HEV_RPM_TO_RADS for a key named speed_rpm); range bounds lo/hi are in
+** the file's units.
+*/
+#ifndef HEVSIM_CFG_H
+#define HEVSIM_CFG_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "hevsim/status.h"
+#include "hevsim/table.h"
+
+struct fy_document;
+struct fy_node;
+typedef struct fy_node hev_node;
+
+typedef struct hev_cfg {
+    struct fy_document *doc;
+    char path[512];
+    hev_error *err;
+} hev_cfg;
+
+/* Parses a YAML file. Syntax errors come with line and column. */
+hev_status hev_cfg_open(hev_cfg *c, const char *path, hev_error *err);
+/* Parses YAML text held in memory; `name` is used in messages. */
+hev_status hev_cfg_open_string(hev_cfg *c, const char *name, const char *text,
+                               hev_error *err);
+void hev_cfg_close(hev_cfg *c);
+
+/* The document's root, which must be a mapping (else an error, NULL). */
+hev_node *hev_cfg_root(hev_cfg *c);
+
+/* Value under key in a mapping, or NULL if absent. */
+hev_node *hev_cfg_get(hev_cfg *c, hev_node *map, const char *key);
+/* Like hev_cfg_get but the value must be a mapping; required -> error if absent. */
+hev_node *hev_cfg_map(hev_cfg *c, hev_node *map, const char *key, bool required);
+bool hev_cfg_is_map(hev_node *n);
+bool hev_cfg_is_seq(hev_node *n);
+bool hev_cfg_is_scalar(hev_node *n);
+int hev_cfg_seq_len(hev_node *n);
+hev_node *hev_cfg_seq_at(hev_node *n, int i);
+
+/* Records an error located at node n (or at its key when n is not a scalar). */
+hev_status hev_cfg_error_at(hev_cfg *c, hev_node *n, hev_status s, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 4, 5)))
+#endif
+    ;
+/* The dotted key path of a node: "engine.fuel_map.z[3][2]". */
+void hev_cfg_key_path(hev_node *n, char *buf, size_t size);
+
+/* Scalars. */
+hev_status hev_cfg_node_num(hev_cfg *c, hev_node *n, double *out);
+hev_status hev_cfg_num(hev_cfg *c, hev_node *map, const char *key, double scale,
+                       double lo, double hi, bool required, double *out);
+hev_status hev_cfg_int(hev_cfg *c, hev_node *map, const char *key, long lo,
+                       long hi, bool required, int *out);
+hev_status hev_cfg_bool(hev_cfg *c, hev_node *map, const char *key, bool required,
+                        bool *out);
+hev_status hev_cfg_str(hev_cfg *c, hev_node *map, const char *key, char *buf,
+                       size_t size, bool required);
+/* A string that must be one of choices[] (NULL-terminated); *out = index. */
+hev_status hev_cfg_enum(hev_cfg *c, hev_node *map, const char *key,
+                        const char *const *choices, bool required, int *out);
+
+/* A sequence of numbers. *n = count read; at most max. Each value *scale. */
+hev_status hev_cfg_num_array(hev_cfg *c, hev_node *map, const char *key,
+                             double scale, int max, bool required, double *out,
+                             int *n);
+
+/*
+** A 1-D table stored as { <xkey>: [...], <ykey>: [...], out_of_range:
+** clamp|extrapolate }. Axes are scaled to SI by xscale / yscale.
+*/
+hev_status hev_cfg_table1d(hev_cfg *c, hev_node *map, const char *key,
+                           const char *xkey, double xscale, const char *ykey,
+                           double yscale, bool required, hev_table1d *t);
+
+/*
+** A 2-D table stored as { <xkey>: [...], <ykey>: [...], <zkey>: [[...], ...],
+** out_of_range: clamp|extrapolate (both axes) or x_out_of_range /
+** y_out_of_range }. zkey holds one row per x breakpoint, each with one value
+** per y breakpoint; a cell written as null (~) or "-" is infeasible.
+*/
+hev_status hev_cfg_table2d(hev_cfg *c, hev_node *map, const char *key,
+                           const char *xkey, double xscale, const char *ykey,
+                           double yscale, const char *zkey, double zscale,
+                           bool required, hev_table2d *t);
+
+/* Every key of map must be in allowed[] (NULL-terminated): catches typos. */
+hev_status hev_cfg_check_keys(hev_cfg *c, hev_node *map, const char *const *allowed);
+
+#endif /* HEVSIM_CFG_H */

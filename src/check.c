@@ -1,0 +1,66 @@
+/* check.c - `kind:` dispatch for validating data files (see check.h). */
+#include "hevsim/check.h"
+
+#include <stdio.h>
+#include <string.h>
+
+#include "loaders.h"
+
+/* Each component module registers its file checker here. */
+const hev_kind hev_kinds[] = {
+    {NULL, NULL},
+};
+
+hev_status hev_cfg_expect_kind(hev_cfg *c, hev_node *root, const char *expected)
+{
+    char kind[64] = "";
+    hev_status s = hev_cfg_str(c, root, "kind", kind, sizeof kind, true);
+    if (s != HEV_OK)
+        return s;
+    if (strcmp(kind, expected) != 0)
+        return hev_cfg_error_at(c, hev_cfg_get(c, root, "kind"), HEV_ERR_VALUE,
+                                "expected kind '%s', found '%s'", expected, kind);
+    return HEV_OK;
+}
+
+void hev_check_kinds(char *buf, size_t size)
+{
+    size_t n = 0;
+    buf[0] = '\0';
+    for (int i = 0; hev_kinds[i].name && n < size; ++i) {
+        int w = snprintf(buf + n, size - n, "%s%s", i ? ", " : "", hev_kinds[i].name);
+        if (w > 0)
+            n += (size_t)w;
+    }
+}
+
+hev_status hev_check_file(const char *path, hev_error *err)
+{
+    hev_cfg c;
+    hev_error_clear(err);
+    hev_status s = hev_cfg_open(&c, path, err);
+    if (s != HEV_OK)
+        return s;
+    hev_node *root = hev_cfg_root(&c);
+    if (!root) {
+        hev_cfg_close(&c);
+        return err->status;
+    }
+    char kind[64] = "";
+    s = hev_cfg_str(&c, root, "kind", kind, sizeof kind, true);
+    if (s == HEV_OK) {
+        const hev_kind *k = hev_kinds;
+        while (k->name && strcmp(k->name, kind) != 0)
+            ++k;
+        if (k->name) {
+            s = k->check(&c, root);
+        } else {
+            char list[512];
+            hev_check_kinds(list, sizeof list);
+            s = hev_cfg_error_at(&c, hev_cfg_get(&c, root, "kind"), HEV_ERR_VALUE,
+                                 "unknown kind '%s' (known: %s)", kind, list);
+        }
+    }
+    hev_cfg_close(&c);
+    return s;
+}

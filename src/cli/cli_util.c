@@ -1,0 +1,57 @@
+/* cli_util.c - shared command-line helpers (see cli.h). */
+#include "cli.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+
+int cli_fail(const hev_error *err)
+{
+    char buf[1600];
+    hev_error_format(err, buf, sizeof buf);
+    fprintf(stderr, "%s\n", buf);
+    return CLI_EXIT_INPUT;
+}
+
+int cli_usage_error(const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    fputs("hevsim: ", stderr);
+    vfprintf(stderr, fmt, ap);
+    fputc('\n', stderr);
+    va_end(ap);
+    return CLI_EXIT_INPUT;
+}
+
+bool cli_common_opt(int argc, char **argv, int *i, cli_opts *o)
+{
+    if (strcmp(argv[*i], "--json") == 0) {
+        o->json = true;
+        return true;
+    }
+    if (strcmp(argv[*i], "--out") == 0 && *i + 1 < argc) {
+        o->out = argv[++*i];
+        return true;
+    }
+    return false;
+}
+
+void cli_print_json(cJSON *obj)
+{
+    char *s = cJSON_PrintUnformatted(obj);
+    if (s) {
+        puts(s);
+        free(s);
+    }
+    cJSON_Delete(obj);
+}
+
+void cli_json_num(cJSON *obj, const char *key, double v)
+{
+    if (isfinite(v))
+        cJSON_AddNumberToObject(obj, key, v);
+    else
+        cJSON_AddNullToObject(obj, key);
+}

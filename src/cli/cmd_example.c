@@ -1,0 +1,43 @@
+/* cmd_example.c - `hevsim example ID|all|list`. */
+#include <string.h>
+
+#include "examples.h"
+
+static const example_entry examples[] = {
+    {NULL, NULL, NULL},
+};
+
+int cmd_example(int argc, char **argv)
+{
+    cli_opts o = {0};
+    const char *id = NULL;
+    for (int i = 1; i < argc; ++i) {
+        if (cli_common_opt(argc, argv, &i, &o))
+            continue;
+        if (argv[i][0] == '-')
+            return cli_usage_error("example: unknown option '%s'", argv[i]);
+        id = argv[i];
+    }
+    if (!id || !strcmp(id, "list")) {
+        for (const example_entry *e = examples; e->id; ++e)
+            printf("  %-8s %s\n", e->id, e->summary);
+        return id ? CLI_EXIT_OK : cli_usage_error("example: give an example id (see 'hevsim example list')");
+    }
+    if (!strcmp(id, "all")) {
+        if (o.out || o.json)
+            return cli_usage_error("example all: --json and --out need one example id");
+        int rc = CLI_EXIT_OK;
+        for (const example_entry *e = examples; e->id; ++e) {
+            printf("== Example %s: %s\n", e->id, e->summary);
+            int r = e->run(&o);
+            if (r != CLI_EXIT_OK)
+                rc = r;
+            printf("\n");
+        }
+        return rc;
+    }
+    for (const example_entry *e = examples; e->id; ++e)
+        if (!strcmp(e->id, id))
+            return e->run(&o);
+    return cli_usage_error("example: unknown example '%s' (see 'hevsim example list')", id);
+}

@@ -1,0 +1,21 @@
+/*
+** examples.h - the seed's worked examples as `hevsim example ID`.
+** Each prints its key figures (or one JSON object with --json) and, with
+** --out FILE, writes its time series as CSV.
+*/
+#ifndef HEVSIM_EXAMPLES_H
+#define HEVSIM_EXAMPLES_H
+
+#include "cli.h"
+
+typedef int (*example_fn)(const cli_opts *o);
+
+typedef struct example_entry {
+    const char *id;      /* "3.1" */
+    example_fn run;
+    const char *summary; /* one line */
+} example_entry;
+
+/* One per example (ex_*.c); registered in cmd_example.c. */
+
+#endif /* HEVSIM_EXAMPLES_H */

@@ -1,0 +1,46 @@
+/*
+** main.c - the hevsim command: dispatch to subcommands.
+** With no arguments it runs the built-in default job (see default_job()).
+*/
+#include <stdio.h>
+#include <string.h>
+
+#include "cli.h"
+
+static const cli_command commands[] = {
+    {"check", cmd_check, "FILE...", "validate component and vehicle files"},
+    {"example", cmd_example, "ID [--json] [--out FILE]", "run a worked example of the seed"},
+};
+static const int n_commands = (int)(sizeof commands / sizeof commands[0]);
+
+static void usage(FILE *f)
+{
+    fprintf(f, "usage: hevsim COMMAND [ARGS]\n\ncommands:\n");
+    for (int i = 0; i < n_commands; ++i)
+        fprintf(f, "  %-8s %-40s %s\n", commands[i].name, commands[i].usage,
+                commands[i].summary);
+    fprintf(f, "\nWith no command, hevsim runs its built-in default job.\n");
+}
+
+/* The built-in default: the seed's worked examples. */
+static int default_job(void)
+{
+    char *argv[] = {"example", "all", NULL};
+    return cmd_example(2, argv);
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2)
+        return default_job();
+    if (!strcmp(argv[1], "-h") || !strcmp(argv[1], "--help") || !strcmp(argv[1], "help")) {
+        usage(stdout);
+        return CLI_EXIT_OK;
+    }
+    for (int i = 0; i < n_commands; ++i)
+        if (!strcmp(argv[1], commands[i].name))
+            return commands[i].run(argc - 1, argv + 1);
+    fprintf(stderr, "hevsim: unknown command '%s'\n\n", argv[1]);
+    usage(stderr);
+    return CLI_EXIT_INPUT;
+}

@@ -1,0 +1,29 @@
+/*
+** loaders.h - private: readers of component definitions from an open YAML
+** document, so that a vehicle file can hold a component inline or name a
+** component file. Each reader fills `def` (already holding defaults) from the
+** mapping `map`, reporting errors through the cfg.
+**
+** The table `hev_kinds` in check.c maps a file's `kind:` to its reader, so
+** that `hevsim check FILE` validates any component or vehicle file.
+*/
+#ifndef HEVSIM_LOADERS_H
+#define HEVSIM_LOADERS_H
+
+#include "cfg.h"
+
+/* Reader that validates a whole file of one kind (used by `hevsim check`). */
+typedef hev_status (*hev_kind_check_fn)(hev_cfg *c, hev_node *root);
+
+typedef struct hev_kind {
+    const char *name;      /* value of the file's `kind:` key */
+    hev_kind_check_fn check;
+} hev_kind;
+
+/* Registered kinds (check.c), terminated by {NULL, NULL}. */
+extern const hev_kind hev_kinds[];
+
+/* Reads `kind:` of root and checks it equals expected (error otherwise). */
+hev_status hev_cfg_expect_kind(hev_cfg *c, hev_node *root, const char *expected);
+
+#endif /* HEVSIM_LOADERS_H */

@@ -1,0 +1,244 @@
+/* table.c - look-up tables (see table.h). */
+#include "hevsim/table.h"
+
+#include <math.h>
+#include <string.h>
+
+static hev_status check_axis(const double *x, int n, int max, const char *key,
+                             const char *axis, hev_error *err)
+{
+    if (n < 1 || n > max)
+        return hev_error_set(err, HEV_ERR_TABLE, NULL, 0, 0, key,
+                             "%s has %d breakpoints (allowed 1..%d)", axis, n, max);
+    for (int i = 0; i < n; ++i) {
+        if (!isfinite(x[i]))
+            return hev_error_set(err, HEV_ERR_TABLE, NULL, 0, 0, key,
+                                 "%s[%d] is not a finite number", axis, i);
+        if (i > 0 && !(x[i] > x[i - 1]))
+            return hev_error_set(err, HEV_ERR_TABLE, NULL, 0, 0, key,
+                                 "%s[%d] = %g is not greater than %s[%d] = %g "
+                                 "(breakpoints must be strictly increasing)",
+                                 axis, i, x[i], axis, i - 1, x[i - 1]);
+    }
+    return HEV_OK;
+}
+
+/*
+** Locates x in the breakpoints: returns i with x[i] <= q < x[i+1] (i in
+** 0..n-2) and the weight w of x[i+1]. Outside the range the rule decides
+** whether w is clamped to [0,1] or left free (linear extrapolation).
+*/
+static int locate(const double *x, int n, double q, hev_oor rule, double *w,
+                  unsigned *flags)
+{
+    if (n == 1) {
+        *w = 0.0;
+        if (q != x[0])
+            *flags |= HEV_LOOKUP_OUT_OF_RANGE;
+        return 0;
+    }
+    int lo = 0, hi = n - 1;
+    if (q <= x[0]) {
+        hi = 1;
+    } else if (q >= x[n - 1]) {
+        lo = n - 2;
+    } else {
+        while (hi - lo > 1) { /* binary search: x[lo] <= q < x[hi] */
+            int mid = (lo + hi) / 2;
+            if (x[mid] <= q)
+                lo = mid;
+            else
+                hi = mid;
+        }
+    }
+    double t = (q - x[lo]) / (x[lo + 1] - x[lo]);
+    if (t < 0.0 || t > 1.0) {
+        *flags |= HEV_LOOKUP_OUT_OF_RANGE;
+        if (rule == HEV_OOR_CLAMP)
+            t = t < 0.0 ? 0.0 : 1.0;
+    }
+    *w = t;
+    return lo;
+}
+
+hev_status hev_table1d_validate(const hev_table1d *t, const char *key, hev_error *err)
+{
+    hev_status s = check_axis(t->x, t->n, HEV_TABLE1D_MAX, key, "x", err);
+    if (s != HEV_OK)
+        return s;
+    for (int i = 0; i < t->n; ++i)
+        if (!isfinite(t->y[i]))
+            return hev_error_set(err, HEV_ERR_TABLE, NULL, 0, 0, key,
+                                 "y[%d] is not a finite number", i);
+    return HEV_OK;
+}
+
+hev_status hev_table1d_init(hev_table1d *t, int n, const double *x,
+                            const double *y, hev_oor rule, const char *key,
+                            hev_error *err)
+{
+    memset(t, 0, sizeof *t);
+    if (n < 1 || n > HEV_TABLE1D_MAX)
+        return hev_error_set(err, HEV_ERR_TABLE, NULL, 0, 0, key,
+                             "%d breakpoints (allowed 1..%d)", n, HEV_TABLE1D_MAX);
+    t->n = n;
+    memcpy(t->x, x, (size_t)n * sizeof *x);
+    memcpy(t->y, y, (size_t)n * sizeof *y);
+    t->rule = rule;
+    return hev_table1d_validate(t, key, err);
+}
+
+void hev_table1d_constant(hev_table1d *t, double v)
+{
+    memset(t, 0, sizeof *t);
+    t->n = 1;
+    t->x[0] = 0.0;
+    t->y[0] = v;
+}
+
+unsigned hev_table1d_lookup(const hev_table1d *t, double x, double *out)
+{
+    unsigned flags = HEV_LOOKUP_OK;
+    double w;
+    int i = locate(t->x, t->n, x, t->rule, &w, &flags);
+    *out = t->n == 1 ? t->y[0] : t->y[i] + w * (t->y[i + 1] - t->y[i]);
+    return flags;
+}
+
+double hev_table1d_eval(const hev_table1d *t, double x)
+{
+    double v;
+    (void)hev_table1d_lookup(t, x, &v);
+    return v;
+}
+
+hev_status hev_table1d_inverse(const hev_table1d *t, double v, double *x)
+{
+    if (t->n < 2)
+        return HEV_ERR_TABLE;
+    double dir = t->y[1] > t->y[0] ? 1.0 : -1.0;
+    for (int i = 1; i < t->n; ++i)
+        if (!((t->y[i] - t->y[i - 1]) * dir > 0.0))
+            return HEV_ERR_TABLE;
+    /* Work on a rising copy of the sequence so one search serves both. */
+    double q = dir * v;
+    if (q <= dir * t->y[0]) {
+        *x = t->x[0];
+        return HEV_OK;
+    }
+    if (q >= dir * t->y[t->n - 1]) {
+        *x = t->x[t->n - 1];
+        return HEV_OK;
+    }
+    int i = 0;
+    while (i < t->n - 2 && dir * t->y[i + 1] <= q)
+        ++i;
+    double w = (v - t->y[i]) / (t->y[i + 1] - t->y[i]);
+    *x = t->x[i] + w * (t->x[i + 1] - t->x[i]);
+    return HEV_OK;
+}
+
+hev_status hev_table2d_validate(const hev_table2d *t, const char *key, hev_error *err)
+{
+    hev_status s = check_axis(t->x, t->nx, HEV_TABLE2D_MAX, key, "x", err);
+    if (s == HEV_OK)
+        s = check_axis(t->y, t->ny, HEV_TABLE2D_MAX, key, "y", err);
+    if (s != HEV_OK)
+        return s;
+    int n_bad = 0;
+    for (int i = 0; i < t->nx; ++i)
+        for (int j = 0; j < t->ny; ++j) {
+            if (t->infeasible[i][j]) {
+                ++n_bad;
+                continue;
+            }
+            if (!isfinite(t->z[i][j]))
+                return hev_error_set(err, HEV_ERR_TABLE, NULL, 0, 0, key,
+                                     "z[%d][%d] is not a finite number", i, j);
+        }
+    if (n_bad == t->nx * t->ny)
+        return hev_error_set(err, HEV_ERR_TABLE, NULL, 0, 0, key,
+                             "every cell is marked infeasible");
+    if (n_bad != t->n_infeasible)
+        return hev_error_set(err, HEV_ERR_TABLE, NULL, 0, 0, key,
+                             "infeasible count %d does not match the %d marked cells",
+                             t->n_infeasible, n_bad);
+    return HEV_OK;
+}
+
+hev_status hev_table2d_init(hev_table2d *t, int nx, const double *x, int ny,
+                            const double *y, const double *z,
+                            const unsigned char *infeasible, hev_oor x_rule,
+                            hev_oor y_rule, const char *key, hev_error *err)
+{
+    memset(t, 0, sizeof *t);
+    if (nx < 1 || nx > HEV_TABLE2D_MAX || ny < 1 || ny > HEV_TABLE2D_MAX)
+        return hev_error_set(err, HEV_ERR_TABLE, NULL, 0, 0, key,
+                             "%d x %d breakpoints (allowed 1..%d per axis)", nx,
+                             ny, HEV_TABLE2D_MAX);
+    t->nx = nx;
+    t->ny = ny;
+    memcpy(t->x, x, (size_t)nx * sizeof *x);
+    memcpy(t->y, y, (size_t)ny * sizeof *y);
+    for (int i = 0; i < nx; ++i)
+        for (int j = 0; j < ny; ++j) {
+            unsigned char bad = infeasible ? infeasible[i * ny + j] : 0;
+            t->infeasible[i][j] = bad ? 1 : 0;
+            t->z[i][j] = bad ? 0.0 : z[i * ny + j];
+            t->n_infeasible += bad ? 1 : 0;
+        }
+    t->x_rule = x_rule;
+    t->y_rule = y_rule;
+    return hev_table2d_validate(t, key, err);
+}
+
+void hev_table2d_constant(hev_table2d *t, double v)
+{
+    memset(t, 0, sizeof *t);
+    t->nx = t->ny = 1;
+    t->z[0][0] = v;
+}
+
+unsigned hev_table2d_lookup(const hev_table2d *t, double x, double y, double *out)
+{
+    unsigned flags = HEV_LOOKUP_OK;
+    double u, v;
+    int i = locate(t->x, t->nx, x, t->x_rule, &u, &flags);
+    int j = locate(t->y, t->ny, y, t->y_rule, &v, &flags);
+    int i1 = t->nx > 1 ? i + 1 : i, j1 = t->ny > 1 ? j + 1 : j;
+    /* Weights of the four corners; a corner with zero weight may be infeasible. */
+    const double w00 = (1.0 - u) * (1.0 - v), w10 = u * (1.0 - v);
+    const double w01 = (1.0 - u) * v, w11 = u * v;
+    if ((w00 != 0.0 && t->infeasible[i][j]) || (w10 != 0.0 && t->infeasible[i1][j]) ||
+        (w01 != 0.0 && t->infeasible[i][j1]) || (w11 != 0.0 && t->infeasible[i1][j1])) {
+        *out = 0.0;
+        return flags | HEV_LOOKUP_INFEASIBLE;
+    }
+    double z = 0.0;
+    if (w00 != 0.0) z += w00 * t->z[i][j];
+    if (w10 != 0.0) z += w10 * t->z[i1][j];
+    if (w01 != 0.0) z += w01 * t->z[i][j1];
+    if (w11 != 0.0) z += w11 * t->z[i1][j1];
+    *out = z;
+    return flags;
+}
+
+double hev_table2d_eval(const hev_table2d *t, double x, double y, double fallback)
+{
+    double z;
+    unsigned f = hev_table2d_lookup(t, x, y, &z);
+    return (f & HEV_LOOKUP_INFEASIBLE) ? fallback : z;
+}
+
+void hev_table2d_range(const hev_table2d *t, double *zmin, double *zmax)
+{
+    double lo = INFINITY, hi = -INFINITY;
+    for (int i = 0; i < t->nx; ++i)
+        for (int j = 0; j < t->ny; ++j)
+            if (!t->infeasible[i][j]) {
+                lo = fmin(lo, t->z[i][j]);
+                hi = fmax(hi, t->z[i][j]);
+            }
+    if (zmin) *zmin = lo;
+    if (zmax) *zmax = hi;
+}
