@@ -1,0 +1,16 @@
+/*
+** hevsim.h - umbrella header of libhevsim.
+** Layers: numerics -> components -> powertrains -> control -> simulation -> io.
+*/
+#ifndef HEVSIM_HEVSIM_H
+#define HEVSIM_HEVSIM_H
+
+#include "hevsim/status.h"
+#include "hevsim/units.h"
+#include "hevsim/numerics.h"
+#include "hevsim/table.h"
+#include "hevsim/io.h"
+#include "hevsim/check.h"
+/* components (each module adds its header here) */
+
+#endif /* HEVSIM_HEVSIM_H */
