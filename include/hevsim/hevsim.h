@@ -12,5 +12,6 @@
 #include "hevsim/io.h"
 #include "hevsim/check.h"
 /* components (each module adds its header here) */
+#include "hevsim/engine.h"
 
 #endif /* HEVSIM_HEVSIM_H */
