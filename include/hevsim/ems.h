@@ -1,0 +1,133 @@
+/*
+** ems.h - energy management: each step, choose the engine power request
+** (and with it on/off) that hev_pt_eval() then executes.
+**
+** A strategy is a named entry of a table (hev_ems_find("thermostat")), so
+** that `hevsim run ... --ems NAME` selects one. Strategies implemented in
+** src/ems.c: "thermostat" and "power_follower" (series), "rule" (parallel,
+** power split; also runs series), "engine" (conventional: the engine always
+** follows the demand) and "electric" (BEV: engine never on). ECMS and
+** dynamic programming live in their own files (src/ems_ecms.c, src/dp.c) and
+** add their entries to the table in src/ems.c.
+**
+** Parameters (hev_ems_params) come from the vehicle file's `ems:` mapping;
+** state (hev_ems_state) is owned by the simulation, one per run.
+*/
+#ifndef HEVSIM_EMS_H
+#define HEVSIM_EMS_H
+
+#include <stdbool.h>
+
+#include "hevsim/powertrain.h"
+#include "hevsim/status.h"
+
+typedef enum hev_ems_kind {
+    HEV_EMS_THERMOSTAT = 0,     /* series: on at soc_low, off at soc_high, fixed power */
+    HEV_EMS_POWER_FOLLOWER = 1, /* series: follows demand + SOC feedback in [p_min, p_max] */
+    HEV_EMS_RULE = 2,           /* parallel / power split (and series): rule-based */
+    HEV_EMS_ENGINE = 3,         /* conventional: engine always on, follows the demand */
+    HEV_EMS_ELECTRIC = 4,       /* BEV: engine never on */
+    HEV_EMS_ECMS = 5,           /* equivalent consumption minimisation (control engineer) */
+    HEV_EMS_DP = 6,             /* dynamic programming over the cycle (control engineer) */
+    HEV_EMS_KIND_COUNT
+} hev_ems_kind;
+
+/*
+** Parameters of every strategy (each uses the fields it needs). Powers W,
+** SOC as a fraction 0..1, times s, speeds m/s.
+*/
+typedef struct hev_ems_params {
+    hev_ems_kind kind;   /* default strategy of the vehicle */
+    double soc_target;   /* charge-sustaining target, - */
+    double soc_low;      /* thermostat: engine on at or below, - */
+    double soc_high;     /* thermostat: engine off at or above, - */
+    double p_on;         /* thermostat: engine power when on, W (<= 0: best-efficiency
+                            power of the operating line, found at load) */
+    double p_min;        /* power follower / rule: smallest on power, W */
+    double p_max;        /* power follower / rule: largest power asked, W (<= 0: engine max) */
+    double k_soc;        /* SOC feedback gain, W per unit SOC error (0.01 SOC -> k_soc/100 W) */
+    double p_on_threshold;  /* power follower / rule: demand that turns the engine on, W */
+    double p_off_threshold; /* ... below which it may turn off (after t_min_on), W */
+    double v_engine_on;  /* rule: above this speed the engine stays on, m/s */
+    double soc_ev_min;   /* rule: electric driving allowed only above this SOC, - */
+    double t_min_on;     /* minimum engine on time before it may stop, s */
+    double t_min_off;    /* minimum engine off time before it may restart, s */
+    /* ECMS (control engineer): equivalence factor s = s0 + kp*(soc_target-soc) + ki*integral */
+    double ecms_s0;      /* -, ~2.5 */
+    double ecms_kp;      /* 1/unit SOC */
+    double ecms_ki;      /* 1/(unit SOC * s) */
+    /* DP (control engineer) */
+    int dp_soc_points;   /* SOC grid size */
+    double dp_soc_min;   /* SOC window of the grid, - */
+    double dp_soc_max;
+} hev_ems_params;
+
+/* Per-run state of a strategy. Zeroed by hev_ems_init(). */
+typedef struct hev_ems_state {
+    const struct hev_ems_strategy *strategy; /* selected entry */
+    bool engine_on;      /* decision of the previous step */
+    double t_on;         /* time the engine has been on (since last start), s */
+    double t_off;        /* time it has been off, s */
+    double integral;     /* integrator for SOC feedback (strategy-defined) */
+    double s;            /* current equivalence factor (ECMS), - */
+    long step;           /* index of the step being decided */
+    void *plan;          /* strategy-owned data (e.g. the DP policy), freed by release */
+    double scratch[8];   /* strategy-defined */
+} hev_ems_state;
+
+/*
+** Context a strategy may need at init: the resampled cycle and step (DP
+** solves over the whole trace here). cycle may be NULL for strategies that
+** do not look ahead.
+*/
+struct hev_cycle;
+typedef struct hev_ems_context {
+    const struct hev_cycle *cycle; /* resampled trace the run follows, or NULL */
+    double dt;                     /* step, s */
+    double soc_initial;            /* SOC at t = 0, - */
+    bool forward;                  /* forward-looking run (trace not known exactly) */
+} hev_ems_context;
+
+typedef struct hev_ems_strategy {
+    const char *name;    /* "thermostat", "power_follower", "rule", "ecms", "dp", ... */
+    hev_ems_kind kind;
+    unsigned archs;      /* bit (1u << hev_arch) for each architecture it supports */
+    const char *summary; /* one line */
+    /* Prepares st (already zeroed, strategy set). May be NULL. */
+    hev_status (*init)(const hev_vehicle *veh, const hev_ems_params *p,
+                       const hev_ems_context *ctx, hev_ems_state *st, hev_error *err);
+    /* Chooses the engine power request for this step, W (< 0: engine off). */
+    hev_status (*decide)(const hev_vehicle *veh, const hev_ems_params *p,
+                         hev_ems_state *st, const hev_pt_state *pst,
+                         const hev_demand *d, double *p_engine);
+    /* Frees st->plan. May be NULL. */
+    void (*release)(hev_ems_state *st);
+} hev_ems_strategy;
+
+/* Default parameters (documented values in docs/simulation.md). */
+hev_ems_params hev_ems_params_default(void);
+/* Checks ranges (soc_low < soc_high, powers finite, ...); names the field. */
+hev_status hev_ems_params_validate(const hev_ems_params *p, hev_error *err);
+
+/* Strategy by name, or NULL. */
+const hev_ems_strategy *hev_ems_find(const char *name);
+/* Strategy by kind, or NULL when not compiled in. */
+const hev_ems_strategy *hev_ems_by_kind(hev_ems_kind kind);
+/* i-th registered strategy (0..), NULL past the end. */
+const hev_ems_strategy *hev_ems_at(int i);
+/* Name of a kind ("thermostat", ...). */
+const char *hev_ems_kind_name(hev_ems_kind kind);
+
+/* Zeroes st, selects the strategy and runs its init. HEV_ERR_MODE when the
+** strategy does not support the vehicle's architecture. */
+hev_status hev_ems_init(const hev_ems_strategy *s, const hev_vehicle *veh,
+                        const hev_ems_params *p, const hev_ems_context *ctx,
+                        hev_ems_state *st, hev_error *err);
+/* One decision: *p_engine (W, < 0 off). Updates st's on/off timers with d->dt. */
+hev_status hev_ems_decide(const hev_vehicle *veh, const hev_ems_params *p,
+                          hev_ems_state *st, const hev_pt_state *pst,
+                          const hev_demand *d, double *p_engine);
+/* Releases strategy-owned memory (safe to call twice). */
+void hev_ems_release(hev_ems_state *st);
+
+#endif /* HEVSIM_EMS_H */

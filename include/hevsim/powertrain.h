@@ -1,0 +1,190 @@
+/*
+** powertrain.h - what energy management evaluates: one quasi-static step of
+** a vehicle's powertrain for a given wheel demand and engine power request.
+**
+** hev_pt_eval() is a pure function of (vehicle, state, demand, p_engine): it
+** chooses everything the energy manager does not (engine speed from the
+** operating line or the gear, clutch mode, motor torques, friction braking),
+** fills hev_eval and changes nothing. It allocates nothing and is cheap
+** (tables are precomputed in the vehicle at load), so controllers (ECMS,
+** dynamic programming) may call it many times per step.
+**
+** Sign conventions (as in every hevsim header):
+**   - store terminal power p_batt > 0 CHARGES the store;
+**   - motor/generator torque > 0 propels (drives its shaft forwards); motor
+**     electrical power > 0 is drawn FROM the bus (negative when generating);
+**   - wheel torque > 0 propels the vehicle; friction brake torque is a
+**     magnitude (>= 0) that opposes motion.
+**
+** Architectures: one file per architecture, src/pt_<arch>.c, registered by
+** one line in the dispatch table of src/powertrain.c (see src/pt_internal.h).
+*/
+#ifndef HEVSIM_POWERTRAIN_H
+#define HEVSIM_POWERTRAIN_H
+
+#include <stdbool.h>
+
+#include "hevsim/status.h"
+
+typedef struct hev_vehicle hev_vehicle; /* vehicle.h */
+
+/* Vehicle architectures. */
+typedef enum hev_arch {
+    HEV_ARCH_CONVENTIONAL = 0, /* engine + gearbox + final drive */
+    HEV_ARCH_SERIES = 1,       /* engine-generator -> bus <- store; traction motor */
+    HEV_ARCH_PARALLEL = 2,     /* the seed's planetary device + torque converter + AT */
+    HEV_ARCH_POWER_SPLIT = 3,  /* one-mode input-split ECVT (Prius-like) */
+    HEV_ARCH_BEV = 4,          /* traction motor + store */
+    HEV_ARCH_COUNT
+} hev_arch;
+
+/* "conventional", "series", "parallel", "power_split", "bev"; NULL if out of range. */
+const char *hev_arch_name(hev_arch a);
+/* Architecture by name; HEV_ERR_NOT_FOUND if unknown. */
+hev_status hev_arch_from_name(const char *name, hev_arch *out);
+
+/* Operating modes, for "time in each mode" (hev_results.time_in_mode_s). */
+typedef enum hev_mode {
+    HEV_MODE_STANDSTILL = 0, /* vehicle at rest (engine may idle or charge) */
+    HEV_MODE_ELECTRIC = 1,   /* propelling, engine off */
+    HEV_MODE_ENGINE = 2,     /* propelling, engine on, store idle (|p_batt| small) */
+    HEV_MODE_ASSIST = 3,     /* propelling, engine on, store discharging */
+    HEV_MODE_CHARGE = 4,     /* propelling or coasting, engine on, store charging */
+    HEV_MODE_REGEN = 5,      /* braking with the engine off (regen and/or friction) */
+    HEV_MODE_COUNT
+} hev_mode;
+
+/* "standstill", "electric", "engine", "assist", "charge", "regen". */
+const char *hev_mode_name(hev_mode m);
+
+/* One step's demand, at the wheels. */
+typedef struct hev_demand {
+    double t;            /* start of the step, s */
+    double dt;           /* step length, s */
+    double v;            /* vehicle speed used for the step's powers (step midpoint), m/s, >= 0 */
+    double a;            /* acceleration over the step, (v_end - v_start)/dt, m/s^2 */
+    double grade;        /* road slope angle, rad, > 0 uphill */
+    double wheel_force;  /* tractive force required at the tyres (road load + inertia), N, > 0 propels */
+    double wheel_torque; /* the same as torque on the driven axle, N*m (= wheel_force * r_wheel) */
+    double wheel_speed;  /* driven-axle speed, rad/s (= v / r_wheel) */
+} hev_demand;
+
+/*
+** The simulation state the powertrain needs but never changes. The
+** simulation fills it before each step from the store and the controllers.
+*/
+typedef struct hev_pt_state {
+    double soc;                   /* store state of charge, 0..1 */
+    double p_store_charge_max;    /* largest terminal power the store accepts this step, W, >= 0 */
+    double p_store_discharge_max; /* largest terminal power it delivers this step, W, >= 0 */
+    double v_bus;                 /* store terminal (bus) voltage estimate, V (for currents) */
+    int gear;                     /* gear engaged in the previous step, 1-based (0: none / neutral) */
+    double gear_time;             /* time spent in that gear, s */
+    bool engine_on;               /* engine was on in the previous step */
+    double engine_speed;          /* engine speed in the previous step, rad/s */
+} hev_pt_state;
+
+/* Reasons a point is infeasible or limited (hev_eval.flags, bitwise OR). */
+enum {
+    HEV_PT_OK = 0,
+    HEV_PT_ENGINE_LIMIT = 1u << 0,    /* engine power request above what it can give */
+    HEV_PT_MOTOR_LIMIT = 1u << 1,     /* traction torque limited by the motor envelope */
+    HEV_PT_STORE_LIMIT = 1u << 2,     /* store charge / discharge power limit hit */
+    HEV_PT_GEN_LIMIT = 1u << 3,       /* generator envelope limited the engine power */
+    HEV_PT_MAP_EXTRAPOLATED = 1u << 4,/* fuel map extrapolated (power above the table) */
+    HEV_PT_SHORTFALL = 1u << 5,       /* wheel demand not met (delivered < required) */
+    HEV_PT_NO_ENGINE = 1u << 6,       /* p_engine >= 0 asked of a vehicle without engine */
+    HEV_PT_BUS_IMBALANCE = 1u << 7    /* store cannot take the surplus: engine power dumped */
+};
+
+/* Species of the engine's emission maps, in this order. */
+enum { HEV_SPECIES_CO = 0, HEV_SPECIES_HC, HEV_SPECIES_NOX, HEV_SPECIES_PM, HEV_SPECIES_COUNT };
+/* "co", "hc", "nox", "pm". */
+const char *hev_species_name(int species);
+
+/*
+** Power losses of one evaluated point, W, each >= 0 (except where noted).
+** They are computed from each component's own model (map efficiency,
+** fuel rate x LHV), not as a remainder, so that the simulation's energy
+** audit is a real check of the power flows.
+*/
+typedef struct hev_losses {
+    double engine;         /* fuel power (LHV) - engine brake (shaft) power, W */
+    double generator;      /* generator (series) or MG1 (power split), W */
+    double motor;          /* traction motor (series, BEV) or MG2 / planetary motor, W */
+    double transmission;   /* gearbox + torque converter + planetary mesh, W */
+    double final_drive;    /* final drive, W */
+    double friction_brake; /* friction brakes (braking power they dissipate), W */
+    double accessory;      /* accessory load (electrical or mechanical), W */
+} hev_losses;
+
+/* Result of one powertrain evaluation. */
+typedef struct hev_eval {
+    bool feasible;        /* the request can be executed as evaluated (demand met, limits kept) */
+    unsigned flags;       /* HEV_PT_* */
+    hev_mode mode;        /* operating mode of this point */
+
+    double fuel_kg_s;     /* fuel mass rate, kg/s (0 when the engine is off) */
+    double p_fuel;        /* fuel power, fuel_kg_s * LHV, W */
+    double emis_g_s[HEV_SPECIES_COUNT]; /* emission rates, g/s */
+    double co2_g_s;       /* CO2 from fuel carbon, g/s */
+
+    double p_batt;        /* store terminal power, W, > 0 charges */
+    bool engine_on;       /* engine running (fuelled) */
+    double eng_speed;     /* rad/s */
+    double eng_torque;    /* brake torque, N*m */
+    double p_engine;      /* engine brake (shaft) power delivered, W */
+
+    double gen_speed;     /* generator / MG1 speed, rad/s */
+    double gen_torque;    /* generator / MG1 torque, N*m (< 0 when it absorbs engine power) */
+    double p_gen_elec;    /* generator / MG1 electrical power drawn from the bus, W (< 0 generating) */
+    double mot_speed;     /* traction motor / MG2 speed, rad/s */
+    double mot_torque;    /* traction motor / MG2 torque, N*m */
+    double mot_torque_demand; /* torque the motor was asked for before its envelope, N*m */
+    double p_mot_elec;    /* traction motor / MG2 electrical power drawn from the bus, W */
+
+    int gear;             /* gear engaged, 1-based (0: none) */
+    double wheel_force;   /* force the powertrain delivers at the tyres (before friction brakes), N */
+    double brake_force;   /* friction brake force magnitude at the tyres, N, >= 0 */
+    double shortfall_force; /* required - (delivered - brake) when the demand is not met, N, >= 0 */
+
+    hev_losses loss;      /* W */
+} hev_eval;
+
+/*
+** Evaluates one step. p_engine: requested engine brake power, W;
+** p_engine < 0 means engine off. Returns HEV_OK whenever ev was filled
+** (feasible or not: see ev->feasible/flags); HEV_ERR_ARG for NULL or
+** non-finite inputs. When the demand exceeds what the powertrain can do,
+** ev describes the best it can do (delivered force below required,
+** HEV_PT_SHORTFALL, feasible = false).
+*/
+hev_status hev_pt_eval(const hev_vehicle *veh, const hev_pt_state *st,
+                       const hev_demand *d, double p_engine, hev_eval *ev);
+
+/*
+** Range of engine power requests (W) worth evaluating at this step when the
+** engine is on: *pmin is the smallest on-power (0 = idle/no load), *pmax the
+** largest the engine (and what its power can flow into: wheels, store,
+** generator envelope) can take. A vehicle without engine gives -1, -1.
+** "engine off" (p_engine = -1) is always a candidate besides this range.
+*/
+hev_status hev_pt_engine_power_range(const hev_vehicle *veh, const hev_pt_state *st,
+                                     const hev_demand *d, double *pmin, double *pmax);
+
+/*
+** The engine power (W) the powertrain itself would pick for a "follow the
+** demand" request: the power that keeps the store idle (p_batt ~ 0)
+** including accessory and component losses, clamped to the engine range.
+** Rule-based strategies add their SOC correction to it.
+*/
+double hev_pt_engine_power_for_zero_store(const hev_vehicle *veh, const hev_pt_state *st,
+                                          const hev_demand *d);
+
+/* Fills a demand from the speeds at the start and end of a step (m/s),
+** the grade (rad) and the vehicle's body/driveline: road load at the
+** midpoint speed plus inertia (m_eff * a). */
+void hev_demand_from_speeds(const hev_vehicle *veh, double t, double dt, double v0,
+                            double v1, double grade, hev_demand *d);
+
+#endif /* HEVSIM_POWERTRAIN_H */

@@ -1,0 +1,100 @@
+/*
+** results.h - what a drive-cycle simulation reports: fuel, emissions,
+** electrical energy, SOC, SOC-corrected fuel economy, modes, trace miss,
+** and the energy audit. Definitions: docs/simulation.md.
+*/
+#ifndef HEVSIM_RESULTS_H
+#define HEVSIM_RESULTS_H
+
+#include <stdbool.h>
+
+#include "hevsim/powertrain.h"
+
+/*
+** Energy audit over the run, J. Every term is integrated per step from the
+** component that produces it (not derived as a remainder):
+**   fuel_j + store_j = aero_j + rolling_j + grade_j + kinetic_j
+**                      + loss_engine_j + loss_generator_j + loss_motor_j
+**                      + loss_transmission_j + loss_final_drive_j
+**                      + loss_brake_j + loss_store_j + accessory_j
+** residual_j = left - right; residual_rel = |residual_j| / max(|left|, |right|).
+** A run whose residual_rel exceeds HEV_AUDIT_TOL fails with HEV_ERR_AUDIT.
+*/
+#define HEV_AUDIT_TOL 1e-6
+
+typedef struct hev_audit {
+    double fuel_j;            /* fuel burned x lower heating value, J */
+    double store_j;           /* chemical energy released by the store (net; < 0 if it gained), J */
+    double aero_j;            /* aerodynamic drag work, J */
+    double rolling_j;         /* rolling resistance work, J */
+    double grade_j;           /* work against gravity on grades (potential energy gained), J */
+    double kinetic_j;         /* kinetic energy change incl. rotating inertia, J */
+    double loss_engine_j;     /* J */
+    double loss_generator_j;  /* J */
+    double loss_motor_j;      /* J */
+    double loss_transmission_j; /* gearbox, torque converter, planetary, J */
+    double loss_final_drive_j;/* J */
+    double loss_brake_j;      /* friction brakes, J */
+    double loss_store_j;      /* store internal: ohmic + RC heat + coulombic + RC energy change, J */
+    double accessory_j;       /* accessory consumption, J */
+    double left_j;            /* fuel_j + store_j */
+    double right_j;           /* sum of the other terms */
+    double residual_j;        /* left_j - right_j */
+    double residual_rel;      /* |residual_j| / max(|left_j|, |right_j|, 1 J) */
+} hev_audit;
+
+/* How fuel_l_per_100km_soc_corrected was obtained. */
+typedef enum hev_soc_correction {
+    HEV_SOCCOR_NONE = 0,     /* no store (conventional): equals the uncorrected figure */
+    HEV_SOCCOR_LINEAR = 1,   /* SAE J1711-style linear correction with the run's own
+                                engine-to-store efficiency (docs/simulation.md) */
+    HEV_SOCCOR_ITERATED = 2, /* initial SOC iterated until final = initial (control engineer) */
+    HEV_SOCCOR_NOT_APPLICABLE = 3 /* BEV: no fuel */
+} hev_soc_correction;
+
+typedef struct hev_results {
+    int steps;                /* simulated steps */
+    double dt;                /* step, s */
+    double duration_s;        /* s */
+    double distance_m;        /* distance driven (actual), m */
+    double distance_trace_m;  /* distance of the trace, m */
+
+    double fuel_kg;           /* kg */
+    double fuel_l;            /* L */
+    double fuel_l_per_100km;  /* L/100 km over the driven distance (0 if none) */
+    double mpg_us;            /* miles per US gallon (0 when no fuel; infinite avoided) */
+    double co2_g;             /* g, from fuel carbon */
+    double co2_g_per_km;      /* g/km */
+    double emis_g[HEV_SPECIES_COUNT];        /* g */
+    double emis_g_per_km[HEV_SPECIES_COUNT]; /* g/km */
+
+    double store_terminal_out_j; /* net energy drawn from the store terminals, J (< 0: net charged) */
+    double elec_wh_per_km;    /* store_terminal_out_j per km, Wh/km (the BEV's consumption) */
+    double regen_j;           /* energy returned to the store terminals while braking, J */
+
+    double soc_initial;       /* - */
+    double soc_final;         /* - */
+    double soc_min, soc_max;  /* - */
+    double fuel_l_per_100km_soc_corrected; /* charge-sustaining equivalent, L/100 km */
+    hev_soc_correction soc_correction;     /* method used */
+    double soc_correction_eff;             /* engine fuel -> store terminal efficiency used, - */
+
+    double time_in_mode_s[HEV_MODE_COUNT]; /* s */
+    int engine_starts;        /* off -> on transitions */
+    double engine_on_s;       /* s */
+    double engine_power_min_w;/* lowest engine-shaft demand seen (series: motor + accessories), W */
+    double engine_power_max_w;/* highest, W */
+    double map_extrapolated_s;/* time the fuel map was extrapolated above its top row, s */
+    double infeasible_s;      /* time the powertrain could not meet the demand, s */
+
+    bool trace_miss;          /* some sample outside the EPA band (+-2 mph, +-1 s) */
+    int trace_miss_samples;   /* samples outside */
+    double longest_miss_s;    /* s */
+    double max_speed_shortfall_mps; /* largest (band lower limit - actual), m/s, >= 0 */
+    double distance_error_m;  /* actual - trace, m */
+    double distance_error_rel;/* - */
+
+    hev_audit audit;
+} hev_results;
+
+#endif /* HEVSIM_RESULTS_H */

@@ -1,0 +1,122 @@
+/*
+** sim.h - fixed-step drive-cycle simulation of a vehicle.
+**
+** One step is a named sequence of phases (src/sim.c):
+**   cycle -> driver -> energy management -> powertrain -> store ->
+**   vehicle dynamics -> integration -> recording.
+** BACKWARD-looking: the wheel demand comes from the trace (speed at the
+** start of the step -> trace speed at its end); FORWARD-looking: a PI
+** driver (driver.h) turns the speed error into accelerator / brake, which
+** become a wheel force request; in both the powertrain limits what is
+** delivered and the body dynamics give the next speed, so a vehicle that
+** cannot follow the trace falls behind and the miss is reported. The same
+** vehicle file runs both ways. Time is t = k*dt from the step counter.
+**
+** The hev_sim object owns all its memory; arrays are sized once at create,
+** nothing is allocated while stepping.
+*/
+#ifndef HEVSIM_SIM_H
+#define HEVSIM_SIM_H
+
+#include <stdbool.h>
+
+#include "hevsim/ems.h"
+#include "hevsim/powertrain.h"
+#include "hevsim/results.h"
+#include "hevsim/status.h"
+
+struct hev_cycle;
+
+typedef enum hev_sim_mode {
+    HEV_SIM_BACKWARD = 0, /* demand from the trace (quasi-static) */
+    HEV_SIM_FORWARD = 1   /* driver closes the loop on speed */
+} hev_sim_mode;
+
+typedef struct hev_sim_options {
+    hev_sim_mode mode;   /* default backward */
+    double dt;           /* step, s (default 1 backward, 0.1 forward) */
+    const char *ems;     /* strategy name, NULL = the vehicle's own */
+    double soc_initial;  /* < 0: the vehicle's initial SOC */
+    bool record;         /* keep the time series (hev_sim_series) */
+    bool check_audit;    /* fail with HEV_ERR_AUDIT when the audit does not close (default true) */
+} hev_sim_options;
+
+/* Defaults: backward, dt = 1 s, vehicle's EMS and SOC, record on, audit on. */
+hev_sim_options hev_sim_options_default(void);
+
+typedef struct hev_sim hev_sim;
+
+/*
+** Time series of a run (arrays of n samples, one per step END, plus the
+** initial sample at index 0: n = steps + 1). Units in the names' comments.
+*/
+typedef struct hev_sim_series {
+    int n;
+    const double *t;          /* s */
+    const double *v_trace;    /* trace speed, m/s */
+    const double *v;          /* vehicle speed, m/s */
+    const double *wheel_force;/* force required at the tyres in the step ending here, N */
+    const double *p_engine;   /* engine brake power, W */
+    const double *eng_speed;  /* rad/s */
+    const double *eng_torque; /* N*m */
+    const double *mot_speed;  /* traction motor / MG2, rad/s */
+    const double *mot_torque; /* N*m */
+    const double *gen_speed;  /* generator / MG1, rad/s */
+    const double *gen_torque; /* N*m */
+    const double *p_batt;     /* store terminal power, W, > 0 charges */
+    const double *i_batt;     /* store current, A, > 0 charges */
+    const double *v_batt;     /* store terminal voltage, V */
+    const double *soc;        /* - */
+    const double *fuel_g_s;   /* g/s */
+    const double *fuel_cum_l; /* cumulative fuel, L */
+    const double *brake_force;/* friction brake force, N */
+    const int *gear;          /* - */
+    const int *mode;          /* hev_mode */
+} hev_sim_series;
+
+/*
+** Creates a simulation of veh over cycle (the raw trace; resampled to
+** opt->dt inside). veh and cycle must outlive the sim. Errors: HEV_ERR_ARG
+** (bad options), HEV_ERR_NOT_FOUND (unknown EMS name), HEV_ERR_MODE (EMS
+** does not support the architecture), HEV_ERR_NOMEM.
+*/
+hev_status hev_sim_create(const hev_vehicle *veh, const struct hev_cycle *cycle,
+                          const hev_sim_options *opt, hev_sim **out, hev_error *err);
+/* Runs the whole cycle from the initial state (may be called again: it
+** restarts). Fills res. HEV_ERR_AUDIT when the audit fails (res filled). */
+hev_status hev_sim_run(hev_sim *sim, hev_results *res, hev_error *err);
+/* Sets the initial SOC for the next hev_sim_run (SOC-balancing iterations). */
+hev_status hev_sim_set_soc_initial(hev_sim *sim, double soc);
+/* Time series of the last run (valid until the next run or free). */
+hev_sim_series hev_sim_get_series(const hev_sim *sim);
+/* Number of steps of the resampled cycle. */
+int hev_sim_steps(const hev_sim *sim);
+/* The resampled cycle the run follows. */
+const struct hev_cycle *hev_sim_cycle(const hev_sim *sim);
+void hev_sim_free(hev_sim *sim);
+
+/* Convenience: create + run + free. */
+hev_status hev_simulate(const hev_vehicle *veh, const struct hev_cycle *cycle,
+                        const hev_sim_options *opt, hev_results *res, hev_error *err);
+
+/*
+** Writes the time series as CSV (header names each column with its unit)
+** through hev_outfile, so that a failure leaves no file.
+*/
+hev_status hev_sim_write_csv(const hev_sim *sim, const char *path, hev_error *err);
+
+/* ---- performance tests (forward, full accelerator) ---------------------- */
+typedef struct hev_perf {
+    double t_0_60mph_s;       /* s to 60 mph from rest (< 0: not reached in 60 s) */
+    double t_0_100kmh_s;      /* s to 100 km/h */
+    double top_speed_mps;     /* highest steady speed on the level, m/s */
+    double gradeability;      /* largest steady grade at grade_speed_mps, rise/run fraction */
+    double grade_speed_mps;   /* speed of the gradeability figure, m/s */
+} hev_perf;
+
+/* Runs the performance tests (soc at the vehicle's initial SOC; dt in s, e.g. 0.05;
+** grade_speed_mps e.g. 50 km/h). */
+hev_status hev_perf_run(const hev_vehicle *veh, double dt, double grade_speed_mps,
+                        hev_perf *out, hev_error *err);
+
+#endif /* HEVSIM_SIM_H */
