@@ -24,6 +24,7 @@
 
 #include <stdbool.h>
 
+#include "hevsim/engine.h" /* hev_species */
 #include "hevsim/status.h"
 
 typedef struct hev_vehicle hev_vehicle; /* vehicle.h */
@@ -97,11 +98,6 @@ enum {
     HEV_PT_BUS_IMBALANCE = 1u << 7    /* store cannot take the surplus: engine power dumped */
 };
 
-/* Species of the engine's emission maps, in this order. */
-enum { HEV_SPECIES_CO = 0, HEV_SPECIES_HC, HEV_SPECIES_NOX, HEV_SPECIES_PM, HEV_SPECIES_COUNT };
-/* "co", "hc", "nox", "pm". */
-const char *hev_species_name(int species);
-
 /*
 ** Power losses of one evaluated point, W, each >= 0 (except where noted).
 ** They are computed from each component's own model (map efficiency,
@@ -126,7 +122,8 @@ typedef struct hev_eval {
 
     double fuel_kg_s;     /* fuel mass rate, kg/s (0 when the engine is off) */
     double p_fuel;        /* fuel power, fuel_kg_s * LHV, W */
-    double emis_g_s[HEV_SPECIES_COUNT]; /* emission rates, g/s */
+    double emis_g_s[HEV_SPECIES_COUNT]; /* emission rates, g/s, indexed by hev_species
+                                           (engine.h; [HEV_SPECIES_FUEL] = fuel g/s) */
     double co2_g_s;       /* CO2 from fuel carbon, g/s */
 
     double p_batt;        /* store terminal power, W, > 0 charges */

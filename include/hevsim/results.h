@@ -65,7 +65,7 @@ typedef struct hev_results {
     double mpg_us;            /* miles per US gallon (0 when no fuel; infinite avoided) */
     double co2_g;             /* g, from fuel carbon */
     double co2_g_per_km;      /* g/km */
-    double emis_g[HEV_SPECIES_COUNT];        /* g */
+    double emis_g[HEV_SPECIES_COUNT];        /* g, by hev_species ([FUEL] = fuel g) */
     double emis_g_per_km[HEV_SPECIES_COUNT]; /* g/km */
 
     double store_terminal_out_j; /* net energy drawn from the store terminals, J (< 0: net charged) */
