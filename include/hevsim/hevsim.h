@@ -13,5 +13,10 @@
 #include "hevsim/check.h"
 /* components (each module adds its header here) */
 #include "hevsim/engine.h"
+#include "hevsim/planetary.h"
+#include "hevsim/torque_converter.h"
+#include "hevsim/gearbox.h"
+#include "hevsim/shift.h"
+#include "hevsim/ecvt.h"
 
 #endif /* HEVSIM_HEVSIM_H */
