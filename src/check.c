@@ -8,6 +8,7 @@
 
 /* Each component module registers its file checker here. */
 const hev_kind hev_kinds[] = {
+    {"motor", hev_motor_check},
     {NULL, NULL},
 };
 

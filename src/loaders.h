@@ -26,4 +26,9 @@ extern const hev_kind hev_kinds[];
 /* Reads `kind:` of root and checks it equals expected (error otherwise). */
 hev_status hev_cfg_expect_kind(hev_cfg *c, hev_node *root, const char *expected);
 
+/* motor.c: reader of a motor mapping (file root or inline) and `kind: motor` checker. */
+struct hev_motor_def;
+hev_status hev_motor_def_read(hev_cfg *c, hev_node *map, struct hev_motor_def *def);
+hev_status hev_motor_check(hev_cfg *c, hev_node *root);
+
 #endif /* HEVSIM_LOADERS_H */

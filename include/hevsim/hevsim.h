@@ -12,6 +12,7 @@
 #include "hevsim/io.h"
 #include "hevsim/check.h"
 /* components (each module adds its header here) */
+#include "hevsim/motor.h"
 #include "hevsim/engine.h"
 #include "hevsim/planetary.h"
 #include "hevsim/torque_converter.h"

@@ -1,0 +1,668 @@
+/* motor.c - electric motor / generator, seed Section 3.2 (see motor.h). */
+#include "hevsim/motor.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "hevsim/io.h"
+#include "hevsim/numerics.h"
+#include "hevsim/units.h"
+#include "loaders.h"
+
+#define DEFAULT_ETA_FLOOR 0.05
+/* Geometric step of the constant-power envelope breakpoints: the chord of
+** tau = P/w between w and 1.06*w overshoots P by at most 8.5e-4. */
+#define ENVELOPE_RATIO 1.06
+
+/* --- definition ---------------------------------------------------------- */
+
+/* Table 3.2 (seed, %): rows rpm, columns N*m. */
+static const double seed_rpm[8] = {1400, 2100, 2800, 3500, 4200, 4900, 5600, 6300};
+static const double seed_nm[7] = {34, 68, 103, 137, 162, 170, 205};
+static const double seed_pct[8][7] = {
+    {94, 94, 92, 91, 89, 89, 89}, {95, 95, 94, 93, 92, 92, 91},
+    {94, 96, 95, 94, 94, 93, 93}, {94, 96, 96, 95, 94, 94, 94},
+    {94, 96, 96, 96, 95, 95, 94}, {93, 96, 97, 96, 96, 96, 95},
+    {93, 96, 96, 96, 96, 96, 96}, {93, 96, 96, 96, 96, 96, 96},
+};
+
+hev_status hev_motor_envelope(hev_table1d *t, double t_peak, double p_max, double w_max,
+                              hev_error *err)
+{
+    if (!(t_peak > 0.0) || !(p_max > 0.0) || !(w_max > 0.0) || !isfinite(t_peak) ||
+        !isfinite(p_max) || !isfinite(w_max))
+        return hev_error_set(err, HEV_ERR_VALUE, NULL, 0, 0, "motor.max_torque",
+                             "peak torque, max power and max speed must be positive");
+    double x[HEV_TABLE1D_MAX], y[HEV_TABLE1D_MAX];
+    double wc = p_max / t_peak; /* corner: t_peak * wc = p_max */
+    int n = 0;
+    x[n] = 0.0;
+    y[n++] = t_peak;
+    if (wc >= w_max) {
+        x[n] = w_max;
+        y[n++] = t_peak;
+    } else {
+        int seg = (int)ceil(log(w_max / wc) / log(ENVELOPE_RATIO));
+        if (seg < 1)
+            seg = 1;
+        if (seg > HEV_TABLE1D_MAX - 2)
+            seg = HEV_TABLE1D_MAX - 2;
+        double r = pow(w_max / wc, 1.0 / seg);
+        for (int k = 0; k <= seg; ++k) {
+            double w = k == seg ? w_max : wc * pow(r, k);
+            x[n] = w;
+            y[n++] = k == 0 ? t_peak : p_max / w;
+        }
+    }
+    return hev_table1d_init(t, n, x, y, HEV_OOR_CLAMP, "motor.max_torque", err);
+}
+
+static hev_motor_def blank_def(void)
+{
+    hev_motor_def d;
+    memset(&d, 0, sizeof d);
+    d.eta_floor = DEFAULT_ETA_FLOOR;
+    return d;
+}
+
+hev_motor_def hev_motor_def_default(void)
+{
+    hev_motor_def d = blank_def();
+    snprintf(d.name, sizeof d.name, "seed Table 3.2 / Fig. 3.16 motor");
+    d.inertia = 0.035; /* assumed: not given by the seed (Example 3.4 neglects it) */
+    d.max_speed = 7000.0 * HEV_RPM_TO_RADS;
+    /* Fig. 3.16: 220 N*m, then constant power 80 N*m at 7000 rpm = 58.64 kW. */
+    double p_max = 80.0 * 7000.0 * HEV_RPM_TO_RADS;
+    (void)hev_motor_envelope(&d.max_torque, 220.0, p_max, d.max_speed, NULL);
+    d.max_regen_torque = d.max_torque;
+    double x[8], y[7], z[8 * 7];
+    for (int i = 0; i < 8; ++i) {
+        x[i] = seed_rpm[i] * HEV_RPM_TO_RADS;
+        for (int j = 0; j < 7; ++j)
+            z[i * 7 + j] = seed_pct[i][j] / 100.0;
+    }
+    for (int j = 0; j < 7; ++j)
+        y[j] = seed_nm[j];
+    (void)hev_table2d_init(&d.eff_motor, 8, x, 7, y, z, NULL, HEV_OOR_CLAMP, HEV_OOR_CLAMP,
+                           "motor.efficiency", NULL);
+    d.eff_regen = d.eff_motor;
+    (void)hev_motor_def_prepare(&d, NULL);
+    return d;
+}
+
+static hev_status check_envelope(const hev_table1d *t, const char *key, hev_error *err)
+{
+    hev_status s = hev_table1d_validate(t, key, err);
+    if (s != HEV_OK)
+        return s;
+    for (int i = 0; i < t->n; ++i) {
+        if (t->x[i] < 0.0)
+            return hev_error_set(err, HEV_ERR_VALUE, NULL, 0, 0, key,
+                                 "speed breakpoint %d is negative (the envelope is over |w|)", i);
+        if (t->y[i] < 0.0)
+            return hev_error_set(err, HEV_ERR_VALUE, NULL, 0, 0, key,
+                                 "torque %d is negative (limits are magnitudes)", i);
+    }
+    return HEV_OK;
+}
+
+static hev_status check_map(const hev_table2d *t, const char *key, hev_error *err)
+{
+    hev_status s = hev_table2d_validate(t, key, err);
+    if (s != HEV_OK)
+        return s;
+    if (t->n_infeasible)
+        return hev_error_set(err, HEV_ERR_TABLE, NULL, 0, 0, key,
+                             "an efficiency map may not have infeasible cells");
+    if (!(t->x[0] > 0.0) || !(t->y[0] > 0.0))
+        return hev_error_set(err, HEV_ERR_TABLE, NULL, 0, 0, key,
+                             "speed and torque breakpoints must be > 0 (the loss fit needs "
+                             "P_mech > 0 at every point)");
+    for (int i = 0; i < t->nx; ++i)
+        for (int j = 0; j < t->ny; ++j)
+            if (!(t->z[i][j] > 0.0 && t->z[i][j] <= 1.0))
+                return hev_error_set(err, HEV_ERR_VALUE, NULL, 0, 0, key,
+                                     "efficiency z[%d][%d] = %g is outside (0, 1]", i, j,
+                                     t->z[i][j]);
+    return HEV_OK;
+}
+
+static hev_status validate_fields(const hev_motor_def *d, hev_error *err)
+{
+    if (!isfinite(d->inertia) || d->inertia < 0.0)
+        return hev_error_set(err, HEV_ERR_VALUE, NULL, 0, 0, "motor.inertia",
+                             "must be finite and >= 0 kg*m^2");
+    if (!isfinite(d->max_speed) || !(d->max_speed > 0.0))
+        return hev_error_set(err, HEV_ERR_VALUE, NULL, 0, 0, "motor.max_speed",
+                             "must be finite and > 0 rad/s");
+    const double *spin[3] = {&d->spin_static, &d->spin_viscous, &d->spin_coulomb};
+    const char *spin_key[3] = {"motor.spin_static", "motor.spin_viscous", "motor.spin_coulomb"};
+    for (int k = 0; k < 3; ++k)
+        if (!isfinite(*spin[k]) || *spin[k] < 0.0)
+            return hev_error_set(err, HEV_ERR_VALUE, NULL, 0, 0, spin_key[k],
+                                 "must be finite and >= 0");
+    if (!(d->eta_floor > 0.0 && d->eta_floor < 1.0))
+        return hev_error_set(err, HEV_ERR_VALUE, NULL, 0, 0, "motor.eta_floor",
+                             "must be in (0, 1)");
+    hev_status s;
+    if ((s = check_envelope(&d->max_torque, "motor.max_torque", err)) ||
+        (s = check_envelope(&d->max_regen_torque, "motor.max_regen_torque", err)) ||
+        (s = check_map(&d->eff_motor, "motor.eff_motor", err)) ||
+        (s = check_map(&d->eff_regen, "motor.eff_regen", err)))
+        return s;
+    return HEV_OK;
+}
+
+hev_status hev_motor_def_validate(const hev_motor_def *def, hev_error *err)
+{
+    hev_status s = validate_fields(def, err);
+    if (s != HEV_OK)
+        return s;
+    if (!def->fit_motor.valid || !def->fit_regen.valid)
+        return hev_error_set(err, HEV_ERR_ARG, NULL, 0, 0, "motor.fit_motor",
+                             "loss model not fitted: call hev_motor_def_prepare");
+    return HEV_OK;
+}
+
+/* --- loss model ----------------------------------------------------------- */
+
+static double fit_eval(const hev_motor_loss_fit *f, double tau, double w)
+{
+    return f->k_c * tau * tau + f->k_i * w + f->k_w * w * w * w + f->c;
+}
+
+/* Loss the map implies at a point with P = tau*w > 0 (magnitudes). */
+static double map_loss(double p, double eta, bool regen)
+{
+    return regen ? p * (1.0 - eta) : p * (1.0 / eta - 1.0);
+}
+
+static double eta_from_ratio(double r, bool regen)
+{
+    return regen ? 1.0 - r : 1.0 / (1.0 + r);
+}
+
+/* Solves the n x n system a*x = b (n <= 4) by Gaussian elimination with
+** partial pivoting; false when singular. */
+static bool solve_small(int n, double a[4][4], double *b, double *x)
+{
+    for (int k = 0; k < n; ++k) {
+        int p = k;
+        for (int i = k + 1; i < n; ++i)
+            if (fabs(a[i][k]) > fabs(a[p][k]))
+                p = i;
+        if (!(fabs(a[p][k]) > 1e-12))
+            return false;
+        if (p != k) {
+            for (int j = 0; j < n; ++j) {
+                double t = a[k][j];
+                a[k][j] = a[p][j];
+                a[p][j] = t;
+            }
+            double t = b[k];
+            b[k] = b[p];
+            b[p] = t;
+        }
+        for (int i = k + 1; i < n; ++i) {
+            double m = a[i][k] / a[k][k];
+            for (int j = k; j < n; ++j)
+                a[i][j] -= m * a[k][j];
+            b[i] -= m * b[k];
+        }
+    }
+    for (int i = n - 1; i >= 0; --i) {
+        double s = b[i];
+        for (int j = i + 1; j < n; ++j)
+            s -= a[i][j] * x[j];
+        x[i] = s / a[i][i];
+    }
+    return true;
+}
+
+/*
+** Weighted non-negative least squares of P_loss = k_c*tau^2 + k_i*w +
+** k_w*w^3 + C to the map's implied losses, with weight 1/P_mech per point
+** (so the residual is in efficiency terms, as the table is). Four unknowns:
+** the exact NNLS optimum is the best of the 15 non-empty subsets of free
+** coefficients whose unconstrained optimum is non-negative.
+*/
+static hev_status fit_losses(const hev_table2d *m, bool regen, hev_motor_loss_fit *f,
+                             const char *key, hev_error *err)
+{
+    memset(f, 0, sizeof *f);
+    int np = m->nx * m->ny;
+    double scale[4] = {0, 0, 0, 0};
+    for (int i = 0; i < m->nx; ++i)
+        for (int j = 0; j < m->ny; ++j) {
+            double w = m->x[i], t = m->y[j], p = t * w;
+            double phi[4] = {t * t / p, w / p, w * w * w / p, 1.0 / p};
+            for (int k = 0; k < 4; ++k)
+                scale[k] = fmax(scale[k], fabs(phi[k]));
+        }
+    double best_res = INFINITY, best[4] = {0, 0, 0, 0};
+    for (int mask = 1; mask < 16; ++mask) {
+        int idx[4], n = 0;
+        for (int k = 0; k < 4; ++k)
+            if (mask & (1 << k))
+                idx[n++] = k;
+        double a[4][4] = {{0}}, b[4] = {0}, x[4] = {0};
+        for (int i = 0; i < m->nx; ++i)
+            for (int j = 0; j < m->ny; ++j) {
+                double w = m->x[i], t = m->y[j], p = t * w;
+                double phi[4] = {t * t / p, w / p, w * w * w / p, 1.0 / p};
+                double rhs = map_loss(p, m->z[i][j], regen) / p;
+                for (int r = 0; r < n; ++r) {
+                    double pr = phi[idx[r]] / scale[idx[r]];
+                    b[r] += pr * rhs;
+                    for (int c = 0; c < n; ++c)
+                        a[r][c] += pr * phi[idx[c]] / scale[idx[c]];
+                }
+            }
+        if (!solve_small(n, a, b, x))
+            continue;
+        double coef[4] = {0, 0, 0, 0};
+        bool ok = true;
+        for (int r = 0; r < n; ++r) {
+            coef[idx[r]] = x[r] / scale[idx[r]];
+            if (!(coef[idx[r]] >= 0.0))
+                ok = false;
+        }
+        if (!ok)
+            continue;
+        double res = 0.0;
+        for (int i = 0; i < m->nx; ++i)
+            for (int j = 0; j < m->ny; ++j) {
+                double w = m->x[i], t = m->y[j], p = t * w;
+                double e = (coef[0] * t * t + coef[1] * w + coef[2] * w * w * w + coef[3] -
+                            map_loss(p, m->z[i][j], regen)) / p;
+                res += e * e;
+            }
+        if (res < best_res) {
+            best_res = res;
+            memcpy(best, coef, sizeof best);
+        }
+    }
+    if (!isfinite(best_res))
+        return hev_error_set(err, HEV_ERR_NUMERIC, NULL, 0, 0, key,
+                             "cannot fit the loss model to the efficiency map");
+    f->k_c = best[0];
+    f->k_i = best[1];
+    f->k_w = best[2];
+    f->c = best[3];
+    double sum2 = 0.0, maxd = 0.0;
+    for (int i = 0; i < m->nx; ++i)
+        for (int j = 0; j < m->ny; ++j) {
+            double w = m->x[i], t = m->y[j];
+            double eta = eta_from_ratio(fit_eval(f, t, w) / (t * w), regen);
+            double dlt = fabs(eta - m->z[i][j]);
+            sum2 += dlt * dlt;
+            maxd = fmax(maxd, dlt);
+        }
+    f->rms_eta = sqrt(sum2 / np);
+    f->max_eta = maxd;
+    f->valid = true;
+    return HEV_OK;
+}
+
+hev_status hev_motor_def_prepare(hev_motor_def *def, hev_error *err)
+{
+    hev_status s = validate_fields(def, err);
+    if (s != HEV_OK)
+        return s;
+    if ((s = fit_losses(&def->eff_motor, false, &def->fit_motor, "motor.eff_motor", err)) ||
+        (s = fit_losses(&def->eff_regen, true, &def->fit_regen, "motor.eff_regen", err)))
+        return s;
+    return HEV_OK;
+}
+
+/* --- envelope, efficiency, power ------------------------------------------ */
+
+double hev_motor_max_torque(const hev_motor_def *def, double w)
+{
+    double a = fabs(w);
+    if (a > def->max_speed)
+        return 0.0;
+    return fmax(0.0, hev_table1d_eval(&def->max_torque, a));
+}
+
+double hev_motor_max_regen_torque(const hev_motor_def *def, double w)
+{
+    return fmax(0.0, hev_table1d_eval(&def->max_regen_torque, fabs(w)));
+}
+
+static bool in_box(const hev_table2d *m, double t, double w)
+{
+    return w >= m->x[0] && w <= m->x[m->nx - 1] && t >= m->y[0] && t <= m->y[m->ny - 1];
+}
+
+static double map_eta(const hev_table2d *m, double t, double w)
+{
+    double eta;
+    (void)hev_table2d_lookup(m, w, t, &eta);
+    return eta;
+}
+
+/*
+** Loss outside the map box, magnitudes t = |tau|, w = |w|: the fit, times
+** the table/fit ratio at the nearest box point (continuity at the edge),
+** times t/tau_0 below the lowest torque breakpoint (-> 0 as tau -> 0).
+** Returned without the t/tau_0 factor in *per_tau0 so callers can form
+** loss/P_mech without dividing by a vanishing torque.
+*/
+static double out_loss(const hev_table2d *m, const hev_motor_loss_fit *f, bool regen,
+                       double t, double w, double *unfactored)
+{
+    double tb = hev_clamp(t, m->y[0], m->y[m->ny - 1]);
+    double wb = hev_clamp(w, m->x[0], m->x[m->nx - 1]);
+    double fb = fit_eval(f, tb, wb);
+    double lb = map_loss(tb * wb, map_eta(m, tb, wb), regen);
+    double s = fb > 0.0 ? lb / fb : 0.0;
+    double l = s * fit_eval(f, t, w);
+    *unfactored = l;
+    return t < m->y[0] ? l * (t / m->y[0]) : l;
+}
+
+double hev_motor_efficiency(const hev_motor_def *def, double torque, double w)
+{
+    bool regen = torque * w < 0.0;
+    const hev_table2d *m = regen ? &def->eff_regen : &def->eff_motor;
+    const hev_motor_loss_fit *f = regen ? &def->fit_regen : &def->fit_motor;
+    double t = fabs(torque), a = fabs(w);
+    double eta;
+    if (in_box(m, t, a)) {
+        eta = map_eta(m, t, a);
+    } else if (!(a > 0.0)) {
+        eta = def->eta_floor; /* standstill: no mechanical output at all */
+    } else {
+        double l0;
+        double l = out_loss(m, f, regen, t, a, &l0);
+        /* loss / P_mech; below tau_0 the t factors cancel: l0 / (tau_0 * w). */
+        double r = t < m->y[0] ? l0 / (m->y[0] * a) : l / (t * a);
+        eta = eta_from_ratio(r, regen);
+    }
+    return hev_clamp(eta, def->eta_floor, 1.0);
+}
+
+double hev_motor_elec_power(const hev_motor_def *def, double torque, double w)
+{
+    double p = torque * w;
+    bool regen = p < 0.0;
+    const hev_table2d *m = regen ? &def->eff_regen : &def->eff_motor;
+    double t = fabs(torque), a = fabs(w);
+    if (in_box(m, t, a)) {
+        double eta = map_eta(m, t, a);
+        return regen ? eta * p : p / eta; /* Eqs. 3.25 / 3.30 */
+    }
+    double l0;
+    return p + out_loss(m, regen ? &def->fit_regen : &def->fit_motor, regen, t, a, &l0);
+}
+
+double hev_motor_loss_power(const hev_motor_def *def, double torque, double w)
+{
+    return hev_motor_elec_power(def, torque, w) - torque * w;
+}
+
+/* --- step ------------------------------------------------------------------ */
+
+hev_motor_state hev_motor_state_init(void)
+{
+    hev_motor_state s;
+    memset(&s, 0, sizeof s);
+    s.mode = HEV_MOTOR_SPINNING;
+    return s;
+}
+
+/* Torque bounds [lo, hi] on tau_em at speed w: motoring quadrant uses the
+** motoring envelope, the generating quadrant the regen envelope. */
+static void torque_bounds(const hev_motor_def *def, double w, double *lo, double *hi)
+{
+    double tm = hev_motor_max_torque(def, w);
+    if (w > 0.0) {
+        *hi = tm;
+        *lo = -hev_motor_max_regen_torque(def, w);
+    } else if (w < 0.0) {
+        *hi = hev_motor_max_regen_torque(def, w);
+        *lo = -tm;
+    } else {
+        *hi = tm; /* stall: either sign is motoring */
+        *lo = -tm;
+    }
+}
+
+hev_status hev_motor_step(const hev_motor_def *def, hev_motor_state *st,
+                          const hev_motor_inputs *in, double dt, hev_motor_outputs *out)
+{
+    memset(out, 0, sizeof *out);
+    if (!isfinite(in->torque_demand) || !isfinite(in->speed) || !isfinite(in->accel) ||
+        !isfinite(in->v_bus) || !(in->v_bus > 0.0) || !isfinite(dt) || dt < 0.0)
+        return HEV_ERR_ARG;
+    double w = in->speed;
+    double j_acc = def->inertia * in->accel;
+    /* Eq. 3.23: viscous + Coulomb; static friction only at standstill,
+    ** opposing whatever torque tries to turn the rotor. */
+    double spin = def->spin_viscous * w + def->spin_coulomb * hev_sign(w);
+    if (in->passive) {
+        /* Eq. 3.34: passively spun, no electromagnetic torque. */
+        out->mode = HEV_MOTOR_SPINNING;
+        out->torque_spin = spin;
+        out->torque = -spin - j_acc;
+        out->p_spin = spin * w;
+    } else {
+        if (w == 0.0)
+            spin += def->spin_static * hev_sign(in->torque_demand + j_acc);
+        /* Eqs. 3.22 / 3.28 with signed torques (Fig. 3.12: the positive spin
+        ** loss reduces the braking torque the generator must supply). */
+        double req = in->torque_demand + spin + j_acc;
+        double lo, hi;
+        torque_bounds(def, w, &lo, &hi);
+        double tau = hev_clamp(req, lo, hi);
+        out->limited = tau != req;
+        out->torque_em = tau;
+        out->torque_spin = spin;
+        out->torque = tau - spin - j_acc;
+        out->p_mech = tau * w;
+        out->p_elec = hev_motor_elec_power(def, tau, w); /* Eqs. 3.24-3.25, 3.30 */
+        out->p_loss = out->p_elec - out->p_mech;
+        out->p_spin = spin * w;
+        out->efficiency = hev_motor_efficiency(def, tau, w);
+        if (out->p_mech > 0.0 || (w == 0.0 && tau != 0.0))
+            out->mode = HEV_MOTOR_PROPULSION;
+        else if (out->p_mech < 0.0)
+            out->mode = HEV_MOTOR_REGEN;
+        else
+            out->mode = HEV_MOTOR_SPINNING;
+    }
+    out->current = out->p_elec / in->v_bus; /* Eqs. 3.27 / 3.33 */
+    st->e_elec += out->p_elec * dt;
+    st->e_mech += out->p_mech * dt;
+    st->e_loss += out->p_loss * dt;
+    st->e_spin += out->p_spin * dt;
+    st->mode = out->mode;
+    return HEV_OK;
+}
+
+hev_status hev_motor_bus_current_trace(const hev_motor_def *def, int n, const double *w,
+                                       const double *torque_demand, double v_bus,
+                                       double *current, double *p_elec, double *torque,
+                                       unsigned char *limited)
+{
+    if (n < 0 || !isfinite(v_bus) || !(v_bus > 0.0))
+        return HEV_ERR_ARG;
+    for (int k = 0; k < n; ++k)
+        if (!isfinite(w[k]) || !isfinite(torque_demand[k]))
+            return HEV_ERR_ARG;
+    for (int k = 0; k < n; ++k) {
+        double lo, hi;
+        torque_bounds(def, w[k], &lo, &hi);
+        /* Eq. 3.35: min(demand, tau_max) / max(demand, -tau_max). */
+        double tau = hev_clamp(torque_demand[k], lo, hi);
+        double pe = hev_motor_elec_power(def, tau, w[k]);
+        current[k] = pe / v_bus; /* Eq. 3.36 */
+        if (p_elec)
+            p_elec[k] = pe;
+        if (torque)
+            torque[k] = tau;
+        if (limited)
+            limited[k] = tau != torque_demand[k];
+    }
+    return HEV_OK;
+}
+
+/* --- reading files --------------------------------------------------------- */
+
+/* Element [i] (and [j] if j >= 0) of a sequence under map.key. */
+static hev_node *seq_node(hev_cfg *c, hev_node *map, const char *key, int i, int j)
+{
+    hev_node *n = hev_cfg_get(c, map, key);
+    if (n && i >= 0)
+        n = hev_cfg_seq_at(n, i);
+    if (n && j >= 0)
+        n = hev_cfg_seq_at(n, j);
+    return n;
+}
+
+/* max_torque / max_regen_torque: a table {speed_rpm, torque_nm} or the
+** constant-torque/constant-power form {peak_torque_nm, max_power_kw}. */
+static hev_status read_envelope(hev_cfg *c, hev_node *map, const char *key, double w_max,
+                                bool required, hev_table1d *t)
+{
+    hev_node *m = hev_cfg_map(c, map, key, required);
+    if (!m)
+        return c->err && c->err->status ? c->err->status : HEV_OK;
+    hev_status s;
+    if (hev_cfg_get(c, m, "peak_torque_nm") || hev_cfg_get(c, m, "max_power_kw")) {
+        static const char *const keys[] = {"peak_torque_nm", "max_power_kw", "note", "source",
+                                           NULL};
+        double tp = 0.0, pm = 0.0;
+        if ((s = hev_cfg_check_keys(c, m, keys)) ||
+            (s = hev_cfg_num(c, m, "peak_torque_nm", 1.0, 1e-6, 1e6, true, &tp)) ||
+            (s = hev_cfg_num(c, m, "max_power_kw", HEV_KW, 1e-6, 1e6, true, &pm)))
+            return s;
+        hev_error e;
+        hev_error_clear(&e);
+        if (hev_motor_envelope(t, tp, pm, w_max, &e) != HEV_OK)
+            return hev_cfg_error_at(c, m, e.status, "%s", e.message);
+        return HEV_OK;
+    }
+    if ((s = hev_cfg_table1d(c, map, key, "speed_rpm", HEV_RPM_TO_RADS, "torque_nm", 1.0, true,
+                             t)))
+        return s;
+    for (int i = 0; i < t->n; ++i) {
+        if (t->x[i] < 0.0)
+            return hev_cfg_error_at(c, seq_node(c, m, "speed_rpm", i, -1), HEV_ERR_VALUE,
+                                    "speed must be >= 0 (the envelope is over |speed|)");
+        if (t->y[i] < 0.0)
+            return hev_cfg_error_at(c, seq_node(c, m, "torque_nm", i, -1), HEV_ERR_VALUE,
+                                    "torque limit must be >= 0 (a magnitude)");
+    }
+    return HEV_OK;
+}
+
+static hev_status read_map(hev_cfg *c, hev_node *map, const char *key, bool required,
+                           hev_table2d *t)
+{
+    hev_node *m = hev_cfg_get(c, map, key);
+    if (!m && !required)
+        return HEV_OK;
+    hev_status s = hev_cfg_table2d(c, map, key, "speed_rpm", HEV_RPM_TO_RADS, "torque_nm", 1.0,
+                                   "efficiency_pct", 0.01, required, t);
+    if (s != HEV_OK)
+        return s;
+    if (!(t->x[0] > 0.0))
+        return hev_cfg_error_at(c, seq_node(c, m, "speed_rpm", 0, -1), HEV_ERR_TABLE,
+                                "speed breakpoints must be > 0 (below the table the fitted "
+                                "loss model applies)");
+    if (!(t->y[0] > 0.0))
+        return hev_cfg_error_at(c, seq_node(c, m, "torque_nm", 0, -1), HEV_ERR_TABLE,
+                                "torque breakpoints must be > 0 (magnitudes; below the table "
+                                "the fitted loss model applies)");
+    for (int i = 0; i < t->nx; ++i)
+        for (int j = 0; j < t->ny; ++j) {
+            hev_node *cell = seq_node(c, m, "efficiency_pct", i, j);
+            if (t->infeasible[i][j])
+                return hev_cfg_error_at(c, cell, HEV_ERR_TABLE,
+                                        "an efficiency map may not have empty cells");
+            if (!(t->z[i][j] > 0.0 && t->z[i][j] <= 1.0))
+                return hev_cfg_error_at(c, cell, HEV_ERR_VALUE,
+                                        "efficiency %g %% is outside (0, 100]", 100.0 * t->z[i][j]);
+        }
+    return HEV_OK;
+}
+
+hev_status hev_motor_def_read(hev_cfg *c, hev_node *map, hev_motor_def *def)
+{
+    static const char *const keys[] = {"kind", "name", "source", "note", "inertia_kgm2",
+                                       "max_speed_rpm", "max_torque", "max_regen_torque",
+                                       "efficiency", "regen_efficiency", "spin_loss",
+                                       "efficiency_floor_pct", NULL};
+    static const char *const spin_keys[] = {"static_nm", "viscous_nm_s_per_rad", "coulomb_nm",
+                                            "note", "source", NULL};
+    hev_status s;
+    if ((s = hev_cfg_check_keys(c, map, keys)) ||
+        (s = hev_cfg_str(c, map, "name", def->name, sizeof def->name, false)) ||
+        (s = hev_cfg_num(c, map, "inertia_kgm2", 1.0, 0.0, 1e3, true, &def->inertia)) ||
+        (s = hev_cfg_num(c, map, "max_speed_rpm", HEV_RPM_TO_RADS, 1.0, 1e6, true,
+                         &def->max_speed)) ||
+        (s = hev_cfg_num(c, map, "efficiency_floor_pct", 0.01, 0.1, 99.0, false,
+                         &def->eta_floor)) ||
+        (s = read_envelope(c, map, "max_torque", def->max_speed, true, &def->max_torque)))
+        return s;
+    def->max_regen_torque = def->max_torque;
+    if ((s = read_envelope(c, map, "max_regen_torque", def->max_speed, false,
+                           &def->max_regen_torque)) ||
+        (s = read_map(c, map, "efficiency", true, &def->eff_motor)))
+        return s;
+    def->eff_regen = def->eff_motor;
+    if ((s = read_map(c, map, "regen_efficiency", false, &def->eff_regen)))
+        return s;
+    hev_node *sp = hev_cfg_map(c, map, "spin_loss", false);
+    if (c->err && c->err->status)
+        return c->err->status;
+    if (sp && ((s = hev_cfg_check_keys(c, sp, spin_keys)) ||
+               (s = hev_cfg_num(c, sp, "static_nm", 1.0, 0.0, 1e4, false, &def->spin_static)) ||
+               (s = hev_cfg_num(c, sp, "viscous_nm_s_per_rad", 1.0, 0.0, 1e3, false,
+                                &def->spin_viscous)) ||
+               (s = hev_cfg_num(c, sp, "coulomb_nm", 1.0, 0.0, 1e4, false,
+                                &def->spin_coulomb))))
+        return s;
+    hev_error e;
+    hev_error_clear(&e);
+    if ((s = hev_motor_def_prepare(def, &e)) != HEV_OK)
+        return hev_cfg_error_at(c, map, s, "%s: %s", e.key, e.message);
+    return HEV_OK;
+}
+
+hev_status hev_motor_check(hev_cfg *c, hev_node *root)
+{
+    hev_status s = hev_cfg_expect_kind(c, root, "motor");
+    if (s != HEV_OK)
+        return s;
+    hev_motor_def d = blank_def();
+    return hev_motor_def_read(c, root, &d);
+}
+
+hev_status hev_motor_def_load(const char *path, hev_motor_def *def, hev_error *err)
+{
+    hev_cfg c;
+    hev_error_clear(err);
+    char full[1024];
+    if (hev_find_data(path, full, sizeof full) != HEV_OK)
+        snprintf(full, sizeof full, "%s", path);
+    hev_status s = hev_cfg_open(&c, full, err);
+    if (s != HEV_OK)
+        return s;
+    hev_node *root = hev_cfg_root(&c);
+    if (!root) {
+        hev_cfg_close(&c);
+        return err->status;
+    }
+    hev_motor_def d = blank_def();
+    s = hev_cfg_expect_kind(&c, root, "motor");
+    if (s == HEV_OK)
+        s = hev_motor_def_read(&c, root, &d);
+    hev_cfg_close(&c);
+    if (s == HEV_OK)
+        *def = d;
+    return s;
+}
