@@ -108,7 +108,7 @@ hev_vehicle *hev_vehicle_new(hev_arch arch);
 ** changing fields by hand. */
 hev_status hev_vehicle_prepare(hev_vehicle *veh, hev_error *err);
 
-/* Lists the shipped vehicles (data/vehicles/*.yaml): fn(name, path, ctx) in
+/* Lists the shipped vehicles (data/vehicles/NAME.yaml): fn(name, path, ctx) in
 ** name order. Returns the count (-1 on error). */
 typedef void (*hev_vehicle_list_fn)(const char *name, const char *path, void *ctx);
 int hev_vehicle_list(hev_vehicle_list_fn fn, void *ctx);
