@@ -8,7 +8,10 @@
 **   a_ref = (v_ref_next - v_ref) / dt                   (m/s^2)
 **   u     = u_ff + kff*a_ref + kp*e + ki*I               (-)
 **   I    <- I + e*dt, with anti-windup (below)
-** u in [-1, 1] after saturation: accelerator = max(u, 0), brake = max(-u, 0).
+** u is saturated to [-1/brake_scale, 1]: accelerator = max(u, 0),
+** brake = min(1, brake_scale*max(-u, 0)). With brake_scale = F_drive_max /
+** F_brake_max, u reads as "net force / F_drive_max" on both sides, so one set
+** of gains serves driving and braking.
 ** u_ff is an optional feed-forward from the caller (e.g. the road load plus
 ** inertia force for a_ref divided by the powertrain's maximum force, as a
 ** model-based driver would anticipate; 0 if unused).
@@ -35,6 +38,7 @@ typedef struct hev_driver_def {
     double kp;          /* proportional gain, 1/(m/s) */
     double ki;          /* integral gain, 1/m  (command per m/s per s) */
     double kff;         /* feed-forward gain on trace acceleration, s^2/m */
+    double brake_scale; /* brake command per unit of negative u, - (> 0) */
     hev_antiwindup antiwindup;
     double t_track;     /* back-calculation tracking time constant, s (> 0) */
     double stop_speed;  /* below this speed with a zero trace the vehicle is "stopped", m/s */
@@ -42,11 +46,19 @@ typedef struct hev_driver_def {
 } hev_driver_def;
 
 /*
-** Defaults: kp 0.5 /(m/s), ki 0.1 /m, kff 0.1 s^2/m, CLAMP, t_track 1 s,
-** stop_speed 0.1 m/s, stop_brake 0.3. Tuned for a mid-size car whose full
-** accelerator gives ~4-5 kN (docs/vehicle-body.md); scale kp, ki, kff with
-** m_eff / F_max for other vehicles.
+** Gains for a vehicle (documented tuning rule, docs/vehicle-body.md):
+**   tau = max(0.6 s, 3*dt)        closed-loop time constant of the P part
+**   kp  = m_eff / (f_drive_max*tau),  ki = kp / 5 s,  kff = m_eff / f_drive_max,
+**   brake_scale = f_drive_max / f_brake_max,  CLAMP, t_track = 1 s,
+**   stop_speed 0.1 m/s, stop_brake 0.3.
+** m_eff kg, forces N (> 0): the full-accelerator and full-brake forces at the
+** wheels; dt the step, s. The loop gain per step kp*f_drive_max*dt/m_eff =
+** dt/tau <= 1/3, so the discrete loop does not oscillate at any dt.
 */
+hev_driver_def hev_driver_def_for_vehicle(double m_eff, double f_drive_max,
+                                          double f_brake_max, double dt);
+/* hev_driver_def_for_vehicle(1630 kg, 5000 N, 17860 N, 0.1 s): the default
+** mid-size car of body.h/driveline.h/brakes.h with a 5 kN drive limit. */
 hev_driver_def hev_driver_def_default(void);
 hev_status hev_driver_def_validate(const hev_driver_def *d, hev_error *err);
 
@@ -64,7 +76,7 @@ typedef struct hev_driver_in {
 typedef struct hev_driver_out {
     double accel;       /* accelerator command, - [0, 1] */
     double brake;       /* brake command, - [0, 1] */
-    double u;           /* saturated combined command accel - brake, - [-1, 1] */
+    double u;           /* saturated command, - [-1/brake_scale, 1] */
     double u_unsat;     /* command before saturation, - */
     double error;       /* speed error used, m/s */
 } hev_driver_out;

@@ -19,5 +19,10 @@
 #include "hevsim/gearbox.h"
 #include "hevsim/shift.h"
 #include "hevsim/ecvt.h"
+#include "hevsim/cycle.h"
+#include "hevsim/driveline.h"
+#include "hevsim/body.h"
+#include "hevsim/brakes.h"
+#include "hevsim/driver.h"
 
 #endif /* HEVSIM_HEVSIM_H */

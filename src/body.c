@@ -1,0 +1,126 @@
+/* body.c - road load and longitudinal dynamics (see body.h, docs/vehicle-body.md). */
+#include "hevsim/body.h"
+
+#include <math.h>
+
+#include "hevsim/units.h"
+
+hev_body_def hev_body_def_default(void)
+{
+    hev_body_def b;
+    b.mass = 1600.0;        /* round mid-size test mass (documented choice) */
+    b.crr = 0.008;          /* FASTSim 2016 Kia Optima Hybrid, wheel_rr_coef */
+    b.crr_speed = 0.0;
+    b.cd = 0.30;            /* same row, drag_coef */
+    b.frontal_area = 2.732; /* same row, frontal_area_m2 */
+    b.air_density = 1.2;    /* FASTSim air_density_kg_per_m3 */
+    b.rotating_mass_factor = 0.0;
+    return b;
+}
+
+hev_status hev_body_def_validate(const hev_body_def *b, hev_error *err)
+{
+#define BAD(key, what) hev_error_set(err, HEV_ERR_VALUE, NULL, 0, 0, key, what)
+    if (!(b->mass > 0.0) || !isfinite(b->mass))
+        return BAD("body.mass", "must be > 0 kg");
+    if (!(b->crr >= 0.0 && b->crr < 1.0))
+        return BAD("body.crr", "must be in [0, 1)");
+    if (!(b->crr_speed >= 0.0) || !isfinite(b->crr_speed))
+        return BAD("body.crr_speed", "must be >= 0 s/m");
+    if (!(b->cd >= 0.0) || !isfinite(b->cd))
+        return BAD("body.cd", "must be >= 0");
+    if (!(b->frontal_area >= 0.0) || !isfinite(b->frontal_area))
+        return BAD("body.frontal_area", "must be >= 0 m^2");
+    if (!(b->air_density > 0.0) || !isfinite(b->air_density))
+        return BAD("body.air_density", "must be > 0 kg/m^3");
+    if (!(b->rotating_mass_factor >= 0.0) || !isfinite(b->rotating_mass_factor))
+        return BAD("body.rotating_mass_factor", "must be >= 0");
+#undef BAD
+    return HEV_OK;
+}
+
+double hev_body_rolling_force(const hev_body_def *b, double v, double theta)
+{
+    double crr = b->crr + b->crr_speed * fabs(v);
+    double f = b->mass * HEV_G0 * crr * cos(theta);
+    return v < 0.0 ? -f : f;
+}
+
+double hev_body_aero_force(const hev_body_def *b, double v)
+{
+    return 0.5 * b->air_density * b->cd * b->frontal_area * v * fabs(v);
+}
+
+double hev_body_grade_force(const hev_body_def *b, double theta)
+{
+    return b->mass * HEV_G0 * sin(theta);
+}
+
+double hev_body_road_force(const hev_body_def *b, double v, double theta)
+{
+    return hev_body_rolling_force(b, v, theta) + hev_body_grade_force(b, theta) +
+           hev_body_aero_force(b, v);
+}
+
+double hev_body_equiv_mass(const hev_body_def *b, double j_at_wheels, double r_wheel)
+{
+    double m = b->mass * (1.0 + b->rotating_mass_factor);
+    if (r_wheel > 0.0)
+        m += j_at_wheels / (r_wheel * r_wheel);
+    return m;
+}
+
+double hev_body_tractive_force(const hev_body_def *b, double m_eff, double v,
+                               double a, double theta)
+{
+    return hev_body_road_force(b, v, theta) + m_eff * a;
+}
+
+double hev_body_accel(const hev_body_def *b, double m_eff, double v, double force,
+                      double theta)
+{
+    return (force - hev_body_road_force(b, v, theta)) / m_eff;
+}
+
+double hev_body_step(const hev_body_def *b, double m_eff, double v, double f_drive,
+                     double f_brake, double theta, double dt, double *dist)
+{
+    if (v < 0.0)
+        v = 0.0;
+    double a = (f_drive - (f_brake > 0.0 ? f_brake : 0.0) -
+                hev_body_road_force(b, v, theta)) / m_eff;
+    double v1 = v + a * dt;
+    double d;
+    if (v1 < 0.0) {
+        /* Resisting forces stop the vehicle within the step; it does not reverse. */
+        double t_stop = a < 0.0 ? v / (-a) : 0.0;
+        d = 0.5 * v * t_stop;
+        v1 = 0.0;
+    } else {
+        d = 0.5 * (v + v1) * dt;
+    }
+    if (dist)
+        *dist = d;
+    return v1;
+}
+
+double hev_body_coastdown_speed(const hev_body_def *b, double m_eff, double v0, double t)
+{
+    double a = b->mass * HEV_G0 * b->crr / m_eff;
+    double c = 0.5 * b->air_density * b->cd * b->frontal_area / m_eff;
+    if (v0 <= 0.0)
+        return 0.0;
+    if (t <= 0.0)
+        return v0;
+    if (c <= 0.0) {
+        double v = v0 - a * t;
+        return v > 0.0 ? v : 0.0;
+    }
+    if (a <= 0.0)
+        return v0 / (1.0 + c * v0 * t);
+    double k = sqrt(a * c);
+    double phi = atan(v0 * sqrt(c / a));
+    if (t >= phi / k)
+        return 0.0;
+    return sqrt(a / c) * tan(phi - k * t);
+}
