@@ -10,6 +10,7 @@
 static const cli_command commands[] = {
     {"check", cmd_check, "FILE...", "validate component and vehicle files"},
     {"example", cmd_example, "ID [--json] [--out FILE]", "run a worked example of the seed"},
+    {"cycle", cmd_cycle, "NAME|FILE [--json] [--dt S] [--out FILE]", "drive-cycle statistics (and resampled CSV)"},
 };
 static const int n_commands = (int)(sizeof commands / sizeof commands[0]);
 

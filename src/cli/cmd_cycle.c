@@ -1,0 +1,106 @@
+/* cmd_cycle.c - `hevsim cycle NAME|FILE [--json] [--dt S] [--out FILE]`:
+** load a drive cycle (by name through the search path, or by path), print
+** its statistics, optionally write it resampled as CSV. */
+#include "cli.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "hevsim/cycle.h"
+#include "hevsim/io.h"
+#include "hevsim/units.h"
+
+int cmd_cycle(int argc, char **argv)
+{
+    cli_opts o = {0};
+    const char *src = NULL;
+    double dt = 0.0;
+    for (int i = 1; i < argc; ++i) {
+        if (cli_common_opt(argc, argv, &i, &o))
+            continue;
+        if (!strcmp(argv[i], "--dt")) {
+            if (i + 1 >= argc)
+                return cli_usage_error("cycle: --dt needs a value in seconds");
+            char *end = NULL;
+            dt = strtod(argv[++i], &end);
+            if (!end || *end || !(dt > 0.0) || !isfinite(dt))
+                return cli_usage_error("cycle: --dt: '%s' is not a positive number of seconds",
+                                       argv[i]);
+            continue;
+        }
+        if (argv[i][0] == '-' && argv[i][1])
+            return cli_usage_error("cycle: unknown option '%s'", argv[i]);
+        if (src)
+            return cli_usage_error("cycle: give one cycle name or file");
+        src = argv[i];
+    }
+    if (!src)
+        return cli_usage_error("cycle: give a cycle name (e.g. udds) or a file");
+
+    hev_error err;
+    hev_error_clear(&err);
+    hev_cycle raw = {0}, c = {0};
+    if (hev_cycle_load(src, &raw, &err) != HEV_OK)
+        return cli_fail(&err);
+    if (dt > 0.0) {
+        hev_status s = hev_cycle_resample(&raw, dt, &c);
+        hev_cycle_free(&raw);
+        if (s != HEV_OK)
+            return cli_usage_error("cycle: cannot resample to --dt %g s: %s", dt,
+                                   hev_status_str(s));
+    } else {
+        c = raw;
+    }
+    hev_cycle_summary st;
+    hev_cycle_stats(&c, &st);
+
+    if (o.out) {
+        hev_outfile of;
+        if (hev_outfile_open(&of, o.out, &err) != HEV_OK) {
+            hev_cycle_free(&c);
+            return cli_fail(&err);
+        }
+        fprintf(of.f, "time_s,speed_mps,grade_rad\n");
+        for (int k = 0; k < c.n; ++k)
+            fprintf(of.f, "%.10g,%.10g,%.10g\n", c.t[k], c.v[k], c.grade[k]);
+        if (hev_outfile_commit(&of, &err) != HEV_OK) {
+            hev_cycle_free(&c);
+            return cli_fail(&err);
+        }
+    }
+    if (o.json) {
+        cJSON *j = cJSON_CreateObject();
+        cJSON_AddStringToObject(j, "name", c.name);
+        cJSON_AddStringToObject(j, "path", c.path);
+        cJSON_AddNumberToObject(j, "points", st.points);
+        cli_json_num(j, "dt_s", dt);
+        cli_json_num(j, "duration_s", st.duration_s);
+        cli_json_num(j, "distance_km", st.distance_m / 1000.0);
+        cli_json_num(j, "distance_mi", st.distance_m / HEV_MILE_M);
+        cli_json_num(j, "max_speed_kmh", st.max_speed_mps * HEV_MPS_TO_KMH);
+        cli_json_num(j, "max_speed_mph", st.max_speed_mps / HEV_MPH_TO_MPS);
+        cli_json_num(j, "avg_speed_kmh", st.avg_speed_mps * HEV_MPS_TO_KMH);
+        cli_json_num(j, "idle_fraction", st.idle_fraction);
+        cli_json_num(j, "max_accel_mps2", st.max_accel_mps2);
+        cli_json_num(j, "max_decel_mps2", st.max_decel_mps2);
+        cli_print_json(j);
+    } else {
+        printf("cycle         %s\n", c.name);
+        printf("file          %s\n", c.path);
+        if (dt > 0.0)
+            printf("resampled     dt = %g s\n", dt);
+        printf("points        %d\n", st.points);
+        printf("duration      %.1f s\n", st.duration_s);
+        printf("distance      %.4f km (%.3f mi)\n", st.distance_m / 1000.0,
+               st.distance_m / HEV_MILE_M);
+        printf("max speed     %.2f km/h (%.2f mph)\n", st.max_speed_mps * HEV_MPS_TO_KMH,
+               st.max_speed_mps / HEV_MPH_TO_MPS);
+        printf("avg speed     %.2f km/h (stops included)\n", st.avg_speed_mps * HEV_MPS_TO_KMH);
+        printf("idle          %.3f of samples at 0\n", st.idle_fraction);
+        printf("max accel     %.3f m/s^2\n", st.max_accel_mps2);
+        printf("max decel     %.3f m/s^2\n", st.max_decel_mps2);
+    }
+    hev_cycle_free(&c);
+    return CLI_EXIT_OK;
+}
