@@ -74,7 +74,8 @@ int cmd_cycle(int argc, char **argv)
         cJSON_AddStringToObject(j, "name", c.name);
         cJSON_AddStringToObject(j, "path", c.path);
         cJSON_AddNumberToObject(j, "points", st.points);
-        cli_json_num(j, "dt_s", dt);
+        if (dt > 0.0)
+            cli_json_num(j, "dt_s", dt);
         cli_json_num(j, "duration_s", st.duration_s);
         cli_json_num(j, "distance_km", st.distance_m / 1000.0);
         cli_json_num(j, "distance_mi", st.distance_m / HEV_MILE_M);
