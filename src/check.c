@@ -9,6 +9,8 @@
 /* Each component module registers its file checker here. */
 const hev_kind hev_kinds[] = {
     {"motor", hev_motor_check},
+    {"battery", hev_battery_check},
+    {"ultracap", hev_ultracap_check},
     {NULL, NULL},
 };
 

@@ -31,4 +31,15 @@ struct hev_motor_def;
 hev_status hev_motor_def_read(hev_cfg *c, hev_node *map, struct hev_motor_def *def);
 hev_status hev_motor_check(hev_cfg *c, hev_node *root);
 
+/* energy storage (battery_io.c, ultracap.c, store.c) */
+struct hev_battery_def;
+struct hev_ultracap_def;
+struct hev_store;
+hev_status hev_battery_def_read(hev_cfg *c, hev_node *map, struct hev_battery_def *def);
+hev_status hev_battery_check(hev_cfg *c, hev_node *root);
+hev_status hev_ultracap_def_read(hev_cfg *c, hev_node *map, struct hev_ultracap_def *def);
+hev_status hev_ultracap_check(hev_cfg *c, hev_node *root);
+/* A mapping with `kind: battery|ultracap` (inline in a vehicle file). */
+hev_status hev_store_read(hev_cfg *c, hev_node *map, struct hev_store *s);
+
 #endif /* HEVSIM_LOADERS_H */

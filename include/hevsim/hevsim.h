@@ -13,6 +13,10 @@
 #include "hevsim/check.h"
 /* components (each module adds its header here) */
 #include "hevsim/motor.h"
+#include "hevsim/store_out.h"
+#include "hevsim/battery.h"
+#include "hevsim/ultracap.h"
+#include "hevsim/store.h"
 #include "hevsim/engine.h"
 #include "hevsim/planetary.h"
 #include "hevsim/torque_converter.h"

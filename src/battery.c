@@ -1,0 +1,499 @@
+/* battery.c - battery pack equivalent circuit, SOC and thermal step (battery.h). */
+#include "hevsim/battery.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "hevsim/numerics.h"
+#include "hevsim/units.h"
+#include "store_math.h"
+
+/* Table 3.3 (seed p. 57): 4.4 A*h pack of 40 series cells, 25 degC, BOL. */
+static const double t33_soc[11] = {0, .1, .2, .3, .4, .5, .6, .7, .8, .9, 1};
+static const double t33_voc[11] = {106.24, 116.36, 125.04, 132.44, 138.72, 144.04,
+                                   148.6,  152.52, 155.96, 159.08, 162.08};
+static const double t33_rohm_chg[11] = {0.0988, 0.0944, 0.0904, 0.0876, 0.0852, 0.0836,
+                                        0.0820, 0.0812, 0.0804, 0.0800, 0.0792};
+static const double t33_rohm_dis[11] = {0.1128, 0.1024, 0.0956, 0.0916, 0.0888, 0.0868,
+                                        0.0852, 0.0836, 0.0824, 0.0816, 0.082};
+static const double t33_rdyn_chg[11] = {0.8488, 0.7076, 0.5852, 0.4816, 0.3956, 0.3276,
+                                        0.2764, 0.2420, 0.2240, 0.2220, 0.2356};
+static const double t33_rdyn_dis[11] = {0.4396, 0.4280, 0.3904, 0.3408, 0.2892, 0.2436,
+                                        0.2088, 0.1856, 0.1724, 0.1652, 0.156};
+static const double t33_cdyn_chg[11] = {73.6,  86.1,  97.6,  108.0, 117.5, 125.7,
+                                        132.9, 139.0, 143.9, 147.6, 150.1};
+static const double t33_cdyn_dis[11] = {43.8,  63.8,  80.5,  94.3,  105.5, 114.7,
+                                        122.0, 128.0, 132.9, 137.2, 141.2};
+
+/* Pack-level column -> cell table over (SOC, one temperature). */
+static void cell_table(hev_table2d *t, const double *pack, double factor)
+{
+    double z[11];
+    const double temp = 25.0 + HEV_CELSIUS_K;
+    for (int i = 0; i < 11; ++i)
+        z[i] = pack[i] * factor;
+    hev_table2d_init(t, 11, t33_soc, 1, &temp, z, NULL, HEV_OOR_CLAMP, HEV_OOR_CLAMP,
+                     "table3.3", NULL);
+}
+
+hev_battery_def hev_battery_def_default(void)
+{
+    hev_battery_def d;
+    memset(&d, 0, sizeof d);
+    strcpy(d.name, "seed_table33");
+    const double ns = 40.0;
+    cell_table(&d.v_oc_chg, t33_voc, 1.0 / ns);
+    cell_table(&d.v_oc_dis, t33_voc, 1.0 / ns);
+    cell_table(&d.r_ohm_chg, t33_rohm_chg, 1.0 / ns);
+    cell_table(&d.r_ohm_dis, t33_rohm_dis, 1.0 / ns);
+    cell_table(&d.r_dyn_chg, t33_rdyn_chg, 1.0 / ns);
+    cell_table(&d.r_dyn_dis, t33_rdyn_dis, 1.0 / ns);
+    cell_table(&d.c_dyn_chg, t33_cdyn_chg, ns);
+    cell_table(&d.c_dyn_dis, t33_cdyn_dis, ns);
+    hev_table2d_constant(&d.eta_chg, 1.0);
+    d.capacity_ah = 4.4;
+    d.n_series = 40;
+    d.n_parallel = 1;
+    /* Assumptions (not in the seed), see docs/battery.md. */
+    d.v_cell_min = 2.5;
+    d.v_cell_max = 4.2;
+    d.i_cell_max_chg = 200.0;
+    d.i_cell_max_dis = 200.0;
+    d.soc_min = 0.0;
+    d.soc_max = 1.0;
+    d.cell_mass = 0.25;
+    d.extra_mass = 0.0;
+    d.cell_volume = 0.0;
+    d.specific_heat = 1000.0;
+    d.h_bat = 10.0;
+    d.t_coolant = 25.0 + HEV_CELSIUS_K;
+    d.d_entropy = 0.0;
+    return d;
+}
+
+hev_battery_state hev_battery_state_init(double soc, double temperature)
+{
+    hev_battery_state s = {soc, 0.0, temperature};
+    return s;
+}
+
+static hev_status bad(hev_error *err, const char *key, const char *what)
+{
+    return hev_error_set(err, HEV_ERR_VALUE, NULL, 0, 0, key, "%s", what);
+}
+
+static hev_status check_cells(const hev_table2d *t, const char *key, double lo, double hi,
+                              bool lo_open, hev_error *err)
+{
+    hev_status s = hev_table2d_validate(t, key, err);
+    if (s != HEV_OK)
+        return s;
+    if (t->n_infeasible)
+        return hev_error_set(err, HEV_ERR_TABLE, NULL, 0, 0, key,
+                             "battery tables may not have infeasible cells");
+    for (int i = 0; i < t->nx; ++i)
+        for (int j = 0; j < t->ny; ++j) {
+            double z = t->z[i][j];
+            if (!isfinite(z) || z > hi || z < lo || (lo_open && z == lo))
+                return hev_error_set(err, HEV_ERR_VALUE, NULL, 0, 0, key,
+                                     "cell [%d][%d] = %g is outside %s%g, %g]", i, j, z,
+                                     lo_open ? "(" : "[", lo, hi);
+        }
+    return HEV_OK;
+}
+
+hev_status hev_battery_def_validate(const hev_battery_def *d, hev_error *err)
+{
+    hev_status s;
+    if ((s = check_cells(&d->v_oc_chg, "v_oc_chg", 0.0, 1e4, true, err)) ||
+        (s = check_cells(&d->v_oc_dis, "v_oc_dis", 0.0, 1e4, true, err)) ||
+        (s = check_cells(&d->r_ohm_chg, "r_ohm_chg", 0.0, 1e3, true, err)) ||
+        (s = check_cells(&d->r_ohm_dis, "r_ohm_dis", 0.0, 1e3, true, err)) ||
+        (s = check_cells(&d->r_dyn_chg, "r_dyn_chg", 0.0, 1e6, true, err)) ||
+        (s = check_cells(&d->r_dyn_dis, "r_dyn_dis", 0.0, 1e6, true, err)) ||
+        (s = check_cells(&d->c_dyn_chg, "c_dyn_chg", 0.0, 1e9, true, err)) ||
+        (s = check_cells(&d->c_dyn_dis, "c_dyn_dis", 0.0, 1e9, true, err)) ||
+        (s = check_cells(&d->eta_chg, "eta_chg", 0.0, 1.0, true, err)))
+        return s;
+    if (!(d->capacity_ah > 0.0) || !isfinite(d->capacity_ah))
+        return bad(err, "capacity_ah", "must be > 0");
+    if (d->n_series < 1)
+        return bad(err, "n_series", "must be >= 1");
+    if (d->n_parallel < 1)
+        return bad(err, "n_parallel", "must be >= 1");
+    if (!(d->v_cell_min >= 0.0) || !(d->v_cell_max > d->v_cell_min) || !isfinite(d->v_cell_max))
+        return bad(err, "v_cell_max", "need 0 <= v_cell_min < v_cell_max");
+    if (!(d->i_cell_max_chg > 0.0) || !isfinite(d->i_cell_max_chg))
+        return bad(err, "i_cell_max_chg", "must be > 0");
+    if (!(d->i_cell_max_dis > 0.0) || !isfinite(d->i_cell_max_dis))
+        return bad(err, "i_cell_max_dis", "must be > 0");
+    if (!(d->soc_min >= 0.0) || !(d->soc_max > d->soc_min) || !(d->soc_max <= 1.0))
+        return bad(err, "soc_max", "need 0 <= soc_min < soc_max <= 1");
+    if (!(d->cell_mass > 0.0) || !isfinite(d->cell_mass))
+        return bad(err, "cell_mass", "must be > 0");
+    if (!(d->extra_mass >= 0.0) || !isfinite(d->extra_mass))
+        return bad(err, "extra_mass", "must be >= 0");
+    if (!(d->cell_volume >= 0.0) || !isfinite(d->cell_volume))
+        return bad(err, "cell_volume", "must be >= 0 (0 = unknown)");
+    if (!(d->specific_heat > 0.0) || !isfinite(d->specific_heat))
+        return bad(err, "specific_heat", "must be > 0");
+    if (!(d->h_bat >= 0.0) || !isfinite(d->h_bat))
+        return bad(err, "h_bat", "must be >= 0");
+    if (!(d->t_coolant > 0.0) || !isfinite(d->t_coolant))
+        return bad(err, "t_coolant", "must be > 0 K");
+    if (!isfinite(d->d_entropy))
+        return bad(err, "d_entropy", "must be finite");
+    return HEV_OK;
+}
+
+double hev_battery_capacity_ah(const hev_battery_def *d)
+{
+    return d->capacity_ah * d->n_parallel;
+}
+
+double hev_battery_mass(const hev_battery_def *d)
+{
+    return d->cell_mass * d->n_series * d->n_parallel + d->extra_mass;
+}
+
+double hev_battery_volume(const hev_battery_def *d)
+{
+    return d->cell_volume * d->n_series * d->n_parallel;
+}
+
+void hev_battery_voltage_limits(const hev_battery_def *d, double *v_min, double *v_max)
+{
+    *v_min = d->v_cell_min * d->n_series;
+    *v_max = d->v_cell_max * d->n_series;
+}
+
+void hev_battery_current_max(const hev_battery_def *d, double *i_chg, double *i_dis)
+{
+    *i_chg = d->i_cell_max_chg * d->n_parallel;
+    *i_dis = d->i_cell_max_dis * d->n_parallel;
+}
+
+void hev_battery_params_at(const hev_battery_def *d, double soc, double temp, bool charge,
+                           hev_battery_params *p)
+{
+    const double ns = d->n_series, np = d->n_parallel, rs = ns / np;
+    double v, r0, r1, c1, eta = 1.0;
+    /* Eqs. 3.38-3.41: parameter set by the sign of the current. */
+    if (charge) {
+        hev_table2d_lookup(&d->v_oc_chg, soc, temp, &v);
+        hev_table2d_lookup(&d->r_ohm_chg, soc, temp, &r0);
+        hev_table2d_lookup(&d->r_dyn_chg, soc, temp, &r1);
+        hev_table2d_lookup(&d->c_dyn_chg, soc, temp, &c1);
+        hev_table2d_lookup(&d->eta_chg, soc, temp, &eta);
+    } else {
+        hev_table2d_lookup(&d->v_oc_dis, soc, temp, &v);
+        hev_table2d_lookup(&d->r_ohm_dis, soc, temp, &r0);
+        hev_table2d_lookup(&d->r_dyn_dis, soc, temp, &r1);
+        hev_table2d_lookup(&d->c_dyn_dis, soc, temp, &c1);
+    }
+    p->v_oc = v * ns;
+    p->r_ohm = r0 * rs;
+    p->r_dyn = r1 * rs;
+    p->c_dyn = c1 / rs;
+    p->eta = eta;
+    p->cap_c = d->capacity_ah * np * 3600.0;
+    p->charge = charge;
+}
+
+/* I == 0 relaxes with the set matching the sign of V_dyn (documented choice). */
+static bool use_charge_set(double current, double v_dyn)
+{
+    return current > 0.0 || (current == 0.0 && v_dyn > 0.0);
+}
+
+double hev_battery_voltage(const hev_battery_def *d, const hev_battery_state *st, double i)
+{
+    hev_battery_params p;
+    hev_battery_params_at(d, st->soc, st->temperature, use_charge_set(i, st->v_dyn), &p);
+    return p.v_oc + i * p.r_ohm + st->v_dyn; /* Eq. 3.37 */
+}
+
+/* Limit flags of a step with current i from the present state (parameters p). */
+static unsigned step_flags(const hev_battery_def *d, const hev_battery_state *st,
+                           const hev_battery_params *p, double i, double v_start,
+                           double v_end, double soc1)
+{
+    unsigned f = 0;
+    double vmin, vmax, ic, id;
+    hev_battery_voltage_limits(d, &vmin, &vmax);
+    hev_battery_current_max(d, &ic, &id);
+    const double tol = 1e-12;
+    (void)p;
+    if (v_start > vmax * (1 + tol) || v_end > vmax * (1 + tol))
+        f |= HEV_STORE_LIM_V_MAX;
+    if (v_start < vmin * (1 - tol) || v_end < vmin * (1 - tol))
+        f |= HEV_STORE_LIM_V_MIN;
+    if (i > ic * (1 + tol))
+        f |= HEV_STORE_LIM_I_CHG;
+    if (-i > id * (1 + tol))
+        f |= HEV_STORE_LIM_I_DIS;
+    if (i > 0.0 && soc1 > d->soc_max + tol && soc1 > st->soc)
+        f |= HEV_STORE_LIM_SOC_MAX;
+    if (i < 0.0 && soc1 < d->soc_min - tol)
+        f |= HEV_STORE_LIM_SOC_MIN;
+    return f;
+}
+
+/*
+** The step proper, with parameters p frozen at the start state. Fills every
+** energy (exact for constant current) and advances the state.
+*/
+static void step_core(const hev_battery_def *d, hev_battery_state *st,
+                      const hev_battery_params *p, double i, double dt, hev_store_out *o)
+{
+    hev_rc_step rc;
+    hev_rc_coeffs(p->r_dyn, p->c_dyn, dt, &rc);
+    hev_rc_apply(st->v_dyn, i, p->r_dyn, p->c_dyn, dt, &rc); /* Eqs. 3.40-3.41, exact */
+    const double v0 = p->v_oc + i * p->r_ohm;                /* Eqs. 3.37, 3.39 */
+    const double q = i * dt;                                 /* C through the terminals */
+    const double eta = i > 0.0 ? p->eta : 1.0;               /* Eq. 3.43: on charge only */
+    const double soc1 = st->soc + eta * q / p->cap_c;        /* Eq. 3.43, exact */
+
+    memset(o, 0, sizeof *o);
+    o->current = i;
+    o->v_oc = p->v_oc;
+    o->v_start = v0 + st->v_dyn;
+    o->v_end = v0 + rc.v1;
+    o->v_terminal = v0 + rc.int_v / dt;
+    o->e_ohmic = i * i * p->r_ohm * dt;                      /* Eq. 3.45 */
+    o->e_terminal = p->v_oc * q + o->e_ohmic + i * rc.int_v;
+    o->power = o->e_terminal / dt;
+    o->e_stored = p->v_oc * eta * q;
+    o->e_coulombic = p->v_oc * (1.0 - eta) * q;
+    o->e_rc_heat = rc.heat;                                  /* Eqs. 3.46-3.47: V_dyn^2/R_dyn */
+    o->e_rc_cap = rc.e_cap;
+    o->limit_flags = step_flags(d, st, p, i, o->v_start, o->v_end, soc1);
+
+    /* Eqs. 3.44-3.49: lumped thermal, reversible heat dS*I*eta*T/F per cell. */
+    const double mc = hev_battery_mass(d) * d->specific_heat;
+    const double k = d->d_entropy * i * eta * d->n_series / HEV_FARADAY_SEED;
+    const double qirr = (o->e_ohmic + o->e_rc_heat) / dt;
+    double t1, int_t;
+    hev_thermal_step(st->temperature, qirr, k, d->h_bat, d->t_coolant, mc, dt, &t1, &int_t);
+    o->heat = qirr;
+    o->e_reversible = k * int_t;
+    o->e_dissipated = d->h_bat * (d->t_coolant * dt - int_t);
+
+    st->soc = soc1;
+    st->v_dyn = rc.v1;
+    st->temperature = t1;
+    o->soc = soc1;
+    o->temperature = t1;
+}
+
+static bool bad_input(double v, double dt)
+{
+    return !isfinite(v) || !(dt > 0.0) || !isfinite(dt);
+}
+
+hev_status hev_battery_step_current(const hev_battery_def *d, hev_battery_state *st,
+                                    double current, double dt, hev_store_out *out)
+{
+    if (bad_input(current, dt))
+        return HEV_ERR_ARG;
+    hev_battery_params p;
+    hev_battery_params_at(d, st->soc, st->temperature, use_charge_set(current, st->v_dyn), &p);
+    step_core(d, st, &p, current, dt, out);
+    return HEV_OK;
+}
+
+/* Limits of one direction: current bound (A, signed, 0 if none), which limit
+** binds, and the quadratic P(I) = reff*I^2 + b*I of the step. */
+typedef struct dir_limit {
+    hev_battery_params p;
+    double i_lim;   /* A, signed (>= 0 charge, <= 0 discharge) */
+    unsigned flag;  /* binding HEV_STORE_LIM_* */
+    double reff, b; /* Ohm, V */
+} dir_limit;
+
+static void direction_limit(const hev_battery_def *d, const hev_battery_state *st, double dt,
+                            bool charge, dir_limit *L)
+{
+    hev_battery_params *p = &L->p;
+    hev_battery_params_at(d, st->soc, st->temperature, charge, p);
+    hev_rc_step rc;
+    hev_rc_coeffs(p->r_dyn, p->c_dyn, dt, &rc);
+    double vmin, vmax, ic, id;
+    hev_battery_voltage_limits(d, &vmin, &vmax);
+    hev_battery_current_max(d, &ic, &id);
+    const double vd0 = st->v_dyn;
+    /* V_end(I) = V_oc + I*(R_ohm + R_dyn*om) + vd0*a; V_start(I) = V_oc + I*R_ohm + vd0. */
+    const double s_end = p->r_ohm + p->r_dyn * rc.om;
+    L->reff = p->r_ohm + p->r_dyn * (1.0 - rc.g);
+    L->b = p->v_oc + rc.g * vd0;
+    if (charge) {
+        double lim = ic;
+        unsigned f = HEV_STORE_LIM_I_CHG;
+        double c1 = (vmax - p->v_oc - vd0 * rc.a) / s_end;
+        double c2 = (vmax - p->v_oc - vd0) / p->r_ohm;
+        double c3 = (d->soc_max - st->soc) * p->cap_c / (p->eta * dt);
+        if (c1 < lim) { lim = c1; f = HEV_STORE_LIM_V_MAX; }
+        if (c2 < lim) { lim = c2; f = HEV_STORE_LIM_V_MAX; }
+        if (c3 < lim) { lim = c3; f = HEV_STORE_LIM_SOC_MAX; }
+        L->i_lim = lim > 0.0 ? lim : 0.0;
+        L->flag = f;
+    } else {
+        double lim = -id;
+        unsigned f = HEV_STORE_LIM_I_DIS;
+        double c1 = (vmin - p->v_oc - vd0 * rc.a) / s_end;
+        double c2 = (vmin - p->v_oc - vd0) / p->r_ohm;
+        double c3 = -(st->soc - d->soc_min) * p->cap_c / dt;
+        if (c1 > lim) { lim = c1; f = HEV_STORE_LIM_V_MIN; }
+        if (c2 > lim) { lim = c2; f = HEV_STORE_LIM_V_MIN; }
+        if (c3 > lim) { lim = c3; f = HEV_STORE_LIM_SOC_MIN; }
+        L->i_lim = lim < 0.0 ? lim : 0.0;
+        L->flag = f;
+    }
+}
+
+static double quad_power(const dir_limit *L, double i)
+{
+    return L->reff * i * i + L->b * i;
+}
+
+/* Current giving power P on one branch (closest to zero), or NAN if none. */
+static double solve_current(const dir_limit *L, double P)
+{
+    double disc = L->b * L->b + 4.0 * L->reff * P;
+    if (disc < 0.0)
+        return NAN;
+    double sq = sqrt(disc);
+    if (L->b > 0.0)
+        return 2.0 * P / (L->b + sq); /* stable form of (-b + sq)/(2*reff) */
+    return (-L->b + sq) / (2.0 * L->reff);
+}
+
+/* Power limit magnitude of a direction, with the maximum-power point cap. */
+static double direction_power(dir_limit *L, bool charge)
+{
+    if (charge) {
+        double pw = quad_power(L, L->i_lim);
+        return pw > 0.0 ? pw : 0.0;
+    }
+    double i_mp = -L->b / (2.0 * L->reff); /* dP/dI = 0 */
+    if (i_mp > 0.0)
+        i_mp = 0.0;
+    if (L->i_lim < i_mp) {
+        L->i_lim = i_mp;
+        L->flag = HEV_STORE_LIM_P_MAX;
+    }
+    double pw = -quad_power(L, L->i_lim);
+    return pw > 0.0 ? pw : 0.0;
+}
+
+hev_status hev_battery_current_limits(const hev_battery_def *d, const hev_battery_state *st,
+                                      double dt, double *i_chg_max, double *i_dis_max)
+{
+    if (bad_input(st->soc, dt))
+        return HEV_ERR_ARG;
+    dir_limit c, k;
+    direction_limit(d, st, dt, true, &c);
+    direction_limit(d, st, dt, false, &k);
+    if (i_chg_max)
+        *i_chg_max = c.i_lim;
+    if (i_dis_max)
+        *i_dis_max = -k.i_lim;
+    return HEV_OK;
+}
+
+hev_status hev_battery_power_limits(const hev_battery_def *d, const hev_battery_state *st,
+                                    double dt, double *p_chg_max, double *p_dis_max)
+{
+    if (bad_input(st->soc, dt))
+        return HEV_ERR_ARG;
+    dir_limit c, k;
+    direction_limit(d, st, dt, true, &c);
+    direction_limit(d, st, dt, false, &k);
+    if (p_chg_max)
+        *p_chg_max = direction_power(&c, true);
+    if (p_dis_max)
+        *p_dis_max = direction_power(&k, false);
+    return HEV_OK;
+}
+
+hev_status hev_battery_step_power(const hev_battery_def *d, hev_battery_state *st,
+                                  double power, double dt, hev_store_out *out)
+{
+    if (bad_input(power, dt))
+        return HEV_ERR_ARG;
+    if (power == 0.0)
+        return hev_battery_step_current(d, st, 0.0, dt, out);
+    const bool charge = power > 0.0;
+    dir_limit L;
+    direction_limit(d, st, dt, charge, &L);
+    const double pmax = direction_power(&L, charge);
+    const double mag = fabs(power);
+    if (mag > pmax * (1.0 + 1e-12) + 1e-12) {
+        memset(out, 0, sizeof *out);
+        out->p_limit = charge ? pmax : -pmax;
+        out->limit_flags = L.flag;
+        out->soc = st->soc;
+        out->temperature = st->temperature;
+        return HEV_ERR_LIMIT;
+    }
+    double i = solve_current(&L, power);
+    if (!isfinite(i)) /* only at the maximum-power point itself (round-off) */
+        i = L.i_lim;
+    /* Within the round-off tolerance above: never beyond the current bound. */
+    if (charge ? i > L.i_lim : i < L.i_lim)
+        i = L.i_lim;
+    step_core(d, st, &L.p, i, dt, out);
+    out->p_limit = charge ? pmax : -pmax;
+    return HEV_OK;
+}
+
+hev_status hev_battery_step_voltage(const hev_battery_def *d, hev_battery_state *st,
+                                    double voltage, double dt, hev_store_out *out)
+{
+    if (bad_input(voltage, dt))
+        return HEV_ERR_ARG;
+    hev_battery_params p;
+    hev_rc_step rc;
+    double i = 0.0;
+    bool found = false;
+    for (int pass = 0; pass < 2 && !found; ++pass) {
+        const bool charge = pass == 0;
+        hev_battery_params_at(d, st->soc, st->temperature, charge, &p);
+        hev_rc_coeffs(p.r_dyn, p.c_dyn, dt, &rc);
+        /* V_end = V_oc + I*(R_ohm + R_dyn*(1 - a)) + V_dyn0*a = voltage. */
+        i = (voltage - p.v_oc - st->v_dyn * rc.a) / (p.r_ohm + p.r_dyn * rc.om);
+        found = charge ? i > 0.0 : i < 0.0;
+    }
+    if (!found) { /* between the charge and discharge rest voltages */
+        i = 0.0;
+        hev_battery_params_at(d, st->soc, st->temperature, use_charge_set(0.0, st->v_dyn), &p);
+    }
+    double vmin, vmax, ic, id;
+    hev_battery_voltage_limits(d, &vmin, &vmax);
+    hev_battery_current_max(d, &ic, &id);
+    unsigned f = 0;
+    if (voltage > vmax * (1 + 1e-12))
+        f |= HEV_STORE_LIM_V_MAX;
+    if (voltage < vmin * (1 - 1e-12))
+        f |= HEV_STORE_LIM_V_MIN;
+    if (i > ic * (1 + 1e-12))
+        f |= HEV_STORE_LIM_I_CHG;
+    if (-i > id * (1 + 1e-12))
+        f |= HEV_STORE_LIM_I_DIS;
+    const double soc1 = st->soc + (i > 0.0 ? p.eta : 1.0) * i * dt / p.cap_c;
+    if (i > 0.0 && soc1 > d->soc_max + 1e-12)
+        f |= HEV_STORE_LIM_SOC_MAX;
+    if (i < 0.0 && soc1 < d->soc_min - 1e-12)
+        f |= HEV_STORE_LIM_SOC_MIN;
+    if (f) {
+        memset(out, 0, sizeof *out);
+        out->current = i;
+        out->limit_flags = f;
+        out->soc = st->soc;
+        out->temperature = st->temperature;
+        return HEV_ERR_LIMIT;
+    }
+    step_core(d, st, &p, i, dt, out);
+    out->limit_flags = 0; /* V_start may differ from the held voltage: not a limit */
+    return HEV_OK;
+}

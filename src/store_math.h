@@ -1,0 +1,73 @@
+/*
+** store_math.h - private: exact closed-form step of a current-driven R || C
+** branch and of a lumped thermal mass, shared by battery.c and ultracap.c.
+**
+** RC branch (Eqs. 3.40-3.41): C*dv/dt = I - v/R with I constant over dt:
+**   v(t) = v_inf + (v0 - v_inf)*e^(-t/tau),  v_inf = I*R,  tau = R*C.
+** Closed forms over [0, dt] (a = e^(-dt/tau), om = 1 - a = -expm1(-dt/tau)):
+**   int v dt      = v_inf*dt + d*tau*om,                     d = v0 - v_inf
+**   int v^2/R dt  = (v_inf^2*dt + 2*v_inf*d*tau*om + d^2*tau*(1 - a^2)/2)/R
+**   1/2*C*(v1^2 - v0^2),  and I*int v dt = heat + capacitor energy change.
+*/
+#ifndef HEV_STORE_MATH_H
+#define HEV_STORE_MATH_H
+
+#include <math.h>
+
+typedef struct hev_rc_step {
+    double a;      /* e^(-dt/tau) */
+    double om;     /* 1 - a */
+    double g;      /* tau*om/dt: weight of v0 in the step-average of v */
+    double v1;     /* V, branch voltage at the step's end */
+    double int_v;  /* V*s, integral of v over the step */
+    double heat;   /* J, integral of v^2/R over the step */
+    double e_cap;  /* J, 1/2*C*(v1^2 - v0^2) */
+} hev_rc_step;
+
+/* Only the coefficients (no current yet): a, om, g. */
+static inline void hev_rc_coeffs(double r, double c, double dt, hev_rc_step *s)
+{
+    double tau = r * c, x = dt / tau;
+    s->a = exp(-x);
+    s->om = -expm1(-x);
+    s->g = x < 1e-300 ? 1.0 : s->om / x;
+}
+
+/* Full step for current i from v0; coefficients must be filled by hev_rc_coeffs. */
+static inline void hev_rc_apply(double v0, double i, double r, double c, double dt,
+                                hev_rc_step *s)
+{
+    double tau = r * c;
+    double vinf = i * r, d = v0 - vinf;
+    double om2 = s->om * (1.0 + s->a); /* 1 - a^2 */
+    s->v1 = vinf + d * s->a;
+    s->int_v = vinf * dt + d * tau * s->om;
+    s->heat = (vinf * vinf * dt + 2.0 * vinf * d * tau * s->om + 0.5 * d * d * tau * om2) / r;
+    s->e_cap = 0.5 * c * (s->v1 - v0) * (s->v1 + v0);
+}
+
+/*
+** Lumped thermal mass over dt with constant irreversible heat q (W), a heat
+** source linear in temperature k*T (W, the reversible heat, k in W/K) and
+** exchange h*(tc - T):  mc*dT/dt = q + k*T + h*(tc - T).  Exact:
+**   T1 = T0 + A*phi/mc,  int T dt = T0*dt + A*psi/mc,  A = q + h*tc - (h - k)*T0,
+**   phi = (1 - e^(-lam*dt))/lam,  psi = (dt - phi)/lam,  lam = (h - k)/mc
+** (series for small lam*dt, so lam = 0 and lam < 0 are fine).
+*/
+static inline void hev_thermal_step(double t0, double q, double k, double h, double tc,
+                                    double mc, double dt, double *t1, double *int_t)
+{
+    double lam = (h - k) / mc, x = lam * dt, phi, psi;
+    if (fabs(x) < 1e-3) {
+        phi = dt * (1.0 - x / 2.0 + x * x / 6.0 - x * x * x / 24.0 + x * x * x * x / 120.0);
+        psi = dt * dt * (0.5 - x / 6.0 + x * x / 24.0 - x * x * x / 120.0 + x * x * x * x / 720.0);
+    } else {
+        phi = -expm1(-x) / lam;
+        psi = (dt - phi) / lam;
+    }
+    double A = q + h * tc - (h - k) * t0;
+    *t1 = t0 + A * phi / mc;
+    *int_t = t0 * dt + A * psi / mc;
+}
+
+#endif /* HEV_STORE_MATH_H */

@@ -1,0 +1,430 @@
+/* ultracap.c - ultracapacitor pack: ESR + C || R_leak, exact step (ultracap.h). */
+#include "hevsim/ultracap.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "hevsim/io.h"
+#include "hevsim/units.h"
+#include "loaders.h"
+#include "store_math.h"
+
+/*
+** Default: Maxwell BCAP3000 P270 K04 cells (3000 F, 2.7 V, ESR 0.29 mOhm,
+** 0.51 kg, 0.475 L, leakage 5.2 mA at 2.7 V -> R_leak = 519 Ohm), 48 in
+** series (129.6 V rated), usable window 1/2 V_rated .. V_rated.
+** Source and assumptions: data/ultracaps/maxwell_bcap3000.yaml.
+*/
+hev_ultracap_def hev_ultracap_def_default(void)
+{
+    hev_ultracap_def d;
+    memset(&d, 0, sizeof d);
+    strcpy(d.name, "maxwell_bcap3000_48s");
+    d.capacitance = 3000.0;
+    d.esr = 0.29e-3;
+    d.r_leak = 2.7 / 5.2e-3;
+    d.v_cell_min = 1.35;
+    d.v_cell_max = 2.7;
+    d.i_cell_max = 1900.0;
+    d.n_series = 48;
+    d.n_parallel = 1;
+    d.cell_mass = 0.51;
+    d.extra_mass = 0.0;
+    d.cell_volume = 0.475e-3;
+    d.specific_heat = 1000.0;
+    d.h_cool = 20.0;
+    d.t_coolant = 25.0 + HEV_CELSIUS_K;
+    return d;
+}
+
+static hev_status bad(hev_error *err, const char *key, const char *what)
+{
+    return hev_error_set(err, HEV_ERR_VALUE, NULL, 0, 0, key, "%s", what);
+}
+
+static bool pos(double v)
+{
+    return v > 0.0 && isfinite(v);
+}
+
+hev_status hev_ultracap_def_validate(const hev_ultracap_def *d, hev_error *err)
+{
+    if (!pos(d->capacitance)) return bad(err, "capacitance", "must be > 0");
+    if (!pos(d->esr)) return bad(err, "esr", "must be > 0");
+    if (!pos(d->r_leak)) return bad(err, "r_leak", "must be > 0");
+    if (!(d->v_cell_min >= 0.0) || !(d->v_cell_max > d->v_cell_min) || !isfinite(d->v_cell_max))
+        return bad(err, "v_cell_max", "need 0 <= v_cell_min < v_cell_max");
+    if (!pos(d->i_cell_max)) return bad(err, "i_cell_max", "must be > 0");
+    if (d->n_series < 1) return bad(err, "n_series", "must be >= 1");
+    if (d->n_parallel < 1) return bad(err, "n_parallel", "must be >= 1");
+    if (!pos(d->cell_mass)) return bad(err, "cell_mass", "must be > 0");
+    if (!(d->extra_mass >= 0.0) || !isfinite(d->extra_mass)) return bad(err, "extra_mass", "must be >= 0");
+    if (!(d->cell_volume >= 0.0) || !isfinite(d->cell_volume)) return bad(err, "cell_volume", "must be >= 0");
+    if (!pos(d->specific_heat)) return bad(err, "specific_heat", "must be > 0");
+    if (!(d->h_cool >= 0.0) || !isfinite(d->h_cool)) return bad(err, "h_cool", "must be >= 0");
+    if (!pos(d->t_coolant)) return bad(err, "t_coolant", "must be > 0 K");
+    return HEV_OK;
+}
+
+double hev_ultracap_capacitance(const hev_ultracap_def *d)
+{
+    return d->capacitance * d->n_parallel / d->n_series;
+}
+double hev_ultracap_esr(const hev_ultracap_def *d)
+{
+    return d->esr * d->n_series / d->n_parallel;
+}
+double hev_ultracap_r_leak(const hev_ultracap_def *d)
+{
+    return d->r_leak * d->n_series / d->n_parallel;
+}
+void hev_ultracap_voltage_limits(const hev_ultracap_def *d, double *v_min, double *v_max)
+{
+    *v_min = d->v_cell_min * d->n_series;
+    *v_max = d->v_cell_max * d->n_series;
+}
+double hev_ultracap_current_max(const hev_ultracap_def *d)
+{
+    return d->i_cell_max * d->n_parallel;
+}
+double hev_ultracap_mass(const hev_ultracap_def *d)
+{
+    return d->cell_mass * d->n_series * d->n_parallel + d->extra_mass;
+}
+double hev_ultracap_volume(const hev_ultracap_def *d)
+{
+    return d->cell_volume * d->n_series * d->n_parallel;
+}
+double hev_ultracap_usable_energy(const hev_ultracap_def *d)
+{
+    double vmin, vmax;
+    hev_ultracap_voltage_limits(d, &vmin, &vmax);
+    return 0.5 * hev_ultracap_capacitance(d) * (vmax * vmax - vmin * vmin);
+}
+
+double hev_ultracap_soc(const hev_ultracap_def *d, const hev_ultracap_state *st)
+{
+    double vmin, vmax;
+    hev_ultracap_voltage_limits(d, &vmin, &vmax);
+    return (st->v_cap * st->v_cap - vmin * vmin) / (vmax * vmax - vmin * vmin);
+}
+
+hev_ultracap_state hev_ultracap_state_at_soc(const hev_ultracap_def *d, double soc,
+                                             double temperature)
+{
+    double vmin, vmax;
+    hev_ultracap_voltage_limits(d, &vmin, &vmax);
+    double v2 = vmin * vmin + soc * (vmax * vmax - vmin * vmin);
+    hev_ultracap_state s = {v2 > 0.0 ? sqrt(v2) : 0.0, temperature};
+    return s;
+}
+
+double hev_ultracap_voltage(const hev_ultracap_def *d, const hev_ultracap_state *st,
+                            double current)
+{
+    return st->v_cap + current * hev_ultracap_esr(d);
+}
+
+static bool bad_input(double v, double dt)
+{
+    return !isfinite(v) || !(dt > 0.0) || !isfinite(dt);
+}
+
+/* Exact step with constant current i; fills every energy, advances the state. */
+static void step_core(const hev_ultracap_def *d, hev_ultracap_state *st, double i, double dt,
+                      hev_store_out *o)
+{
+    const double c = hev_ultracap_capacitance(d), esr = hev_ultracap_esr(d);
+    const double rl = hev_ultracap_r_leak(d);
+    double vmin, vmax, imax = hev_ultracap_current_max(d);
+    hev_ultracap_voltage_limits(d, &vmin, &vmax);
+    hev_rc_step rc;
+    hev_rc_coeffs(rl, c, dt, &rc);
+    hev_rc_apply(st->v_cap, i, rl, c, dt, &rc);
+    memset(o, 0, sizeof *o);
+    o->current = i;
+    o->v_oc = st->v_cap;
+    o->v_start = st->v_cap + i * esr;
+    o->v_end = rc.v1 + i * esr;
+    o->v_terminal = rc.int_v / dt + i * esr;
+    o->e_ohmic = i * i * esr * dt;
+    o->e_terminal = i * rc.int_v + o->e_ohmic;
+    o->power = o->e_terminal / dt;
+    o->e_stored = rc.e_cap; /* 1/2*C*(V1^2 - V0^2) */
+    o->e_leak = rc.heat;    /* integral of V_c^2/R_leak */
+    const double tol = 1e-12;
+    unsigned f = 0;
+    if (o->v_start > vmax * (1 + tol) || o->v_end > vmax * (1 + tol)) f |= HEV_STORE_LIM_V_MAX;
+    if (o->v_start < vmin * (1 - tol) || o->v_end < vmin * (1 - tol)) f |= HEV_STORE_LIM_V_MIN;
+    if (i > imax * (1 + tol)) f |= HEV_STORE_LIM_I_CHG;
+    if (-i > imax * (1 + tol)) f |= HEV_STORE_LIM_I_DIS;
+    o->limit_flags = f;
+    const double mc = hev_ultracap_mass(d) * d->specific_heat;
+    const double q = (o->e_ohmic + o->e_leak) / dt;
+    double t1, int_t;
+    hev_thermal_step(st->temperature, q, 0.0, d->h_cool, d->t_coolant, mc, dt, &t1, &int_t);
+    o->heat = q;
+    o->e_dissipated = d->h_cool * (d->t_coolant * dt - int_t);
+    st->v_cap = rc.v1;
+    st->temperature = t1;
+    o->soc = hev_ultracap_soc(d, st);
+    o->temperature = t1;
+}
+
+hev_status hev_ultracap_step_current(const hev_ultracap_def *d, hev_ultracap_state *st,
+                                     double current, double dt, hev_store_out *out)
+{
+    if (bad_input(current, dt))
+        return HEV_ERR_ARG;
+    step_core(d, st, current, dt, out);
+    return HEV_OK;
+}
+
+typedef struct uc_limit {
+    double i_lim; /* A, signed */
+    unsigned flag;
+    double reff, b;
+} uc_limit;
+
+static void direction_limit(const hev_ultracap_def *d, const hev_ultracap_state *st, double dt,
+                            bool charge, uc_limit *L)
+{
+    const double c = hev_ultracap_capacitance(d), esr = hev_ultracap_esr(d);
+    const double rl = hev_ultracap_r_leak(d);
+    double vmin, vmax, imax = hev_ultracap_current_max(d);
+    hev_ultracap_voltage_limits(d, &vmin, &vmax);
+    hev_rc_step rc;
+    hev_rc_coeffs(rl, c, dt, &rc);
+    const double v0 = st->v_cap, s_end = esr + rl * rc.om;
+    L->reff = esr + rl * (1.0 - rc.g);
+    L->b = rc.g * v0;
+    double vlim = charge ? vmax : vmin;
+    double c1 = (vlim - v0 * rc.a) / s_end, c2 = (vlim - v0) / esr;
+    if (charge) {
+        double lim = imax;
+        unsigned f = HEV_STORE_LIM_I_CHG;
+        if (c1 < lim) { lim = c1; f = HEV_STORE_LIM_V_MAX; }
+        if (c2 < lim) { lim = c2; f = HEV_STORE_LIM_V_MAX; }
+        L->i_lim = lim > 0.0 ? lim : 0.0;
+        L->flag = f;
+    } else {
+        double lim = -imax;
+        unsigned f = HEV_STORE_LIM_I_DIS;
+        if (c1 > lim) { lim = c1; f = HEV_STORE_LIM_V_MIN; }
+        if (c2 > lim) { lim = c2; f = HEV_STORE_LIM_V_MIN; }
+        L->i_lim = lim < 0.0 ? lim : 0.0;
+        L->flag = f;
+        double i_mp = -L->b / (2.0 * L->reff);
+        if (L->i_lim < i_mp) {
+            L->i_lim = i_mp;
+            L->flag = HEV_STORE_LIM_P_MAX;
+        }
+    }
+}
+
+static double dir_power(const uc_limit *L)
+{
+    double p = fabs(L->reff * L->i_lim * L->i_lim + L->b * L->i_lim);
+    return (L->i_lim == 0.0) ? 0.0 : p;
+}
+
+hev_status hev_ultracap_current_limits(const hev_ultracap_def *d, const hev_ultracap_state *st,
+                                       double dt, double *i_chg_max, double *i_dis_max)
+{
+    if (bad_input(st->v_cap, dt))
+        return HEV_ERR_ARG;
+    uc_limit c, k;
+    direction_limit(d, st, dt, true, &c);
+    direction_limit(d, st, dt, false, &k);
+    if (i_chg_max) *i_chg_max = c.i_lim;
+    if (i_dis_max) *i_dis_max = -k.i_lim;
+    return HEV_OK;
+}
+
+hev_status hev_ultracap_power_limits(const hev_ultracap_def *d, const hev_ultracap_state *st,
+                                     double dt, double *p_chg_max, double *p_dis_max)
+{
+    if (bad_input(st->v_cap, dt))
+        return HEV_ERR_ARG;
+    uc_limit c, k;
+    direction_limit(d, st, dt, true, &c);
+    direction_limit(d, st, dt, false, &k);
+    if (p_chg_max) *p_chg_max = dir_power(&c);
+    if (p_dis_max) *p_dis_max = dir_power(&k);
+    return HEV_OK;
+}
+
+hev_status hev_ultracap_step_power(const hev_ultracap_def *d, hev_ultracap_state *st,
+                                   double power, double dt, hev_store_out *out)
+{
+    if (bad_input(power, dt))
+        return HEV_ERR_ARG;
+    if (power == 0.0)
+        return hev_ultracap_step_current(d, st, 0.0, dt, out);
+    const bool charge = power > 0.0;
+    uc_limit L;
+    direction_limit(d, st, dt, charge, &L);
+    const double pmax = dir_power(&L);
+    if (fabs(power) > pmax * (1.0 + 1e-12) + 1e-12) {
+        memset(out, 0, sizeof *out);
+        out->p_limit = charge ? pmax : -pmax;
+        out->limit_flags = L.flag;
+        out->soc = hev_ultracap_soc(d, st);
+        out->temperature = st->temperature;
+        return HEV_ERR_LIMIT;
+    }
+    double disc = L.b * L.b + 4.0 * L.reff * power;
+    double i = disc < 0.0 ? L.i_lim
+               : (L.b > 0.0 ? 2.0 * power / (L.b + sqrt(disc))
+                            : (-L.b + sqrt(disc)) / (2.0 * L.reff));
+    if (charge ? i > L.i_lim : i < L.i_lim)
+        i = L.i_lim;
+    step_core(d, st, i, dt, out);
+    out->p_limit = charge ? pmax : -pmax;
+    return HEV_OK;
+}
+
+hev_status hev_ultracap_step_voltage(const hev_ultracap_def *d, hev_ultracap_state *st,
+                                     double voltage, double dt, hev_store_out *out)
+{
+    if (bad_input(voltage, dt))
+        return HEV_ERR_ARG;
+    const double c = hev_ultracap_capacitance(d), esr = hev_ultracap_esr(d);
+    const double rl = hev_ultracap_r_leak(d);
+    double vmin, vmax, imax = hev_ultracap_current_max(d);
+    hev_ultracap_voltage_limits(d, &vmin, &vmax);
+    hev_rc_step rc;
+    hev_rc_coeffs(rl, c, dt, &rc);
+    /* V_end = V_c1 + I*ESR = I*(ESR + R_leak*om) + V_c0*a = voltage. */
+    double i = (voltage - st->v_cap * rc.a) / (esr + rl * rc.om);
+    unsigned f = 0;
+    if (voltage > vmax * (1 + 1e-12)) f |= HEV_STORE_LIM_V_MAX;
+    if (voltage < vmin * (1 - 1e-12)) f |= HEV_STORE_LIM_V_MIN;
+    if (i > imax * (1 + 1e-12)) f |= HEV_STORE_LIM_I_CHG;
+    if (-i > imax * (1 + 1e-12)) f |= HEV_STORE_LIM_I_DIS;
+    if (f) {
+        memset(out, 0, sizeof *out);
+        out->current = i;
+        out->limit_flags = f;
+        out->soc = hev_ultracap_soc(d, st);
+        out->temperature = st->temperature;
+        return HEV_ERR_LIMIT;
+    }
+    step_core(d, st, i, dt, out);
+    out->limit_flags = 0;
+    return HEV_OK;
+}
+
+/* ---- files ---------------------------------------------------------------- */
+
+hev_status hev_ultracap_def_read(hev_cfg *c, hev_node *map, hev_ultracap_def *d)
+{
+    static const char *const keys[] = {"kind", "name", "source", "note", "cell", "pack",
+                                       "thermal", NULL};
+    hev_status s;
+    if ((s = hev_cfg_check_keys(c, map, keys)))
+        return s;
+    hev_cfg_str(c, map, "name", d->name, sizeof d->name, false);
+    hev_node *cell = hev_cfg_map(c, map, "cell", true);
+    if (!cell)
+        return c->err->status;
+    static const char *const ckeys[] = {"capacitance_f", "esr_mohm", "leakage_current_ma",
+                                        "leakage_resistance_ohm", "v_rated_v", "v_min_v",
+                                        "i_max_a", "mass_kg", "volume_l", "note", NULL};
+    if ((s = hev_cfg_check_keys(c, cell, ckeys)) ||
+        (s = hev_cfg_num(c, cell, "capacitance_f", 1.0, 1e-12, 1e9, true, &d->capacitance)) ||
+        (s = hev_cfg_num(c, cell, "esr_mohm", 1e-3, 1e-9, 1e9, true, &d->esr)) ||
+        (s = hev_cfg_num(c, cell, "v_rated_v", 1.0, 1e-6, 1e4, true, &d->v_cell_max)) ||
+        (s = hev_cfg_num(c, cell, "v_min_v", 1.0, 0.0, 1e4, false, &d->v_cell_min)) ||
+        (s = hev_cfg_num(c, cell, "i_max_a", 1.0, 1e-9, 1e9, true, &d->i_cell_max)) ||
+        (s = hev_cfg_num(c, cell, "mass_kg", 1.0, 1e-9, 1e6, true, &d->cell_mass)) ||
+        (s = hev_cfg_num(c, cell, "volume_l", 1e-3, 0.0, 1e6, false, &d->cell_volume)))
+        return s;
+    hev_node *lr = hev_cfg_get(c, cell, "leakage_resistance_ohm");
+    hev_node *lc = hev_cfg_get(c, cell, "leakage_current_ma");
+    if (lr && lc)
+        return hev_cfg_error_at(c, lr, HEV_ERR_KEY,
+                                "give leakage_resistance_ohm or leakage_current_ma, not both");
+    if (lr) {
+        if ((s = hev_cfg_num(c, cell, "leakage_resistance_ohm", 1.0, 1e-9, 1e15, true, &d->r_leak)))
+            return s;
+    } else if (lc) {
+        double ma = 0;
+        if ((s = hev_cfg_num(c, cell, "leakage_current_ma", 1e-3, 1e-12, 1e9, true, &ma)))
+            return s;
+        d->r_leak = d->v_cell_max / ma; /* leakage current quoted at the rated voltage */
+    }
+    if (!(d->v_cell_max > d->v_cell_min))
+        return hev_cfg_error_at(c, hev_cfg_get(c, cell, "v_min_v") ? hev_cfg_get(c, cell, "v_min_v") : cell,
+                                HEV_ERR_VALUE, "v_min_v must be below v_rated_v");
+    hev_node *pk = hev_cfg_map(c, map, "pack", true);
+    if (!pk)
+        return c->err->status;
+    static const char *const pkeys[] = {"n_series", "n_parallel", "extra_mass_kg", "note", NULL};
+    if ((s = hev_cfg_check_keys(c, pk, pkeys)) ||
+        (s = hev_cfg_int(c, pk, "n_series", 1, 100000, true, &d->n_series)) ||
+        (s = hev_cfg_int(c, pk, "n_parallel", 1, 100000, true, &d->n_parallel)) ||
+        (s = hev_cfg_num(c, pk, "extra_mass_kg", 1.0, 0.0, 1e6, false, &d->extra_mass)))
+        return s;
+    hev_node *th = hev_cfg_map(c, map, "thermal", false);
+    if (c->err->status)
+        return c->err->status;
+    if (th) {
+        static const char *const hkeys[] = {"specific_heat_j_kgk", "h_w_k", "coolant_temp_c",
+                                            "note", NULL};
+        double tc = d->t_coolant - HEV_CELSIUS_K;
+        if ((s = hev_cfg_check_keys(c, th, hkeys)) ||
+            (s = hev_cfg_num(c, th, "specific_heat_j_kgk", 1.0, 1e-6, 1e6, false, &d->specific_heat)) ||
+            (s = hev_cfg_num(c, th, "h_w_k", 1.0, 0.0, 1e9, false, &d->h_cool)) ||
+            (s = hev_cfg_num(c, th, "coolant_temp_c", 1.0, -273.0, 1000.0, false, &tc)))
+            return s;
+        d->t_coolant = tc + HEV_CELSIUS_K;
+    }
+    return HEV_OK;
+}
+
+hev_status hev_ultracap_check(hev_cfg *c, hev_node *root)
+{
+    hev_ultracap_def d = hev_ultracap_def_default();
+    hev_status s = hev_cfg_expect_kind(c, root, "ultracap");
+    if (s == HEV_OK)
+        s = hev_ultracap_def_read(c, root, &d);
+    if (s == HEV_OK) {
+        s = hev_ultracap_def_validate(&d, c->err);
+        if (s != HEV_OK && !c->err->file[0])
+            snprintf(c->err->file, sizeof c->err->file, "%.500s", c->path);
+    }
+    return s;
+}
+
+hev_status hev_ultracap_def_load(const char *path, hev_ultracap_def *def, hev_error *err)
+{
+    hev_cfg c;
+    hev_error_clear(err);
+    char full[1024];
+    if (hev_find_data(path, full, sizeof full) != HEV_OK)
+        snprintf(full, sizeof full, "%s", path);
+    hev_status s = hev_cfg_open(&c, full, err);
+    if (s != HEV_OK)
+        return s;
+    hev_node *root = hev_cfg_root(&c);
+    if (!root) {
+        hev_cfg_close(&c);
+        return err->status;
+    }
+    hev_ultracap_def d = hev_ultracap_def_default();
+    s = hev_cfg_expect_kind(&c, root, "ultracap");
+    if (s == HEV_OK)
+        s = hev_ultracap_def_read(&c, root, &d);
+    if (s == HEV_OK) {
+        s = hev_ultracap_def_validate(&d, err);
+        if (s != HEV_OK && !err->file[0])
+            snprintf(err->file, sizeof err->file, "%.500s", full);
+    }
+    if (s == HEV_OK)
+        *def = d;
+    hev_cfg_close(&c);
+    return s;
+}
