@@ -1,0 +1,74 @@
+/*
+** soc_correct.h - SOC-corrected (charge-sustaining) fuel economy of a
+** hybrid over a cycle, by two methods (docs/energy-management.md):
+**
+** (a) ITERATED (charge-balanced run): find the initial SOC s0 with
+**     g(s0) = SOC_final(s0) - s0 = 0 by a safeguarded secant (Illinois
+**     regula falsi once a sign change is bracketed; a fixed-point step
+**     s1 = SOC_final(s0) to start; steps clamped to the vehicle's SOC
+**     window). Each evaluation is a full run. Converged when |g| <= tol_soc.
+**     The result is an actual run of the full model that ends where it
+**     started: no linearity assumption.
+** (b) SAE J1711-style LINEAR correction: runs at n initial SOCs spread over
+**     s_nom +- spread, a least-squares line fuel = a + b*dE through the
+**     (net store energy change dE = energy gained by the store's chemistry,
+**     J; fuel in L/100 km) points; the corrected figure is the intercept a
+**     (fuel at dE = 0). If every |dE| is negligible (< 1e-4 of the fuel
+**     energy: already balanced) the mean fuel is used.
+**
+** REPORTED: (a) when it converges, else (b) (e.g. a thermostat whose final
+** SOC jumps with the initial SOC, so that g has no root). Why: (a) is a real
+** charge-balanced trajectory (what "charge-sustaining" means, and how
+** FASTSim's "charge-balanced" figures are made), while (b) assumes fuel is
+** linear in dE across different trajectories; (b) is the fallback because it
+** always gives a number from runs that all succeeded.
+*/
+#ifndef HEVSIM_SOC_CORRECT_H
+#define HEVSIM_SOC_CORRECT_H
+
+#include <stdbool.h>
+
+#include "hevsim/results.h"
+#include "hevsim/sim.h"
+#include "hevsim/status.h"
+
+typedef struct hev_soc_corr_options {
+    double tol_soc;   /* (a) |SOC_final - SOC_initial| accepted, - (default 1e-4) */
+    int max_runs;     /* (a) full runs at most (default 12) */
+    double spread;    /* (b) initial SOCs over s_nom +- spread, - (default 0.05) */
+    int points;       /* (b) number of initial SOCs, >= 2 (default 3) */
+    double soc_lo;    /* initial SOCs tried stay in [soc_lo, soc_hi], - (default 0.05, */
+    double soc_hi;    /*   0.95; set them to the vehicle's soc_min/soc_max) */
+} hev_soc_corr_options;
+
+hev_soc_corr_options hev_soc_corr_options_default(void);
+
+typedef struct hev_soc_corrected {
+    hev_soc_correction method;   /* what fuel_l_per_100km is: ITERATED or LINEAR */
+    double fuel_l_per_100km;     /* the reported charge-sustaining figure, L/100 km */
+    /* (a) */
+    bool iter_converged;
+    int iter_runs;               /* runs used */
+    double iter_soc_initial;     /* balanced initial SOC, - */
+    double iter_soc_final;       /* its final SOC, - */
+    double iter_fuel_l_per_100km;/* fuel of the balanced run, L/100 km (NAN if not converged) */
+    /* (b) */
+    bool lin_ok;
+    int lin_runs;
+    double lin_fuel_l_per_100km; /* intercept at dE = 0, L/100 km */
+    double lin_slope;            /* d(fuel)/d(dE), L/100 km per kWh gained by the store */
+    double lin_de_min_j, lin_de_max_j; /* range of dE over the runs, J */
+} hev_soc_corrected;
+
+/*
+** Runs both methods on sim (which is left set to its original initial SOC,
+** taken from a first run). balanced (may be NULL) receives the results of
+** the reported method's representative run: the balanced run for (a), the
+** nominal-SOC run for (b), with fuel_l_per_100km_soc_corrected, soc_correction
+** filled. Errors from a run are returned (HEV_ERR_AUDIT included).
+*/
+hev_status hev_sim_soc_corrected(hev_sim *sim, const hev_soc_corr_options *opt,
+                                 hev_soc_corrected *out, hev_results *balanced,
+                                 hev_error *err);
+
+#endif /* HEVSIM_SOC_CORRECT_H */

@@ -1,0 +1,316 @@
+/*
+** ems_dp.c - the "dp" strategy: dynamic programming over the whole trace
+** (dp.h) on the vehicle, then closed-loop use of the cost-to-go in the run.
+** Formulation and simplifications: ems_opt.h, docs/energy-management.md.
+*/
+#define _POSIX_C_SOURCE 200809L
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "ems_model.h"
+#include "hevsim/cycle.h"
+#include "hevsim/dp.h"
+#include "hevsim/ems_opt.h"
+#include "hevsim/numerics.h"
+#include "hevsim/vehicle.h"
+
+#define DP_U (1 + HEV_DP_LEVELS)
+
+/* Precomputed candidate of one step: SOC-independent part of the stage. */
+typedef struct dp_cand {
+    float p_engine; /* engine power request, W (< 0 off) */
+    float p_batt;   /* store terminal power, W (> 0 charges) */
+    float fuel_kg;  /* fuel over the step, kg */
+    int feasible;   /* powertrain could execute it */
+} dp_cand;
+
+typedef struct dp_plan {
+    const hev_vehicle *veh;
+    hev_dp *dp;
+    int n_steps;
+    double dt;
+    dp_cand *cand;      /* n_steps x DP_U */
+    hev_store_pt *grid; /* store model per grid point */
+    hev_dp_info info;
+} dp_plan;
+
+static double now_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* Candidate power u of a range: u = 0 off, else evenly spaced levels. */
+static double cand_power(int u, double pmin, double pmax)
+{
+    if (u == 0 || pmax < 0.0 || pmax < pmin)
+        return -1.0;
+    return pmin + (pmax - pmin) * (double)(u - 1) / (double)(HEV_DP_LEVELS - 1);
+}
+
+/*
+** SOC transition with the R-int store model. Charging above the model's
+** limit is clamped only for the engine-off candidate (regen beyond what the
+** store takes goes to the friction brakes); otherwise beyond-limit powers
+** are infeasible.
+*/
+static int store_transition(const hev_store_pt *sp, int u, double p_batt, double dt,
+                            double soc, double *soc_next)
+{
+    double cur, pchem, dsoc;
+    int ok = hev_store_pt_power(sp, p_batt, dt, &cur, &pchem, &dsoc);
+    if (!ok && !(u == 0 && p_batt > 0.0))
+        return 0;
+    *soc_next = soc + dsoc;
+    return 1;
+}
+
+/* Backward-pass / forward-pass stage from the precomputed candidates. */
+static void plan_stage(void *ctx, int k, int u, double soc, int i_soc, hev_dp_stage *out)
+{
+    const dp_plan *pl = ctx;
+    const dp_cand *c = &pl->cand[(size_t)k * DP_U + (size_t)u];
+    out->feasible = 0;
+    if (!c->feasible)
+        return;
+    hev_store_pt local;
+    const hev_store_pt *sp = &local;
+    if (i_soc >= 0)
+        sp = &pl->grid[i_soc];
+    else
+        hev_store_pt_at(&pl->veh->store, soc, &local);
+    if (!store_transition(sp, u, (double)c->p_batt, pl->dt, soc, &out->soc_next))
+        return;
+    out->feasible = 1;
+    out->cost = (double)c->fuel_kg;
+}
+
+/* Live stage inside the run: the actual state and demand. */
+typedef struct live_ctx {
+    const dp_plan *pl;
+    const hev_pt_state *pst;
+    const hev_demand *d;
+    hev_store_pt sp;
+    double pmin, pmax;
+} live_ctx;
+
+static void live_stage(void *ctx, int k, int u, double soc, int i_soc, hev_dp_stage *out)
+{
+    (void)k;
+    (void)i_soc;
+    live_ctx *lc = ctx;
+    out->feasible = 0;
+    double pe = cand_power(u, lc->pmin, lc->pmax);
+    if (u > 0 && pe < 0.0)
+        return; /* no engine-on range */
+    hev_eval ev;
+    if (hev_pt_eval(lc->pl->veh, lc->pst, lc->d, pe, &ev) != HEV_OK || !ev.feasible)
+        return;
+    if (!store_transition(&lc->sp, u, ev.p_batt, lc->d->dt, soc, &out->soc_next))
+        return;
+    out->feasible = 1;
+    out->cost = ev.fuel_kg_s * lc->d->dt;
+}
+
+static void plan_free(dp_plan *pl)
+{
+    if (!pl)
+        return;
+    hev_dp_free(pl->dp);
+    free(pl->cand);
+    free(pl->grid);
+    free(pl);
+}
+
+static hev_status dp_init(const hev_vehicle *veh, const hev_ems_params *p,
+                          const hev_ems_context *ctx, hev_ems_state *st, hev_error *err)
+{
+    if (!veh->has_engine || !veh->has_store)
+        return hev_error_set(err, HEV_ERR_MODE, NULL, 0, 0, "ems",
+                             "dp needs an engine and an energy store");
+    if (!ctx || !ctx->cycle || ctx->cycle->n < 2 || !(ctx->dt > 0.0))
+        return hev_error_set(err, HEV_ERR_ARG, NULL, 0, 0, "ems",
+                             "dp needs the resampled cycle at init");
+    const double t0 = now_s();
+    const struct hev_cycle *cy = ctx->cycle;
+    dp_plan *pl = calloc(1, sizeof *pl);
+    if (!pl)
+        return hev_error_set(err, HEV_ERR_NOMEM, NULL, 0, 0, "ems", "out of memory");
+    pl->veh = veh;
+    pl->n_steps = cy->n - 1;
+    pl->dt = ctx->dt;
+
+    hev_dp_def def = hev_dp_def_default();
+    def.n_steps = pl->n_steps;
+    def.n_controls = DP_U;
+    def.n_soc = p->dp_soc_points >= 2 ? p->dp_soc_points : 101;
+    def.soc_min = p->dp_soc_max > p->dp_soc_min && p->dp_soc_min > 0.0 ? p->dp_soc_min
+                                                                       : veh->soc_min;
+    def.soc_max = p->dp_soc_max > p->dp_soc_min && p->dp_soc_min > 0.0 ? p->dp_soc_max
+                                                                       : veh->soc_max;
+    def.soc_target = hev_clamp(ctx->soc_initial, def.soc_min, def.soc_max);
+    def.soc_tol = 0.0;
+    def.terminal_penalty = HEV_DP_TERMINAL_PENALTY;
+    hev_status s = hev_dp_create(&def, &pl->dp, err);
+    if (s != HEV_OK) {
+        plan_free(pl);
+        return s;
+    }
+    pl->cand = malloc((size_t)pl->n_steps * DP_U * sizeof *pl->cand);
+    pl->grid = malloc((size_t)def.n_soc * sizeof *pl->grid);
+    if (!pl->cand || !pl->grid) {
+        plan_free(pl);
+        return hev_error_set(err, HEV_ERR_NOMEM, NULL, 0, 0, "ems", "out of memory");
+    }
+
+    /* store model on the grid; the powertrain sees the largest limits of the
+    ** window, the SOC-dependent limits are applied in the transition */
+    double pc_max = 0.0, pd_max = 0.0;
+    for (int i = 0; i < def.n_soc; ++i) {
+        hev_store_pt_at(&veh->store, hev_dp_grid_soc(pl->dp, i), &pl->grid[i]);
+        if (pl->grid[i].p_chg_max > pc_max)
+            pc_max = pl->grid[i].p_chg_max;
+        if (pl->grid[i].p_dis_max > pd_max)
+            pd_max = pl->grid[i].p_dis_max;
+    }
+    hev_store_pt sp0;
+    hev_store_pt_at(&veh->store, def.soc_target, &sp0);
+    hev_pt_state pst;
+    memset(&pst, 0, sizeof pst);
+    pst.soc = def.soc_target;
+    pst.p_store_charge_max = pc_max;
+    pst.p_store_discharge_max = pd_max;
+    pst.v_bus = sp0.v_oc_d;
+    pst.gear = 0;
+    pst.engine_on = false;
+
+    /* precompute: demands of the trace (as the backward sim forms them) and
+    ** every candidate's fuel and terminal power */
+    for (int k = 0; k < pl->n_steps; ++k) {
+        hev_demand d;
+        hev_demand_from_speeds(veh, (double)k * ctx->dt, ctx->dt, cy->v[k], cy->v[k + 1],
+                               cy->grade[k], &d);
+        double pmin = -1.0, pmax = -1.0;
+        if (hev_pt_engine_power_range(veh, &pst, &d, &pmin, &pmax) != HEV_OK)
+            pmin = pmax = -1.0;
+        dp_cand *row = pl->cand + (size_t)k * DP_U;
+        for (int u = 0; u < DP_U; ++u) {
+            double pe = cand_power(u, pmin, pmax);
+            hev_eval ev;
+            row[u].p_engine = (float)pe;
+            row[u].feasible = 0;
+            row[u].p_batt = 0.0f;
+            row[u].fuel_kg = 0.0f;
+            if (u > 0 && pe < 0.0)
+                continue;
+            if (hev_pt_eval(veh, &pst, &d, pe, &ev) != HEV_OK || !ev.feasible ||
+                !isfinite(ev.fuel_kg_s) || !isfinite(ev.p_batt))
+                continue;
+            row[u].feasible = 1;
+            row[u].p_batt = (float)ev.p_batt;
+            row[u].fuel_kg = (float)(ev.fuel_kg_s * ctx->dt);
+        }
+        /* the gear / engine state the next step sees: the charge-neutral point */
+        hev_eval ev0;
+        double pz = hev_pt_engine_power_for_zero_store(veh, &pst, &d);
+        if (hev_pt_eval(veh, &pst, &d, pz, &ev0) == HEV_OK) {
+            if (ev0.gear != pst.gear)
+                pst.gear_time = 0.0;
+            else
+                pst.gear_time += ctx->dt;
+            pst.gear = ev0.gear;
+            pst.engine_on = ev0.engine_on;
+            pst.engine_speed = ev0.eng_speed;
+        }
+    }
+
+    hev_status bs = hev_dp_backward(pl->dp, plan_stage, pl);
+    double fuel = INFINITY, phi = INFINITY;
+    double *socs = malloc((size_t)(pl->n_steps + 1) * sizeof *socs);
+    if (!socs) {
+        plan_free(pl);
+        return hev_error_set(err, HEV_ERR_NOMEM, NULL, 0, 0, "ems", "out of memory");
+    }
+    hev_status fs = bs == HEV_OK ? hev_dp_forward(pl->dp, def.soc_target, plan_stage, pl,
+                                                  NULL, socs, &fuel, &phi)
+                                 : bs;
+    pl->info.soc_final_model = fs == HEV_OK ? socs[pl->n_steps] : NAN;
+    free(socs);
+    if (fs != HEV_OK) {
+        plan_free(pl);
+        return hev_error_set(err, HEV_ERR_INFEASIBLE, NULL, 0, 0, "ems",
+                             "dp: no feasible control sequence keeps the SOC in "
+                             "[%g, %g] and returns it to %g",
+                             def.soc_min, def.soc_max, def.soc_target);
+    }
+    pl->info.steps = pl->n_steps;
+    pl->info.soc_points = def.n_soc;
+    pl->info.controls = DP_U;
+    pl->info.soc_min = def.soc_min;
+    pl->info.soc_max = def.soc_max;
+    pl->info.soc_target = def.soc_target;
+    pl->info.fuel_kg = fuel;
+    pl->info.memory_bytes = hev_dp_memory_bytes(pl->dp) +
+                            (size_t)pl->n_steps * DP_U * sizeof *pl->cand +
+                            (size_t)def.n_soc * sizeof *pl->grid + sizeof *pl;
+    pl->info.fallback_steps = 0;
+    pl->info.solve_s = now_s() - t0;
+    st->plan = pl;
+    return HEV_OK;
+}
+
+static hev_status dp_decide(const hev_vehicle *veh, const hev_ems_params *p,
+                            hev_ems_state *st, const hev_pt_state *pst,
+                            const hev_demand *d, double *p_engine)
+{
+    (void)p;
+    dp_plan *pl = st->plan;
+    int k = (int)st->step;
+    if (!pl || k < 0 || k >= pl->n_steps) {
+        *p_engine = hev_pt_engine_power_for_zero_store(veh, pst, d);
+        return HEV_OK;
+    }
+    live_ctx lc;
+    lc.pl = pl;
+    lc.pst = pst;
+    lc.d = d;
+    hev_store_pt_at(&veh->store, pst->soc, &lc.sp);
+    hev_status s = hev_pt_engine_power_range(veh, pst, d, &lc.pmin, &lc.pmax);
+    if (s != HEV_OK)
+        return s;
+    int u = hev_dp_decide(pl->dp, k, pst->soc, live_stage, &lc, NULL, NULL);
+    if (u < 0) {
+        pl->info.fallback_steps++;
+        *p_engine = hev_pt_engine_power_for_zero_store(veh, pst, d);
+    } else {
+        *p_engine = cand_power(u, lc.pmin, lc.pmax);
+    }
+    return HEV_OK;
+}
+
+static void dp_release(hev_ems_state *st)
+{
+    plan_free(st->plan);
+    st->plan = NULL;
+}
+
+hev_status hev_ems_dp_info(const hev_ems_state *st, hev_dp_info *out)
+{
+    if (!st || !st->strategy || st->strategy != &hev_ems_strategy_dp || !st->plan)
+        return HEV_ERR_ARG;
+    *out = ((const dp_plan *)st->plan)->info;
+    return HEV_OK;
+}
+
+const hev_ems_strategy hev_ems_strategy_dp = {
+    "dp",
+    HEV_EMS_DP,
+    (1u << HEV_ARCH_SERIES) | (1u << HEV_ARCH_PARALLEL) | (1u << HEV_ARCH_POWER_SPLIT),
+    "dynamic programming over the whole trace (non-causal optimum)",
+    dp_init,
+    dp_decide,
+    dp_release,
+};

@@ -1,0 +1,111 @@
+/*
+** ems_ecms.c - equivalent consumption minimisation strategy (see ems_opt.h,
+** docs/energy-management.md).
+*/
+#include <math.h>
+
+#include "ems_model.h"
+#include "hevsim/ems_opt.h"
+#include "hevsim/vehicle.h"
+
+/* Equivalence factor s(SOC) (without updating the integral). */
+static double ecms_factor(const hev_ems_params *p, const hev_ems_state *st, double soc)
+{
+    return p->ecms_s0 + p->ecms_kp * (p->soc_target - soc) + p->ecms_ki * st->integral;
+}
+
+static hev_status ecms_init(const hev_vehicle *veh, const hev_ems_params *p,
+                            const hev_ems_context *ctx, hev_ems_state *st, hev_error *err)
+{
+    if (!veh->has_engine || !veh->has_store)
+        return hev_error_set(err, HEV_ERR_MODE, NULL, 0, 0, "ems",
+                             "ecms needs an engine and an energy store");
+    if (!isfinite(p->ecms_s0) || !isfinite(p->ecms_kp) || !isfinite(p->ecms_ki))
+        return hev_error_set(err, HEV_ERR_VALUE, NULL, 0, 0, "ems.ecms_s0",
+                             "ECMS parameters must be finite");
+    st->integral = 0.0;
+    st->s = ecms_factor(p, st, ctx ? ctx->soc_initial : p->soc_target);
+    return HEV_OK;
+}
+
+/*
+** One decision. Candidates: off, then HEV_ECMS_LEVELS powers over the
+** engine's range. Infeasible candidates (demand not met, limits) are skipped;
+** so are those the store model cannot deliver. Minimum on/off times exclude
+** switching unless nothing else is feasible. When no candidate is feasible
+** the one with the smallest shortfall is taken (the sim reports the miss).
+*/
+static hev_status ecms_decide(const hev_vehicle *veh, const hev_ems_params *p,
+                              hev_ems_state *st, const hev_pt_state *pst,
+                              const hev_demand *d, double *p_engine)
+{
+    double pmin = -1.0, pmax = -1.0;
+    hev_status s = hev_pt_engine_power_range(veh, pst, d, &pmin, &pmax);
+    if (s != HEV_OK)
+        return s;
+    const double lhv = veh->engine.fuel.lhv;
+    hev_store_pt sp;
+    hev_store_pt_at(&veh->store, pst->soc, &sp);
+    const double sf = ecms_factor(p, st, pst->soc);
+    const int have_on = pmax >= 0.0 && pmax >= pmin;
+    const int n = 1 + (have_on ? HEV_ECMS_LEVELS : 0);
+    /* switching allowed by the minimum on / off times? */
+    const int may_stop = !st->engine_on || st->t_on >= p->t_min_on;
+    const int may_start = st->engine_on || st->t_off >= p->t_min_off;
+
+    double best_j = INFINITY, best_p = -1.0;          /* admissible and feasible */
+    double forced_j = INFINITY, forced_p = -1.0;      /* feasible, breaks an on/off time */
+    double least_short = INFINITY, least_p = -1.0;    /* nothing feasible: smallest miss */
+    for (int u = 0; u < n; ++u) {
+        double pe = u == 0 ? -1.0
+                           : (n == 2 ? pmax
+                                     : pmin + (pmax - pmin) * (double)(u - 1) /
+                                                  (double)(n - 2));
+        hev_eval ev;
+        if (hev_pt_eval(veh, pst, d, pe, &ev) != HEV_OK)
+            continue;
+        if (ev.shortfall_force < least_short) {
+            least_short = ev.shortfall_force;
+            least_p = pe;
+        }
+        if (!ev.feasible)
+            continue;
+        double cur, pchem, dsoc;
+        if (!hev_store_pt_power(&sp, ev.p_batt, d->dt, &cur, &pchem, &dsoc) && u != 0)
+            continue; /* engine off keeps regen: excess goes to the friction brakes */
+        double j = ev.fuel_kg_s * lhv - sf * pchem; /* equivalent fuel power, W */
+        if (!isfinite(j))
+            continue;
+        int admissible = u == 0 ? may_stop : may_start;
+        if (admissible && j < best_j) {
+            best_j = j;
+            best_p = pe;
+        } else if (!admissible && j < forced_j) {
+            forced_j = j;
+            forced_p = pe;
+        }
+    }
+    if (isfinite(best_j))
+        *p_engine = best_p;
+    else if (isfinite(forced_j))
+        *p_engine = forced_p;
+    else
+        *p_engine = least_p;
+    /* integral of the SOC error (anti-windup: only while s stays positive) */
+    double e = p->soc_target - pst->soc;
+    double integral = st->integral + e * d->dt;
+    if (p->ecms_s0 + p->ecms_kp * e + p->ecms_ki * integral > 0.0)
+        st->integral = integral;
+    st->s = sf;
+    return HEV_OK;
+}
+
+const hev_ems_strategy hev_ems_strategy_ecms = {
+    "ecms",
+    HEV_EMS_ECMS,
+    (1u << HEV_ARCH_SERIES) | (1u << HEV_ARCH_PARALLEL) | (1u << HEV_ARCH_POWER_SPLIT),
+    "equivalent consumption minimisation, equivalence factor with SOC feedback",
+    ecms_init,
+    ecms_decide,
+    NULL,
+};

@@ -1,0 +1,106 @@
+/* ems_model.c - reduced (R-int) store model for ECMS and DP (ems_model.h). */
+#include "ems_model.h"
+
+#include <math.h>
+
+/* Largest discharge / charge power of a source V_oc with resistance R under
+** a current limit i_max and a terminal-voltage limit. */
+static double p_dis_limit(double voc, double r, double i_max, double v_min)
+{
+    double i = i_max;
+    if (r > 0.0) {
+        double i_v = (voc - v_min) / r; /* V_t = V_oc - i R >= v_min */
+        double i_mpp = 0.5 * voc / r;  /* maximum-power point */
+        if (i_v < i)
+            i = i_v;
+        if (i_mpp < i)
+            i = i_mpp;
+    }
+    if (!(i > 0.0))
+        return 0.0;
+    return i * (voc - i * r);
+}
+
+static double p_chg_limit(double voc, double r, double i_max, double v_max)
+{
+    double i = i_max;
+    if (r > 0.0) {
+        double i_v = (v_max - voc) / r; /* V_t = V_oc + i R <= v_max */
+        if (i_v < i)
+            i = i_v;
+    }
+    if (!(i > 0.0))
+        return 0.0;
+    return i * (voc + i * r);
+}
+
+void hev_store_pt_at(const hev_store *s, double soc, hev_store_pt *pt)
+{
+    pt->soc = soc;
+    double sc = soc < 0.0 ? 0.0 : (soc > 1.0 ? 1.0 : soc);
+    if (s->kind == HEV_STORE_BATTERY) {
+        const hev_battery_def *d = &s->def.battery;
+        double temp = s->state.battery.temperature;
+        hev_battery_params pc, pd;
+        hev_battery_params_at(d, sc, temp, true, &pc);
+        hev_battery_params_at(d, sc, temp, false, &pd);
+        double vmin, vmax, ic, id;
+        hev_battery_voltage_limits(d, &vmin, &vmax);
+        hev_battery_current_max(d, &ic, &id);
+        pt->v_oc_c = pc.v_oc;
+        pt->r_c = pc.r_ohm;
+        pt->eta_c = pc.eta;
+        pt->k_c = pc.eta / pc.cap_c;
+        pt->v_oc_d = pd.v_oc;
+        pt->r_d = pd.r_ohm;
+        pt->k_d = 1.0 / pd.cap_c;
+        pt->p_chg_max = p_chg_limit(pc.v_oc, pc.r_ohm, ic, vmax);
+        pt->p_dis_max = p_dis_limit(pd.v_oc, pd.r_ohm, id, vmin);
+    } else {
+        const hev_ultracap_def *d = &s->def.ultracap;
+        double vmin, vmax;
+        hev_ultracap_voltage_limits(d, &vmin, &vmax);
+        double vc = sqrt(vmin * vmin + sc * (vmax * vmax - vmin * vmin));
+        double r = hev_ultracap_esr(d), imax = hev_ultracap_current_max(d);
+        double e = hev_ultracap_usable_energy(d);
+        pt->v_oc_c = pt->v_oc_d = vc;
+        pt->r_c = pt->r_d = r;
+        pt->eta_c = 1.0;
+        pt->k_c = pt->k_d = vc / e;
+        pt->p_chg_max = p_chg_limit(vc, r, imax, vmax);
+        pt->p_dis_max = p_dis_limit(vc, r, imax, vmin);
+    }
+}
+
+int hev_store_pt_power(const hev_store_pt *pt, double p, double dt, double *current,
+                       double *p_chem, double *dsoc)
+{
+    int ok = 1;
+    if (p > pt->p_chg_max) {
+        p = pt->p_chg_max;
+        ok = 0;
+    } else if (-p > pt->p_dis_max) {
+        p = -pt->p_dis_max;
+        ok = 0;
+    }
+    double v, r, k, eta;
+    if (p >= 0.0) {
+        v = pt->v_oc_c;
+        r = pt->r_c;
+        k = pt->k_c;
+        eta = pt->eta_c;
+    } else {
+        v = pt->v_oc_d;
+        r = pt->r_d;
+        k = pt->k_d;
+        eta = 1.0;
+    }
+    double disc = v * v + 4.0 * r * p; /* >= 0 below the maximum-power point */
+    if (disc < 0.0)
+        disc = 0.0;
+    double i = 2.0 * p / (v + sqrt(disc)); /* stable root of R I^2 + V I - P = 0 */
+    *current = i;
+    *p_chem = v * eta * i;
+    *dsoc = k * i * dt;
+    return ok;
+}
