@@ -11,6 +11,11 @@ const hev_kind hev_kinds[] = {
     {"motor", hev_motor_check},
     {"battery", hev_battery_check},
     {"ultracap", hev_ultracap_check},
+    {"planetary", hev_planetary_check},
+    {"torque_converter", hev_tc_check},
+    {"gearbox", hev_gearbox_check},
+    {"shift", hev_shift_check},
+    {"ecvt", hev_ecvt_check},
     {NULL, NULL},
 };
 

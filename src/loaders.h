@@ -42,4 +42,22 @@ hev_status hev_ultracap_check(hev_cfg *c, hev_node *root);
 /* A mapping with `kind: battery|ultracap` (inline in a vehicle file). */
 hev_status hev_store_read(hev_cfg *c, hev_node *map, struct hev_store *s);
 
+/* transmission (planetary.c, torque_converter.c, gearbox.c, shift.c, ecvt.c):
+** readers of a mapping (file root or inline) and the `kind:` checkers. */
+struct hev_planetary_def;
+struct hev_tc_def;
+struct hev_gearbox_def;
+struct hev_shift_def;
+struct hev_ecvt_def;
+hev_status hev_planetary_def_read(hev_cfg *c, hev_node *map, struct hev_planetary_def *def);
+hev_status hev_planetary_check(hev_cfg *c, hev_node *root);
+hev_status hev_tc_def_read(hev_cfg *c, hev_node *map, struct hev_tc_def *def);
+hev_status hev_tc_check(hev_cfg *c, hev_node *root);
+hev_status hev_gearbox_def_read(hev_cfg *c, hev_node *map, struct hev_gearbox_def *def);
+hev_status hev_gearbox_check(hev_cfg *c, hev_node *root);
+hev_status hev_shift_def_read(hev_cfg *c, hev_node *map, struct hev_shift_def *def);
+hev_status hev_shift_check(hev_cfg *c, hev_node *root);
+hev_status hev_ecvt_def_read(hev_cfg *c, hev_node *map, struct hev_ecvt_def *def);
+hev_status hev_ecvt_check(hev_cfg *c, hev_node *root);
+
 #endif /* HEVSIM_LOADERS_H */

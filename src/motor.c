@@ -465,7 +465,13 @@ hev_status hev_motor_step(const hev_motor_def *def, hev_motor_state *st,
         out->p_elec = hev_motor_elec_power(def, tau, w); /* Eqs. 3.24-3.25, 3.30 */
         out->p_loss = out->p_elec - out->p_mech;
         out->p_spin = spin * w;
-        out->efficiency = hev_motor_efficiency(def, tau, w);
+        /* Same value as hev_motor_efficiency, without a second look-up. */
+        if (out->p_mech > 0.0 && out->p_elec > 0.0)
+            out->efficiency = hev_clamp(out->p_mech / out->p_elec, def->eta_floor, 1.0);
+        else if (out->p_mech < 0.0)
+            out->efficiency = hev_clamp(out->p_elec / out->p_mech, def->eta_floor, 1.0);
+        else
+            out->efficiency = hev_motor_efficiency(def, tau, w);
         if (out->p_mech > 0.0 || (w == 0.0 && tau != 0.0))
             out->mode = HEV_MOTOR_PROPULSION;
         else if (out->p_mech < 0.0)

@@ -176,6 +176,8 @@ static void finite_everywhere(void **state)
                 assert_finite(o.p_elec);
                 assert_finite(o.current);
                 assert_finite(o.p_loss);
+                if (o.mode != HEV_MOTOR_SPINNING)
+                    assert_close(o.efficiency, hev_motor_efficiency(d, o.torque_em, w), 1e-12);
             }
         }
         /* Zero torque: no electrical power (Eq. 3.35 at tau = 0). */
