@@ -1,0 +1,270 @@
+/* torque_converter.c - torque converter with lock-up (see torque_converter.h). */
+#include "hevsim/torque_converter.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "hevsim/numerics.h"
+#include "hevsim/units.h"
+#include "loaders.h"
+#include "tx_io.h"
+
+/*
+** The built-in preset equals data/transmissions/tc_generic.yaml: the classic
+** three-element converter shape (torque ratio about linear from the stall
+** value 2.0 to 1.0 at the coupling point s_r = 0.87; capacity factor nearly
+** flat to s_r ~ 0.6, then rising steeply towards s_r = 1). See the file's
+** source: note and docs/transmission.md.
+*/
+static const double preset_sr[] = {0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6,
+                                   0.7, 0.8, 0.87, 0.9, 0.95, 0.98, 1.0};
+static const double preset_tr[] = {2.0, 1.885, 1.770, 1.655, 1.540, 1.425, 1.310,
+                                   1.195, 1.080, 1.0, 1.0, 1.0, 1.0, 1.0};
+static const double preset_k_rpm[] = {140.0, 140.5, 141.0, 142.0, 144.0, 147.0, 151.0,
+                                      158.0, 175.0, 200.0, 225.0, 310.0, 500.0, 1500.0};
+
+hev_tc_def hev_tc_def_default(void)
+{
+    hev_tc_def d;
+    memset(&d, 0, sizeof d);
+    int n = (int)(sizeof preset_sr / sizeof preset_sr[0]);
+    double k[sizeof preset_k_rpm / sizeof preset_k_rpm[0]];
+    for (int i = 0; i < n; ++i)
+        k[i] = preset_k_rpm[i] * HEV_RPM_TO_RADS;
+    hev_table1d_init(&d.torque_ratio, n, preset_sr, preset_tr, HEV_OOR_CLAMP, "torque_ratio",
+                     NULL);
+    hev_table1d_init(&d.k_factor, n, preset_sr, k, HEV_OOR_CLAMP, "k_factor", NULL);
+    hev_table1d_constant(&d.eta, 1.0);
+    d.k_w = 150.0;
+    d.w_coast = 650.0 * HEV_RPM_TO_RADS;
+    d.j_tc = 0.05;
+    d.eta_locked = 1.0;
+    return d;
+}
+
+hev_status hev_tc_def_validate(const hev_tc_def *d, hev_error *err)
+{
+    hev_status s;
+    if ((s = hev_table1d_validate(&d->torque_ratio, "torque_ratio", err)) ||
+        (s = hev_table1d_validate(&d->k_factor, "k_factor", err)) ||
+        (s = hev_table1d_validate(&d->eta, "efficiency", err)))
+        return s;
+    const hev_table1d *t = &d->torque_ratio;
+    if (t->x[0] < 0.0 || t->x[t->n - 1] > 1.5)
+        return hev_error_set(err, HEV_ERR_TABLE, NULL, 0, 0, "torque_ratio",
+                             "speed ratios must lie in [0, 1.5]");
+    for (int i = 0; i < t->n; ++i)
+        if (!(t->y[i] > 0.0 && t->y[i] < 10.0))
+            return hev_error_set(err, HEV_ERR_TABLE, NULL, 0, 0, "torque_ratio",
+                                 "torque ratio %g at s_r = %g is outside (0, 10)", t->y[i],
+                                 t->x[i]);
+    const hev_table1d *k = &d->k_factor;
+    if (k->x[0] < 0.0)
+        return hev_error_set(err, HEV_ERR_TABLE, NULL, 0, 0, "k_factor",
+                             "speed ratios must be >= 0");
+    for (int i = 0; i < k->n; ++i) {
+        if (!(k->y[i] > 0.0))
+            return hev_error_set(err, HEV_ERR_TABLE, NULL, 0, 0, "k_factor",
+                                 "K-factor must be > 0 (at s_r = %g)", k->x[i]);
+        if (i > 0 && !(k->y[i] > k->y[i - 1]))
+            return hev_error_set(err, HEV_ERR_TABLE, NULL, 0, 0, "k_factor",
+                                 "K-factor must increase strictly with s_r (at s_r = %g)",
+                                 k->x[i]);
+    }
+    for (int i = 0; i < d->eta.n; ++i)
+        if (!(d->eta.y[i] > 0.0 && d->eta.y[i] <= 1.0))
+            return hev_error_set(err, HEV_ERR_TABLE, NULL, 0, 0, "efficiency",
+                                 "efficiency factor %g is outside (0, 1]", d->eta.y[i]);
+    if (!(d->k_w > 0.0 && isfinite(d->k_w)))
+        return hev_error_set(err, HEV_ERR_VALUE, NULL, 0, 0, "slip_rate_limit_rad_s2",
+                             "must be > 0");
+    if (!(d->w_coast >= 0.0 && isfinite(d->w_coast)))
+        return hev_error_set(err, HEV_ERR_VALUE, NULL, 0, 0, "coasting_speed_rpm",
+                             "must be >= 0");
+    if (!(d->j_tc >= 0.0 && isfinite(d->j_tc)))
+        return hev_error_set(err, HEV_ERR_VALUE, NULL, 0, 0, "inertia_kgm2", "must be >= 0");
+    if (!(d->eta_locked > 0.0 && d->eta_locked <= 1.0))
+        return hev_error_set(err, HEV_ERR_VALUE, NULL, 0, 0, "locked_efficiency",
+                             "must be in (0, 1]");
+    return HEV_OK;
+}
+
+hev_status hev_tc_def_read(hev_cfg *c, hev_node *map, hev_tc_def *d)
+{
+    static const char *const keys[] = {"kind", "name", "source", "note", "torque_ratio",
+                                       "k_factor", "efficiency", "slip_rate_limit_rad_s2",
+                                       "coasting_speed_rpm", "inertia_kgm2",
+                                       "locked_efficiency", NULL};
+    hev_status s;
+    if ((s = hev_cfg_check_keys(c, map, keys)) ||
+        (s = hev_cfg_table1d(c, map, "torque_ratio", "speed_ratio", 1.0, "ratio", 1.0, true,
+                             &d->torque_ratio)) ||
+        (s = hev_cfg_table1d(c, map, "k_factor", "speed_ratio", 1.0, "rpm_per_sqrt_nm",
+                             HEV_RPM_TO_RADS, true, &d->k_factor)) ||
+        (s = hev_cfg_table1d(c, map, "efficiency", "speed_ratio", 1.0, "factor", 1.0, false,
+                             &d->eta)) ||
+        (s = hev_cfg_num(c, map, "slip_rate_limit_rad_s2", 1.0, 1e-6, 1e6, false, &d->k_w)) ||
+        (s = hev_cfg_num(c, map, "coasting_speed_rpm", HEV_RPM_TO_RADS, 0.0, 1e5, false,
+                         &d->w_coast)) ||
+        (s = hev_cfg_num(c, map, "inertia_kgm2", 1.0, 0.0, 1e3, false, &d->j_tc)) ||
+        (s = hev_cfg_num(c, map, "locked_efficiency", 1.0, 0.01, 1.0, false, &d->eta_locked)))
+        return s;
+    hev_error e;
+    hev_error_clear(&e);
+    if (hev_tc_def_validate(d, &e) != HEV_OK)
+        return hev_tx_validate_error(c, map, &e);
+    return HEV_OK;
+}
+
+static hev_status read_any(hev_cfg *c, hev_node *map, void *def)
+{
+    return hev_tc_def_read(c, map, def);
+}
+
+hev_status hev_tc_check(hev_cfg *c, hev_node *root)
+{
+    hev_status s = hev_cfg_expect_kind(c, root, "torque_converter");
+    if (s != HEV_OK)
+        return s;
+    hev_tc_def d = hev_tc_def_default();
+    return hev_tc_def_read(c, root, &d);
+}
+
+hev_status hev_tc_def_load(const char *path, hev_tc_def *def, hev_error *err)
+{
+    hev_tc_def tmp;
+    return hev_tx_load(path, "torque_converter", read_any, def, &tmp, sizeof tmp, err);
+}
+
+/* ---- curves ---------------------------------------------------------------- */
+
+double hev_tc_torque_ratio(const hev_tc_def *d, double s_r)
+{
+    return hev_table1d_eval(&d->torque_ratio, s_r);
+}
+
+double hev_tc_k_factor(const hev_tc_def *d, double s_r)
+{
+    return hev_table1d_eval(&d->k_factor, s_r);
+}
+
+double hev_tc_pump_torque(const hev_tc_def *d, double w_pump, double s_r)
+{
+    double q = w_pump / hev_tc_k_factor(d, s_r);
+    return q * q;
+}
+
+hev_status hev_tc_speed_ratio_from_c(const hev_tc_def *d, double c_factor, double *s_r)
+{
+    if (!isfinite(c_factor))
+        return HEV_ERR_ARG;
+    return hev_table1d_inverse(&d->k_factor, c_factor, s_r);
+}
+
+/* Eq. 3.72, coasting branch: the speed ratio at which the capacity curve
+** absorbs tau_in at pump speed w_in. */
+static double coast_speed_ratio(const hev_tc_def *d, double tau_in, double w_in)
+{
+    const hev_table1d *k = &d->k_factor;
+    if (w_in <= 1e-9)
+        return 0.0;
+    if (tau_in <= 0.0)
+        return k->x[k->n - 1];
+    double sr = 0.0;
+    if (hev_tc_speed_ratio_from_c(d, w_in / sqrt(tau_in), &sr) != HEV_OK)
+        return 0.0;
+    return sr;
+}
+
+void hev_tc_state_init(hev_tc_state *st, double w_out)
+{
+    st->w_out = w_out;
+}
+
+hev_status hev_tc_step(const hev_tc_def *d, hev_tc_state *st, const hev_tc_input *in,
+                       double dt, hev_tc_output *out)
+{
+    memset(out, 0, sizeof *out);
+    if (!(dt > 0.0) || !isfinite(in->w_in) || !isfinite(in->tau_in) || !isfinite(in->j_in) ||
+        !isfinite(st->w_out))
+        return HEV_ERR_ARG;
+    const double w_in = in->w_in, tau_in = in->tau_in;
+    double s_r, tau_r, eta;
+    if (in->lockup && !in->shifting) {
+        out->mode = HEV_TC_LOCKED;
+        s_r = 1.0; /* Eq. 3.72, locked */
+        tau_r = 1.0;
+        eta = tau_in * w_in >= 0.0 ? d->eta_locked : 1.0 / d->eta_locked;
+        out->tau_pump = tau_in;
+    } else {
+        if (w_in >= d->w_coast && w_in > 1e-9) {
+            out->mode = in->shifting ? HEV_TC_SHIFTING : HEV_TC_CONVERTING;
+            /* Eq. 3.72: the turbine closes the slip no faster than k_w */
+            double w_t = fmin(w_in, st->w_out + d->k_w * dt);
+            s_r = hev_clamp(w_t / w_in, 0.0, 1.0);
+        } else {
+            out->mode = HEV_TC_COASTING;
+            s_r = coast_speed_ratio(d, tau_in, w_in);
+        }
+        if (tau_in < 0.0) {
+            /* reverse power flow: the stator freewheels, no multiplication;
+               treated as a coupling at s_r = 1 (docs/transmission.md) */
+            s_r = w_in > 1e-9 ? 1.0 : 0.0;
+            tau_r = 1.0;
+            eta = 1.0;
+        } else {
+            tau_r = hev_tc_torque_ratio(d, s_r);       /* Eq. 3.73 */
+            eta = hev_table1d_eval(&d->eta, s_r);      /* calibratable factor */
+        }
+        out->tau_pump = hev_tc_pump_torque(d, w_in, s_r);
+    }
+    out->s_r = s_r;
+    out->tau_r = tau_r;
+    out->tau_out = tau_in * tau_r * eta;             /* Eq. 3.69 */
+    out->w_out = w_in * s_r;                         /* Eq. 3.70 */
+    out->j_out = in->j_in * tau_r * tau_r + d->j_tc; /* Eq. 3.71 */
+    out->eta = s_r * tau_r * (out->mode == HEV_TC_LOCKED ? d->eta_locked : eta);
+    out->p_loss = w_in * tau_in - out->w_out * out->tau_out;
+    st->w_out = out->w_out;
+    return HEV_OK;
+}
+
+struct pump_ctx {
+    const hev_tc_def *d;
+    double w_t, tau;
+};
+
+static double pump_residual(double w_p, void *ctx)
+{
+    const struct pump_ctx *p = ctx;
+    double s = w_p > 0.0 ? p->w_t / w_p : 0.0;
+    return hev_tc_pump_torque(p->d, w_p, s) - p->tau;
+}
+
+hev_status hev_tc_solve_pump_speed(const hev_tc_def *d, double w_turbine, double tau_pump,
+                                   double *w_pump, double *s_r)
+{
+    if (!isfinite(w_turbine) || !isfinite(tau_pump) || w_turbine < 0.0 || !(tau_pump > 0.0))
+        return HEV_ERR_ARG;
+    struct pump_ctx p = {d, w_turbine, tau_pump};
+    double lo = w_turbine;
+    if (pump_residual(lo, &p) >= 0.0) { /* capacity at coupling already enough */
+        *w_pump = lo;
+        *s_r = lo > 0.0 ? 1.0 : 0.0;
+        return HEV_OK;
+    }
+    double hi = lo + 10.0;
+    int guard = 0;
+    while (pump_residual(hi, &p) < 0.0) {
+        hi = 2.0 * hi + 10.0;
+        if (++guard > 60)
+            return HEV_ERR_NUMERIC;
+    }
+    double w = 0.0;
+    hev_status s = hev_root_brent(pump_residual, &p, lo, hi, 1e-10 * (1.0 + hi), 200, &w);
+    if (s != HEV_OK)
+        return s;
+    *w_pump = w;
+    *s_r = w > 0.0 ? w_turbine / w : 0.0;
+    return HEV_OK;
+}
