@@ -60,4 +60,10 @@ hev_status hev_shift_check(hev_cfg *c, hev_node *root);
 hev_status hev_ecvt_def_read(hev_cfg *c, hev_node *map, struct hev_ecvt_def *def);
 hev_status hev_ecvt_check(hev_cfg *c, hev_node *root);
 
+
+/* engine (engine_file.c): reader of an engine mapping and the `kind: engine` checker. */
+struct hev_engine_def;
+hev_status hev_engine_def_read(hev_cfg *c, hev_node *map, struct hev_engine_def *def);
+hev_status hev_engine_check(hev_cfg *c, hev_node *root);
+
 #endif /* HEVSIM_LOADERS_H */

@@ -4,6 +4,8 @@
 #include "examples.h"
 
 static const example_entry examples[] = {
+    {"3.1", ex_engine_cranking, "engine cranking: fire time and speed after 1 s (Eq. 3.1)"},
+    {"3.2", ex_engine_idle, "engine idle governor: settling and steady error (Eq. 3.21)"},
     {NULL, NULL, NULL},
 };
 
