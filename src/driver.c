@@ -7,10 +7,10 @@ hev_driver_def hev_driver_def_for_vehicle(double m_eff, double f_drive_max,
                                           double f_brake_max, double dt)
 {
     hev_driver_def d;
-    double tau = 3.0 * dt > 0.6 ? 3.0 * dt : 0.6;
+    double tau = 1.5 * dt > 0.6 ? 1.5 * dt : 0.6;
     d.kp = m_eff / (f_drive_max * tau);
     d.ki = d.kp / 5.0;
-    d.kff = m_eff / f_drive_max;
+    d.kff = m_eff / f_drive_max; /* inertia force of the trace's acceleration */
     d.brake_scale = f_drive_max / f_brake_max;
     d.antiwindup = HEV_AW_CLAMP;
     d.t_track = 1.0;
@@ -56,7 +56,7 @@ void hev_driver_reset(hev_driver_state *s)
 void hev_driver_step(const hev_driver_def *d, hev_driver_state *s,
                      const hev_driver_in *in, double dt, hev_driver_out *out)
 {
-    double e = in->v_ref_next - in->v;
+    double e = in->v_ref - in->v;
     out->error = e;
     if (in->v_ref <= 0.0 && in->v_ref_next <= 0.0 && in->v < d->stop_speed) {
         /* Standstill: hold the brake, forget the integral. */

@@ -2,9 +2,11 @@
 ** driver.h - a driver model for forward-looking simulation (MODELS.md s. 7).
 **
 ** The driver is a PI controller on speed error with feed-forward, looking
-** one step ahead on the trace: at step k (time t) it aims at the trace speed
-** at t + dt, the speed the vehicle should have at the end of the step.
-**   e     = v_ref_next - v                              (m/s)
+** one step ahead on the trace: at step k (time t) the feed-forward asks for
+** the acceleration that takes the trace from v_ref(t) to v_ref(t + dt), and
+** the PI corrects the tracking error at t (an integral of the look-ahead
+** error would integrate the trace's own increments and wind up on ramps).
+**   e     = v_ref - v                                   (m/s)
 **   a_ref = (v_ref_next - v_ref) / dt                   (m/s^2)
 **   u     = u_ff + kff*a_ref + kp*e + ki*I               (-)
 **   I    <- I + e*dt, with anti-windup (below)
@@ -47,13 +49,14 @@ typedef struct hev_driver_def {
 
 /*
 ** Gains for a vehicle (documented tuning rule, docs/vehicle-body.md):
-**   tau = max(0.6 s, 3*dt)        closed-loop time constant of the P part
-**   kp  = m_eff / (f_drive_max*tau),  ki = kp / 5 s,  kff = m_eff / f_drive_max,
+**   tau = max(0.6 s, 1.5*dt)      closed-loop time constant of the P part
+**   kp  = m_eff / (f_drive_max*tau),  ki = kp / 5 s,
+**   kff = m_eff / f_drive_max  (the inertia force of a_ref, as a command),
 **   brake_scale = f_drive_max / f_brake_max,  CLAMP, t_track = 1 s,
 **   stop_speed 0.1 m/s, stop_brake 0.3.
 ** m_eff kg, forces N (> 0): the full-accelerator and full-brake forces at the
 ** wheels; dt the step, s. The loop gain per step kp*f_drive_max*dt/m_eff =
-** dt/tau <= 1/3, so the discrete loop does not oscillate at any dt.
+** dt/tau <= 2/3 < 1, so the discrete loop does not oscillate at any dt.
 */
 hev_driver_def hev_driver_def_for_vehicle(double m_eff, double f_drive_max,
                                           double f_brake_max, double dt);
@@ -78,7 +81,7 @@ typedef struct hev_driver_out {
     double brake;       /* brake command, - [0, 1] */
     double u;           /* saturated command, - [-1/brake_scale, 1] */
     double u_unsat;     /* command before saturation, - */
-    double error;       /* speed error used, m/s */
+    double error;       /* tracking error v_ref - v, m/s */
 } hev_driver_out;
 
 /* Zeroes the state. */
