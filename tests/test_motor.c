@@ -337,6 +337,32 @@ static void bus_current_trace(void **state)
                      HEV_ERR_ARG);
 }
 
+/* Example 3.4 bounds: with the Fig. 3.16 envelope, the Table 3.2 map and
+** V_bus = 375 V, the largest currents the motor can take over Fig. 3.14's
+** speed range (0-3500 rpm) under Fig. 3.15's demands (-300..+400 N*m) must
+** span about Fig. 3.17's -150..+200 A. Hand estimate: regen at 3500 rpm,
+** P_max*eta/V = 58643*0.9408/375 = -147 A; motoring at the corner, P_max/eta/V
+** with eta ~0.92 (just beyond the map's 205 N*m) = 170 A. Tolerance: the
+** figure's axis, read to about 10 %. */
+static void example_34_current_bounds(void **state)
+{
+    (void)state;
+    hev_motor_def d = hev_motor_def_default();
+    double lo = 0.0, hi = 0.0;
+    for (int k = 0; k <= 3500; k += 5) {
+        double w[2] = {k * RPM, k * RPM}, tq[2] = {400.0, -300.0}, cur[2];
+        assert_int_equal(hev_motor_bus_current_trace(&d, 2, w, tq, 375.0, cur, NULL, NULL, NULL),
+                         HEV_OK);
+        hi = fmax(hi, cur[0]);
+        lo = fmin(lo, cur[1]);
+    }
+    /* 3500 rpm: tau_max = P_max/w = 160 N*m (+ <= 1e-3 chord overshoot), in the
+    ** map: eta = 95 - (160-137)/(162-137) = 94.08 % -> -147.125 A. */
+    assert_close(lo, -58643.06 * 0.9408 / 375.0, 0.15);
+    assert_true(lo >= -165.0 && lo <= -135.0);
+    assert_true(hi >= 150.0 && hi <= 220.0);
+}
+
 static void preset_files(void **state)
 {
     (void)state;
@@ -466,6 +492,7 @@ int main(void)
         cmocka_unit_test(energy_balance_and_inertia),
         cmocka_unit_test(spinning_and_friction),
         cmocka_unit_test(bus_current_trace),
+        cmocka_unit_test(example_34_current_bounds),
         cmocka_unit_test(preset_files),
         cmocka_unit_test(bad_files_rejected_with_location),
         cmocka_unit_test(bad_inputs_rejected),
