@@ -169,3 +169,38 @@ hev_status hev_battery_summarize(const hev_battery_def *d, double soc, double te
     }
     return HEV_OK;
 }
+
+/* Deterministic amplitude factor in [1 - spread, 1 + spread] for block b, slot k. */
+static double jitter(int b, int k, double spread)
+{
+    unsigned x = (unsigned)(b * 7919 + k * 104729 + 12345);
+    x ^= x << 13;
+    x ^= x >> 17;
+    x ^= x << 5;
+    return 1.0 + spread * (2.0 * (double)(x % 10001u) / 10000.0 - 1.0);
+}
+
+double hev_battery_example35_current(double t)
+{
+    if (!(t >= 0.0) || t >= HEV_EXAMPLE35_DURATION)
+        return 0.0;
+    const int sec = (int)floor(t);
+    const int b = sec / 50, s = sec % 50; /* block, second inside the block */
+    /* Phase by block: 0-9 (0-500 s) high SOC, peak -200 A; 10-19 discharge
+    ** with -150 A peaks; 20-33 hold near 45-50 %; 34-49 recharge. */
+    double peak, cruise;
+    if (b < 10) { peak = -200.0; cruise = -6.0; }
+    else if (b < 20) { peak = -130.0; cruise = -11.0; }
+    else if (b < 34) { peak = -110.0; cruise = -5.5; }
+    else { peak = -80.0; cruise = 0.0; }
+    const double regen = 100.0;
+    if (s < 2) return b < 10 ? peak : peak * jitter(b, 0, 0.1); /* discharge peak */
+    if (s < 5) return 0.0;
+    if (s == 5) return b < 10 ? 0.85 * regen : regen; /* regeneration peak */
+    if (s < 10) return 0.7 * regen * jitter(b, 1, 0.15); /* regeneration */
+    if (s < 15) return 0.0;
+    if (s < 35) return cruise * jitter(b, 2, 0.3);
+    if (s < 40) return -60.0 * jitter(b, 3, 0.3);
+    if (s < 45) return 40.0 * jitter(b, 4, 0.3);
+    return 0.0;
+}

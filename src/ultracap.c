@@ -13,7 +13,7 @@
 
 /*
 ** Default: Maxwell BCAP3000 P270 K04 cells (3000 F, 2.7 V, ESR 0.29 mOhm,
-** 0.51 kg, 0.475 L, leakage 5.2 mA at 2.7 V -> R_leak = 519 Ohm), 48 in
+** 0.51 kg, leakage 5.2 mA at 2.7 V -> R_leak = 519 Ohm), 48 in
 ** series (129.6 V rated), usable window 1/2 V_rated .. V_rated.
 ** Source and assumptions: data/ultracaps/maxwell_bcap3000.yaml.
 */
@@ -32,9 +32,9 @@ hev_ultracap_def hev_ultracap_def_default(void)
     d.n_parallel = 1;
     d.cell_mass = 0.51;
     d.extra_mass = 0.0;
-    d.cell_volume = 0.475e-3;
-    d.specific_heat = 1000.0;
-    d.h_cool = 20.0;
+    d.cell_volume = 0.0;        /* not given in the datasheet excerpt used */
+    d.specific_heat = 1176.47;  /* 600 J/K thermal capacitance / 0.51 kg */
+    d.h_cool = 48.0 / 3.2;      /* 3.2 K/W case-to-ambient per cell */
     d.t_coolant = 25.0 + HEV_CELSIUS_K;
     return d;
 }

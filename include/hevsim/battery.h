@@ -201,4 +201,17 @@ hev_status hev_battery_summarize(const hev_battery_def *def, double soc, double 
                                  double pulse_s, double c_rate, double soc_lo, double soc_hi,
                                  double dt, hev_battery_summary *s);
 
+/*
+** Example 3.5 current profile (A, > 0 charges) at time t (s), a documented
+** stand-in for the seed's Fig. 3.22, which prints no numbers: 50 blocks of
+** 50 s (2500 s) of 1-s constant-current segments - a discharge peak, a
+** regeneration pulse, a cruise segment and smaller pulses - with amplitudes
+** varied by a fixed pseudo-random sequence; the peak discharge is -200 A in
+** the first 500 s and smaller later; the charge peak is +100 A. The cruise
+** current sets the SOC trend (down, hold, up). See docs/battery.md.
+*/
+double hev_battery_example35_current(double t);
+#define HEV_EXAMPLE35_DURATION 2500.0 /* s */
+#define HEV_EXAMPLE35_SOC0 0.76       /* initial SOC */
+
 #endif /* HEVSIM_BATTERY_H */

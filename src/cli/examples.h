@@ -19,5 +19,6 @@ typedef struct example_entry {
 /* One per example (ex_*.c); registered in cmd_example.c. */
 int ex_engine_cranking(const cli_opts *o); /* 3.1 (ex_engine.c) */
 int ex_engine_idle(const cli_opts *o);     /* 3.2 (ex_engine.c) */
+int ex_battery_profile(const cli_opts *o);  /* 3.5 (ex_battery.c) */
 
 #endif /* HEVSIM_EXAMPLES_H */
