@@ -11,6 +11,7 @@ const hev_kind hev_kinds[] = {
     {"motor", hev_motor_check},
     {"battery", hev_battery_check},
     {"ultracap", hev_ultracap_check},
+    {"chemistry", hev_chemistry_check_file},
     {"engine", hev_engine_check},
     {"planetary", hev_planetary_check},
     {"torque_converter", hev_tc_check},

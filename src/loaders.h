@@ -60,6 +60,10 @@ hev_status hev_shift_check(hev_cfg *c, hev_node *root);
 hev_status hev_ecvt_def_read(hev_cfg *c, hev_node *map, struct hev_ecvt_def *def);
 hev_status hev_ecvt_check(hev_cfg *c, hev_node *root);
 
+/* chemistry (chemistry.c): reader of a `kind: chemistry` root and its checker. */
+struct hev_chemistry;
+hev_status hev_chemistry_read(hev_cfg *c, hev_node *root, struct hev_chemistry *chem);
+hev_status hev_chemistry_check_file(hev_cfg *c, hev_node *root);
 
 /* engine (engine_file.c): reader of an engine mapping and the `kind: engine` checker. */
 struct hev_engine_def;

@@ -29,4 +29,7 @@
 #include "hevsim/brakes.h"
 #include "hevsim/driver.h"
 
+#include "hevsim/chemistry.h"
+#include "hevsim/hppc.h"
+
 #endif /* HEVSIM_HEVSIM_H */

@@ -1,0 +1,404 @@
+/* chemistry.c - chemistry presets (Tables 2.1-2.5, Fig. 2.13) and pack sizing. */
+#include "hevsim/chemistry.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "hevsim/io.h"
+#include "hevsim/units.h"
+#include "loaders.h"
+
+const char *const hev_chemistry_names[] = {"lead_acid", "nimh", "lco", "nmc", "nca",
+                                           "lmo", "lmn", "lfp", NULL};
+
+double hev_range_pick_value(hev_range r, hev_range_pick pick)
+{
+    switch (pick) {
+    case HEV_RANGE_MAX:
+        return r.max;
+    case HEV_RANGE_MID:
+        return 0.5 * (r.min + r.max);
+    case HEV_RANGE_MIN:
+    default:
+        return r.min;
+    }
+}
+
+/* ---- reading ------------------------------------------------------------- */
+
+/* A range: {min: a, max: b} or a single number (min = max). Values * scale. */
+static hev_status read_range(hev_cfg *c, hev_node *map, const char *key, double scale,
+                             bool required, hev_range *r, bool *present)
+{
+    hev_node *n = hev_cfg_get(c, map, key);
+    if (present)
+        *present = n != NULL;
+    if (!n) {
+        if (!required)
+            return HEV_OK;
+        return hev_cfg_num(c, map, key, 1.0, 0, 0, true, &r->min); /* reports missing */
+    }
+    if (hev_cfg_is_scalar(n)) {
+        double v;
+        hev_status s = hev_cfg_node_num(c, n, &v);
+        if (s != HEV_OK)
+            return s;
+        if (v < 0)
+            return hev_cfg_error_at(c, n, HEV_ERR_VALUE, "must be >= 0");
+        r->min = r->max = v * scale;
+        return HEV_OK;
+    }
+    if (!hev_cfg_is_map(n))
+        return hev_cfg_error_at(c, n, HEV_ERR_PARSE, "expected a number or {min: .., max: ..}");
+    const char *keys[] = {"min", "max", NULL};
+    hev_status s = hev_cfg_check_keys(c, n, keys);
+    double lo = 0, hi = 0;
+    if (s == HEV_OK)
+        s = hev_cfg_num(c, n, "min", 1.0, 0.0, 1e12, true, &lo);
+    if (s == HEV_OK)
+        s = hev_cfg_num(c, n, "max", 1.0, 0.0, 1e12, true, &hi);
+    if (s != HEV_OK)
+        return s;
+    if (hi < lo)
+        return hev_cfg_error_at(c, hev_cfg_get(c, n, "max"), HEV_ERR_VALUE,
+                                "max (%g) is below min (%g)", hi, lo);
+    r->min = lo * scale;
+    r->max = hi * scale;
+    return HEV_OK;
+}
+
+static hev_status read_cell(hev_cfg *c, hev_node *m, hev_cell_ranges *cr)
+{
+    const char *keys[] = {"specific_energy_wh_kg", "energy_density_wh_l", "specific_power_w_kg",
+                          "power_density_w_l", "round_trip_pct", "self_discharge_pct_month",
+                          "cycle_life", "pe_ratio_per_h", "nominal_voltage_v", "note",
+                          "source", NULL};
+    hev_status s = hev_cfg_check_keys(c, m, keys);
+    memset(cr, 0, sizeof *cr);
+    if (s == HEV_OK)
+        s = read_range(c, m, "specific_energy_wh_kg", 1.0, true, &cr->specific_energy, NULL);
+    if (s == HEV_OK)
+        s = read_range(c, m, "energy_density_wh_l", 1.0, true, &cr->energy_density, NULL);
+    if (s == HEV_OK)
+        s = read_range(c, m, "specific_power_w_kg", 1.0, true, &cr->specific_power, NULL);
+    if (s == HEV_OK)
+        s = read_range(c, m, "power_density_w_l", 1.0, false, &cr->power_density,
+                       &cr->has_power_density);
+    if (s == HEV_OK)
+        s = read_range(c, m, "round_trip_pct", 0.01, true, &cr->round_trip_eff, NULL);
+    if (s == HEV_OK)
+        s = read_range(c, m, "self_discharge_pct_month", 0.01, true, &cr->self_discharge,
+                       NULL);
+    if (s == HEV_OK)
+        s = read_range(c, m, "cycle_life", 1.0, true, &cr->cycle_life, NULL);
+    if (s == HEV_OK)
+        s = read_range(c, m, "pe_ratio_per_h", 1.0, false, &cr->pe_ratio, &cr->has_pe_ratio);
+    if (s == HEV_OK)
+        s = read_range(c, m, "nominal_voltage_v", 1.0, true, &cr->nominal_voltage, NULL);
+    if (s == HEV_OK && cr->round_trip_eff.max > 1.0)
+        s = hev_cfg_error_at(c, hev_cfg_get(c, m, "round_trip_pct"), HEV_ERR_VALUE,
+                             "round-trip efficiency above 100 %%");
+    const char *pos[] = {"specific_energy_wh_kg", "specific_power_w_kg", "nominal_voltage_v",
+                         NULL};
+    const hev_range *pr[] = {&cr->specific_energy, &cr->specific_power, &cr->nominal_voltage};
+    for (int i = 0; s == HEV_OK && pos[i]; ++i)
+        if (!(pr[i]->min > 0))
+            s = hev_cfg_error_at(c, hev_cfg_get(c, m, pos[i]), HEV_ERR_VALUE, "must be > 0");
+    return s;
+}
+
+hev_status hev_chemistry_read(hev_cfg *c, hev_node *root, hev_chemistry *ch)
+{
+    memset(ch, 0, sizeof *ch);
+    const char *keys[] = {"kind", "name", "description", "source", "cell", "cell_ev",
+                          "cathode", "limits", "ocv", NULL};
+    hev_status s = hev_cfg_check_keys(c, root, keys);
+    if (s == HEV_OK)
+        s = hev_cfg_str(c, root, "name", ch->name, sizeof ch->name, true);
+    if (s == HEV_OK)
+        s = hev_cfg_str(c, root, "description", ch->description, sizeof ch->description,
+                        false);
+    if (s != HEV_OK)
+        return s;
+    hev_node *srcn = hev_cfg_get(c, root, "source");
+    if (!srcn || !hev_cfg_is_scalar(srcn))
+        return hev_cfg_error_at(c, srcn ? srcn : root, HEV_ERR_KEY,
+                                "a text 'source:' saying where the numbers come from is required");
+    hev_node *m = hev_cfg_map(c, root, "cell", true);
+    if (!m)
+        return c->err->status;
+    if ((s = read_cell(c, m, &ch->cell)) != HEV_OK)
+        return s;
+    m = hev_cfg_map(c, root, "cell_ev", false);
+    if (c->err->status)
+        return c->err->status;
+    ch->has_ev = m != NULL;
+    if (m) {
+        if ((s = read_cell(c, m, &ch->cell_ev)) != HEV_OK)
+            return s;
+    } else {
+        ch->cell_ev = ch->cell;
+    }
+    m = hev_cfg_map(c, root, "cathode", false);
+    if (c->err->status)
+        return c->err->status;
+    ch->has_cathode = m != NULL;
+    if (m) {
+        const char *ck[] = {"compound", "structure", "potential_v", "specific_capacity_mah_g",
+                            "specific_energy_wh_kg", NULL};
+        hev_cathode *ca = &ch->cathode;
+        if ((s = hev_cfg_check_keys(c, m, ck)) ||
+            (s = hev_cfg_str(c, m, "compound", ca->compound, sizeof ca->compound, true)) ||
+            (s = hev_cfg_str(c, m, "structure", ca->structure, sizeof ca->structure, true)) ||
+            (s = hev_cfg_num(c, m, "potential_v", 1.0, 0.5, 6.0, true, &ca->potential)) ||
+            (s = read_range(c, m, "specific_capacity_mah_g", 1.0, true,
+                            &ca->specific_capacity, NULL)) ||
+            (s = read_range(c, m, "specific_energy_wh_kg", 1.0, true, &ca->specific_energy,
+                            NULL)))
+            return s;
+    }
+    m = hev_cfg_map(c, root, "limits", true);
+    if (!m)
+        return c->err->status;
+    const char *lk[] = {"v_min_v", "v_max_v", "source", NULL};
+    if ((s = hev_cfg_check_keys(c, m, lk)) ||
+        (s = hev_cfg_num(c, m, "v_min_v", 1.0, 0.1, 10.0, true, &ch->v_min)) ||
+        (s = hev_cfg_num(c, m, "v_max_v", 1.0, 0.1, 10.0, true, &ch->v_max)))
+        return s;
+    if (!(ch->v_max > ch->v_min))
+        return hev_cfg_error_at(c, hev_cfg_get(c, m, "v_max_v"), HEV_ERR_VALUE,
+                                "v_max_v must exceed v_min_v");
+    if ((s = hev_cfg_table1d(c, root, "ocv", "soc_pct", 0.01, "voltage_v", 1.0, true,
+                             &ch->ocv)) != HEV_OK)
+        return s;
+    hev_node *ocv = hev_cfg_map(c, root, "ocv", true);
+    if (!hev_cfg_get(c, ocv, "source"))
+        return hev_cfg_error_at(c, ocv, HEV_ERR_KEY,
+                                "ocv needs a source: note (e.g. 'representative, read off "
+                                "Fig. 2.13')");
+    hev_node *ys = hev_cfg_get(c, ocv, "voltage_v");
+    hev_node *xs = hev_cfg_get(c, ocv, "soc_pct");
+    if (ch->ocv.x[0] > 1e-12 || ch->ocv.x[ch->ocv.n - 1] < 1.0 - 1e-12)
+        return hev_cfg_error_at(c, xs, HEV_ERR_TABLE, "soc_pct must run from 0 to 100");
+    for (int i = 0; i < ch->ocv.n; ++i) {
+        if (i > 0 && ch->ocv.y[i] < ch->ocv.y[i - 1])
+            return hev_cfg_error_at(c, hev_cfg_seq_at(ys, i), HEV_ERR_TABLE,
+                                    "OCV must not decrease with SOC (%g after %g)",
+                                    ch->ocv.y[i], ch->ocv.y[i - 1]);
+        if (ch->ocv.y[i] < ch->v_min || ch->ocv.y[i] > ch->v_max)
+            return hev_cfg_error_at(c, hev_cfg_seq_at(ys, i), HEV_ERR_VALUE,
+                                    "OCV %g V outside the limits [%g, %g] V", ch->ocv.y[i],
+                                    ch->v_min, ch->v_max);
+    }
+    return HEV_OK;
+}
+
+hev_status hev_chemistry_check_file(hev_cfg *c, hev_node *root)
+{
+    hev_chemistry ch;
+    return hev_chemistry_read(c, root, &ch);
+}
+
+hev_status hev_chemistry_load(const char *name_or_path, hev_chemistry *chem, hev_error *err)
+{
+    hev_error_clear(err);
+    char path[1024];
+    char rel[256];
+    bool preset = false;
+    for (int i = 0; hev_chemistry_names[i]; ++i)
+        if (!strcmp(name_or_path, hev_chemistry_names[i]))
+            preset = true;
+    if (preset) {
+        snprintf(rel, sizeof rel, "chemistries/%s.yaml", name_or_path);
+        if (hev_find_data(rel, path, sizeof path) != HEV_OK)
+            return hev_error_set(err, HEV_ERR_NOT_FOUND, rel, 0, 0, NULL,
+                                 "chemistry preset file not found under data/");
+    } else {
+        snprintf(path, sizeof path, "%s", name_or_path);
+    }
+    hev_cfg c;
+    hev_status s = hev_cfg_open(&c, path, err);
+    if (s != HEV_OK) {
+        if (!preset && s == HEV_ERR_IO) {
+            char list[256] = "";
+            size_t n = 0;
+            for (int i = 0; hev_chemistry_names[i] && n < sizeof list; ++i) {
+                int w = snprintf(list + n, sizeof list - n, "%s%s", i ? ", " : "",
+                                 hev_chemistry_names[i]);
+                if (w > 0)
+                    n += (size_t)w;
+            }
+            return hev_error_set(err, HEV_ERR_NOT_FOUND, name_or_path, 0, 0, NULL,
+                                 "neither a chemistry file nor a preset (%s)", list);
+        }
+        return s;
+    }
+    hev_node *root = hev_cfg_root(&c);
+    if (!root)
+        s = err->status;
+    if (s == HEV_OK)
+        s = hev_cfg_expect_kind(&c, root, "chemistry");
+    if (s == HEV_OK)
+        s = hev_chemistry_read(&c, root, chem);
+    hev_cfg_close(&c);
+    if (s == HEV_OK)
+        s = hev_chemistry_validate(chem, err);
+    return s;
+}
+
+hev_status hev_chemistry_validate(const hev_chemistry *ch, hev_error *err)
+{
+    const hev_cell_ranges *cr[2] = {&ch->cell, &ch->cell_ev};
+    for (int k = 0; k < 2; ++k) {
+        const hev_range *r[] = {&cr[k]->specific_energy, &cr[k]->energy_density,
+                                &cr[k]->specific_power, &cr[k]->round_trip_eff,
+                                &cr[k]->self_discharge, &cr[k]->cycle_life,
+                                &cr[k]->nominal_voltage};
+        for (size_t i = 0; i < sizeof r / sizeof r[0]; ++i)
+            if (!(r[i]->min >= 0 && r[i]->max >= r[i]->min && isfinite(r[i]->max)))
+                return hev_error_set(err, HEV_ERR_VALUE, NULL, 0, 0, k ? "cell_ev" : "cell",
+                                     "range %zu invalid", i);
+        if (!(cr[k]->specific_energy.min > 0 && cr[k]->specific_power.min > 0 &&
+              cr[k]->nominal_voltage.min > 0))
+            return hev_error_set(err, HEV_ERR_VALUE, NULL, 0, 0, k ? "cell_ev" : "cell",
+                                 "specific energy, specific power and voltage must be > 0");
+    }
+    if (!(ch->v_max > ch->v_min && ch->v_min > 0))
+        return hev_error_set(err, HEV_ERR_VALUE, NULL, 0, 0, "limits", "need 0 < v_min < v_max");
+    hev_status s = hev_table1d_validate(&ch->ocv, "ocv", err);
+    if (s != HEV_OK)
+        return s;
+    for (int i = 0; i < ch->ocv.n; ++i)
+        if ((i > 0 && ch->ocv.y[i] < ch->ocv.y[i - 1]) || ch->ocv.y[i] < ch->v_min ||
+            ch->ocv.y[i] > ch->v_max)
+            return hev_error_set(err, HEV_ERR_VALUE, NULL, 0, 0, "ocv.voltage_v",
+                                 "OCV must be non-decreasing and within the limits");
+    return HEV_OK;
+}
+
+/* ---- sizing -------------------------------------------------------------- */
+
+/*
+** Split of the 10-s discharge resistance into ohmic and RC parts, taken from
+** Table 3.3 at 50 % SOC (discharge): R_ohm = 0.0868, R_dyn = 0.2436 Ohm,
+** C_dyn = 114.7 F, so tau = 27.94 s and
+**   R_10s = R_ohm + R_dyn*(1 - exp(-10/tau)).
+** Documented choice (docs/chemistry.md): every chemistry gets this shape.
+*/
+#define T33_R_OHM 0.0868
+#define T33_R_DYN 0.2436
+#define T33_C_DYN 114.7
+#define PULSE_S 10.0
+
+static hev_status table_const(hev_table2d *t, double v, double temp)
+{
+    double x[2] = {0.0, 1.0}, y[1] = {temp}, z[2] = {v, v};
+    return hev_table2d_init(t, 2, x, 1, y, z, NULL, HEV_OOR_CLAMP, HEV_OOR_CLAMP, NULL, NULL);
+}
+
+hev_status hev_chemistry_size_pack(const hev_chemistry *ch, const hev_sizing_req *req,
+                                   hev_sizing *out, hev_battery_def *def, hev_error *err)
+{
+    memset(out, 0, sizeof *out);
+    if (!(req->energy > 0 && isfinite(req->energy)))
+        return hev_error_set(err, HEV_ERR_VALUE, NULL, 0, 0, "energy", "must be > 0");
+    if (!(req->power > 0 && isfinite(req->power)))
+        return hev_error_set(err, HEV_ERR_VALUE, NULL, 0, 0, "power", "must be > 0");
+    if (!(req->bus_voltage > 0 && isfinite(req->bus_voltage)))
+        return hev_error_set(err, HEV_ERR_VALUE, NULL, 0, 0, "bus_voltage", "must be > 0");
+    const hev_cell_ranges *cr = req->ev_column ? &ch->cell_ev : &ch->cell;
+    const double v_nom = hev_range_pick_value(cr->nominal_voltage, req->pick);
+    const double e_spec = hev_range_pick_value(cr->specific_energy, req->pick); /* Wh/kg */
+    const double p_spec = hev_range_pick_value(cr->specific_power, req->pick);  /* W/kg */
+    const double e_wh = req->energy / HEV_WH_J;
+    out->v_nominal_cell = v_nom;
+    out->specific_energy = e_spec;
+    out->specific_power = p_spec;
+    out->n_series = (int)ceil(req->bus_voltage / v_nom - 1e-9);
+    if (out->n_series < 1)
+        out->n_series = 1;
+    out->mass_for_energy = e_wh / e_spec;
+    out->mass_for_power = req->power / p_spec;
+    out->binding = out->mass_for_power > out->mass_for_energy ? HEV_SIZING_POWER
+                                                              : HEV_SIZING_ENERGY;
+    const double m_need = fmax(out->mass_for_energy, out->mass_for_power);
+    /* Capacity the string must have so that mass = energy / specific energy. */
+    const double e_need_wh = m_need * e_spec;
+    const double ah_need = e_need_wh / (out->n_series * v_nom);
+    if (req->cell_capacity_ah > 0) {
+        out->cell_capacity_ah = req->cell_capacity_ah;
+        out->n_parallel = (int)ceil(ah_need / req->cell_capacity_ah - 1e-9);
+        if (out->n_parallel < 1)
+            out->n_parallel = 1;
+    } else {
+        out->cell_capacity_ah = ah_need;
+        out->n_parallel = 1;
+    }
+    const int n_cells = out->n_series * out->n_parallel;
+    const double cell_wh = out->cell_capacity_ah * v_nom;
+    const double cell_mass = cell_wh / e_spec;
+    out->mass = n_cells * cell_mass;
+    out->energy = n_cells * cell_wh * HEV_WH_J;
+    out->power = out->mass * p_spec;
+    out->pack_voltage = out->n_series * v_nom;
+    /* Resistance from the specific power: the 10-s pulse definition at the
+    ** minimum voltage, P_cell = v_min*(OCV(50 %) - v_min)/R_10s. */
+    const double ocv50 = hev_table1d_eval(&ch->ocv, 0.5);
+    const double p_cell = cell_mass * p_spec;
+    const double r10 = ch->v_min * (ocv50 - ch->v_min) / p_cell;
+    out->r_10s_cell = r10;
+    if (!def)
+        return HEV_OK;
+    const double tau = T33_R_DYN * T33_C_DYN;
+    const double g = 1.0 - exp(-PULSE_S / tau);
+    const double f_ohm = T33_R_OHM / (T33_R_OHM + T33_R_DYN * g);
+    const double r_ohm = f_ohm * r10;
+    const double r_dyn = (1.0 - f_ohm) * r10 / g;
+    const double c_dyn = tau / r_dyn;
+    hev_battery_def d = hev_battery_def_default();
+    snprintf(d.name, sizeof d.name, "%s sized pack", ch->name);
+    const double temp = d.t_coolant;
+    double xs[HEV_TABLE1D_MAX], zs[HEV_TABLE1D_MAX], ys[1] = {temp};
+    for (int i = 0; i < ch->ocv.n; ++i) {
+        xs[i] = ch->ocv.x[i];
+        zs[i] = ch->ocv.y[i];
+    }
+    hev_status s = hev_table2d_init(&d.v_oc_chg, ch->ocv.n, xs, 1, ys, zs, NULL, HEV_OOR_CLAMP,
+                                    HEV_OOR_CLAMP, "ocv", err);
+    if (s == HEV_OK)
+        d.v_oc_dis = d.v_oc_chg;
+    if (s == HEV_OK)
+        s = table_const(&d.r_ohm_chg, r_ohm, temp);
+    if (s == HEV_OK)
+        s = table_const(&d.r_ohm_dis, r_ohm, temp);
+    if (s == HEV_OK)
+        s = table_const(&d.r_dyn_chg, r_dyn, temp);
+    if (s == HEV_OK)
+        s = table_const(&d.r_dyn_dis, r_dyn, temp);
+    if (s == HEV_OK)
+        s = table_const(&d.c_dyn_chg, c_dyn, temp);
+    if (s == HEV_OK)
+        s = table_const(&d.c_dyn_dis, c_dyn, temp);
+    if (s == HEV_OK)
+        s = table_const(&d.eta_chg, 1.0, temp);
+    if (s != HEV_OK)
+        return s;
+    d.capacity_ah = out->cell_capacity_ah;
+    d.n_series = out->n_series;
+    d.n_parallel = out->n_parallel;
+    d.v_cell_min = ch->v_min;
+    d.v_cell_max = ch->v_max;
+    /* Current limits set so that the voltage limits bind first. */
+    d.i_cell_max_dis = (ocv50 - ch->v_min) / r_ohm;
+    d.i_cell_max_chg = (ch->v_max - ocv50) / r_ohm;
+    d.cell_mass = cell_mass;
+    d.extra_mass = 0.0;
+    d.cell_volume = cr->energy_density.min > 0
+                        ? cell_wh / hev_range_pick_value(cr->energy_density, req->pick) * 1e-3
+                        : 0.0;
+    s = hev_battery_def_validate(&d, err);
+    if (s == HEV_OK)
+        *def = d;
+    return s;
+}
