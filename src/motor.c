@@ -605,6 +605,8 @@ hev_status hev_motor_def_read(hev_cfg *c, hev_node *map, hev_motor_def *def)
     static const char *const spin_keys[] = {"static_nm", "viscous_nm_s_per_rad", "coulomb_nm",
                                             "note", "source", NULL};
     hev_status s;
+    if (!(def->eta_floor > 0.0 && def->eta_floor < 1.0))
+        def->eta_floor = DEFAULT_ETA_FLOOR; /* a zeroed def from an inline caller */
     if ((s = hev_cfg_check_keys(c, map, keys)) ||
         (s = hev_cfg_str(c, map, "name", def->name, sizeof def->name, false)) ||
         (s = hev_cfg_num(c, map, "inertia_kgm2", 1.0, 0.0, 1e3, true, &def->inertia)) ||
