@@ -27,6 +27,7 @@ typedef struct cli_command {
 /* Subcommands (each in its own cmd_*.c). */
 int cmd_check(int argc, char **argv);
 int cmd_example(int argc, char **argv);
+int cmd_battery(int argc, char **argv);
 int cmd_cycle(int argc, char **argv);
 
 /* Prints the formatted error to stderr; returns CLI_EXIT_INPUT. */

@@ -10,6 +10,7 @@
 static const cli_command commands[] = {
     {"check", cmd_check, "FILE...", "validate component and vehicle files"},
     {"example", cmd_example, "ID [--json] [--out FILE]", "run a worked example of the seed"},
+    {"battery", cmd_battery, "FILE [peak-power|round-trip|summary] [--soc S] [--temp-c T] [--c-rate C] [--pulse-s P] [--json]", "battery characterization by simulation"},
     {"cycle", cmd_cycle, "NAME|FILE [--json] [--dt S] [--out FILE]", "drive-cycle statistics (and resampled CSV)"},
 };
 static const int n_commands = (int)(sizeof commands / sizeof commands[0]);
