@@ -70,4 +70,21 @@ struct hev_engine_def;
 hev_status hev_engine_def_read(hev_cfg *c, hev_node *map, struct hev_engine_def *def);
 hev_status hev_engine_check(hev_cfg *c, hev_node *root);
 
+/* driveline_io.c: readers of inline body / driveline / brakes / driver mappings
+** (fill defaults first: absent keys keep the def's value). Keys: body {mass_kg,
+** crr, crr_speed_s_per_m, cd, frontal_area_m2, air_density_kg_m3,
+** rotating_mass_factor}; driveline {ratio, eff_drive, eff_coast, wheel_radius_m,
+** wheel_inertia_kgm2, shaft_inertia_kgm2}; brakes {max_torque_nm, blending:
+** series|parallel, regen_share, regen_fade_speed_kmh}; driver {kp, ki, kff,
+** brake_scale, antiwindup: clamp|backcalc|none, t_track_s, stop_speed_mps,
+** stop_brake}; each may also hold source/note strings. */
+struct hev_body_def;
+struct hev_driveline_def;
+struct hev_brake_def;
+struct hev_driver_def;
+hev_status hev_body_def_read(hev_cfg *c, hev_node *map, struct hev_body_def *def);
+hev_status hev_driveline_def_read(hev_cfg *c, hev_node *map, struct hev_driveline_def *def);
+hev_status hev_brake_def_read(hev_cfg *c, hev_node *map, struct hev_brake_def *def);
+hev_status hev_driver_def_read(hev_cfg *c, hev_node *map, struct hev_driver_def *def);
+
 #endif /* HEVSIM_LOADERS_H */

@@ -5,6 +5,8 @@
 #include "hevsim/body.h"
 #include "hevsim/brakes.h"
 #include "hevsim/driveline.h"
+#include "hevsim/driver.h"
+#include "loaders.h"
 
 static const double g0 = 9.80665;
 
@@ -239,6 +241,59 @@ static void test_brake_blending(void **state)
     assert_close(hev_brake_pedal_torque(&d, 2.0), -3000.0, 1e-12);
 }
 
+/* Inline YAML readers: units scaled, absent keys keep defaults, typos and
+** out-of-range values located at file:line:col. */
+static void test_yaml_readers(void **state)
+{
+    (void)state;
+    const char *text = "body:\n  mass_kg: 1450\n  cd: 0.27\n"
+                       "driveline:\n  ratio: 3.9\n  wheel_radius_m: 0.31\n"
+                       "brakes:\n  blending: parallel\n  regen_fade_speed_kmh: 7.2\n"
+                       "driver:\n  antiwindup: backcalc\n  kp: 0.2\n";
+    hev_cfg c;
+    hev_error err;
+    hev_error_clear(&err);
+    assert_int_equal(hev_cfg_open_string(&c, "veh.yaml", text, &err), HEV_OK);
+    hev_node *root = hev_cfg_root(&c);
+    hev_body_def b = hev_body_def_default();
+    hev_driveline_def d = hev_driveline_def_default();
+    hev_brake_def br = hev_brake_def_default();
+    hev_driver_def dr = hev_driver_def_default();
+    assert_int_equal(hev_body_def_read(&c, hev_cfg_map(&c, root, "body", true), &b), HEV_OK);
+    assert_int_equal(hev_driveline_def_read(&c, hev_cfg_map(&c, root, "driveline", true), &d), HEV_OK);
+    assert_int_equal(hev_brake_def_read(&c, hev_cfg_map(&c, root, "brakes", true), &br), HEV_OK);
+    assert_int_equal(hev_driver_def_read(&c, hev_cfg_map(&c, root, "driver", true), &dr), HEV_OK);
+    assert_close(b.mass, 1450.0, 0.0);
+    assert_close(b.cd, 0.27, 0.0);
+    assert_close(b.crr, hev_body_def_default().crr, 0.0);
+    assert_close(d.ratio, 3.9, 0.0);
+    assert_close(d.wheel_radius, 0.31, 0.0);
+    assert_int_equal(br.rule, HEV_BLEND_PARALLEL);
+    assert_close(br.regen_fade_speed, 2.0, 1e-12);
+    assert_int_equal(dr.antiwindup, HEV_AW_BACKCALC);
+    assert_close(dr.kp, 0.2, 0.0);
+    hev_cfg_close(&c);
+
+    const char *bad = "body:\n  mass_kg: 1450\n  cdd: 0.27\n";
+    hev_error_clear(&err);
+    assert_int_equal(hev_cfg_open_string(&c, "bad.yaml", bad, &err), HEV_OK);
+    root = hev_cfg_root(&c);
+    b = hev_body_def_default();
+    assert_true(hev_body_def_read(&c, hev_cfg_map(&c, root, "body", true), &b) != HEV_OK);
+    assert_int_equal(err.line, 3);
+    hev_cfg_close(&c);
+    const char *bad2 = "driveline:\n  eff_drive: 1.5\n";
+    hev_error_clear(&err);
+    assert_int_equal(hev_cfg_open_string(&c, "bad2.yaml", bad2, &err), HEV_OK);
+    root = hev_cfg_root(&c);
+    assert_true(hev_driveline_def_read(&c, hev_cfg_map(&c, root, "driveline", true), &d) != HEV_OK);
+    assert_int_equal(err.line, 2);
+    char msg[1600];
+    hev_error_format(&err, msg, sizeof msg);
+    printf("  %s\n", msg);
+    hev_cfg_close(&c);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -247,6 +302,7 @@ int main(void)
         cmocka_unit_test(test_coastdown_closed_form),
         cmocka_unit_test(test_driveline_mapping),
         cmocka_unit_test(test_brake_blending),
+        cmocka_unit_test(test_yaml_readers),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -1,0 +1,100 @@
+/* driveline_io.c - YAML readers of the body, driveline, brakes and driver
+** mappings (inline in a vehicle file). Keys carry their units; every value is
+** range-checked where it is read, so errors point at file:line:col. */
+#include <math.h>
+
+#include "hevsim/body.h"
+#include "hevsim/brakes.h"
+#include "hevsim/driveline.h"
+#include "hevsim/driver.h"
+#include "hevsim/units.h"
+#include "loaders.h"
+
+/* Runs a def validator; on failure relocates its message at the mapping. */
+static hev_status located(hev_cfg *c, hev_node *map, hev_status s, hev_error *tmp)
+{
+    if (s == HEV_OK)
+        return HEV_OK;
+    return hev_cfg_error_at(c, map, s, "%s: %s", tmp->key, tmp->message);
+}
+
+hev_status hev_body_def_read(hev_cfg *c, hev_node *map, hev_body_def *d)
+{
+    static const char *const keys[] = {"mass_kg", "crr", "crr_speed_s_per_m", "cd",
+                                       "frontal_area_m2", "air_density_kg_m3",
+                                       "rotating_mass_factor", "source", "note", NULL};
+    hev_status s;
+    if ((s = hev_cfg_check_keys(c, map, keys)) ||
+        (s = hev_cfg_num(c, map, "mass_kg", 1.0, 1.0, 1e6, false, &d->mass)) ||
+        (s = hev_cfg_num(c, map, "crr", 1.0, 0.0, 0.999, false, &d->crr)) ||
+        (s = hev_cfg_num(c, map, "crr_speed_s_per_m", 1.0, 0.0, 1.0, false, &d->crr_speed)) ||
+        (s = hev_cfg_num(c, map, "cd", 1.0, 0.0, 10.0, false, &d->cd)) ||
+        (s = hev_cfg_num(c, map, "frontal_area_m2", 1.0, 0.0, 100.0, false, &d->frontal_area)) ||
+        (s = hev_cfg_num(c, map, "air_density_kg_m3", 1.0, 0.01, 10.0, false, &d->air_density)) ||
+        (s = hev_cfg_num(c, map, "rotating_mass_factor", 1.0, 0.0, 10.0, false,
+                         &d->rotating_mass_factor)))
+        return s;
+    hev_error tmp;
+    return located(c, map, hev_body_def_validate(d, &tmp), &tmp);
+}
+
+hev_status hev_driveline_def_read(hev_cfg *c, hev_node *map, hev_driveline_def *d)
+{
+    static const char *const keys[] = {"ratio", "eff_drive", "eff_coast", "wheel_radius_m",
+                                       "wheel_inertia_kgm2", "shaft_inertia_kgm2", "source",
+                                       "note", NULL};
+    hev_status s;
+    if ((s = hev_cfg_check_keys(c, map, keys)) ||
+        (s = hev_cfg_num(c, map, "ratio", 1.0, 1e-3, 1e3, false, &d->ratio)) ||
+        (s = hev_cfg_num(c, map, "eff_drive", 1.0, 1e-3, 1.0, false, &d->eff_drive)) ||
+        (s = hev_cfg_num(c, map, "eff_coast", 1.0, 1e-3, 1.0, false, &d->eff_coast)) ||
+        (s = hev_cfg_num(c, map, "wheel_radius_m", 1.0, 0.01, 10.0, false, &d->wheel_radius)) ||
+        (s = hev_cfg_num(c, map, "wheel_inertia_kgm2", 1.0, 0.0, 1e4, false, &d->wheel_inertia)) ||
+        (s = hev_cfg_num(c, map, "shaft_inertia_kgm2", 1.0, 0.0, 1e4, false, &d->shaft_inertia)))
+        return s;
+    hev_error tmp;
+    return located(c, map, hev_driveline_def_validate(d, &tmp), &tmp);
+}
+
+hev_status hev_brake_def_read(hev_cfg *c, hev_node *map, hev_brake_def *d)
+{
+    static const char *const keys[] = {"max_torque_nm", "blending", "regen_share",
+                                       "regen_fade_speed_kmh", "source", "note", NULL};
+    static const char *const rules[] = {"series", "parallel", NULL};
+    int rule = (int)d->rule;
+    double fade_kmh = d->regen_fade_speed * HEV_MPS_TO_KMH;
+    hev_status s;
+    if ((s = hev_cfg_check_keys(c, map, keys)) ||
+        (s = hev_cfg_num(c, map, "max_torque_nm", 1.0, 1.0, 1e6, false, &d->max_torque)) ||
+        (s = hev_cfg_enum(c, map, "blending", rules, false, &rule)) ||
+        (s = hev_cfg_num(c, map, "regen_share", 1.0, 0.0, 1.0, false, &d->regen_share)) ||
+        (s = hev_cfg_num(c, map, "regen_fade_speed_kmh", 1.0, 0.0, 100.0, false, &fade_kmh)))
+        return s;
+    d->rule = rule == 1 ? HEV_BLEND_PARALLEL : HEV_BLEND_SERIES;
+    d->regen_fade_speed = fade_kmh * HEV_KMH_TO_MPS;
+    hev_error tmp;
+    return located(c, map, hev_brake_def_validate(d, &tmp), &tmp);
+}
+
+hev_status hev_driver_def_read(hev_cfg *c, hev_node *map, hev_driver_def *d)
+{
+    static const char *const keys[] = {"kp", "ki", "kff", "brake_scale", "antiwindup",
+                                       "t_track_s", "stop_speed_mps", "stop_brake", "source",
+                                       "note", NULL};
+    static const char *const aw[] = {"clamp", "backcalc", "none", NULL};
+    int a = (int)d->antiwindup;
+    hev_status s;
+    if ((s = hev_cfg_check_keys(c, map, keys)) ||
+        (s = hev_cfg_num(c, map, "kp", 1.0, 0.0, 1e6, false, &d->kp)) ||
+        (s = hev_cfg_num(c, map, "ki", 1.0, 0.0, 1e6, false, &d->ki)) ||
+        (s = hev_cfg_num(c, map, "kff", 1.0, -1e6, 1e6, false, &d->kff)) ||
+        (s = hev_cfg_num(c, map, "brake_scale", 1.0, 1e-6, 1e6, false, &d->brake_scale)) ||
+        (s = hev_cfg_enum(c, map, "antiwindup", aw, false, &a)) ||
+        (s = hev_cfg_num(c, map, "t_track_s", 1.0, 1e-6, 1e6, false, &d->t_track)) ||
+        (s = hev_cfg_num(c, map, "stop_speed_mps", 1.0, 0.0, 10.0, false, &d->stop_speed)) ||
+        (s = hev_cfg_num(c, map, "stop_brake", 1.0, 0.0, 1.0, false, &d->stop_brake)))
+        return s;
+    d->antiwindup = a == 1 ? HEV_AW_BACKCALC : (a == 2 ? HEV_AW_NONE : HEV_AW_CLAMP);
+    hev_error tmp;
+    return located(c, map, hev_driver_def_validate(d, &tmp), &tmp);
+}
