@@ -348,6 +348,7 @@ hev_status hev_chemistry_size_pack(const hev_chemistry *ch, const hev_sizing_req
     const double p_cell = cell_mass * p_spec;
     const double r10 = ch->v_min * (ocv50 - ch->v_min) / p_cell;
     out->r_10s_cell = r10;
+    out->r_scale = 1.0;
     if (!def)
         return HEV_OK;
     const double tau = T33_R_DYN * T33_C_DYN;
@@ -398,7 +399,48 @@ hev_status hev_chemistry_size_pack(const hev_chemistry *ch, const hev_sizing_req
                         ? cell_wh / hev_range_pick_value(cr->energy_density, req->pick) * 1e-3
                         : 0.0;
     s = hev_battery_def_validate(&d, err);
-    if (s == HEV_OK)
-        *def = d;
-    return s;
+    if (s != HEV_OK)
+        return s;
+    /* The closed form ignores the SOC drift and the constant-power shape of
+    ** the pulse; scale both resistances (and 1/C, keeping tau) until the
+    ** simulated 10-s peak discharge power at 50 % SOC (MODELS.md section 1,
+    ** hev_battery_peak_power) is the chemistry's specific power x mass, to
+    ** within +0.1 % (never below). P ~ 1/R, so R <- R * P_sim / P_target. */
+    const double p_target = out->power;
+    double k = 1.0;
+    for (int it = 0; it < 20; ++it) {
+        double p_chg = 0, p_dis = 0;
+        s = hev_battery_peak_power(&d, 0.5, temp, PULSE_S, 0.05, &p_chg, &p_dis);
+        if (s != HEV_OK)
+            return hev_error_set(err, s, NULL, 0, 0, "power", "peak-power simulation failed");
+        out->power_simulated = p_dis;
+        double ratio = p_dis / p_target;
+        if (ratio >= 1.0 && ratio < 1.001)
+            break;
+        double f = ratio / 1.0004; /* aim just above the target */
+        k *= f;
+        s = table_const(&d.r_ohm_chg, r_ohm * k, temp);
+        if (s == HEV_OK)
+            s = table_const(&d.r_ohm_dis, r_ohm * k, temp);
+        if (s == HEV_OK)
+            s = table_const(&d.r_dyn_chg, r_dyn * k, temp);
+        if (s == HEV_OK)
+            s = table_const(&d.r_dyn_dis, r_dyn * k, temp);
+        if (s == HEV_OK)
+            s = table_const(&d.c_dyn_chg, c_dyn / k, temp);
+        if (s == HEV_OK)
+            s = table_const(&d.c_dyn_dis, c_dyn / k, temp);
+        if (s != HEV_OK)
+            return s;
+        d.i_cell_max_dis = (ocv50 - ch->v_min) / (r_ohm * k);
+        d.i_cell_max_chg = (ch->v_max - ocv50) / (r_ohm * k);
+    }
+    if (!(out->power_simulated >= p_target))
+        return hev_error_set(err, HEV_ERR_NUMERIC, NULL, 0, 0, "power",
+                             "could not match the simulated peak power (%g W vs %g W)",
+                             out->power_simulated, p_target);
+    out->r_10s_cell = r10 * k;
+    out->r_scale = k;
+    *def = d;
+    return HEV_OK;
 }

@@ -112,7 +112,11 @@ typedef struct hev_sizing {
     double energy;           /* J, nominal energy of the chosen pack */
     double power;            /* W, 10-s power of the chosen pack = mass * specific power */
     double pack_voltage;     /* V, nominal: n_series * v_nominal_cell */
-    double r_10s_cell;       /* Ohm, 10-s discharge resistance per cell */
+    double r_10s_cell;       /* Ohm, 10-s discharge resistance per cell (after r_scale) */
+    double r_scale;          /* 1, factor applied to the closed-form resistance so that
+                                the simulated peak power matches (1 if def == NULL) */
+    double power_simulated;  /* W, simulated 10-s peak discharge power of the def at
+                                50 % SOC (hev_battery_peak_power); 0 if def == NULL */
     hev_sizing_bind binding; /* which requirement set the mass */
 } hev_sizing;
 
@@ -122,7 +126,9 @@ typedef struct hev_sizing {
 ** 10-s pulse definition at the minimum voltage:
 **     P_cell = v_min * (OCV(50 %) - v_min) / R_10s          (documented choice)
 ** with R_10s split into R_ohm and an RC branch by the Table 3.3 ratios at
-** 50 % SOC (see docs/chemistry.md).
+** 50 % SOC, then scaled until the def's SIMULATED 10-s peak discharge power
+** at 50 % SOC (hev_battery_peak_power) is mass x specific power, within
+** +0.1 % and never below (see docs/chemistry.md).
 */
 hev_status hev_chemistry_size_pack(const hev_chemistry *chem, const hev_sizing_req *req,
                                    hev_sizing *out, hev_battery_def *def, hev_error *err);
