@@ -327,7 +327,10 @@ static unsigned fuel_hot_raw(const hev_engine_def *d, double tb, double w, doubl
         *kg_s = pf > 0.0 ? pf / d->fuel.lhv : 0.0;
         return HEV_LOOKUP_OK;
     }
-    const double x = d->fuel_axis == HEV_FUEL_AXIS_POWER ? tb * w : tb;
+    double x = d->fuel_axis == HEV_FUEL_AXIS_POWER ? tb * w : tb;
+    const double xe = d->fuel_map.x[d->fuel_map.nx - 1];
+    if (x > xe && x <= xe + 1e-12 * fabs(xe))
+        x = xe; /* tau * w round-off at the last power row is not extrapolation */
     double z = 0.0;
     unsigned f = hev_table2d_lookup(&d->fuel_map, x, w, &z);
     *kg_s = (f & HEV_LOOKUP_INFEASIBLE) ? 0.0 : (z > 0.0 ? z : 0.0);
@@ -419,12 +422,26 @@ hev_status hev_engine_operating_line(const hev_engine_def *d, hev_table1d *out)
     }
     if (!(whi > wlo))
         return HEV_ERR_TABLE;
-    double ws[OL_SPEEDS];
+    /* Candidate speeds: a uniform grid plus the map's own breakpoints, sorted. */
+    double ws[OL_SPEEDS + HEV_TABLE2D_MAX];
+    int nw = 0;
+    for (int k = 0; k < OL_SPEEDS; ++k)
+        ws[nw++] = wlo + (whi - wlo) * k / (OL_SPEEDS - 1);
+    if (d->fuel_model == HEV_FUEL_MODEL_TABLE)
+        for (int j = 0; j < d->fuel_map.ny; ++j) {
+            const double wj = d->fuel_map.y[j];
+            if (!(wj > wlo && wj < whi))
+                continue;
+            int k = nw++;
+            while (k > 0 && ws[k - 1] > wj) { /* insertion keeps ws sorted */
+                ws[k] = ws[k - 1];
+                --k;
+            }
+            ws[k] = wj;
+        }
     double pmax = 0.0;
-    for (int k = 0; k < OL_SPEEDS; ++k) {
-        ws[k] = wlo + (whi - wlo) * k / (OL_SPEEDS - 1);
+    for (int k = 0; k < nw; ++k)
         pmax = fmax(pmax, hev_engine_max_torque(d, ws[k]) * ws[k]);
-    }
     const int n = HEV_TABLE1D_MAX;
     hev_table1d t;
     memset(&t, 0, sizeof t);
@@ -433,7 +450,7 @@ hev_status hev_engine_operating_line(const hev_engine_def *d, hev_table1d *out)
         /* the top level just below pmax so that at least one speed reaches it */
         const double p = pmax * (1.0 - 1e-9) * i / (n - 1);
         double best = INFINITY, wbest = 0.0, m;
-        for (int k = 0; k < OL_SPEEDS; ++k)
+        for (int k = 0; k < nw; ++k)
             if (fuel_at_power(d, p, ws[k], &m) && m < best * (1.0 - 1e-12)) {
                 best = m;
                 wbest = ws[k];
