@@ -14,8 +14,8 @@ hev_shift_def hev_shift_def_default(void)
     memset(&d, 0, sizeof d);
     hev_gearbox_def gb = hev_gearbox_def_default();
     hev_shift_def_set_gearbox(&d, &gb);
-    d.l_up_f = 0.35;
-    d.l_dn_f = 0.85;
+    d.l_up_f = 0.50;
+    d.l_dn_f = 0.90;
     d.t_gsh = 0.5;
     d.t_min_gear = 2.0;
     d.w_up_min = 1300.0 * HEV_RPM_TO_RADS;

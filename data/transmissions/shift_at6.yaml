@@ -7,8 +7,8 @@ source: >
   upshift_min_speed > downshift_speed (docs/transmission.md). Shift time
   0.5 s is typical of planetary ATs of the 2000s.
 gearbox: transmissions/at6.yaml
-upshift_load_fraction: 0.35
-downshift_load_fraction: 0.85
+upshift_load_fraction: 0.50
+downshift_load_fraction: 0.90
 shift_time_s: 0.5
 min_time_in_gear_s: 2.0
 upshift_min_speed_rpm: 1300

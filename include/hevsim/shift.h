@@ -63,8 +63,8 @@ typedef struct hev_shift_def {
     double w_lock_min;   /* lowest input speed for lock-up, rad/s */
 } hev_shift_def;
 
-/* Defaults with the ratios of hev_gearbox_def_default(): L_up_f 0.35,
-** L_dn_f 0.85, t_gsh 0.5 s, t_min_gear 2 s, w_up_min 1300 rpm, w_dn_min
+/* Defaults with the ratios of hev_gearbox_def_default(): L_up_f 0.50,
+** L_dn_f 0.90, t_gsh 0.5 s, t_min_gear 2 s, w_up_min 1300 rpm, w_dn_min
 ** 1000 rpm, w_in_max 6000 rpm, w_out_still 10 rpm, a_lock_max 5 rad/s^2,
 ** w_lock_min 1100 rpm. */
 hev_shift_def hev_shift_def_default(void);
