@@ -29,6 +29,8 @@ int cmd_check(int argc, char **argv);
 int cmd_example(int argc, char **argv);
 int cmd_battery(int argc, char **argv);
 int cmd_cycle(int argc, char **argv);
+int cmd_hppc(int argc, char **argv);
+int cmd_chemistry(int argc, char **argv);
 
 /* Prints the formatted error to stderr; returns CLI_EXIT_INPUT. */
 int cli_fail(const hev_error *err);

@@ -12,6 +12,8 @@ static const cli_command commands[] = {
     {"example", cmd_example, "ID [--json] [--out FILE]", "run a worked example of the seed"},
     {"battery", cmd_battery, "FILE [peak-power|round-trip|summary] [--soc S] [--temp-c T] [--c-rate C] [--pulse-s P] [--json]", "battery characterization by simulation"},
     {"cycle", cmd_cycle, "NAME|FILE [--json] [--dt S] [--out FILE]", "drive-cycle statistics (and resampled CSV)"},
+    {"hppc", cmd_hppc, "generate [--pack FILE] [--dt S] --out FILE.csv | identify FILE.csv [--capacity-ah X] [--series N] [--out FILE.yaml] [--json]", "HPPC test (Fig. 3.20): generate on a pack, identify parameters"},
+    {"chemistry", cmd_chemistry, "[NAME] [--energy-kwh E --power-kw P --voltage V] [--cell-ah A] [--json]", "chemistry presets (Tables 2.1-2.5) and pack sizing"},
 };
 static const int n_commands = (int)(sizeof commands / sizeof commands[0]);
 
