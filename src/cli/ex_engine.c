@@ -140,6 +140,12 @@ int ex_engine_idle(const cli_opts *o)
     simulate(&def, t_end, r);
     settle(r, target, &ts_noff, &es_noff);
     /* P-only estimate of that error: kp e = tau_access + tau_cct at w_idle - e. */
+    double e_p = 0.0;
+    for (int i = 0; i < 100; ++i) {
+        const double w = def.w_idle - e_p;
+        e_p = (hev_engine_access_torque(&def, w) + hev_engine_cct(&def, w, EX_T_ROOM)) / def.gov_kp;
+    }
+    const double e_p_rpm = e_p * HEV_RADS_TO_RPM;
     def.gov_feedforward = true;
     simulate(&def, t_end, r);
     settle(r, target, &ts, &es);
@@ -152,8 +158,11 @@ int ex_engine_idle(const cli_opts *o)
         cJSON *j = cJSON_CreateObject();
         cli_json_num(j, "settle_time_s", ts);
         cli_json_num(j, "steady_error_rpm", es);
-        cli_json_num(j, "settle_time_no_feedforward_s", ts_noff);
+        cJSON_AddBoolToObject(j, "settled_no_feedforward", isfinite(ts_noff));
+        if (isfinite(ts_noff)) /* absent when it never enters the 2 % band */
+            cli_json_num(j, "settle_time_no_feedforward_s", ts_noff);
         cli_json_num(j, "steady_error_no_feedforward_rpm", es_noff);
+        cli_json_num(j, "steady_error_p_only_estimate_rpm", e_p_rpm);
         cli_json_num(j, "idle_target_rpm", target);
         cli_json_num(j, "kp", def.gov_kp);
         cli_json_num(j, "ki", def.gov_ki);
@@ -173,8 +182,9 @@ int ex_engine_idle(const cli_opts *o)
         printf("    settle_time_s     %.3f\n", ts_noff);
     else
         printf("    settle_time_s     never within 2 %%\n");
-    printf("    steady_error_rpm  %.2f  (ki = %g is too small to remove the friction load in %.0f s)\n",
-           es_noff, def.gov_ki, t_end);
+    printf("    steady_error_rpm  %.2f  (P-only balance kp e = tau_access + tau_cct gives %.2f;\n"
+           "                      ki = %g removes it with a time constant kp/ki = %.0f s)\n",
+           es_noff, e_p_rpm, def.gov_ki, def.gov_kp / def.gov_ki);
     if (o->out)
         printf("  time series (with feed-forward) written to %s\n", o->out);
     return CLI_EXIT_OK;
