@@ -109,6 +109,7 @@ static hev_status missing(hev_cfg *c, hev_node *map, const char *key)
 static hev_status open_common(hev_cfg *c, const char *name, const char *text, hev_error *err)
 {
     memset(c, 0, sizeof *c);
+    hev_error_clear(err); /* error_at keeps the first error: start clean */
     c->err = err;
     snprintf(c->path, sizeof c->path, "%s", name);
     if (!text) {
