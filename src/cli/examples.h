@@ -20,5 +20,6 @@ typedef struct example_entry {
 int ex_engine_cranking(const cli_opts *o); /* 3.1 (ex_engine.c) */
 int ex_engine_idle(const cli_opts *o);     /* 3.2 (ex_engine.c) */
 int ex_battery_profile(const cli_opts *o);  /* 3.5 (ex_battery.c) */
+int ex_ecvt_sweep(const cli_opts *o);       /* ecvt (ex_ecvt.c) */
 
 #endif /* HEVSIM_EXAMPLES_H */
