@@ -324,7 +324,7 @@ static void direction_limit(const hev_battery_def *d, const hev_battery_state *s
     const double vd0 = st->v_dyn;
     /* V_end(I) = V_oc + I*(R_ohm + R_dyn*om) + vd0*a; V_start(I) = V_oc + I*R_ohm + vd0. */
     const double s_end = p->r_ohm + p->r_dyn * rc.om;
-    L->reff = p->r_ohm + p->r_dyn * (1.0 - rc.g);
+    L->reff = p->r_ohm + p->r_dyn * rc.one_m_g;
     L->b = p->v_oc + rc.g * vd0;
     if (charge) {
         double lim = ic;

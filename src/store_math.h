@@ -18,31 +18,50 @@ typedef struct hev_rc_step {
     double a;      /* e^(-dt/tau) */
     double om;     /* 1 - a */
     double g;      /* tau*om/dt: weight of v0 in the step-average of v */
+    double one_m_g;/* 1 - g, accurate for dt << tau */
+    double xm;     /* x - om, x = dt/tau (accurate for small x) */
+    double f;      /* x - om - om^2/2 (accurate for small x) */
+    double tau;    /* s */
     double v1;     /* V, branch voltage at the step's end */
     double int_v;  /* V*s, integral of v over the step */
     double heat;   /* J, integral of v^2/R over the step */
     double e_cap;  /* J, 1/2*C*(v1^2 - v0^2) */
 } hev_rc_step;
 
-/* Only the coefficients (no current yet): a, om, g. */
+/*
+** Only the coefficients (no current yet). Written in v0 and v_inf = I*R
+** separately (v(t) = v0*e + I*R*(1 - e)) so that a huge R (ultracap
+** leakage, tau ~ 1e6 s and more) loses no digits:
+**   v1 = v0*a + I*R*om,  int v = v0*tau*om + I*R*tau*(x - om),
+**   int v^2/R = C*v0^2*om*(1 + a)/2 + v0*I*tau*om^2 + I^2*R*tau*(x - om - om^2/2).
+*/
 static inline void hev_rc_coeffs(double r, double c, double dt, hev_rc_step *s)
 {
     double tau = r * c, x = dt / tau;
+    s->tau = tau;
     s->a = exp(-x);
     s->om = -expm1(-x);
-    s->g = x < 1e-300 ? 1.0 : s->om / x;
+    if (x < 1e-3) { /* series: x - om and x - om - om^2/2 */
+        s->xm = x * x * (0.5 - x / 6.0 + x * x / 24.0 - x * x * x / 120.0);
+        s->f = x * x * x * (1.0 / 3.0 - x / 4.0 + 7.0 * x * x / 60.0 - x * x * x / 24.0);
+    } else {
+        s->xm = x - s->om;
+        s->f = x - s->om - 0.5 * s->om * s->om;
+    }
+    s->g = s->om / x;
+    s->one_m_g = s->xm / x;
 }
 
 /* Full step for current i from v0; coefficients must be filled by hev_rc_coeffs. */
 static inline void hev_rc_apply(double v0, double i, double r, double c, double dt,
                                 hev_rc_step *s)
 {
-    double tau = r * c;
-    double vinf = i * r, d = v0 - vinf;
-    double om2 = s->om * (1.0 + s->a); /* 1 - a^2 */
-    s->v1 = vinf + d * s->a;
-    s->int_v = vinf * dt + d * tau * s->om;
-    s->heat = (vinf * vinf * dt + 2.0 * vinf * d * tau * s->om + 0.5 * d * d * tau * om2) / r;
+    (void)dt;
+    const double tau = s->tau;
+    s->v1 = v0 * s->a + i * r * s->om;
+    s->int_v = v0 * tau * s->om + i * r * tau * s->xm;
+    s->heat = 0.5 * c * v0 * v0 * s->om * (1.0 + s->a) + v0 * i * tau * s->om * s->om +
+              i * i * r * tau * s->f;
     s->e_cap = 0.5 * c * (s->v1 - v0) * (s->v1 + v0);
 }
 

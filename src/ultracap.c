@@ -198,7 +198,7 @@ static void direction_limit(const hev_ultracap_def *d, const hev_ultracap_state 
     hev_rc_step rc;
     hev_rc_coeffs(rl, c, dt, &rc);
     const double v0 = st->v_cap, s_end = esr + rl * rc.om;
-    L->reff = esr + rl * (1.0 - rc.g);
+    L->reff = esr + rl * rc.one_m_g;
     L->b = rc.g * v0;
     double vlim = charge ? vmax : vmin;
     double c1 = (vlim - v0 * rc.a) / s_end, c2 = (vlim - v0) / esr;
