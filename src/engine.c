@@ -566,18 +566,11 @@ static unsigned step_fuel(const hev_engine_def *d, double tb, double w, double *
     return f;
 }
 
-hev_status hev_engine_step(const hev_engine_def *d, hev_engine_state *st,
-                           const hev_engine_inputs *in, double dt, hev_engine_outputs *out)
+/* One step no longer than the governor's sample time. */
+static void step_one(const hev_engine_def *d, hev_engine_state *st, const hev_engine_inputs *in,
+                     double dt, hev_engine_outputs *out)
 {
     memset(out, 0, sizeof *out);
-    if (!(dt > 0.0) || !isfinite(dt) || !isfinite(in->starter_torque) ||
-        !isfinite(in->torque_demand) || !isfinite(in->ambient_temp) ||
-        (in->clutched && !(in->shaft_speed >= 0.0 && isfinite(in->shaft_speed)))) {
-        out->mode = st->mode;
-        out->speed = st->speed;
-        out->coolant_temp = st->coolant_temp;
-        return HEV_ERR_ARG;
-    }
     const double temp = st->coolant_temp, w0 = st->speed;
 
     /* Transitions driven by the inputs. */
@@ -705,5 +698,58 @@ hev_status hev_engine_step(const hev_engine_def *d, hev_engine_state *st,
     out->torque_cct = hev_engine_cct(d, w_eval, temp);
     out->torque_access = w_eval > 0.0 ? hev_engine_access_torque(d, w_eval) : 0.0;
     out->coolant_temp = t1;
+}
+
+/*
+** A step longer than Ts is split into n = ceil(dt/Ts) equal sub-steps so the
+** governor keeps its own sample rate (and stays stable for any caller's dt);
+** an imposed shaft speed is ramped linearly over the sub-steps. Rates and
+** torques are returned as means over dt, flags OR-ed, the rest at the end.
+*/
+hev_status hev_engine_step(const hev_engine_def *d, hev_engine_state *st,
+                           const hev_engine_inputs *in, double dt, hev_engine_outputs *out)
+{
+    if (!(dt > 0.0) || !isfinite(dt) || !isfinite(in->starter_torque) ||
+        !isfinite(in->torque_demand) || !isfinite(in->ambient_temp) ||
+        (in->clutched && !(in->shaft_speed >= 0.0 && isfinite(in->shaft_speed)))) {
+        memset(out, 0, sizeof *out);
+        out->mode = st->mode;
+        out->speed = st->speed;
+        out->coolant_temp = st->coolant_temp;
+        return HEV_ERR_ARG;
+    }
+    if (dt <= d->gov_ts * (1.0 + 1e-9)) {
+        step_one(d, st, in, dt, out);
+        return HEV_OK;
+    }
+    const double r = dt / d->gov_ts;
+    const int n = r > 1e6 ? 1000000 : (int)ceil(r - 1e-9);
+    const double h = dt / n, w_start = st->speed;
+    hev_engine_inputs sub = *in;
+    hev_engine_outputs o, acc;
+    memset(&acc, 0, sizeof acc);
+    for (int k = 1; k <= n; ++k) {
+        if (in->clutched)
+            sub.shaft_speed = w_start + (in->shaft_speed - w_start) * k / n;
+        step_one(d, st, &sub, h, &o);
+        acc.fired |= o.fired;
+        acc.stalled |= o.stalled;
+        acc.limited |= o.limited;
+        acc.lookup_flags |= o.lookup_flags;
+        acc.torque_gen += o.torque_gen / n;
+        acc.torque_brake += o.torque_brake / n;
+        acc.shortfall += o.shortfall / n;
+        acc.torque_cct += o.torque_cct / n;
+        acc.torque_access += o.torque_access / n;
+        acc.fuel_rate += o.fuel_rate / n;
+        acc.fuel_power += o.fuel_power / n;
+        acc.co2_g_s += o.co2_g_s / n;
+        for (int s = 0; s < HEV_SPECIES_COUNT; ++s)
+            acc.emissions_g_s[s] += o.emissions_g_s[s] / n;
+    }
+    acc.mode = o.mode;
+    acc.speed = o.speed;
+    acc.coolant_temp = o.coolant_temp;
+    *out = acc;
     return HEV_OK;
 }

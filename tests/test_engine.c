@@ -249,6 +249,33 @@ static void seed_examples_and_governor_limits(void **state)
     free(d);
 }
 
+/* A dt longer than Ts is split into sub-steps: one 0.1 s step equals ten
+** 0.01 s steps, and the idle stays put even at dt = 1 s (without the split
+** the discrete loop 1 - dt kp / J would be unstable for dt >= 0.1 s). */
+static void long_steps_are_substepped(void **state)
+{
+    (void)state;
+    hev_engine_def *d = new_def();
+    hev_engine_state a, b;
+    idle_at(d, &a, d->w_idle - 20.0);
+    idle_at(d, &b, d->w_idle - 20.0);
+    hev_engine_inputs in = crank_inputs(0.0);
+    hev_engine_outputs oa, ob;
+    double fuel_b = 0.0;
+    assert_int_equal(hev_engine_step(d, &a, &in, 0.1, &oa), HEV_OK);
+    for (int k = 0; k < 10; ++k) {
+        hev_engine_step(d, &b, &in, 0.01, &ob);
+        fuel_b += ob.fuel_rate / 10.0;
+    }
+    assert_close(a.speed, b.speed, 1e-12);
+    assert_close(oa.fuel_rate, fuel_b, 1e-15);
+    for (int k = 0; k < 30; ++k)
+        hev_engine_step(d, &a, &in, 1.0, &oa);
+    assert_close(a.speed, d->w_idle, 0.02 * d->w_idle);
+    assert_int_equal(oa.mode, HEV_ENGINE_IDLE);
+    free(d);
+}
+
 /* Table 3.1 as printed (mL/s), an independent copy of the seed's numbers. */
 static const double T31_KW[6] = {0, 5, 10, 15, 20, 25};
 static const double T31_RPM[10] = {1600, 1800, 2000, 2200, 2400, 2600, 2800, 3000, 3200, 3400};
@@ -615,6 +642,7 @@ int main(void)
         cmocka_unit_test(governor_p_only_steady_error),
         cmocka_unit_test(governor_feedforward_steady_error),
         cmocka_unit_test(seed_examples_and_governor_limits),
+        cmocka_unit_test(long_steps_are_substepped),
         cmocka_unit_test(table31_exact_and_infeasible),
         cmocka_unit_test(extrapolation_above_25kw),
         cmocka_unit_test(operating_line_feasible_monotone),

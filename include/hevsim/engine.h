@@ -242,8 +242,11 @@ typedef struct hev_engine_outputs {
 ** viscous and compression terms are taken at the new speed, the rest at the
 ** old (first order, unconditionally stable for the retarding terms); the
 ** speed never goes below 0 and stays 0 while the drive is below breakaway.
-** The governor is sampled every gov_ts (zero-order hold in between).
-** Returns HEV_ERR_ARG for dt <= 0 or non-finite inputs.
+** The governor is sampled every gov_ts (zero-order hold in between); a dt
+** longer than gov_ts is split into equal sub-steps no longer than gov_ts
+** (an imposed shaft speed ramped linearly across them), and the outputs'
+** rates and torques are the means over dt. Returns HEV_ERR_ARG for dt <= 0
+** or non-finite inputs.
 */
 hev_status hev_engine_step(const hev_engine_def *def, hev_engine_state *st,
                            const hev_engine_inputs *in, double dt, hev_engine_outputs *out);
