@@ -18,6 +18,7 @@ const hev_kind hev_kinds[] = {
     {"gearbox", hev_gearbox_check},
     {"shift", hev_shift_check},
     {"ecvt", hev_ecvt_check},
+    {"vehicle", hev_vehicle_check},
     {NULL, NULL},
 };
 

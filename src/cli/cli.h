@@ -27,6 +27,10 @@ typedef struct cli_command {
 /* Subcommands (each in its own cmd_*.c). */
 int cmd_check(int argc, char **argv);
 int cmd_example(int argc, char **argv);
+int cmd_run(int argc, char **argv);   /* cmd_run.c */
+int cmd_list(int argc, char **argv);  /* cmd_list.c */
+int cmd_bench(int argc, char **argv); /* cmd_bench.c */
+int cmd_perf(int argc, char **argv);  /* cmd_bench.c */
 int cmd_battery(int argc, char **argv);
 int cmd_cycle(int argc, char **argv);
 int cmd_hppc(int argc, char **argv);

@@ -1,0 +1,153 @@
+/* cmd_bench.c - `hevsim bench VEHICLE --cycle CYCLE [--forward] [--runs N]
+** [--json]` (times the simulation in-process, after loading: median of
+** repeated runs) and `hevsim perf VEHICLE [--json]`. */
+#define _POSIX_C_SOURCE 200809L
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "cli.h"
+#include "hevsim/units.h"
+#include "run_util.h"
+
+static double now_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static int cmp_d(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+int cmd_bench(int argc, char **argv)
+{
+    cli_run_args a;
+    int rc = cli_run_parse(argc, argv, &a, "bench");
+    if (rc >= 0)
+        return rc;
+    hev_vehicle *veh = NULL;
+    hev_cycle cyc;
+    hev_sim_options opt;
+    if ((rc = cli_run_setup(&a, &veh, &cyc, &opt)) >= 0)
+        return rc;
+    opt.record = true;
+    hev_error err;
+    hev_sim *sim = NULL;
+    hev_results res;
+    int runs = a.runs > 0 ? a.runs : 0;
+    double *t = NULL;
+    if (hev_sim_create(veh, &cyc, &opt, &sim, &err) != HEV_OK) {
+        rc = cli_fail(&err);
+        goto done;
+    }
+    /* warm-up run, also sizes the repetition count to about 1 s */
+    double t0 = now_s();
+    if (hev_sim_run(sim, &res, &err) != HEV_OK) {
+        cli_fail(&err);
+        rc = CLI_EXIT_FAIL;
+        goto done;
+    }
+    double one = now_s() - t0;
+    if (runs == 0) {
+        runs = one > 0.0 ? (int)(1.0 / one) : 1000;
+        runs = runs < 5 ? 5 : (runs > 2000 ? 2000 : runs);
+    }
+    t = malloc((size_t)runs * sizeof *t);
+    if (!t) {
+        rc = CLI_EXIT_FAIL;
+        goto done;
+    }
+    for (int i = 0; i < runs; ++i) {
+        double s0 = now_s();
+        hev_sim_run(sim, &res, &err);
+        t[i] = now_s() - s0;
+    }
+    qsort(t, (size_t)runs, sizeof *t, cmp_d);
+    double med = runs % 2 ? t[runs / 2] : 0.5 * (t[runs / 2 - 1] + t[runs / 2]);
+    if (a.o.json) {
+        cJSON *o = cJSON_CreateObject();
+        cJSON_AddStringToObject(o, "vehicle", veh->name);
+        cJSON_AddStringToObject(o, "cycle", cyc.name);
+        cJSON_AddStringToObject(o, "mode", a.forward ? "forward" : "backward");
+        cli_json_num(o, "dt_s", opt.dt);
+        cli_json_num(o, "us_per_cycle", med * 1e6);
+        cJSON_AddNumberToObject(o, "steps", hev_sim_steps(sim));
+        cJSON_AddNumberToObject(o, "runs", runs);
+        cli_json_num(o, "ns_per_step", med * 1e9 / hev_sim_steps(sim));
+        cli_json_num(o, "fuel_l_per_100km", res.fuel_l_per_100km);
+        cli_print_json(o);
+    } else {
+        printf("%s on %s (%s, dt %g s): %.1f us per cycle (median of %d runs), %d steps, "
+               "%.0f ns per step\n",
+               veh->name, cyc.name, a.forward ? "forward" : "backward", opt.dt, med * 1e6, runs,
+               hev_sim_steps(sim), med * 1e9 / hev_sim_steps(sim));
+    }
+    rc = CLI_EXIT_OK;
+done:
+    free(t);
+    hev_sim_free(sim);
+    hev_cycle_free(&cyc);
+    hev_vehicle_free(veh);
+    return rc;
+}
+
+int cmd_perf(int argc, char **argv)
+{
+    cli_opts o = {0};
+    const char *name = NULL;
+    for (int i = 1; i < argc; ++i) {
+        if (cli_common_opt(argc, argv, &i, &o))
+            continue;
+        if (argv[i][0] == '-' || name)
+            return cli_usage_error("perf: unexpected argument '%s'", argv[i]);
+        name = argv[i];
+    }
+    if (!name)
+        return cli_usage_error("perf: give a vehicle (name or file)");
+    hev_error err;
+    hev_vehicle *veh = NULL;
+    if (hev_vehicle_load_by_name(name, &veh, &err) != HEV_OK)
+        return cli_fail(&err);
+    hev_perf p;
+    const double vg = 50.0 * HEV_KMH_TO_MPS;
+    if (hev_perf_run(veh, 0.05, vg, &p, &err) != HEV_OK) {
+        hev_vehicle_free(veh);
+        cli_fail(&err);
+        return CLI_EXIT_FAIL;
+    }
+    if (o.json) {
+        cJSON *j = cJSON_CreateObject();
+        cJSON_AddStringToObject(j, "vehicle", veh->name);
+        if (p.t_0_60mph_s >= 0.0)
+            cli_json_num(j, "t_0_60mph_s", p.t_0_60mph_s);
+        else
+            cJSON_AddNullToObject(j, "t_0_60mph_s");
+        if (p.t_0_100kmh_s >= 0.0)
+            cli_json_num(j, "t_0_100kmh_s", p.t_0_100kmh_s);
+        else
+            cJSON_AddNullToObject(j, "t_0_100kmh_s");
+        cli_json_num(j, "top_speed_kmh", p.top_speed_mps * HEV_MPS_TO_KMH);
+        cli_json_num(j, "gradeability_pct", p.gradeability * 100.0);
+        cli_json_num(j, "grade_speed_kmh", p.grade_speed_mps * HEV_MPS_TO_KMH);
+        cli_print_json(j);
+    } else {
+        printf("%s performance (full accelerator, store at its initial SOC):\n", veh->name);
+        if (p.t_0_60mph_s >= 0.0)
+            printf("  0-60 mph      %6.2f s\n", p.t_0_60mph_s);
+        else
+            printf("  0-60 mph      not reached in 60 s\n");
+        if (p.t_0_100kmh_s >= 0.0)
+            printf("  0-100 km/h    %6.2f s\n", p.t_0_100kmh_s);
+        else
+            printf("  0-100 km/h    not reached in 60 s\n");
+        printf("  top speed     %6.1f km/h\n", p.top_speed_mps * HEV_MPS_TO_KMH);
+        printf("  gradeability  %6.1f %% at %.0f km/h\n", p.gradeability * 100.0,
+               p.grade_speed_mps * HEV_MPS_TO_KMH);
+    }
+    hev_vehicle_free(veh);
+    return CLI_EXIT_OK;
+}

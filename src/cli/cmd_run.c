@@ -1,0 +1,242 @@
+/* cmd_run.c - `hevsim run VEHICLE --cycle CYCLE [--forward] [--ems NAME]
+** [--dt S] [--soc S] [--out results.csv] [--json]`. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "hevsim/cycle.h"
+#include "hevsim/sim.h"
+#include "hevsim/units.h"
+#include "hevsim/vehicle.h"
+#include "run_util.h"
+
+static void add_audit(cJSON *o, const hev_audit *a)
+{
+    cJSON *j = cJSON_AddObjectToObject(o, "audit");
+    cli_json_num(j, "fuel_j", a->fuel_j);
+    cli_json_num(j, "store_j", a->store_j);
+    cli_json_num(j, "aero_j", a->aero_j);
+    cli_json_num(j, "rolling_j", a->rolling_j);
+    cli_json_num(j, "grade_j", a->grade_j);
+    cli_json_num(j, "kinetic_j", a->kinetic_j);
+    cli_json_num(j, "loss_engine_j", a->loss_engine_j);
+    cli_json_num(j, "loss_generator_j", a->loss_generator_j);
+    cli_json_num(j, "loss_motor_j", a->loss_motor_j);
+    cli_json_num(j, "loss_transmission_j", a->loss_transmission_j);
+    cli_json_num(j, "loss_final_drive_j", a->loss_final_drive_j);
+    cli_json_num(j, "loss_brake_j", a->loss_brake_j);
+    cli_json_num(j, "loss_store_j", a->loss_store_j);
+    cli_json_num(j, "accessory_j", a->accessory_j);
+    cli_json_num(j, "residual_j", a->residual_j);
+    cli_json_num(j, "residual_rel", a->residual_rel);
+}
+
+cJSON *cli_results_json(const hev_vehicle *veh, const char *cycle, const char *ems,
+                        bool forward, const hev_results *r)
+{
+    cJSON *o = cJSON_CreateObject();
+    cJSON_AddStringToObject(o, "vehicle", veh->name);
+    cJSON_AddStringToObject(o, "architecture", hev_arch_name(veh->arch));
+    cJSON_AddStringToObject(o, "cycle", cycle);
+    cJSON_AddStringToObject(o, "ems", ems);
+    cJSON_AddStringToObject(o, "mode", forward ? "forward" : "backward");
+    cli_json_num(o, "dt_s", r->dt);
+    cJSON_AddNumberToObject(o, "steps", r->steps);
+    cli_json_num(o, "duration_s", r->duration_s);
+    cli_json_num(o, "distance_km", r->distance_m / 1000.0);
+    cli_json_num(o, "distance_trace_km", r->distance_trace_m / 1000.0);
+    cli_json_num(o, "fuel_kg", r->fuel_kg);
+    cli_json_num(o, "fuel_l", r->fuel_l);
+    cli_json_num(o, "fuel_l_per_100km", r->fuel_l_per_100km);
+    cli_json_num(o, "mpg_us", r->mpg_us);
+    cli_json_num(o, "co2_g_per_km", r->co2_g_per_km);
+    cli_json_num(o, "co_g_per_km", r->emis_g_per_km[HEV_SPECIES_CO]);
+    cli_json_num(o, "hc_g_per_km", r->emis_g_per_km[HEV_SPECIES_HC]);
+    cli_json_num(o, "nox_g_per_km", r->emis_g_per_km[HEV_SPECIES_NOX]);
+    cli_json_num(o, "pm_g_per_km", r->emis_g_per_km[HEV_SPECIES_PM]);
+    cli_json_num(o, "elec_wh_per_km", r->elec_wh_per_km);
+    cli_json_num(o, "soc_initial", r->soc_initial);
+    cli_json_num(o, "soc_final", r->soc_final);
+    cli_json_num(o, "soc_min", r->soc_min);
+    cli_json_num(o, "soc_max", r->soc_max);
+    cli_json_num(o, "fuel_l_per_100km_soc_corrected", r->fuel_l_per_100km_soc_corrected);
+    static const char *const cor[] = {"none", "linear_j1711", "iterated", "not_applicable"};
+    cJSON_AddStringToObject(o, "soc_correction", cor[r->soc_correction]);
+    cJSON_AddNumberToObject(o, "engine_starts", r->engine_starts);
+    cli_json_num(o, "engine_on_s", r->engine_on_s);
+    cli_json_num(o, "engine_power_min_w", r->engine_power_min_w);
+    cli_json_num(o, "engine_power_max_w", r->engine_power_max_w);
+    cli_json_num(o, "map_extrapolated_s", r->map_extrapolated_s);
+    cJSON *m = cJSON_AddObjectToObject(o, "time_in_mode_s");
+    for (int i = 0; i < HEV_MODE_COUNT; ++i)
+        cli_json_num(m, hev_mode_name((hev_mode)i), r->time_in_mode_s[i]);
+    cJSON_AddBoolToObject(o, "trace_miss", r->trace_miss);
+    cJSON_AddNumberToObject(o, "trace_miss_samples", r->trace_miss_samples);
+    cli_json_num(o, "max_speed_shortfall_mps", r->max_speed_shortfall_mps);
+    cli_json_num(o, "distance_error_m", r->distance_error_m);
+    cli_json_num(o, "audit_residual_rel", r->audit.residual_rel);
+    add_audit(o, &r->audit);
+    return o;
+}
+
+void cli_results_print(const hev_vehicle *veh, const char *cycle, const char *ems, bool forward,
+                       const hev_results *r)
+{
+    printf("vehicle %s (%s) on %s, %s-looking, dt %g s, energy management %s\n", veh->name,
+           hev_arch_name(veh->arch), cycle, forward ? "forward" : "backward", r->dt, ems);
+    printf("  distance            %10.3f km (trace %.3f km)\n", r->distance_m / 1e3,
+           r->distance_trace_m / 1e3);
+    if (veh->has_engine) {
+        printf("  fuel                %10.4f L  (%.4f kg)\n", r->fuel_l, r->fuel_kg);
+        printf("  fuel economy        %10.3f L/100 km  %.1f mpg (US)\n", r->fuel_l_per_100km,
+               r->mpg_us);
+        printf("  SOC-corrected       %10.3f L/100 km\n", r->fuel_l_per_100km_soc_corrected);
+        printf("  CO2                 %10.1f g/km\n", r->co2_g_per_km);
+        printf("  CO / HC / NOx / PM  %10.4f / %.4f / %.4f / %.5f g/km\n",
+               r->emis_g_per_km[HEV_SPECIES_CO], r->emis_g_per_km[HEV_SPECIES_HC],
+               r->emis_g_per_km[HEV_SPECIES_NOX], r->emis_g_per_km[HEV_SPECIES_PM]);
+        printf("  engine on           %10.1f s, %d starts\n", r->engine_on_s, r->engine_starts);
+    }
+    if (veh->has_store) {
+        printf("  SOC                 %10.4f -> %.4f (min %.4f, max %.4f)\n", r->soc_initial,
+               r->soc_final, r->soc_min, r->soc_max);
+        printf("  store energy out    %10.1f Wh/km\n", r->elec_wh_per_km);
+    }
+    printf("  shaft demand range  %10.1f ... %.1f kW\n", r->engine_power_min_w / 1e3,
+           r->engine_power_max_w / 1e3);
+    printf("  time in mode       ");
+    for (int i = 0; i < HEV_MODE_COUNT; ++i)
+        if (r->time_in_mode_s[i] > 0.0)
+            printf(" %s %.0f s", hev_mode_name((hev_mode)i), r->time_in_mode_s[i]);
+    printf("\n");
+    printf("  trace               %s (%d samples outside the EPA band, largest shortfall "
+           "%.2f m/s, distance error %.1f m)\n",
+           r->trace_miss ? "MISSED" : "followed", r->trace_miss_samples,
+           r->max_speed_shortfall_mps, r->distance_error_m);
+    const hev_audit *a = &r->audit;
+    printf("  energy audit        fuel %.1f kJ + store %.1f kJ = road %.1f kJ (aero %.1f, "
+           "rolling %.1f, grade %.1f) + kinetic %.1f kJ + losses %.1f kJ; residual %.2e\n",
+           a->fuel_j / 1e3, a->store_j / 1e3,
+           (a->aero_j + a->rolling_j + a->grade_j) / 1e3, a->aero_j / 1e3, a->rolling_j / 1e3,
+           a->grade_j / 1e3, a->kinetic_j / 1e3,
+           (a->loss_engine_j + a->loss_generator_j + a->loss_motor_j + a->loss_transmission_j +
+            a->loss_final_drive_j + a->loss_brake_j + a->loss_store_j + a->accessory_j) / 1e3,
+           a->residual_rel);
+    printf("    losses kJ: engine %.1f, generator %.1f, motor %.1f, transmission %.1f, final "
+           "drive %.1f, brakes %.1f, store %.1f, accessories %.1f\n",
+           a->loss_engine_j / 1e3, a->loss_generator_j / 1e3, a->loss_motor_j / 1e3,
+           a->loss_transmission_j / 1e3, a->loss_final_drive_j / 1e3, a->loss_brake_j / 1e3,
+           a->loss_store_j / 1e3, a->accessory_j / 1e3);
+}
+
+int cli_run_parse(int argc, char **argv, cli_run_args *a, const char *cmd)
+{
+    memset(a, 0, sizeof *a);
+    a->dt = -1.0;
+    a->soc = -1.0;
+    for (int i = 1; i < argc; ++i) {
+        if (cli_common_opt(argc, argv, &i, &a->o))
+            continue;
+        if (!strcmp(argv[i], "--cycle") && i + 1 < argc)
+            a->cycle = argv[++i];
+        else if (!strcmp(argv[i], "--forward"))
+            a->forward = true;
+        else if (!strcmp(argv[i], "--ems") && i + 1 < argc)
+            a->ems = argv[++i];
+        else if (!strcmp(argv[i], "--dt") && i + 1 < argc) {
+            char *end;
+            a->dt = strtod(argv[++i], &end);
+            if (*end || !(a->dt > 0.0) || !isfinite(a->dt) || a->dt > 10.0)
+                return cli_usage_error("%s: --dt needs a step in (0, 10] s, got '%s'", cmd,
+                                       argv[i]);
+        } else if (!strcmp(argv[i], "--soc") && i + 1 < argc) {
+            char *end;
+            a->soc = strtod(argv[++i], &end);
+            if (*end || !(a->soc >= 0.0 && a->soc <= 1.0))
+                return cli_usage_error("%s: --soc needs a fraction in [0, 1], got '%s'", cmd,
+                                       argv[i]);
+        } else if (!strcmp(argv[i], "--runs") && i + 1 < argc) {
+            a->runs = atoi(argv[++i]);
+            if (a->runs < 1)
+                return cli_usage_error("%s: --runs needs a positive count", cmd);
+        } else if (argv[i][0] == '-')
+            return cli_usage_error("%s: unknown option '%s'", cmd, argv[i]);
+        else if (!a->vehicle)
+            a->vehicle = argv[i];
+        else
+            return cli_usage_error("%s: unexpected argument '%s'", cmd, argv[i]);
+    }
+    if (!a->vehicle)
+        return cli_usage_error("%s: give a vehicle (name or file; see 'hevsim list')", cmd);
+    if (!a->cycle)
+        a->cycle = "udds";
+    return -1;
+}
+
+int cli_run_setup(const cli_run_args *a, hev_vehicle **veh, hev_cycle *cyc,
+                  hev_sim_options *opt)
+{
+    hev_error err;
+    if (hev_vehicle_load_by_name(a->vehicle, veh, &err) != HEV_OK)
+        return cli_fail(&err);
+    memset(cyc, 0, sizeof *cyc);
+    if (hev_cycle_load(a->cycle, cyc, &err) != HEV_OK) {
+        hev_vehicle_free(*veh);
+        *veh = NULL;
+        return cli_fail(&err);
+    }
+    *opt = hev_sim_options_default();
+    opt->mode = a->forward ? HEV_SIM_FORWARD : HEV_SIM_BACKWARD;
+    opt->dt = a->dt > 0.0 ? a->dt : (a->forward ? 0.1 : 1.0);
+    opt->ems = a->ems;
+    opt->soc_initial = a->soc;
+    return -1;
+}
+
+const char *cli_ems_name(const hev_vehicle *veh, const char *ems)
+{
+    return ems ? ems : hev_ems_kind_name(veh->ems.kind);
+}
+
+int cmd_run(int argc, char **argv)
+{
+    cli_run_args a;
+    int rc = cli_run_parse(argc, argv, &a, "run");
+    if (rc >= 0)
+        return rc;
+    hev_vehicle *veh = NULL;
+    hev_cycle cyc;
+    hev_sim_options opt;
+    if ((rc = cli_run_setup(&a, &veh, &cyc, &opt)) >= 0)
+        return rc;
+    hev_error err;
+    hev_sim *sim = NULL;
+    hev_results res;
+    hev_status s = hev_sim_create(veh, &cyc, &opt, &sim, &err);
+    if (s != HEV_OK) {
+        rc = s == HEV_ERR_NOMEM ? CLI_EXIT_FAIL : cli_fail(&err);
+        goto done;
+    }
+    s = hev_sim_run(sim, &res, &err);
+    if (s != HEV_OK) {
+        cli_fail(&err);
+        rc = CLI_EXIT_FAIL; /* a failed audit or a store that cannot deliver */
+        goto done;
+    }
+    if (a.o.out && hev_sim_write_csv(sim, a.o.out, &err) != HEV_OK) {
+        cli_fail(&err);
+        rc = CLI_EXIT_FAIL;
+        goto done;
+    }
+    if (a.o.json)
+        cli_print_json(cli_results_json(veh, cyc.name, cli_ems_name(veh, a.ems), a.forward, &res));
+    else
+        cli_results_print(veh, cyc.name, cli_ems_name(veh, a.ems), a.forward, &res);
+    rc = CLI_EXIT_OK;
+done:
+    hev_sim_free(sim);
+    hev_cycle_free(&cyc);
+    hev_vehicle_free(veh);
+    return rc;
+}

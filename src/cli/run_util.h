@@ -1,0 +1,35 @@
+/* run_util.h - shared by `hevsim run`, `bench`, `perf` and the vehicle examples. */
+#ifndef HEVSIM_CLI_RUN_UTIL_H
+#define HEVSIM_CLI_RUN_UTIL_H
+
+#include <stdbool.h>
+
+#include "cli.h"
+#include "hevsim/cycle.h"
+#include "hevsim/results.h"
+#include "hevsim/sim.h"
+#include "hevsim/vehicle.h"
+
+typedef struct cli_run_args {
+    cli_opts o;
+    const char *vehicle; /* name or file */
+    const char *cycle;   /* name or file (default udds) */
+    const char *ems;     /* NULL: the vehicle's */
+    bool forward;
+    double dt;           /* < 0: default (1 s backward, 0.1 s forward) */
+    double soc;          /* < 0: the vehicle's */
+    int runs;            /* bench: repetitions (0: default) */
+} cli_run_args;
+
+/* Returns -1 when parsed, else the exit code (usage error printed). */
+int cli_run_parse(int argc, char **argv, cli_run_args *a, const char *cmd);
+/* Loads vehicle and cycle, fills options. Returns -1 on success, else an exit code. */
+int cli_run_setup(const cli_run_args *a, hev_vehicle **veh, hev_cycle *cyc,
+                  hev_sim_options *opt);
+const char *cli_ems_name(const hev_vehicle *veh, const char *ems);
+cJSON *cli_results_json(const hev_vehicle *veh, const char *cycle, const char *ems,
+                        bool forward, const hev_results *r);
+void cli_results_print(const hev_vehicle *veh, const char *cycle, const char *ems, bool forward,
+                       const hev_results *r);
+
+#endif /* HEVSIM_CLI_RUN_UTIL_H */

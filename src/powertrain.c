@@ -1,0 +1,298 @@
+/* powertrain.c - dispatch of hev_pt_eval to the architectures, and the
+** helpers they share (see powertrain.h, pt_internal.h). */
+#include "hevsim/powertrain.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "hevsim/numerics.h"
+#include "pt_internal.h"
+
+/* One line per architecture; NULL = not implemented (yet). */
+static const hev_pt_ops *const pt_table[HEV_ARCH_COUNT] = {
+    [HEV_ARCH_CONVENTIONAL] = &hev_pt_conventional_ops,
+    [HEV_ARCH_SERIES] = &hev_pt_series_ops,
+    [HEV_ARCH_PARALLEL] = NULL,    /* LEAD: &hev_pt_parallel_ops (src/pt_parallel.c) */
+    [HEV_ARCH_POWER_SPLIT] = NULL, /* LEAD: &hev_pt_power_split_ops (src/pt_power_split.c) */
+    [HEV_ARCH_BEV] = &hev_pt_bev_ops,
+};
+
+static const char *const arch_names[HEV_ARCH_COUNT] = {
+    "conventional", "series", "parallel", "power_split", "bev"};
+static const char *const mode_names[HEV_MODE_COUNT] = {
+    "standstill", "electric", "engine", "assist", "charge", "regen"};
+
+const char *hev_arch_name(hev_arch a)
+{
+    return (a >= 0 && a < HEV_ARCH_COUNT) ? arch_names[a] : NULL;
+}
+
+hev_status hev_arch_from_name(const char *name, hev_arch *out)
+{
+    for (int i = 0; i < HEV_ARCH_COUNT; ++i)
+        if (name && strcmp(name, arch_names[i]) == 0) {
+            *out = (hev_arch)i;
+            return HEV_OK;
+        }
+    return HEV_ERR_NOT_FOUND;
+}
+
+const char *hev_mode_name(hev_mode m)
+{
+    return (m >= 0 && m < HEV_MODE_COUNT) ? mode_names[m] : "?";
+}
+
+const hev_pt_ops *hev_pt_ops_for(hev_arch arch)
+{
+    return (arch >= 0 && arch < HEV_ARCH_COUNT) ? pt_table[arch] : NULL;
+}
+
+static bool demand_ok(const hev_demand *d)
+{
+    return isfinite(d->v) && isfinite(d->wheel_force) && isfinite(d->wheel_speed) &&
+           isfinite(d->grade) && isfinite(d->dt) && d->v >= 0.0 && d->wheel_speed >= 0.0;
+}
+
+hev_status hev_pt_eval(const hev_vehicle *veh, const hev_pt_state *st, const hev_demand *d,
+                       double p_engine, hev_eval *ev)
+{
+    if (!veh || !st || !d || !ev || !isfinite(p_engine) || !demand_ok(d))
+        return HEV_ERR_ARG;
+    const hev_pt_ops *ops = hev_pt_ops_for(veh->arch);
+    if (!ops)
+        return HEV_ERR_MODE;
+    hev_status s = ops->eval(veh, st, d, p_engine, ev);
+    if (s == HEV_OK)
+        hev_pt_classify(d, ev);
+    return s;
+}
+
+hev_status hev_pt_engine_power_range(const hev_vehicle *veh, const hev_pt_state *st,
+                                     const hev_demand *d, double *pmin, double *pmax)
+{
+    if (!veh || !st || !d || !pmin || !pmax)
+        return HEV_ERR_ARG;
+    *pmin = *pmax = -1.0;
+    const hev_pt_ops *ops = hev_pt_ops_for(veh->arch);
+    if (!ops)
+        return HEV_ERR_MODE;
+    if (!veh->has_engine)
+        return HEV_OK;
+    if (ops->range)
+        return ops->range(veh, st, d, pmin, pmax);
+    *pmin = 0.0;
+    *pmax = veh->p_engine_max;
+    return HEV_OK;
+}
+
+double hev_pt_engine_power_for_zero_store(const hev_vehicle *veh, const hev_pt_state *st,
+                                          const hev_demand *d)
+{
+    const hev_pt_ops *ops = veh ? hev_pt_ops_for(veh->arch) : NULL;
+    if (!ops || !veh->has_engine)
+        return -1.0;
+    if (ops->zero_store)
+        return ops->zero_store(veh, st, d);
+    return 0.0;
+}
+
+void hev_demand_from_speeds(const hev_vehicle *veh, double t, double dt, double v0, double v1,
+                            double grade, hev_demand *d)
+{
+    memset(d, 0, sizeof *d);
+    d->t = t;
+    d->dt = dt;
+    d->grade = grade;
+    if (v0 < 0.0)
+        v0 = 0.0;
+    if (v1 < 0.0)
+        v1 = 0.0;
+    /* The step's powers are taken at the midpoint speed with the mean
+    ** acceleration, so that m_eff*a*v*dt is exactly the kinetic energy change
+    ** 1/2 m_eff (v1^2 - v0^2): the audit's kinetic term closes exactly. */
+    d->v = 0.5 * (v0 + v1);
+    d->a = (v1 - v0) / dt;
+    d->wheel_speed = hev_driveline_wheel_speed(&veh->driveline, d->v);
+    if (v0 == 0.0 && v1 == 0.0) {
+        /* at rest the brakes hold the vehicle: no tractive demand */
+        d->wheel_force = 0.0;
+    } else {
+        d->wheel_force = hev_body_tractive_force(&veh->body, veh->m_eff, d->v, d->a, grade);
+    }
+    d->wheel_torque = hev_driveline_torque_from_force(&veh->driveline, d->wheel_force);
+}
+
+/* ---- helpers ------------------------------------------------------------- */
+
+void hev_pt_eval_clear(hev_eval *ev)
+{
+    memset(ev, 0, sizeof *ev);
+    ev->feasible = true;
+}
+
+double hev_pt_op_speed(const hev_vehicle *veh, double p)
+{
+    return hev_table1d_eval(&veh->op_line, p);
+}
+
+unsigned hev_pt_engine_run(const hev_vehicle *veh, double w, double tau_load, hev_eval *ev)
+{
+    const hev_engine_def *eng = &veh->engine;
+    double tau_acc = hev_engine_access_torque(eng, w);
+    double tau_map = tau_load + tau_acc;
+    double g[HEV_SPECIES_COUNT];
+    unsigned f = hev_engine_emission_rates(eng, tau_map, w, eng->t_thermostat, g);
+    if (f & HEV_LOOKUP_INFEASIBLE)
+        return f;
+    double fuel = g[HEV_SPECIES_FUEL] * 1e-3; /* g/s -> kg/s */
+    ev->engine_on = true;
+    ev->eng_speed = w;
+    ev->eng_torque = tau_load;
+    ev->p_engine = tau_load * w;
+    ev->fuel_kg_s = fuel;
+    ev->p_fuel = fuel * eng->fuel.lhv;
+    for (int i = 0; i < HEV_SPECIES_COUNT; ++i)
+        ev->emis_g_s[i] = g[i];
+    ev->co2_g_s = fuel * veh->co2_per_kg_fuel * 1e3;
+    /* The fuel energy not delivered as brake power (map torque includes the
+    ** engine's own accessories) is the engine's loss. */
+    ev->loss.engine = ev->p_fuel - tau_map * w;
+    ev->loss.accessory += tau_acc * w;
+    if ((f & HEV_LOOKUP_OUT_OF_RANGE) && veh->fuel_top_power > 0.0 &&
+        tau_map * w > veh->fuel_top_power)
+        ev->flags |= HEV_PT_MAP_EXTRAPOLATED;
+    return f;
+}
+
+/* Motor at torque tau (N*m) geared to the wheels; friction brake force
+** f_brake (N, >= 0). Fills the dependent fields. */
+static void motor_set(const hev_vehicle *veh, const hev_demand *d, double tau, double f_brake,
+                      hev_eval *ev)
+{
+    const hev_driveline_def *dl = &veh->driveline;
+    double wm = ev->mot_speed;
+    ev->mot_torque = tau;
+    ev->p_mot_elec = hev_motor_elec_power(&veh->motor, tau, wm);
+    ev->loss.motor = hev_motor_loss_power(&veh->motor, tau, wm);
+    double tw = hev_driveline_wheel_torque(dl, tau * veh->motor_ratio);
+    ev->wheel_force = hev_driveline_force_from_torque(dl, tw);
+    ev->loss.final_drive = hev_driveline_loss(dl, tw, d->wheel_speed);
+    ev->brake_force = f_brake;
+    ev->loss.friction_brake = f_brake * d->v;
+    double net = ev->wheel_force - f_brake;
+    double miss = d->wheel_force - net;
+    /* a shortfall is a traction deficit (or unmet braking) beyond round-off */
+    double tol = 1e-9 * (fabs(d->wheel_force) + 1.0);
+    ev->shortfall_force = fabs(miss) > tol ? fabs(miss) : 0.0;
+    if (ev->shortfall_force > 0.0) {
+        ev->flags |= HEV_PT_SHORTFALL;
+        ev->feasible = false;
+    }
+}
+
+/* Largest regenerating torque magnitude (<= tmax) whose electrical output
+** (W fed to the bus) is at most pmax. Bisection: only used at the limit. */
+static double regen_torque_for_power(const hev_motor_def *m, double wm, double tmax, double pmax)
+{
+    if (-hev_motor_elec_power(m, -tmax, wm) <= pmax)
+        return tmax;
+    double lo = 0.0, hi = tmax;
+    for (int i = 0; i < 60; ++i) {
+        double mid = 0.5 * (lo + hi);
+        if (-hev_motor_elec_power(m, -mid, wm) <= pmax)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    return lo;
+}
+
+void hev_pt_motor_drive(const hev_vehicle *veh, const hev_demand *d, double regen_elec_max,
+                        hev_eval *ev)
+{
+    const hev_driveline_def *dl = &veh->driveline;
+    const hev_motor_def *m = &veh->motor;
+    double gm = veh->motor_ratio;
+    double wm = gm * hev_driveline_shaft_speed(dl, d->v);
+    ev->mot_speed = wm;
+    double tw_dem = hev_driveline_torque_from_force(dl, d->wheel_force);
+    if (d->wheel_force >= 0.0) {
+        double tau = hev_driveline_shaft_torque(dl, tw_dem) / gm;
+        ev->mot_torque_demand = tau;
+        double tmax = hev_motor_max_torque(m, wm);
+        if (tau > tmax) {
+            tau = tmax;
+            ev->flags |= HEV_PT_MOTOR_LIMIT;
+        }
+        motor_set(veh, d, tau, 0.0, ev);
+        return;
+    }
+    /* braking: regen within the motor envelope and the bus's room, friction
+    ** the rest (brakes.h blending) */
+    double tr = hev_motor_max_regen_torque(m, wm);
+    if (regen_elec_max < 0.0)
+        regen_elec_max = 0.0;
+    double tr_bus = regen_torque_for_power(m, wm, tr, regen_elec_max);
+    if (tr_bus < tr)
+        ev->flags |= HEV_PT_STORE_LIMIT;
+    double regen_wheel_max = fabs(hev_driveline_wheel_torque(dl, -tr_bus * gm));
+    hev_brake_in bin = {tw_dem, d->v, d->wheel_speed, regen_wheel_max};
+    hev_brake_out bout;
+    hev_brake_blend(&veh->brakes, &bin, &bout);
+    double tau = hev_driveline_shaft_torque(dl, bout.regen_torque) / gm;
+    if (tau < -tr_bus) /* round-off guard on the envelope */
+        tau = -tr_bus;
+    ev->mot_torque_demand = hev_driveline_shaft_torque(dl, tw_dem) / gm;
+    double f_brake = hev_driveline_force_from_torque(dl, -bout.friction_torque);
+    motor_set(veh, d, tau, f_brake, ev);
+    /* the friction brake takes exactly what regen does not (unless saturated) */
+    if (bout.unmet <= 0.0) {
+        double fb = ev->wheel_force - d->wheel_force;
+        if (fb >= 0.0) {
+            ev->brake_force = fb;
+            ev->loss.friction_brake = fb * d->v;
+            ev->shortfall_force = 0.0;
+            ev->flags &= ~(unsigned)HEV_PT_SHORTFALL;
+        }
+    }
+}
+
+void hev_pt_motor_limit_draw(const hev_vehicle *veh, const hev_demand *d, double p_elec_max,
+                             hev_eval *ev)
+{
+    const hev_motor_def *m = &veh->motor;
+    double wm = ev->mot_speed;
+    if (ev->p_mot_elec <= p_elec_max)
+        return;
+    ev->flags |= HEV_PT_STORE_LIMIT;
+    double tau;
+    if (ev->mot_torque <= 0.0 || hev_motor_elec_power(m, 0.0, wm) > p_elec_max) {
+        tau = 0.0;
+    } else {
+        double lo = 0.0, hi = ev->mot_torque;
+        for (int i = 0; i < 60; ++i) {
+            double mid = 0.5 * (lo + hi);
+            if (hev_motor_elec_power(m, mid, wm) <= p_elec_max)
+                lo = mid;
+            else
+                hi = mid;
+        }
+        tau = lo;
+    }
+    motor_set(veh, d, tau, ev->brake_force, ev);
+}
+
+void hev_pt_classify(const hev_demand *d, hev_eval *ev)
+{
+    const double thr = 200.0; /* W: store "idle" band for the mode statistics */
+    if (d->v <= 1e-6 && d->a <= 1e-9)
+        ev->mode = HEV_MODE_STANDSTILL;
+    else if (!ev->engine_on)
+        ev->mode = d->wheel_force < 0.0 ? HEV_MODE_REGEN : HEV_MODE_ELECTRIC;
+    else if (ev->p_batt > thr)
+        ev->mode = HEV_MODE_CHARGE;
+    else if (ev->p_batt < -thr)
+        ev->mode = HEV_MODE_ASSIST;
+    else
+        ev->mode = HEV_MODE_ENGINE;
+}

@@ -1,0 +1,189 @@
+/*
+** pt_conventional.c - conventional vehicle: engine -> launch clutch ->
+** step-ratio gearbox -> final drive -> wheels; no traction store.
+**
+** Documented choices (docs/vehicles.md):
+**  - accessories are driven by the engine through an alternator of
+**    efficiency alternator_eff (no 12 V battery buffering: the 12 V system
+**    is lumped into the accessory load);
+**  - the engine never stops (no stop-start): at rest and while braking it
+**    idles at w_idle with the clutch open, burning idle fuel; all braking is
+**    by the friction brakes (no fuel cut-off, no engine braking);
+**  - launch: below the speed at which gear 1 turns the engine at w_idle the
+**    clutch slips; the engine turns at w_idle and the slip power
+**    tau*(w_engine - w_gearbox_in) is a transmission loss;
+**  - gear choice, a quasi-static form of the shift controller of shift.h
+**    (Eqs. 3.80-3.82) using its parameters: load rate L = tau_engine /
+**    tau_max(w) at the speed a gear gives. From the previous gear g:
+**      up-shift to g+1 if time in gear >= t_min_gear, w_in(g+1) >= w_up_min
+**      and L(g+1) <= l_up_f, or if w_in(g) > w_in_max;
+**      else down-shift to g-1 if w_in(g) < w_dn_min or L(g) > l_dn_f;
+**    then, if the torque cannot be given in that gear, the highest lower
+**    gear that can; one shift per step (so no gear hunting within a step).
+*/
+#include <math.h>
+
+#include "hevsim/numerics.h"
+#include "pt_internal.h"
+
+typedef struct gear_pt {
+    double w_in, tau_in; /* gearbox input, rad/s, N*m */
+    double w_e;          /* engine speed, rad/s */
+    double tau_e;        /* engine load torque (gearbox + alternator), N*m */
+    double load;         /* load rate, - */
+    bool ok;             /* torque within the engine's limit and speed range */
+} gear_pt;
+
+static double alt_torque(const hev_vehicle *veh, double w)
+{
+    return w > 0.0 ? veh->accessory_power / (veh->alternator_eff * w) : 0.0;
+}
+
+static void gear_point(const hev_vehicle *veh, int g, double w_fd, double tau_fd, gear_pt *gp)
+{
+    const hev_engine_def *eng = &veh->engine;
+    gp->ok = false;
+    gp->load = 1e9;
+    if (hev_gearbox_backward(&veh->gearbox, g, w_fd, tau_fd, &gp->w_in, &gp->tau_in) != HEV_OK)
+        return;
+    gp->w_e = gp->w_in > eng->w_idle ? gp->w_in : eng->w_idle;
+    gp->tau_e = gp->tau_in + alt_torque(veh, gp->w_e);
+    double tmax = hev_engine_max_torque(eng, gp->w_e) - hev_engine_access_torque(eng, gp->w_e);
+    gp->load = tmax > 0.0 ? gp->tau_e / tmax : 1e9;
+    gp->ok = gp->w_in <= eng->w_max && gp->tau_e <= tmax;
+}
+
+static int select_gear(const hev_vehicle *veh, const hev_pt_state *st, double w_fd, double tau_fd)
+{
+    const hev_shift_def *sh = &veh->shift;
+    int n = veh->gearbox.n_gears;
+    int g = st->gear < 1 ? 1 : (st->gear > n ? n : st->gear);
+    gear_pt cur, up;
+    gear_point(veh, g, w_fd, tau_fd, &cur);
+    if (g < n) {
+        gear_point(veh, g + 1, w_fd, tau_fd, &up);
+        bool up_ok = st->gear_time >= sh->t_min_gear && up.w_in >= sh->w_up_min &&
+                     up.load <= sh->l_up_f && up.ok;
+        if (up_ok || cur.w_in > sh->w_in_max)
+            return g + 1;
+    }
+    if (g > 1 && (cur.w_in < sh->w_dn_min || cur.load > sh->l_dn_f || !cur.ok))
+        return g - 1;
+    return g;
+}
+
+static hev_status conv_eval(const hev_vehicle *veh, const hev_pt_state *st, const hev_demand *d,
+                            double p_engine, hev_eval *ev)
+{
+    (void)p_engine; /* the engine follows the demand; it is always on */
+    hev_pt_eval_clear(ev);
+    const hev_driveline_def *dl = &veh->driveline;
+    const hev_engine_def *eng = &veh->engine;
+    double w_fd = hev_driveline_shaft_speed(dl, d->v);
+    double tw = hev_driveline_torque_from_force(dl, d->wheel_force);
+    int n = veh->gearbox.n_gears;
+
+    if (d->wheel_force <= 0.0 || d->v <= 0.0) {
+        /* idle, clutch open; friction brakes take any braking demand */
+        int g = d->v <= 0.0 ? 1 : select_gear(veh, st, w_fd, 0.0);
+        ev->gear = g;
+        double w = eng->w_idle;
+        double ta = alt_torque(veh, w);
+        if (hev_pt_engine_run(veh, w, ta, ev) & HEV_LOOKUP_INFEASIBLE) {
+            ev->feasible = false;
+            ev->flags |= HEV_PT_ENGINE_LIMIT;
+        }
+        ev->loss.accessory += ta * w; /* alternator shaft power: accessories + its loss */
+        ev->wheel_force = 0.0;
+        ev->brake_force = d->wheel_force < 0.0 ? -d->wheel_force : 0.0;
+        ev->loss.friction_brake = ev->brake_force * d->v;
+        return HEV_OK;
+    }
+
+    double tau_fd = hev_driveline_shaft_torque(dl, tw);
+    int g = select_gear(veh, st, w_fd, tau_fd);
+    gear_pt gp;
+    gear_point(veh, g, w_fd, tau_fd, &gp);
+    while (!gp.ok && g > 1) { /* kick-down */
+        gear_point(veh, g - 1, w_fd, tau_fd, &gp);
+        --g;
+    }
+    if (!gp.ok) { /* the best gear cannot deliver: full load in that gear */
+        int best = 1;
+        double best_p = -1.0;
+        for (int k = 1; k <= n; ++k) {
+            gear_pt q;
+            gear_point(veh, k, w_fd, tau_fd, &q);
+            if (q.w_in > eng->w_max)
+                continue;
+            double tmax = hev_engine_max_torque(eng, q.w_e) - hev_engine_access_torque(eng, q.w_e);
+            double pw = (tmax - alt_torque(veh, q.w_e)) * q.w_in;
+            if (pw > best_p) {
+                best_p = pw;
+                best = k;
+            }
+        }
+        g = best;
+        gear_point(veh, g, w_fd, tau_fd, &gp);
+        double tmax = hev_engine_max_torque(eng, gp.w_e) - hev_engine_access_torque(eng, gp.w_e);
+        gp.tau_in = tmax - alt_torque(veh, gp.w_e);
+        if (gp.tau_in < 0.0)
+            gp.tau_in = 0.0;
+        gp.tau_e = gp.tau_in + alt_torque(veh, gp.w_e);
+        ev->flags |= HEV_PT_ENGINE_LIMIT;
+    }
+    ev->gear = g;
+    hev_gearbox_output go;
+    if (hev_gearbox_forward(&veh->gearbox, g, gp.w_in, gp.tau_in, 0.0, &go) != HEV_OK)
+        return HEV_ERR_NUMERIC;
+    unsigned f = hev_pt_engine_run(veh, gp.w_e, gp.tau_e, ev);
+    if (f & HEV_LOOKUP_INFEASIBLE) {
+        /* the map has no fuel here (e.g. an unreachable Table 3.1 cell):
+        ** run at the nearest feasible torque below (bisection) */
+        double lo = 0.0, hi = gp.tau_in;
+        for (int i = 0; i < 50; ++i) {
+            double mid = 0.5 * (lo + hi);
+            hev_eval tmp;
+            hev_pt_eval_clear(&tmp);
+            if (hev_pt_engine_run(veh, gp.w_e, mid + alt_torque(veh, gp.w_e), &tmp) &
+                HEV_LOOKUP_INFEASIBLE)
+                hi = mid;
+            else
+                lo = mid;
+        }
+        gp.tau_in = lo;
+        gp.tau_e = lo + alt_torque(veh, gp.w_e);
+        hev_gearbox_forward(&veh->gearbox, g, gp.w_in, gp.tau_in, 0.0, &go);
+        hev_pt_engine_run(veh, gp.w_e, gp.tau_e, ev);
+        ev->flags |= HEV_PT_ENGINE_LIMIT;
+    }
+    double ta = alt_torque(veh, gp.w_e);
+    ev->loss.accessory += ta * gp.w_e;
+    /* launch clutch slip + gearbox loss */
+    ev->loss.transmission = gp.tau_in * (gp.w_e - gp.w_in) + go.p_loss;
+    double tw_del = hev_driveline_wheel_torque(dl, go.tau_out);
+    ev->wheel_force = hev_driveline_force_from_torque(dl, tw_del);
+    ev->loss.final_drive = hev_driveline_loss(dl, tw_del, d->wheel_speed);
+    double miss = d->wheel_force - ev->wheel_force;
+    if (miss > 1e-9 * (fabs(d->wheel_force) + 1.0)) {
+        ev->shortfall_force = miss;
+        ev->flags |= HEV_PT_SHORTFALL;
+        ev->feasible = false;
+    }
+    return HEV_OK;
+}
+
+static hev_status conv_prepare(hev_vehicle *veh, hev_error *err)
+{
+    if (!veh->has_engine || !veh->has_gearbox)
+        return hev_error_set(err, HEV_ERR_KEY, veh->path, 0, 0, "architecture",
+                             "a conventional vehicle needs engine and gearbox");
+    if (!(veh->alternator_eff > 0.0 && veh->alternator_eff <= 1.0))
+        return hev_error_set(err, HEV_ERR_VALUE, veh->path, 0, 0, "alternator_efficiency",
+                             "must be in (0, 1]");
+    hev_shift_def_set_gearbox(&veh->shift, &veh->gearbox);
+    return HEV_OK;
+}
+
+const hev_pt_ops hev_pt_conventional_ops = {HEV_ARCH_CONVENTIONAL, conv_prepare, conv_eval,
+                                            NULL, NULL};

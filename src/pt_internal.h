@@ -1,0 +1,70 @@
+/*
+** pt_internal.h - private: the powertrain dispatch table and helpers shared
+** by the architecture files src/pt_<arch>.c.
+**
+** Adding an architecture: write src/pt_<arch>.c defining a `const
+** hev_pt_ops hev_pt_<arch>_ops` (eval is required; prepare, range and
+** zero_store may be NULL), declare it below and add one line to the table
+** in src/powertrain.c.
+*/
+#ifndef HEVSIM_PT_INTERNAL_H
+#define HEVSIM_PT_INTERNAL_H
+
+#include "hevsim/powertrain.h"
+#include "hevsim/vehicle.h"
+
+typedef struct hev_pt_ops {
+    hev_arch arch;
+    /* Checks the components this architecture needs and precomputes what
+    ** eval uses (called by hev_vehicle_prepare after the common part). */
+    hev_status (*prepare)(hev_vehicle *veh, hev_error *err);
+    hev_status (*eval)(const hev_vehicle *veh, const hev_pt_state *st, const hev_demand *d,
+                       double p_engine, hev_eval *ev);
+    hev_status (*range)(const hev_vehicle *veh, const hev_pt_state *st, const hev_demand *d,
+                        double *pmin, double *pmax);
+    double (*zero_store)(const hev_vehicle *veh, const hev_pt_state *st, const hev_demand *d);
+} hev_pt_ops;
+
+extern const hev_pt_ops hev_pt_conventional_ops; /* pt_conventional.c */
+extern const hev_pt_ops hev_pt_series_ops;       /* pt_series.c */
+extern const hev_pt_ops hev_pt_bev_ops;          /* pt_bev.c */
+/* LEAD: declare hev_pt_parallel_ops / hev_pt_power_split_ops here. */
+
+/* The ops of an architecture, NULL when not implemented. */
+const hev_pt_ops *hev_pt_ops_for(hev_arch arch);
+
+/* ---- shared helpers (powertrain.c) ------------------------------------- */
+
+/* Clears ev (feasible = true, everything 0, engine off). */
+void hev_pt_eval_clear(hev_eval *ev);
+
+/*
+** Runs the engine at speed w (rad/s) delivering load torque tau_load (N*m)
+** to what it drives (generator, gearbox): adds its own mechanical
+** accessories (hev_engine_access_torque) to the map torque, looks up fuel
+** and emissions hot, and fills ev's engine fields, fuel, emissions, CO2,
+** loss.engine and adds the accessory power to loss.accessory. Returns the
+** HEV_LOOKUP_* flags (INFEASIBLE: fuel not defined there; ev untouched).
+*/
+unsigned hev_pt_engine_run(const hev_vehicle *veh, double w, double tau_load, hev_eval *ev);
+/* Engine speed on the operating line for a load power p (W). */
+double hev_pt_op_speed(const hev_vehicle *veh, double p);
+
+/*
+** Traction / regeneration through one motor geared to the final drive
+** (series, BEV): fills mot_* fields, p_mot_elec, wheel/brake forces,
+** loss.motor, loss.final_drive, loss.friction_brake, shortfall for the
+** requested wheel force at the demand's wheel speed. regen_elec_max (W,
+** >= 0) bounds the electrical power regen may feed to the bus.
+*/
+void hev_pt_motor_drive(const hev_vehicle *veh, const hev_demand *d, double regen_elec_max,
+                        hev_eval *ev);
+/* Reduces the motor's torque so that its electrical draw is at most
+** p_elec_max (W; traction) and recomputes the dependent fields. */
+void hev_pt_motor_limit_draw(const hev_vehicle *veh, const hev_demand *d, double p_elec_max,
+                             hev_eval *ev);
+
+/* Sets ev->mode from the filled fields (and d). */
+void hev_pt_classify(const hev_demand *d, hev_eval *ev);
+
+#endif /* HEVSIM_PT_INTERNAL_H */

@@ -1,0 +1,704 @@
+/*
+** sim.c - fixed-step drive-cycle simulation (see sim.h, docs/simulation.md).
+**
+** One step, in this order (the phases are marked in hev_sim_run):
+**   cycle -> driver -> energy management -> powertrain -> store ->
+**   vehicle dynamics -> integration -> recording.
+** Both modes share the step mechanics: a target end speed v1 (backward: the
+** trace; forward: from the driver's force request through the body
+** dynamics) gives the wheel demand at the step's midpoint speed; if the
+** powertrain cannot deliver it, v1 is lowered (bisection on the delivered
+** force) until it can, so the vehicle falls behind and the trace miss is
+** reported. Every energy of the audit is integrated per step from the
+** component that produces it.
+*/
+#include "hevsim/sim.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "hevsim/cycle.h"
+#include "hevsim/io.h"
+#include "hevsim/numerics.h"
+#include "hevsim/units.h"
+#include "hevsim/vehicle.h"
+
+#define FMAX_N 91      /* max-force table: 0..90 m/s */
+#define FMAX_DV 1.0    /* m/s */
+
+enum { S_T, S_VTRACE, S_V, S_FW, S_PENG, S_WENG, S_TENG, S_WMOT, S_TMOT, S_WGEN, S_TGEN,
+       S_PBATT, S_IBATT, S_VBATT, S_SOC, S_FUEL, S_FUELCUM, S_BRAKE, S_NREAL };
+
+struct hev_sim {
+    const hev_vehicle *veh;
+    hev_cycle cyc;            /* resampled, owned */
+    hev_sim_options opt;
+    const hev_ems_strategy *strategy;
+    double soc0;
+    int steps;
+    double *real[S_NREAL];    /* series arrays, steps + 1 each (one block) */
+    int *gear, *mode;
+    double *block;
+    int *iblock;
+    double fmax[FMAX_N];      /* largest tractive force at each speed, N (forward driver) */
+    hev_store store;          /* working copy */
+    hev_ems_state ems;
+    bool ran;
+};
+
+hev_sim_options hev_sim_options_default(void)
+{
+    hev_sim_options o;
+    memset(&o, 0, sizeof o);
+    o.mode = HEV_SIM_BACKWARD;
+    o.dt = 1.0;
+    o.ems = NULL;
+    o.soc_initial = -1.0;
+    o.record = true;
+    o.check_audit = true;
+    return o;
+}
+
+/* ---- small helpers ---------------------------------------------------------- */
+
+static void pt_state_from_store(const hev_vehicle *veh, const hev_store *s, double dt,
+                                hev_pt_state *ps)
+{
+    if (veh->has_store) {
+        double pc = 0.0, pd = 0.0;
+        hev_store_power_limits(s, dt, &pc, &pd);
+        ps->soc = hev_store_soc(s);
+        ps->p_store_charge_max = pc;
+        ps->p_store_discharge_max = pd;
+        ps->v_bus = hev_store_voltage(s);
+    } else {
+        ps->soc = 0.0;
+        ps->p_store_charge_max = 0.0;
+        ps->p_store_discharge_max = 0.0;
+        ps->v_bus = 0.0;
+    }
+}
+
+/* Largest tractive force (N) the powertrain gives at speed v with the
+** engine at full power (if any) and the store limits in ps. */
+static double max_force_at(const hev_vehicle *veh, const hev_pt_state *ps, double v)
+{
+    hev_demand d;
+    memset(&d, 0, sizeof d);
+    d.dt = 1.0;
+    d.v = v;
+    d.wheel_speed = hev_driveline_wheel_speed(&veh->driveline, v);
+    d.wheel_force = 1e7;
+    d.wheel_torque = hev_driveline_torque_from_force(&veh->driveline, d.wheel_force);
+    hev_eval ev;
+    double pe = veh->has_engine ? veh->p_engine_max : -1.0;
+    if (hev_pt_eval(veh, ps, &d, pe, &ev) != HEV_OK)
+        return 0.0;
+    double f = ev.wheel_force - ev.brake_force;
+    return f > 0.0 ? f : 0.0;
+}
+
+/* Midpoint speed of a step under a constant net drive force f (N, before road
+** load) from v0: m_eff*2*(vm - v0)/dt = f - F_road(vm), road load
+** A + B*vm + C*vm^2 (A: rolling at crr + grade, B: crr_speed, C: aero).
+** Returns the end speed v1 = 2*vm - v0 (may be < 0: caller stops at 0). */
+static double end_speed_for_force(const hev_vehicle *veh, double v0, double f, double grade,
+                                  double dt)
+{
+    const hev_body_def *b = &veh->body;
+    double m = veh->m_eff;
+    double mg = b->mass * HEV_G0;
+    double A = mg * (b->crr * cos(grade) + sin(grade));
+    double B = mg * b->crr_speed * cos(grade);
+    double C = 0.5 * b->air_density * b->cd * b->frontal_area;
+    double k = 2.0 * m / dt;
+    double rhs = k * v0 + f - A;
+    double qb = B + k;
+    double vm;
+    if (C > 0.0) {
+        double disc = qb * qb + 4.0 * C * rhs;
+        vm = disc >= 0.0 ? 2.0 * rhs / (qb + sqrt(disc)) : -1.0;
+    } else {
+        vm = rhs / qb;
+    }
+    return 2.0 * vm - v0;
+}
+
+static double fmax_lookup(const hev_sim *sim, double v)
+{
+    double x = v / FMAX_DV;
+    if (x <= 0.0)
+        return sim->fmax[0];
+    int i = (int)x;
+    if (i >= FMAX_N - 1)
+        return sim->fmax[FMAX_N - 1];
+    double f = x - i;
+    return sim->fmax[i] + f * (sim->fmax[i + 1] - sim->fmax[i]);
+}
+
+/* ---- create / free ----------------------------------------------------------- */
+
+hev_status hev_sim_create(const hev_vehicle *veh, const hev_cycle *cycle,
+                          const hev_sim_options *opt_in, hev_sim **out, hev_error *err)
+{
+    hev_error_clear(err);
+    *out = NULL;
+    hev_sim_options opt = opt_in ? *opt_in : hev_sim_options_default();
+    if (!veh || !cycle || cycle->n < 2)
+        return hev_error_set(err, HEV_ERR_ARG, NULL, 0, 0, NULL, "no vehicle or cycle");
+    if (!(opt.dt > 0.0) || !isfinite(opt.dt) || opt.dt > 10.0)
+        return hev_error_set(err, HEV_ERR_ARG, NULL, 0, 0, "dt",
+                             "step must be in (0, 10] s, got %g", opt.dt);
+    const hev_ems_strategy *strat =
+        opt.ems ? hev_ems_find(opt.ems) : hev_ems_by_kind(veh->ems.kind);
+    if (!strat) {
+        char list[512] = "";
+        size_t n = 0;
+        for (int i = 0; hev_ems_at(i) && n < sizeof list - 40; ++i) {
+            int w = snprintf(list + n, sizeof list - n, "%s%s", i ? ", " : "", hev_ems_at(i)->name);
+            if (w > 0)
+                n += (size_t)w;
+        }
+        return hev_error_set(err, HEV_ERR_NOT_FOUND, NULL, 0, 0, "ems",
+                             "unknown energy management '%s' (known: %s)",
+                             opt.ems ? opt.ems : hev_ems_kind_name(veh->ems.kind), list);
+    }
+    if (!(strat->archs & (1u << (unsigned)veh->arch)))
+        return hev_error_set(err, HEV_ERR_MODE, NULL, 0, 0, "ems",
+                             "energy management '%s' does not support a %s vehicle",
+                             strat->name, hev_arch_name(veh->arch));
+    hev_sim *sim = calloc(1, sizeof *sim);
+    if (!sim)
+        return hev_error_set(err, HEV_ERR_NOMEM, NULL, 0, 0, NULL, "out of memory");
+    sim->veh = veh;
+    sim->opt = opt;
+    sim->strategy = strat;
+    sim->soc0 = opt.soc_initial >= 0.0 ? opt.soc_initial : veh->soc_initial;
+    hev_status s = hev_cycle_resample(cycle, opt.dt, &sim->cyc);
+    if (s != HEV_OK) {
+        free(sim);
+        return hev_error_set(err, s, NULL, 0, 0, "cycle", "cannot resample the cycle");
+    }
+    snprintf(sim->cyc.name, sizeof sim->cyc.name, "%s", cycle->name);
+    sim->steps = sim->cyc.n - 1;
+    size_t n = (size_t)sim->cyc.n;
+    sim->block = calloc(n * S_NREAL, sizeof(double));
+    sim->iblock = calloc(n * 2, sizeof(int));
+    if (!sim->block || !sim->iblock) {
+        hev_sim_free(sim);
+        return hev_error_set(err, HEV_ERR_NOMEM, NULL, 0, 0, NULL, "out of memory");
+    }
+    for (int i = 0; i < S_NREAL; ++i)
+        sim->real[i] = sim->block + (size_t)i * n;
+    sim->gear = sim->iblock;
+    sim->mode = sim->iblock + n;
+    /* forward driver's force scale: the powertrain's envelope at the initial state */
+    hev_store st0 = veh->store;
+    hev_pt_state ps;
+    memset(&ps, 0, sizeof ps);
+    pt_state_from_store(veh, &st0, opt.dt, &ps);
+    ps.gear = 1;
+    for (int i = 0; i < FMAX_N; ++i)
+        sim->fmax[i] = max_force_at(veh, &ps, i * FMAX_DV);
+    *out = sim;
+    return HEV_OK;
+}
+
+void hev_sim_free(hev_sim *sim)
+{
+    if (!sim)
+        return;
+    hev_ems_release(&sim->ems);
+    hev_cycle_free(&sim->cyc);
+    free(sim->block);
+    free(sim->iblock);
+    free(sim);
+}
+
+hev_status hev_sim_set_soc_initial(hev_sim *sim, double soc)
+{
+    if (!sim || !(soc >= 0.0 && soc <= 1.0))
+        return HEV_ERR_ARG;
+    sim->soc0 = soc;
+    return HEV_OK;
+}
+
+int hev_sim_steps(const hev_sim *sim) { return sim ? sim->steps : 0; }
+const hev_cycle *hev_sim_cycle(const hev_sim *sim) { return sim ? &sim->cyc : NULL; }
+
+hev_sim_series hev_sim_get_series(const hev_sim *sim)
+{
+    hev_sim_series r;
+    memset(&r, 0, sizeof r);
+    if (!sim || !sim->ran)
+        return r;
+    r.n = sim->cyc.n;
+    r.t = sim->real[S_T];
+    r.v_trace = sim->real[S_VTRACE];
+    r.v = sim->real[S_V];
+    r.wheel_force = sim->real[S_FW];
+    r.p_engine = sim->real[S_PENG];
+    r.eng_speed = sim->real[S_WENG];
+    r.eng_torque = sim->real[S_TENG];
+    r.mot_speed = sim->real[S_WMOT];
+    r.mot_torque = sim->real[S_TMOT];
+    r.gen_speed = sim->real[S_WGEN];
+    r.gen_torque = sim->real[S_TGEN];
+    r.p_batt = sim->real[S_PBATT];
+    r.i_batt = sim->real[S_IBATT];
+    r.v_batt = sim->real[S_VBATT];
+    r.soc = sim->real[S_SOC];
+    r.fuel_g_s = sim->real[S_FUEL];
+    r.fuel_cum_l = sim->real[S_FUELCUM];
+    r.brake_force = sim->real[S_BRAKE];
+    r.gear = sim->gear;
+    r.mode = sim->mode;
+    return r;
+}
+
+/* ---- the run ------------------------------------------------------------------ */
+
+/* Evaluates the powertrain for the step v0 -> v1; on a shortfall lowers v1
+** (or raises it, for unmet braking) by bisection until the demand is met. */
+static hev_status eval_step(const hev_vehicle *veh, const hev_pt_state *ps, double t, double dt,
+                            double v0, double *v1, double grade, double p_eng, hev_demand *d,
+                            hev_eval *ev)
+{
+    hev_demand_from_speeds(veh, t, dt, v0, *v1, grade, d);
+    hev_status s = hev_pt_eval(veh, ps, d, p_eng, ev);
+    if (s != HEV_OK || !(ev->flags & HEV_PT_SHORTFALL))
+        return s;
+    /* coasting end speed: zero drive force; always deliverable unless the
+    ** store cannot even feed the accessories */
+    double vc = end_speed_for_force(veh, v0, 0.0, grade, dt);
+    if (vc < 0.0)
+        vc = 0.0;
+    double bad = *v1, good = vc;
+    hev_demand dg;
+    hev_eval eg;
+    hev_demand_from_speeds(veh, t, dt, v0, good, grade, &dg);
+    if ((s = hev_pt_eval(veh, ps, &dg, p_eng, &eg)) != HEV_OK)
+        return s;
+    if (eg.flags & HEV_PT_SHORTFALL) {
+        /* nothing can be delivered: keep the coast point (flagged) */
+        *v1 = good;
+        *d = dg;
+        *ev = eg;
+        return HEV_OK;
+    }
+    for (int i = 0; i < 60 && fabs(bad - good) > 1e-12 * (1.0 + fabs(good)); ++i) {
+        double mid = 0.5 * (bad + good);
+        hev_demand dm;
+        hev_eval em;
+        hev_demand_from_speeds(veh, t, dt, v0, mid, grade, &dm);
+        if ((s = hev_pt_eval(veh, ps, &dm, p_eng, &em)) != HEV_OK)
+            return s;
+        if (em.flags & HEV_PT_SHORTFALL) {
+            bad = mid;
+        } else {
+            good = mid;
+            dg = dm;
+            eg = em;
+        }
+    }
+    *v1 = good;
+    *d = dg;
+    *ev = eg;
+    ev->flags |= HEV_PT_SHORTFALL; /* the step fell short of its target */
+    return HEV_OK;
+}
+
+hev_status hev_sim_run(hev_sim *sim, hev_results *res, hev_error *err)
+{
+    hev_error_clear(err);
+    const hev_vehicle *veh = sim->veh;
+    const hev_body_def *body = &veh->body;
+    const double dt = sim->opt.dt;
+    const bool fwd = sim->opt.mode == HEV_SIM_FORWARD;
+    const hev_cycle *cyc = &sim->cyc;
+    memset(res, 0, sizeof *res);
+    res->dt = dt;
+    res->steps = sim->steps;
+
+    /* initial state */
+    sim->store = veh->store;
+    if (veh->has_store) {
+        if (sim->store.kind == HEV_STORE_BATTERY)
+            sim->store.state.battery = hev_battery_state_init(sim->soc0, veh->temperature);
+        else
+            sim->store.state.ultracap =
+                hev_ultracap_state_at_soc(&sim->store.def.ultracap, sim->soc0, veh->temperature);
+    }
+    hev_ems_release(&sim->ems);
+    hev_ems_context ctx = {cyc, dt, sim->soc0, fwd};
+    hev_status s = hev_ems_init(sim->strategy, veh, &veh->ems, &ctx, &sim->ems, err);
+    if (s != HEV_OK)
+        return s;
+    hev_driver_state drv;
+    hev_driver_reset(&drv);
+    hev_pt_state ps;
+    memset(&ps, 0, sizeof ps);
+    pt_state_from_store(veh, &sim->store, dt, &ps);
+    ps.gear = 1;
+    const double soc_init = veh->has_store ? hev_store_soc(&sim->store) : 0.0;
+    double v = cyc->v[0];
+    double f_brake_max = veh->brakes.max_torque / veh->driveline.wheel_radius;
+
+    /* accumulators (J, kg, g, s) */
+    hev_audit A;
+    memset(&A, 0, sizeof A);
+    double fuel_kg = 0.0, co2 = 0.0, emis[HEV_SPECIES_COUNT] = {0}, dist = 0.0;
+    double e_term = 0.0, regen = 0.0, soc_min = soc_init, soc_max = soc_init;
+    double e_eng_shaft = 0.0, e_gen_in = 0.0, e_gen_out = 0.0, e_chg_term = 0.0, e_chg_stored = 0.0;
+    double pdem_min = INFINITY, pdem_max = -INFINITY;
+    int starts = 0;
+    bool was_on = false;
+    double **R = sim->real;
+    R[S_T][0] = cyc->t[0];
+    R[S_VTRACE][0] = cyc->v[0];
+    R[S_V][0] = v;
+    R[S_SOC][0] = soc_init;
+    R[S_VBATT][0] = ps.v_bus;
+    sim->gear[0] = 1;
+
+    for (int k = 0; k < sim->steps; ++k) {
+        /* -- cycle: trace at both ends of the step; time from the counter */
+        const double t = cyc->t[0] + k * dt;
+        const double vr0 = cyc->v[k], vr1 = cyc->v[k + 1];
+        const double grade = 0.5 * (cyc->grade[k] + cyc->grade[k + 1]);
+
+        /* -- driver: the end speed the step aims at */
+        double v1;
+        if (!fwd) {
+            v1 = vr1; /* backward: the trace itself */
+        } else {
+            hev_demand dref;
+            hev_demand_from_speeds(veh, t, dt, vr0, vr1, grade, &dref);
+            double fm = fmax_lookup(sim, v);
+            double uff = dref.wheel_force >= 0.0 ? (fm > 0.0 ? dref.wheel_force / fm : 0.0)
+                                                 : dref.wheel_force / f_brake_max;
+            hev_driver_in din = {vr0, vr1, v, uff};
+            hev_driver_out dout;
+            hev_driver_step(&veh->driver, &drv, &din, dt, &dout);
+            double f = dout.accel > 0.0 ? dout.accel * fm : -dout.brake * f_brake_max;
+            v1 = end_speed_for_force(veh, v, f, grade, dt);
+            if (v1 < 0.0)
+                v1 = 0.0;
+            if (v <= 0.0 && f <= 0.0)
+                v1 = 0.0;
+        }
+
+        /* -- energy management: decide on the demand of the target */
+        hev_demand d;
+        hev_demand_from_speeds(veh, t, dt, v, v1, grade, &d);
+        double p_eng = -1.0;
+        if ((s = hev_ems_decide(veh, &veh->ems, &sim->ems, &ps, &d, &p_eng)) != HEV_OK)
+            return hev_error_set(err, s, NULL, 0, 0, "ems", "energy management failed at t = %g s",
+                                 t);
+
+        /* -- powertrain: what can be delivered (v1 lowered on a shortfall) */
+        hev_eval ev;
+        if ((s = eval_step(veh, &ps, t, dt, v, &v1, grade, p_eng, &d, &ev)) != HEV_OK)
+            return hev_error_set(err, s, NULL, 0, 0, "powertrain",
+                                 "powertrain evaluation failed at t = %g s", t);
+
+        /* -- store: the terminal power the bus needs */
+        hev_store_out so;
+        memset(&so, 0, sizeof so);
+        if (veh->has_store) {
+            s = hev_store_step_power(&sim->store, ev.p_batt, dt, &so);
+            if (s != HEV_OK)
+                return hev_error_set(err, s == HEV_ERR_LIMIT ? HEV_ERR_LIMIT : s, NULL, 0, 0,
+                                     "store",
+                                     "store cannot deliver %.1f W at t = %g s (SOC %.4f, limit "
+                                     "%.1f W)", ev.p_batt, t, hev_store_soc(&sim->store),
+                                     so.p_limit);
+        }
+
+        /* -- vehicle dynamics: road loads and kinetic energy over the step */
+        const double vm = d.v;
+        A.aero_j += hev_body_aero_force(body, vm) * vm * dt;
+        A.rolling_j += (vm > 0.0 ? hev_body_rolling_force(body, vm, grade) * vm * dt : 0.0);
+        A.grade_j += hev_body_grade_force(body, grade) * vm * dt;
+        A.kinetic_j += 0.5 * veh->m_eff * (v1 * v1 - v * v);
+
+        /* -- integration: energies, fuel, distance; next state */
+        A.fuel_j += ev.p_fuel * dt;
+        A.store_j += -so.e_stored;
+        A.loss_store_j += so.e_ohmic + so.e_rc_heat + so.e_rc_cap + so.e_coulombic + so.e_leak;
+        A.loss_engine_j += ev.loss.engine * dt;
+        A.loss_generator_j += ev.loss.generator * dt;
+        A.loss_motor_j += ev.loss.motor * dt;
+        A.loss_transmission_j += ev.loss.transmission * dt;
+        A.loss_final_drive_j += ev.loss.final_drive * dt;
+        A.loss_brake_j += ev.loss.friction_brake * dt;
+        A.accessory_j += ev.loss.accessory * dt;
+        fuel_kg += ev.fuel_kg_s * dt;
+        co2 += ev.co2_g_s * dt;
+        for (int i = 0; i < HEV_SPECIES_COUNT; ++i)
+            emis[i] += ev.emis_g_s[i] * dt;
+        dist += vm * dt;
+        e_term += so.e_terminal;
+        if (so.e_terminal > 0.0) {
+            e_chg_term += so.e_terminal;
+            e_chg_stored += so.e_stored;
+            if (d.wheel_force < 0.0)
+                regen += so.e_terminal;
+        }
+        if (ev.engine_on) {
+            e_eng_shaft += ev.p_engine * dt;
+            if (ev.p_gen_elec < 0.0) {
+                e_gen_in += ev.p_engine * dt;
+                e_gen_out += -ev.p_gen_elec * dt;
+            }
+            res->engine_on_s += dt;
+            if (!was_on)
+                ++starts;
+        }
+        was_on = ev.engine_on;
+        double pdem = veh->has_motor ? ev.p_mot_elec + veh->accessory_power : ev.p_engine;
+        if (pdem < pdem_min)
+            pdem_min = pdem;
+        if (pdem > pdem_max)
+            pdem_max = pdem;
+        res->time_in_mode_s[ev.mode] += dt;
+        if (ev.flags & HEV_PT_MAP_EXTRAPOLATED)
+            res->map_extrapolated_s += dt;
+        if (ev.flags & HEV_PT_SHORTFALL)
+            res->infeasible_s += dt;
+        if (ev.gear == ps.gear)
+            ps.gear_time += dt;
+        else
+            ps.gear_time = 0.0;
+        ps.gear = ev.gear > 0 ? ev.gear : ps.gear;
+        ps.engine_on = ev.engine_on;
+        ps.engine_speed = ev.eng_speed;
+        pt_state_from_store(veh, &sim->store, dt, &ps);
+        v = v1;
+        if (veh->has_store) {
+            double sc = ps.soc;
+            if (sc < soc_min)
+                soc_min = sc;
+            if (sc > soc_max)
+                soc_max = sc;
+        }
+
+        /* -- recording (sample k+1 = end of the step) */
+        int j = k + 1;
+        R[S_T][j] = cyc->t[0] + j * dt;
+        R[S_VTRACE][j] = vr1;
+        R[S_V][j] = v;
+        R[S_FW][j] = d.wheel_force;
+        R[S_PENG][j] = ev.p_engine;
+        R[S_WENG][j] = ev.eng_speed;
+        R[S_TENG][j] = ev.eng_torque;
+        R[S_WMOT][j] = ev.mot_speed;
+        R[S_TMOT][j] = ev.mot_torque;
+        R[S_WGEN][j] = ev.gen_speed;
+        R[S_TGEN][j] = ev.gen_torque;
+        R[S_PBATT][j] = ev.p_batt;
+        R[S_IBATT][j] = so.current;
+        R[S_VBATT][j] = so.v_terminal;
+        R[S_SOC][j] = ps.soc;
+        R[S_FUEL][j] = ev.fuel_kg_s * 1e3;
+        R[S_FUELCUM][j] = veh->has_engine ? fuel_kg / veh->engine.fuel.density_kg_per_l : 0.0;
+        R[S_BRAKE][j] = ev.brake_force;
+        sim->gear[j] = ev.gear;
+        sim->mode[j] = (int)ev.mode;
+    }
+    sim->ran = true;
+
+    /* ---- results ------------------------------------------------------------ */
+    res->duration_s = sim->steps * dt;
+    res->distance_m = dist;
+    hev_cycle_summary cs;
+    if (hev_cycle_stats(cyc, &cs) == HEV_OK)
+        res->distance_trace_m = cs.distance_m;
+    const double km = dist / 1000.0;
+    res->fuel_kg = fuel_kg;
+    res->fuel_l = veh->has_engine ? fuel_kg / veh->engine.fuel.density_kg_per_l : 0.0;
+    res->fuel_l_per_100km = km > 0.0 ? res->fuel_l / km * 100.0 : 0.0;
+    res->mpg_us = res->fuel_l > 0.0 ? (dist / HEV_MILE_M) / (res->fuel_l / HEV_GALLON_US_L) : 0.0;
+    res->co2_g = co2;
+    res->co2_g_per_km = km > 0.0 ? co2 / km : 0.0;
+    for (int i = 0; i < HEV_SPECIES_COUNT; ++i) {
+        res->emis_g[i] = emis[i];
+        res->emis_g_per_km[i] = km > 0.0 ? emis[i] / km : 0.0;
+    }
+    res->store_terminal_out_j = -e_term;
+    res->elec_wh_per_km = km > 0.0 ? -e_term / HEV_WH_J / km : 0.0;
+    res->regen_j = regen;
+    res->soc_initial = soc_init;
+    res->soc_final = veh->has_store ? hev_store_soc(&sim->store) : 0.0;
+    res->soc_min = soc_min;
+    res->soc_max = soc_max;
+    res->engine_starts = starts;
+    res->engine_power_min_w = isfinite(pdem_min) ? pdem_min : 0.0;
+    res->engine_power_max_w = isfinite(pdem_max) ? pdem_max : 0.0;
+
+    /* SOC correction (SAE J1711-style, linear): the net chemical energy the
+    ** store gave (A.store_j) is charged back at the run's own engine-to-store
+    ** efficiency: engine brake efficiency x generator efficiency x store
+    ** charge efficiency, all averaged over this run. */
+    if (!veh->has_engine) {
+        res->soc_correction = HEV_SOCCOR_NOT_APPLICABLE;
+        res->fuel_l_per_100km_soc_corrected = 0.0;
+    } else if (!veh->has_store) {
+        res->soc_correction = HEV_SOCCOR_NONE;
+        res->fuel_l_per_100km_soc_corrected = res->fuel_l_per_100km;
+    } else {
+        double eta_e = A.fuel_j > 0.0 ? e_eng_shaft / A.fuel_j : veh->eta_engine_best;
+        if (!(eta_e > 0.05))
+            eta_e = veh->eta_engine_best > 0.05 ? veh->eta_engine_best : 0.3;
+        double eta_g = e_gen_in > 0.0 ? e_gen_out / e_gen_in : 0.9;
+        double eta_s = e_chg_term > 0.0 ? e_chg_stored / e_chg_term : 0.95;
+        double eta = eta_e * eta_g * eta_s;
+        res->soc_correction_eff = eta;
+        double fuel_corr = fuel_kg + A.store_j / (eta * veh->engine.fuel.lhv);
+        if (fuel_corr < 0.0)
+            fuel_corr = 0.0;
+        double l = fuel_corr / veh->engine.fuel.density_kg_per_l;
+        res->fuel_l_per_100km_soc_corrected = km > 0.0 ? l / km * 100.0 : 0.0;
+        res->soc_correction = HEV_SOCCOR_LINEAR;
+    }
+
+    /* trace miss (EPA band, cycle.h) */
+    hev_trace_check tc;
+    if (hev_cycle_trace_check(cyc, R[S_T], R[S_V], cyc->n, &tc) == HEV_OK) {
+        res->trace_miss = tc.misses > 0;
+        res->trace_miss_samples = tc.misses;
+        res->longest_miss_s = tc.longest_miss_s;
+        res->max_speed_shortfall_mps = tc.max_shortfall_mps;
+        res->distance_error_m = tc.distance_error_m;
+        res->distance_error_rel = tc.distance_error_rel;
+    }
+
+    /* energy audit */
+    A.left_j = A.fuel_j + A.store_j;
+    A.right_j = A.aero_j + A.rolling_j + A.grade_j + A.kinetic_j + A.loss_engine_j +
+                A.loss_generator_j + A.loss_motor_j + A.loss_transmission_j +
+                A.loss_final_drive_j + A.loss_brake_j + A.loss_store_j + A.accessory_j;
+    A.residual_j = A.left_j - A.right_j;
+    double scale = fmax(fmax(fabs(A.left_j), fabs(A.right_j)), 1.0);
+    A.residual_rel = fabs(A.residual_j) / scale;
+    res->audit = A;
+    if (sim->opt.check_audit && !(A.residual_rel <= HEV_AUDIT_TOL))
+        return hev_error_set(err, HEV_ERR_AUDIT, NULL, 0, 0, "audit",
+                             "energy audit does not close: residual %.6g J (%.3g relative, "
+                             "tolerance %g)", A.residual_j, A.residual_rel, HEV_AUDIT_TOL);
+    return HEV_OK;
+}
+
+hev_status hev_simulate(const hev_vehicle *veh, const hev_cycle *cycle,
+                        const hev_sim_options *opt, hev_results *res, hev_error *err)
+{
+    hev_sim *sim = NULL;
+    hev_status s = hev_sim_create(veh, cycle, opt, &sim, err);
+    if (s != HEV_OK)
+        return s;
+    s = hev_sim_run(sim, res, err);
+    hev_sim_free(sim);
+    return s;
+}
+
+hev_status hev_sim_write_csv(const hev_sim *sim, const char *path, hev_error *err)
+{
+    if (!sim || !sim->ran)
+        return hev_error_set(err, HEV_ERR_ARG, path, 0, 0, NULL, "no run to write");
+    hev_outfile o;
+    hev_status s = hev_outfile_open(&o, path, err);
+    if (s != HEV_OK)
+        return s;
+    fprintf(o.f, "time_s,speed_trace_mps,speed_mps,wheel_force_n,engine_power_w,"
+                 "engine_speed_rpm,engine_torque_nm,motor_speed_rpm,motor_torque_nm,"
+                 "generator_speed_rpm,generator_torque_nm,store_power_w,store_current_a,"
+                 "store_voltage_v,soc,fuel_rate_g_per_s,fuel_cum_l,brake_force_n,gear,mode\n");
+    double *const *R = sim->real;
+    for (int j = 0; j < sim->cyc.n; ++j)
+        fprintf(o.f, "%.3f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,"
+                     "%.6f,%.6g,%.6g,%.6g,%d,%s\n",
+                R[S_T][j], R[S_VTRACE][j], R[S_V][j], R[S_FW][j], R[S_PENG][j],
+                R[S_WENG][j] * HEV_RADS_TO_RPM, R[S_TENG][j], R[S_WMOT][j] * HEV_RADS_TO_RPM,
+                R[S_TMOT][j], R[S_WGEN][j] * HEV_RADS_TO_RPM, R[S_TGEN][j], R[S_PBATT][j],
+                R[S_IBATT][j], R[S_VBATT][j], R[S_SOC][j], R[S_FUEL][j], R[S_FUELCUM][j],
+                R[S_BRAKE][j], sim->gear[j], hev_mode_name((hev_mode)sim->mode[j]));
+    return hev_outfile_commit(&o, err);
+}
+
+/* ---- performance tests ------------------------------------------------------------ */
+
+hev_status hev_perf_run(const hev_vehicle *veh, double dt, double grade_speed_mps,
+                        hev_perf *out, hev_error *err)
+{
+    hev_error_clear(err);
+    if (!veh || !out || !(dt > 0.0))
+        return hev_error_set(err, HEV_ERR_ARG, NULL, 0, 0, NULL, "bad arguments");
+    memset(out, 0, sizeof *out);
+    hev_store st = veh->store;
+    hev_pt_state ps;
+    memset(&ps, 0, sizeof ps);
+    pt_state_from_store(veh, &st, dt, &ps);
+    ps.gear = 1;
+    /* full-accelerator run from rest on the level: the largest tractive force
+    ** at the step's midpoint speed (two fixed-point passes), store limits at
+    ** the initial state (a short test) */
+    const double v60 = 60.0 * HEV_MPH_TO_MPS, v100 = 100.0 * HEV_KMH_TO_MPS;
+    out->t_0_60mph_s = -1.0;
+    out->t_0_100kmh_s = -1.0;
+    double v = 0.0;
+    int n = (int)(60.0 / dt);
+    for (int k = 0; k < n && (out->t_0_60mph_s < 0.0 || out->t_0_100kmh_s < 0.0); ++k) {
+        double vm = v, v1 = v;
+        for (int it = 0; it < 3; ++it) {
+            double f = max_force_at(veh, &ps, vm);
+            v1 = end_speed_for_force(veh, v, f, 0.0, dt);
+            if (v1 < v)
+                v1 = v;
+            vm = 0.5 * (v + v1);
+        }
+        double t0 = k * dt;
+        if (out->t_0_60mph_s < 0.0 && v1 >= v60)
+            out->t_0_60mph_s = t0 + dt * (v60 - v) / (v1 - v);
+        if (out->t_0_100kmh_s < 0.0 && v1 >= v100)
+            out->t_0_100kmh_s = t0 + dt * (v100 - v) / (v1 - v);
+        v = v1;
+    }
+    /* top speed: highest v with max force >= road load (scan, then bisection) */
+    double lo = 0.0, hi = -1.0;
+    for (double x = 0.5; x <= 120.0; x += 0.5) {
+        if (max_force_at(veh, &ps, x) >= hev_body_road_force(&veh->body, x, 0.0))
+            lo = x;
+        else {
+            hi = x;
+            break;
+        }
+    }
+    if (hi > 0.0) {
+        for (int i = 0; i < 40; ++i) {
+            double mid = 0.5 * (lo + hi);
+            if (max_force_at(veh, &ps, mid) >= hev_body_road_force(&veh->body, mid, 0.0))
+                lo = mid;
+            else
+                hi = mid;
+        }
+    }
+    out->top_speed_mps = lo;
+    /* gradeability: largest steady slope at grade_speed_mps */
+    out->grade_speed_mps = grade_speed_mps;
+    double f = max_force_at(veh, &ps, grade_speed_mps);
+    double th_lo = 0.0, th_hi = 1.2;
+    if (f < hev_body_road_force(&veh->body, grade_speed_mps, 0.0)) {
+        out->gradeability = 0.0;
+    } else {
+        for (int i = 0; i < 60; ++i) {
+            double mid = 0.5 * (th_lo + th_hi);
+            if (f >= hev_body_road_force(&veh->body, grade_speed_mps, mid))
+                th_lo = mid;
+            else
+                th_hi = mid;
+        }
+        out->gradeability = tan(th_lo);
+    }
+    return HEV_OK;
+}
