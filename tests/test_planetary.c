@@ -188,7 +188,7 @@ static void reflected_inertia_from_energy(void **s)
     in = valid_input(HEV_PG_ENGINE_ONLY);
     hev_pg_eval(&d, &in, &r);
     assert_rel(r.j_out * r.w_tx * r.w_tx, in.j_eng * in.w_eng * in.w_eng, 1e-14);
-    /* the seed's printed (r_S/(r_R+r_S))^2 would be 7.4x smaller: not used */
+    /* the seed's printed (r_S/(r_R+r_S))^2 would be 6.8x smaller: not used */
     assert_true(fabs(r.j_out - (NS / NT) * (NS / NT) * in.j_eng) > 0.1 * r.j_out);
     in = valid_input(HEV_PG_CRANKING);
     hev_pg_eval(&d, &in, &r);
