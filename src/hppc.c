@@ -658,9 +658,15 @@ hev_status hev_hppc_identify(const hev_hppc_record *r, const hev_hppc_ident_opts
     hev_status s = identify_direct(r, o, res, err);
     if (s != HEV_OK || o->refine_iter <= 0)
         return s;
-    for (int i = 0; i < res->n; ++i)
+    /* Drift correction needs both pulses at every point and a physical
+    ** (positive) first estimate to build the replay model from. */
+    for (int i = 0; i < res->n; ++i) {
         if (!res->p[i].has_chg || !res->p[i].has_dis)
-            return HEV_OK; /* drift correction needs both pulses at every point */
+            return HEV_OK;
+        for (int k = 0; k < 6; ++k)
+            if (!(*dyn_param(&res->p[i], k) > 0))
+                return HEV_OK;
+    }
     hev_hppc_result *data = malloc(sizeof *data);
     hev_hppc_result *sim = malloc(sizeof *sim);
     hev_battery_def *def = malloc(sizeof *def);

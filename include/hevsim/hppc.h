@@ -166,7 +166,9 @@ typedef struct hev_hppc_result {
 **    the current estimate p (hev_hppc_result_to_battery_def), the replay is
 **    identified directly, and p <- p + (direct(data) - direct(replay)),
 **    until the correction is below refine_tol: a fixed point where the
-**    model reproduces the data's pulse fits.
+**    model reproduces the data's pulse fits. Skipped (direct fits
+**    returned, refine_done = 0) when a point lacks a pulse or a direct
+**    estimate is not positive.
 */
 hev_status hev_hppc_identify(const hev_hppc_record *rec, const hev_hppc_ident_opts *opts,
                              hev_hppc_result *res, hev_error *err);
