@@ -93,7 +93,7 @@ int main(void)
     for (int r = 0; r < RUNS; ++r) {
         double acc = 0.0, t0 = bench_now();
         for (int i = 0; i < n; ++i) {
-            hev_ecvt_input in = {209.0, 95.0, 0.05 * (double)(i & 2047), 600.0};
+            hev_ecvt_input in = {209.0, 95.0, 0.05 * (double)(i & 2047), 600.0, false};
             hev_ecvt_result res;
             hev_ecvt_solve(&ed, &m, &in, &res);
             acc += res.p_batt;

@@ -131,16 +131,20 @@ hev_status hev_ecvt_solve(const hev_ecvt_def *d, const hev_ecvt_machines *mach,
     const double ns = d->n_sun, nr = d->n_ring, nt = ns + nr;
     r->w_eng = in->w_eng;
     r->tau_eng = in->tau_eng;
-    r->w_ring = d->fd_ratio * in->w_wheel;
+    r->w_ring = in->at_ring ? in->w_wheel : d->fd_ratio * in->w_wheel;
     r->w_mg1 = hev_ecvt_mg1_speed(d, in->w_eng, r->w_ring);
     r->w_mg2 = d->mg2_ratio * r->w_ring;
 
     /* final drive: the ring torque that meets the wheel demand, efficiency by
        power direction (ring drives the wheels when p_wheel > 0) */
     r->p_wheel = in->tau_wheel * in->w_wheel;
-    bool ring_drives = r->p_wheel > 0.0 || (r->p_wheel == 0.0 && in->tau_wheel >= 0.0);
-    r->tau_ring_demand = ring_drives ? in->tau_wheel / (d->fd_ratio * d->fd_eta)
-                                     : in->tau_wheel * d->fd_eta / d->fd_ratio;
+    if (in->at_ring) {
+        r->tau_ring_demand = in->tau_wheel;
+    } else {
+        bool ring_drives = r->p_wheel > 0.0 || (r->p_wheel == 0.0 && in->tau_wheel >= 0.0);
+        r->tau_ring_demand = ring_drives ? in->tau_wheel / (d->fd_ratio * d->fd_eta)
+                                         : in->tau_wheel * d->fd_eta / d->fd_ratio;
+    }
     r->p_fd_loss = r->tau_ring_demand * r->w_ring - r->p_wheel;
 
     /* steady lossless torque balance of the set */

@@ -33,7 +33,7 @@ static void engine_speed_held(void **s)
         assert_rel(hev_pg_carrier_speed(&pg, w_mg1, w_ring), w_eng, 1e-14);
         /* by hand: w_MG1 = (108 w_eng - 78 w_ring)/30 */
         assert_close(w_mg1, (NT * w_eng - NR * w_ring) / NS, 1e-13 * NT / NS * w_eng);
-        hev_ecvt_input in = {w_eng, 90.0, wheel_speed(&d, (double)k), 500.0};
+        hev_ecvt_input in = {w_eng, 90.0, wheel_speed(&d, (double)k), 500.0, false};
         hev_ecvt_result r;
         assert_int_equal(hev_ecvt_solve(&d, NULL, &in, &r), HEV_OK);
         assert_close(r.w_eng, w_eng, 0.0);
@@ -50,7 +50,7 @@ static void torque_balance_and_paths(void **s)
     (void)s;
     hev_ecvt_def d = hev_ecvt_def_default();
     const double w_eng = 2000.0 * HEV_RPM_TO_RADS, tau_eng = 20000.0 / w_eng;
-    hev_ecvt_input in = {w_eng, tau_eng, wheel_speed(&d, 50.0), 400.0};
+    hev_ecvt_input in = {w_eng, tau_eng, wheel_speed(&d, 50.0), 400.0, false};
     hev_ecvt_result r;
     assert_int_equal(hev_ecvt_solve(&d, NULL, &in, &r), HEV_OK);
     assert_rel(r.tau_mg1, -NS / NT * tau_eng, 1e-15);
@@ -86,7 +86,7 @@ static void battery_balance_closes(void **s)
     const double w_eng = 2500.0 * HEV_RPM_TO_RADS;
     for (int v = 0; v <= 160; v += 20)
         for (int sign = -1; sign <= 1; sign += 2) {
-            hev_ecvt_input in = {w_eng, 110.0, wheel_speed(&d, v), sign * 600.0};
+            hev_ecvt_input in = {w_eng, 110.0, wheel_speed(&d, v), sign * 600.0, false};
             hev_ecvt_result r;
             assert_int_equal(hev_ecvt_solve(&d, &m, &in, &r), HEV_OK);
             /* by definition, and against the loss model written out here */
@@ -101,12 +101,25 @@ static void battery_balance_closes(void **s)
         }
     /* constant efficiencies: generating P*eta, motoring P/eta */
     hev_ecvt_machines c = {NULL, NULL, NULL, NULL, 0.9, 0.8};
-    hev_ecvt_input in = {w_eng, 110.0, wheel_speed(&d, 40.0), 900.0};
+    hev_ecvt_input in = {w_eng, 110.0, wheel_speed(&d, 40.0), 900.0, false};
     hev_ecvt_result r;
     assert_int_equal(hev_ecvt_solve(&d, &c, &in, &r), HEV_OK);
     assert_true(r.p_mg1 < 0.0 && r.p_mg2 > 0.0);
     assert_rel(r.p_mg1_elec, 0.9 * r.p_mg1, 1e-15);
     assert_rel(r.p_mg2_elec, r.p_mg2 / 0.8, 1e-15);
+    /* ring-side demand: same result as the wheel-side one through fd */
+    hev_ecvt_def d1 = d;
+    d1.fd_eta = 1.0;
+    hev_ecvt_input wi = {w_eng, 110.0, wheel_speed(&d, 40.0), 900.0, false};
+    hev_ecvt_input ri = {w_eng, 110.0, d.fd_ratio * wheel_speed(&d, 40.0), 900.0 / d.fd_ratio,
+                         true};
+    hev_ecvt_result rw, rr;
+    assert_int_equal(hev_ecvt_solve(&d1, &c, &wi, &rw), HEV_OK);
+    assert_int_equal(hev_ecvt_solve(&d1, &c, &ri, &rr), HEV_OK);
+    assert_rel(rr.tau_mg2, rw.tau_mg2, 1e-14);
+    assert_rel(rr.w_mg1, rw.w_mg1, 1e-14);
+    assert_rel(rr.p_batt, rw.p_batt, 1e-13);
+    assert_close(rr.p_fd_loss, 0.0, 1e-9);
     c.mg2_eta = 0.0;
     assert_int_equal(hev_ecvt_solve(&d, &c, &in, &r), HEV_ERR_ARG);
 }
@@ -118,7 +131,7 @@ static void modes(void **s)
     const double w_eng = 2000.0 * HEV_RPM_TO_RADS;
     hev_ecvt_result r;
     /* standstill, engine on: series (all engine power into MG1) */
-    hev_ecvt_input in = {w_eng, 95.0, 0.0, 0.0};
+    hev_ecvt_input in = {w_eng, 95.0, 0.0, 0.0, false};
     assert_int_equal(hev_ecvt_solve(&d, NULL, &in, &r), HEV_OK);
     assert_int_equal(r.mode, HEV_ECVT_SERIES);
     assert_rel(r.elec_share, 1.0, 1e-14);
@@ -130,7 +143,7 @@ static void modes(void **s)
     assert_int_equal(r.mode, HEV_ECVT_LOAD_SHARING);
     assert_true(r.w_mg1 < 0.0 && r.elec_share < 0.0); /* power recirculation */
     /* engine off: electric */
-    hev_ecvt_input ev = {0.0, 0.0, wheel_speed(&d, 30.0), 200.0};
+    hev_ecvt_input ev = {0.0, 0.0, wheel_speed(&d, 30.0), 200.0, false};
     assert_int_equal(hev_ecvt_solve(&d, NULL, &ev, &r), HEV_OK);
     assert_int_equal(r.mode, HEV_ECVT_ELECTRIC);
     assert_rel(r.p_mg2, r.p_wheel, 1e-14);

@@ -27,6 +27,8 @@
 #ifndef HEVSIM_ECVT_H
 #define HEVSIM_ECVT_H
 
+#include <stdbool.h>
+
 #include "hevsim/status.h"
 
 /* Electrical power (W, > 0 drawn from the bus) of a machine at shaft torque
@@ -77,6 +79,9 @@ typedef struct hev_ecvt_input {
     double tau_eng;    /* engine shaft torque, N*m */
     double w_wheel;    /* wheel speed, rad/s (the ring turns at fd_ratio*w_wheel) */
     double tau_wheel;  /* total wheel torque demand, N*m (> 0 propels) */
+    bool at_ring;      /* (last field; prefer designated initializers) true:
+                          w_wheel/tau_wheel are given at the RING (output
+                          shaft) instead: the final drive is bypassed */
 } hev_ecvt_input;
 
 typedef struct hev_ecvt_result {

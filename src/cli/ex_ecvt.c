@@ -41,7 +41,7 @@ int ex_ecvt_sweep(const cli_opts *o)
     for (int k = 0; k < N; ++k) {
         v_kmh[k] = 10.0 * k;
         double w_wheel = v_kmh[k] * HEV_KMH_TO_MPS / d.wheel_radius;
-        hev_ecvt_input in = {w_eng, p_eng / w_eng, w_wheel, k ? p_eng / w_wheel : 0.0};
+        hev_ecvt_input in = {w_eng, p_eng / w_eng, w_wheel, k ? p_eng / w_wheel : 0.0, false};
         if (hev_ecvt_solve(&d, NULL, &in, &r[k]) != HEV_OK) {
             fprintf(stderr, "hevsim: example ecvt: solve failed at %.0f km/h\n", v_kmh[k]);
             return CLI_EXIT_FAIL;
