@@ -114,8 +114,8 @@ double hev_dp_terminal_cost(const hev_dp *dp, double soc)
     return d->terminal_penalty * excess; /* +inf * positive = +inf, never NaN */
 }
 
-/* Linear interpolation of row V_k at soc; +inf if outside the grid or if a
-** bracketing point with non-zero weight is infeasible. */
+/* Linear interpolation of row V_k at soc; +inf outside the grid or when both
+** bracketing points are infeasible; one infeasible end: the other's value. */
 static double interp_row(const hev_dp *dp, const float *row, double soc)
 {
     const hev_dp_def *d = &dp->def;
@@ -135,8 +135,16 @@ static double interp_row(const hev_dp *dp, const float *row, double soc)
         return a;
     if (w == 1.0)
         return b;
-    if (isinf(a) || isinf(b))
+    /* Boundary of the feasible set inside [s_j, s_j+1]: take the feasible
+    ** end's value (a conservative +inf would let the infeasible region creep
+    ** one cell per step whenever steps move the SOC less than a grid cell).
+    ** The forward pass still checks the real transitions. */
+    if (isinf(a) && isinf(b))
         return INFINITY;
+    if (isinf(a))
+        return b;
+    if (isinf(b))
+        return a;
     return a + w * (b - a);
 }
 

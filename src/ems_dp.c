@@ -4,6 +4,7 @@
 ** Formulation and simplifications: ems_opt.h, docs/energy-management.md.
 */
 #define _POSIX_C_SOURCE 200809L
+#include <stdio.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -88,31 +89,47 @@ static void plan_stage(void *ctx, int k, int u, double soc, int i_soc, hev_dp_st
     out->cost = (double)c->fuel_kg;
 }
 
-/* Live stage inside the run: the actual state and demand. */
+/* Live stage inside the run: the candidates evaluated at the actual state
+** and demand (filled before hev_dp_decide). */
 typedef struct live_ctx {
-    const dp_plan *pl;
-    const hev_pt_state *pst;
-    const hev_demand *d;
-    hev_store_pt sp;
-    double pmin, pmax;
+    hev_store_pt sp;            /* store model at the actual SOC */
+    double dt;                  /* s */
+    double p_batt[DP_U];        /* W */
+    double fuel_kg[DP_U];       /* kg over the step */
+    int adm[DP_U];              /* admissible */
 } live_ctx;
 
 static void live_stage(void *ctx, int k, int u, double soc, int i_soc, hev_dp_stage *out)
 {
     (void)k;
     (void)i_soc;
-    live_ctx *lc = ctx;
+    const live_ctx *lc = ctx;
     out->feasible = 0;
-    double pe = cand_power(u, lc->pmin, lc->pmax);
-    if (u > 0 && pe < 0.0)
-        return; /* no engine-on range */
-    hev_eval ev;
-    if (hev_pt_eval(lc->pl->veh, lc->pst, lc->d, pe, &ev) != HEV_OK || !ev.feasible)
+    if (!lc->adm[u])
         return;
-    if (!store_transition(&lc->sp, u, ev.p_batt, lc->d->dt, soc, &out->soc_next))
+    if (!store_transition(&lc->sp, u, lc->p_batt[u], lc->dt, soc, &out->soc_next))
         return;
     out->feasible = 1;
-    out->cost = ev.fuel_kg_s * lc->d->dt;
+    out->cost = lc->fuel_kg[u];
+}
+
+/* Evaluates the DP_U candidates of one step; fills pe, ev, adm. */
+static void eval_candidates(const hev_vehicle *veh, const hev_pt_state *pst, const hev_demand *d,
+                            double *pe, hev_eval *ev, int *adm)
+{
+    double pmin = -1.0, pmax = -1.0;
+    if (hev_pt_engine_power_range(veh, pst, d, &pmin, &pmax) != HEV_OK)
+        pmin = pmax = -1.0;
+    for (int u = 0; u < DP_U; ++u) {
+        pe[u] = cand_power(u, pmin, pmax);
+        int ok = !(u > 0 && pe[u] < 0.0) && hev_pt_eval(veh, pst, d, pe[u], &ev[u]) == HEV_OK &&
+                 isfinite(ev[u].fuel_kg_s) && isfinite(ev[u].p_batt);
+        if (!ok) {
+            ev[u].feasible = false;
+            ev[u].flags = ~0u; /* never admissible */
+        }
+    }
+    hev_ems_admissible(ev, DP_U, adm);
 }
 
 static void plan_free(dp_plan *pl)
@@ -184,34 +201,25 @@ static hev_status dp_init(const hev_vehicle *veh, const hev_ems_params *p,
     pst.p_store_charge_max = pc_max;
     pst.p_store_discharge_max = pd_max;
     pst.v_bus = sp0.v_oc_d;
-    pst.gear = 0;
+    pst.gear = 1; /* as the simulation starts */
     pst.engine_on = false;
 
+    hev_eval ev[DP_U];
+    double pe[DP_U];
+    int adm[DP_U];
     /* precompute: demands of the trace (as the backward sim forms them) and
     ** every candidate's fuel and terminal power */
     for (int k = 0; k < pl->n_steps; ++k) {
         hev_demand d;
-        hev_demand_from_speeds(veh, (double)k * ctx->dt, ctx->dt, cy->v[k], cy->v[k + 1],
-                               cy->grade[k], &d);
-        double pmin = -1.0, pmax = -1.0;
-        if (hev_pt_engine_power_range(veh, &pst, &d, &pmin, &pmax) != HEV_OK)
-            pmin = pmax = -1.0;
+        hev_demand_from_speeds(veh, cy->t[0] + (double)k * ctx->dt, ctx->dt, cy->v[k],
+                               cy->v[k + 1], 0.5 * (cy->grade[k] + cy->grade[k + 1]), &d);
+        eval_candidates(veh, &pst, &d, pe, ev, adm);
         dp_cand *row = pl->cand + (size_t)k * DP_U;
         for (int u = 0; u < DP_U; ++u) {
-            double pe = cand_power(u, pmin, pmax);
-            hev_eval ev;
-            row[u].p_engine = (float)pe;
-            row[u].feasible = 0;
-            row[u].p_batt = 0.0f;
-            row[u].fuel_kg = 0.0f;
-            if (u > 0 && pe < 0.0)
-                continue;
-            if (hev_pt_eval(veh, &pst, &d, pe, &ev) != HEV_OK || !ev.feasible ||
-                !isfinite(ev.fuel_kg_s) || !isfinite(ev.p_batt))
-                continue;
-            row[u].feasible = 1;
-            row[u].p_batt = (float)ev.p_batt;
-            row[u].fuel_kg = (float)(ev.fuel_kg_s * ctx->dt);
+            row[u].p_engine = (float)pe[u];
+            row[u].feasible = adm[u];
+            row[u].p_batt = adm[u] ? (float)ev[u].p_batt : 0.0f;
+            row[u].fuel_kg = adm[u] ? (float)(ev[u].fuel_kg_s * ctx->dt) : 0.0f;
         }
         /* the gear / engine state the next step sees: the charge-neutral point */
         hev_eval ev0;
@@ -228,6 +236,17 @@ static hev_status dp_init(const hev_vehicle *veh, const hev_ems_params *p,
     }
 
     hev_status bs = hev_dp_backward(pl->dp, plan_stage, pl);
+#ifdef DP_DEBUG
+    for (int k = 0; k <= pl->n_steps; ++k) {
+        int nf = 0, na = 0;
+        for (int i = 0; i < def.n_soc; ++i)
+            nf += isfinite(hev_dp_cost_to_go(pl->dp, k, hev_dp_grid_soc(pl->dp, i)));
+        for (int u = 0; k < pl->n_steps && u < DP_U; ++u)
+            na += pl->cand[(size_t)k * DP_U + (size_t)u].feasible;
+        if (nf < def.n_soc || na == 0)
+            fprintf(stderr, "k=%d finite %d/%d admissible %d\n", k, nf, def.n_soc, na);
+    }
+#endif
     double fuel = INFINITY, phi = INFINITY;
     double *socs = malloc((size_t)(pl->n_steps + 1) * sizeof *socs);
     if (!socs) {
@@ -274,19 +293,21 @@ static hev_status dp_decide(const hev_vehicle *veh, const hev_ems_params *p,
         return HEV_OK;
     }
     live_ctx lc;
-    lc.pl = pl;
-    lc.pst = pst;
-    lc.d = d;
+    hev_eval ev[DP_U];
+    double pe[DP_U];
+    lc.dt = d->dt;
     hev_store_pt_at(&veh->store, pst->soc, &lc.sp);
-    hev_status s = hev_pt_engine_power_range(veh, pst, d, &lc.pmin, &lc.pmax);
-    if (s != HEV_OK)
-        return s;
+    eval_candidates(veh, pst, d, pe, ev, lc.adm);
+    for (int u = 0; u < DP_U; ++u) {
+        lc.p_batt[u] = lc.adm[u] ? ev[u].p_batt : 0.0;
+        lc.fuel_kg[u] = lc.adm[u] ? ev[u].fuel_kg_s * d->dt : 0.0;
+    }
     int u = hev_dp_decide(pl->dp, k, pst->soc, live_stage, &lc, NULL, NULL);
     if (u < 0) {
         pl->info.fallback_steps++;
         *p_engine = hev_pt_engine_power_for_zero_store(veh, pst, d);
     } else {
-        *p_engine = cand_power(u, lc.pmin, lc.pmax);
+        *p_engine = pe[u];
     }
     return HEV_OK;
 }

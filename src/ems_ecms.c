@@ -53,36 +53,43 @@ static hev_status ecms_decide(const hev_vehicle *veh, const hev_ems_params *p,
     const int may_stop = !st->engine_on || st->t_on >= p->t_min_on;
     const int may_start = st->engine_on || st->t_off >= p->t_min_off;
 
-    double best_j = INFINITY, best_p = -1.0;          /* admissible and feasible */
-    double forced_j = INFINITY, forced_p = -1.0;      /* feasible, breaks an on/off time */
-    double least_short = INFINITY, least_p = -1.0;    /* nothing feasible: smallest miss */
+    hev_eval ev[1 + HEV_ECMS_LEVELS];
+    double pe[1 + HEV_ECMS_LEVELS];
+    int adm[1 + HEV_ECMS_LEVELS], ok[1 + HEV_ECMS_LEVELS];
+    double least_short = INFINITY, least_p = -1.0; /* nothing admissible: smallest miss */
     for (int u = 0; u < n; ++u) {
-        double pe = u == 0 ? -1.0
-                           : (n == 2 ? pmax
-                                     : pmin + (pmax - pmin) * (double)(u - 1) /
-                                                  (double)(n - 2));
-        hev_eval ev;
-        if (hev_pt_eval(veh, pst, d, pe, &ev) != HEV_OK)
-            continue;
-        if (ev.shortfall_force < least_short) {
-            least_short = ev.shortfall_force;
-            least_p = pe;
+        pe[u] = u == 0 ? -1.0
+                       : (n == 2 ? pmax
+                                 : pmin + (pmax - pmin) * (double)(u - 1) / (double)(n - 2));
+        ok[u] = hev_pt_eval(veh, pst, d, pe[u], &ev[u]) == HEV_OK;
+        if (!ok[u]) {
+            ev[u].feasible = false;
+            ev[u].flags = ~0u;
         }
-        if (!ev.feasible)
+        if (ok[u] && ev[u].shortfall_force < least_short) {
+            least_short = ev[u].shortfall_force;
+            least_p = pe[u];
+        }
+    }
+    hev_ems_admissible(ev, n, adm);
+    double best_j = INFINITY, best_p = -1.0;     /* admissible, keeps the on/off times */
+    double forced_j = INFINITY, forced_p = -1.0; /* admissible, breaks an on/off time */
+    for (int u = 0; u < n; ++u) {
+        if (!ok[u] || !adm[u])
             continue;
         double cur, pchem, dsoc;
-        if (!hev_store_pt_power(&sp, ev.p_batt, d->dt, &cur, &pchem, &dsoc) && u != 0)
+        if (!hev_store_pt_power(&sp, ev[u].p_batt, d->dt, &cur, &pchem, &dsoc) && u != 0)
             continue; /* engine off keeps regen: excess goes to the friction brakes */
-        double j = ev.fuel_kg_s * lhv - sf * pchem; /* equivalent fuel power, W */
+        double j = ev[u].fuel_kg_s * lhv - sf * pchem; /* equivalent fuel power, W */
         if (!isfinite(j))
             continue;
         int admissible = u == 0 ? may_stop : may_start;
         if (admissible && j < best_j) {
             best_j = j;
-            best_p = pe;
+            best_p = pe[u];
         } else if (!admissible && j < forced_j) {
             forced_j = j;
-            forced_p = pe;
+            forced_p = pe[u];
         }
     }
     if (isfinite(best_j))

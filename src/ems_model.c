@@ -104,3 +104,26 @@ int hev_store_pt_power(const hev_store_pt *pt, double p, double dt, double *curr
     *dsoc = k * i * dt;
     return ok;
 }
+
+int hev_ems_admissible(const hev_eval *ev, int n, int *adm)
+{
+    const unsigned miss = HEV_PT_MOTOR_LIMIT | HEV_PT_SHORTFALL | HEV_PT_MAP_EXTRAPOLATED;
+    double smin = INFINITY;
+    int count = 0;
+    for (int i = 0; i < n; ++i) {
+        adm[i] = ev[i].feasible ? 1 : 0;
+        count += adm[i];
+        if (!ev[i].feasible && (ev[i].flags & ~miss) == 0 && ev[i].shortfall_force < smin)
+            smin = ev[i].shortfall_force;
+    }
+    if (count > 0 || !isfinite(smin))
+        return count;
+    double lim = smin * (1.0 + 1e-9) + 1e-6;
+    for (int i = 0; i < n; ++i)
+        if ((ev[i].flags & ~miss) == 0 && ev[i].shortfall_force <= lim && isfinite(ev[i].fuel_kg_s) &&
+            isfinite(ev[i].p_batt)) {
+            adm[i] = 1;
+            ++count;
+        }
+    return count;
+}

@@ -14,6 +14,7 @@
 #ifndef HEVSIM_EMS_MODEL_H
 #define HEVSIM_EMS_MODEL_H
 
+#include "hevsim/powertrain.h"
 #include "hevsim/store.h"
 
 typedef struct hev_store_pt {
@@ -36,5 +37,15 @@ void hev_store_pt_at(const hev_store *s, double soc, hev_store_pt *pt);
 */
 int hev_store_pt_power(const hev_store_pt *pt, double p, double dt, double *current,
                        double *p_chem, double *dsoc);
+
+/*
+** Which of n evaluated candidates of one step an optimiser may pick:
+** feasible ones; or, when the demand cannot be met whatever the engine does
+** (motor envelope), those whose only limit is that shortfall and whose
+** shortfall force is no larger than the step's smallest (+1e-9 relative,
+** +1e-6 N). The simulation then reports the trace miss. adm[i] = 0/1.
+** Returns the number admissible.
+*/
+int hev_ems_admissible(const hev_eval *ev, int n, int *adm);
 
 #endif /* HEVSIM_EMS_MODEL_H */

@@ -143,9 +143,8 @@ static void test_brute_force_tiny_horizon(void **state)
     assert_finite(Jbf);
     /* The forward pass returns a real sequence evaluated exactly, so it can
     ** never beat the exhaustive minimum (1e-12: summation order). Coarse
-    ** grids miss the optimum (n = 3..41 give gaps of 0.19..0.56 here: the
-    ** interpolated V is poor and states between a feasible and an infeasible
-    ** grid point count as infeasible; the gap is not monotone in n). On a fine
+    ** grids may miss the optimum (the interpolated V is poor; the gap is not
+    ** monotone in n). On a fine
     ** grid the interpolation error of V is below the gap between the best and
     ** second-best sequences, so DP finds the exact optimum. */
     const int grids[] = {3, 5, 11, 41, 161, 1101};

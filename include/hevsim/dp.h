@@ -21,10 +21,14 @@
 **     V_k(s_i) = min_u  c_k(s_i, u) + V_{k+1}(f_k(s_i, u)),
 ** where V_{k+1} off the grid is linearly interpolated in s, EXCEPT at the
 ** last step, where phi is evaluated exactly at s' (so the terminal
-** constraint carries no grid error). Infeasible = +inf, never NaN: an
-** interpolation whose bracketing point with non-zero weight is +inf gives
-** +inf (conservative near the feasibility boundary). Ties go to the lowest
-** control index (put "engine off" first to prefer it).
+** constraint carries no grid error). Infeasible = +inf, never NaN. Between
+** a feasible and an infeasible grid point the feasible end's value is used
+** (the boundary of the feasible set lies somewhere in that cell; taking +inf
+** instead would let infeasibility creep one cell per step whenever a step
+** moves the SOC by less than a cell, as standstill steps do); both ends
+** infeasible give +inf. The forward pass checks the real transitions, so a
+** returned trajectory is always feasible. Ties go to the lowest control
+** index (put "engine off" first to prefer it).
 **
 ** Forward pass: from the actual s_0 the control is re-chosen at each step by
 ** the same minimisation with the stored V_{k+1}, evaluated at the actual
