@@ -135,11 +135,39 @@ hev_status hev_vehicle_prepare(hev_vehicle *veh, hev_error *err)
     veh->m_eff = hev_body_equiv_mass(&veh->body, veh->j_wheels, veh->driveline.wheel_radius);
 
     if (veh->has_engine) {
-        hev_status s = hev_engine_operating_line(&veh->engine, &veh->op_line);
+        hev_table1d best;
+        hev_status s = hev_engine_operating_line(&veh->engine, &best);
         if (s != HEV_OK)
             return hev_error_set(err, s, veh->path, 0, 0, "engine",
                                  "cannot derive the engine's operating line");
-        veh->p_engine_max = veh->op_line.x[veh->op_line.n - 1];
+        double p_top = best.x[best.n - 1];
+        if (!veh->op_line_given) {
+            veh->op_line = best;
+            veh->p_engine_max = p_top;
+        } else {
+            /* a given line: every point up to the engine's reach must be
+            ** feasible; the top power is where the line meets full load */
+            veh->p_engine_max = 0.0;
+            for (int i = 0; i <= 1000; ++i) {
+                double p = p_top * i / 1000.0;
+                double w = hev_table1d_eval(&veh->op_line, p);
+                double tau = w > 0.0 ? p / w : 0.0;
+                double tmax = hev_engine_max_torque(&veh->engine, w) -
+                              hev_engine_access_torque(&veh->engine, w);
+                if (tau > tmax)
+                    break;
+                double kg;
+                unsigned f = hev_engine_fuel_rate(&veh->engine,
+                                                  tau + hev_engine_access_torque(&veh->engine, w),
+                                                  w, &kg);
+                if (f & HEV_LOOKUP_INFEASIBLE)
+                    return hev_error_set(err, HEV_ERR_INFEASIBLE, veh->path, 0, 0,
+                                         "operating_line",
+                                         "the line passes an infeasible engine point at %.2f kW, "
+                                         "%.0f rpm", p / 1e3, w * HEV_RADS_TO_RPM);
+                veh->p_engine_max = p;
+            }
+        }
         veh->p_engine_best = 0.0;
         veh->eta_engine_best = 0.0;
         for (int i = 0; i < 400; ++i) {
@@ -400,7 +428,7 @@ static hev_status read_vehicle(hev_cfg *c, hev_node *root, const char *dir, hev_
         "kind", "name", "source", "note", "architecture", "body", "driveline", "brakes",
         "driver", "engine", "generator", "generator_ratio", "motor", "motor_ratio", "store",
         "gearbox", "shift", "torque_converter", "planetary", "ecvt", "accessory_power_w",
-        "alternator_efficiency", "store_cells", "soc_initial", "soc_min", "soc_max", "ambient_temp_c", "ems",
+        "alternator_efficiency", "store_cells", "operating_line", "soc_initial", "soc_min", "soc_max", "ambient_temp_c", "ems",
         NULL};
     static const char *const archs[] = {"conventional", "series", "parallel", "power_split",
                                         "bev", NULL};
@@ -448,11 +476,14 @@ static hev_status read_vehicle(hev_cfg *c, hev_node *root, const char *dir, hev_
         (s = hev_cfg_num(c, root, "soc_initial", 1.0, 0.0, 1.0, false, &v->soc_initial)) ||
         (s = hev_cfg_num(c, root, "soc_min", 1.0, 0.0, 1.0, false, &v->soc_min)) ||
         (s = hev_cfg_num(c, root, "soc_max", 1.0, 0.0, 1.0, false, &v->soc_max)) ||
-        (s = hev_cfg_num(c, root, "ambient_temp_c", 1.0, -60.0, 80.0, false, &temp_c))) {
+        (s = hev_cfg_num(c, root, "ambient_temp_c", 1.0, -60.0, 80.0, false, &temp_c)) ||
+        (s = hev_cfg_table1d(c, root, "operating_line", "power_kw", HEV_KW, "speed_rpm",
+                             HEV_RPM_TO_RADS, false, &v->op_line))) {
         hev_vehicle_free(v);
         return s;
     }
     v->temperature = temp_c + HEV_CELSIUS_K;
+    v->op_line_given = hev_cfg_get(c, root, "operating_line") != NULL;
     /* store_cells: {n_series, n_parallel} re-arranges the named pack's cells
     ** (a documented scaling of e.g. the Table 3.3 pack) */
     hev_node *sc = hev_cfg_map(c, root, "store_cells", false);

@@ -20,8 +20,19 @@ source: >-
   3.5:1 (the lowest ratio with which the 220 N*m motor follows UDDS's
   1.47 m/s^2 launches; US06's 129 km/h then turns it at 4000 rpm, Fig. 3.14
   shows about 3500 rpm), efficiency 0.97. Accessories 300 W electrical (FASTSim's
-  Prius row: 0.3 kW aux). Energy management: thermostat between 50 % and
-  70 % SOC at the operating line's best-efficiency power.
+  Prius row: 0.3 kW aux). Energy management and operating line, the
+  Example 3.3 reproduction (docs/vehicles.md): Fig. 3.9 is "the power demand
+  on the engine shaft", negative values included, i.e. the seed's engine
+  follows the demand all cycle long; so the strategy is a power follower
+  that never stops the engine (thresholds -1000 kW; SOC feedback 2 kW per
+  1 % SOC, engine at zero power while the demand is negative). Fig. 3.10's
+  curve did not survive the text extraction (only its axes, 700-2700 rpm
+  over 0-45 kW), so the operating line is a CALIBRATION, not a reading: a
+  straight line from 2500 rpm at zero power to 2700 rpm at 45 kW, which with
+  Table 3.1 gives the seed's 8.85 L/100 km (SOC-corrected; 9.2 uncorrected).
+  With the best-BSFC line derived from Table 3.1 and the thermostat the same
+  vehicle needs about 2 L/100 km, because Table 3.1 implies brake
+  efficiencies up to 58 % (no real diesel exceeds about 45 %).
 body:
   mass_kg: 1500
   cd: 0.30
@@ -49,10 +60,18 @@ soc_initial: 0.60
 soc_min: 0.30
 soc_max: 0.80
 ambient_temp_c: 25
+operating_line:         # calibration of Fig. 3.10 (see source); clamped outside
+  power_kw: [0, 45]
+  speed_rpm: [2500, 2700]
+  out_of_range: clamp
 ems:
-  strategy: thermostat
+  strategy: power_follower
   soc_target: 0.60
-  soc_low: 0.50
-  soc_high: 0.70
-  p_on_kw: 0            # 0: best-efficiency power of the operating line
+  soc_low: 0.50         # also the thermostat's band (--ems thermostat)
+  soc_high: 0.80
+  p_min_kw: 0           # engine at zero power while the demand is negative
+  p_on_threshold_kw: -1000   # never off: the engine follows the demand (Fig. 3.9)
+  p_off_threshold_kw: -1000
+  k_soc_kw: 200         # 2 kW per 1 % SOC below target
+  p_on_kw: 0            # thermostat power: best efficiency on the line
   t_min_on_s: 10

@@ -78,6 +78,8 @@ struct hev_vehicle {
     double temperature;           /* ambient = initial component temperature, K */
     hev_ems_params ems;           /* the vehicle's default strategy and its parameters */
     char source[2048];            /* the file's `source:` note */
+    bool op_line_given;           /* op_line comes from the file's `operating_line:` instead
+                                     of hev_engine_operating_line (checked feasible at load) */
 
     /* ---- precomputed at load (hev_vehicle_prepare); read-only ---------- */
     double m_eff;                 /* equivalent translational mass, kg */
