@@ -173,24 +173,97 @@ void hev_battery_current_max(const hev_battery_def *d, double *i_chg, double *i_
     *i_dis = d->i_cell_max_dis * d->n_parallel;
 }
 
+/*
+** Bilinear stencil of a table at (x, y), with the same out-of-range rules as
+** hev_table2d_lookup (battery tables have no infeasible cells: validated).
+*/
+typedef struct stencil {
+    int i, j, i1, j1;
+    double w00, w10, w01, w11;
+} stencil;
+
+/* hint: an interval index to try first (the previous table's): tables on the
+** same grid then skip the binary search; any other grid still gets it right. */
+static int find(const double *x, int n, double q, hev_oor rule, int hint, double *w)
+{
+    if (n == 1) {
+        *w = 0.0;
+        return 0;
+    }
+    int lo = 0, hi = n - 1;
+    if (q <= x[0]) {
+        hi = 1;
+    } else if (q >= x[n - 1]) {
+        lo = n - 2;
+    } else if (hint >= 0 && hint < n - 1 && x[hint] <= q && q < x[hint + 1]) {
+        lo = hint;
+    } else {
+        while (hi - lo > 1) {
+            int mid = (lo + hi) / 2;
+            if (x[mid] <= q)
+                lo = mid;
+            else
+                hi = mid;
+        }
+    }
+    double t = (q - x[lo]) / (x[lo + 1] - x[lo]);
+    if (rule == HEV_OOR_CLAMP)
+        t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
+    *w = t;
+    return lo;
+}
+
+static void stencil_of(const hev_table2d *t, double x, double y, stencil *s)
+{
+    double u, v;
+    s->i = find(t->x, t->nx, x, t->x_rule, s->i, &u);
+    s->j = find(t->y, t->ny, y, t->y_rule, s->j, &v);
+    s->i1 = t->nx > 1 ? s->i + 1 : s->i;
+    s->j1 = t->ny > 1 ? s->j + 1 : s->j;
+    s->w00 = (1.0 - u) * (1.0 - v);
+    s->w10 = u * (1.0 - v);
+    s->w01 = (1.0 - u) * v;
+    s->w11 = u * v;
+}
+
+static double apply(const hev_table2d *t, const stencil *s)
+{
+    return s->w00 * t->z[s->i][s->j] + s->w10 * t->z[s->i1][s->j] +
+           s->w01 * t->z[s->i][s->j1] + s->w11 * t->z[s->i1][s->j1];
+}
+
+/* Value of t at (x, y); s carries the previous table's interval as a hint. */
+static double value(const hev_table2d *t, double x, double y, stencil *s)
+{
+    if (t->ny == 1) { /* one temperature column (Table 3.3): 1-D in SOC */
+        if (t->nx == 1)
+            return t->z[0][0];
+        double u;
+        int i = find(t->x, t->nx, x, t->x_rule, s->i, &u);
+        s->i = i;
+        return (1.0 - u) * t->z[i][0] + u * t->z[i + 1][0];
+    }
+    stencil_of(t, x, y, s);
+    return apply(t, s);
+}
+
 void hev_battery_params_at(const hev_battery_def *d, double soc, double temp, bool charge,
                            hev_battery_params *p)
 {
     const double ns = d->n_series, np = d->n_parallel, rs = ns / np;
-    double v, r0, r1, c1, eta = 1.0;
+    double eta = 1.0;
     /* Eqs. 3.38-3.41: parameter set by the sign of the current. */
-    if (charge) {
-        hev_table2d_lookup(&d->v_oc_chg, soc, temp, &v);
-        hev_table2d_lookup(&d->r_ohm_chg, soc, temp, &r0);
-        hev_table2d_lookup(&d->r_dyn_chg, soc, temp, &r1);
-        hev_table2d_lookup(&d->c_dyn_chg, soc, temp, &c1);
-        hev_table2d_lookup(&d->eta_chg, soc, temp, &eta);
-    } else {
-        hev_table2d_lookup(&d->v_oc_dis, soc, temp, &v);
-        hev_table2d_lookup(&d->r_ohm_dis, soc, temp, &r0);
-        hev_table2d_lookup(&d->r_dyn_dis, soc, temp, &r1);
-        hev_table2d_lookup(&d->c_dyn_dis, soc, temp, &c1);
-    }
+    const hev_table2d *tv = charge ? &d->v_oc_chg : &d->v_oc_dis;
+    const hev_table2d *t0 = charge ? &d->r_ohm_chg : &d->r_ohm_dis;
+    const hev_table2d *t1 = charge ? &d->r_dyn_chg : &d->r_dyn_dis;
+    const hev_table2d *tc = charge ? &d->c_dyn_chg : &d->c_dyn_dis;
+    stencil s = {-1, -1, 0, 0, 0, 0, 0, 0}; /* carries the interval hint along */
+    const double v = value(tv, soc, temp, &s);
+    const double r0 = value(t0, soc, temp, &s);
+    const double r1 = value(t1, soc, temp, &s);
+    const double c1 = value(tc, soc, temp, &s);
+    if (charge)
+        eta = value(&d->eta_chg, soc, temp, &s);
     p->v_oc = v * ns;
     p->r_ohm = r0 * rs;
     p->r_dyn = r1 * rs;
@@ -244,14 +317,19 @@ static unsigned step_flags(const hev_battery_def *d, const hev_battery_state *st
 ** energy (exact for constant current) and advances the state.
 */
 static void step_core(const hev_battery_def *d, hev_battery_state *st,
-                      const hev_battery_params *p, double i, double dt, hev_store_out *o)
+                      const hev_battery_params *p, const hev_rc_step *coeffs, double i,
+                      double dt, hev_store_out *o)
 {
     hev_rc_step rc;
-    hev_rc_coeffs(p->r_dyn, p->c_dyn, dt, &rc);
+    if (coeffs)
+        rc = *coeffs; /* already computed for these parameters and dt */
+    else
+        hev_rc_coeffs(p->r_dyn, p->c_dyn, dt, &rc);
     hev_rc_apply(st->v_dyn, i, p->r_dyn, p->c_dyn, dt, &rc); /* Eqs. 3.40-3.41, exact */
     const double v0 = p->v_oc + i * p->r_ohm;                /* Eqs. 3.37, 3.39 */
     const double q = i * dt;                                 /* C through the terminals */
     const double eta = i > 0.0 ? p->eta : 1.0;               /* Eq. 3.43: on charge only */
+    const double inv_dt = 1.0 / dt;
     const double soc1 = st->soc + eta * q / p->cap_c;        /* Eq. 3.43, exact */
 
     memset(o, 0, sizeof *o);
@@ -259,10 +337,10 @@ static void step_core(const hev_battery_def *d, hev_battery_state *st,
     o->v_oc = p->v_oc;
     o->v_start = v0 + st->v_dyn;
     o->v_end = v0 + rc.v1;
-    o->v_terminal = v0 + rc.int_v / dt;
+    o->v_terminal = v0 + rc.int_v * inv_dt;
     o->e_ohmic = i * i * p->r_ohm * dt;                      /* Eq. 3.45 */
     o->e_terminal = p->v_oc * q + o->e_ohmic + i * rc.int_v;
-    o->power = o->e_terminal / dt;
+    o->power = o->e_terminal * inv_dt;
     o->e_stored = p->v_oc * eta * q;
     o->e_coulombic = p->v_oc * (1.0 - eta) * q;
     o->e_rc_heat = rc.heat;                                  /* Eqs. 3.46-3.47: V_dyn^2/R_dyn */
@@ -271,8 +349,8 @@ static void step_core(const hev_battery_def *d, hev_battery_state *st,
 
     /* Eqs. 3.44-3.49: lumped thermal, reversible heat dS*I*eta*T/F per cell. */
     const double mc = hev_battery_mass(d) * d->specific_heat;
-    const double k = d->d_entropy * i * eta * d->n_series / HEV_FARADAY_SEED;
-    const double qirr = (o->e_ohmic + o->e_rc_heat) / dt;
+    const double k = d->d_entropy * i * eta * d->n_series * (1.0 / HEV_FARADAY_SEED);
+    const double qirr = (o->e_ohmic + o->e_rc_heat) * inv_dt;
     double t1, int_t;
     hev_thermal_step(st->temperature, qirr, k, d->h_bat, d->t_coolant, mc, dt, &t1, &int_t);
     o->heat = qirr;
@@ -298,7 +376,7 @@ hev_status hev_battery_step_current(const hev_battery_def *d, hev_battery_state 
         return HEV_ERR_ARG;
     hev_battery_params p;
     hev_battery_params_at(d, st->soc, st->temperature, use_charge_set(current, st->v_dyn), &p);
-    step_core(d, st, &p, current, dt, out);
+    step_core(d, st, &p, NULL, current, dt, out);
     return HEV_OK;
 }
 
@@ -306,6 +384,7 @@ hev_status hev_battery_step_current(const hev_battery_def *d, hev_battery_state 
 ** binds, and the quadratic P(I) = reff*I^2 + b*I of the step. */
 typedef struct dir_limit {
     hev_battery_params p;
+    hev_rc_step rc; /* RC coefficients of p over dt */
     double i_lim;   /* A, signed (>= 0 charge, <= 0 discharge) */
     unsigned flag;  /* binding HEV_STORE_LIM_* */
     double reff, b; /* Ohm, V */
@@ -316,8 +395,8 @@ static void direction_limit(const hev_battery_def *d, const hev_battery_state *s
 {
     hev_battery_params *p = &L->p;
     hev_battery_params_at(d, st->soc, st->temperature, charge, p);
-    hev_rc_step rc;
-    hev_rc_coeffs(p->r_dyn, p->c_dyn, dt, &rc);
+    hev_rc_coeffs(p->r_dyn, p->c_dyn, dt, &L->rc);
+    const hev_rc_step rc = L->rc;
     double vmin, vmax, ic, id;
     hev_battery_voltage_limits(d, &vmin, &vmax);
     hev_battery_current_max(d, &ic, &id);
@@ -442,7 +521,7 @@ hev_status hev_battery_step_power(const hev_battery_def *d, hev_battery_state *s
     /* Within the round-off tolerance above: never beyond the current bound. */
     if (charge ? i > L.i_lim : i < L.i_lim)
         i = L.i_lim;
-    step_core(d, st, &L.p, i, dt, out);
+    step_core(d, st, &L.p, &L.rc, i, dt, out);
     out->p_limit = charge ? pmax : -pmax;
     return HEV_OK;
 }
@@ -467,6 +546,7 @@ hev_status hev_battery_step_voltage(const hev_battery_def *d, hev_battery_state 
     if (!found) { /* between the charge and discharge rest voltages */
         i = 0.0;
         hev_battery_params_at(d, st->soc, st->temperature, use_charge_set(0.0, st->v_dyn), &p);
+        hev_rc_coeffs(p.r_dyn, p.c_dyn, dt, &rc);
     }
     double vmin, vmax, ic, id;
     hev_battery_voltage_limits(d, &vmin, &vmax);
@@ -493,7 +573,7 @@ hev_status hev_battery_step_voltage(const hev_battery_def *d, hev_battery_state 
         out->temperature = st->temperature;
         return HEV_ERR_LIMIT;
     }
-    step_core(d, st, &p, i, dt, out);
+    step_core(d, st, &p, &rc, i, dt, out);
     out->limit_flags = 0; /* V_start may differ from the held voltage: not a limit */
     return HEV_OK;
 }

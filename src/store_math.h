@@ -39,8 +39,13 @@ static inline void hev_rc_coeffs(double r, double c, double dt, hev_rc_step *s)
 {
     double tau = r * c, x = dt / tau;
     s->tau = tau;
-    s->a = exp(-x);
-    s->om = -expm1(-x);
+    if (x > 0.5) { /* one transcendental either way, no cancellation */
+        s->a = exp(-x);
+        s->om = 1.0 - s->a;
+    } else {
+        s->om = -expm1(-x);
+        s->a = 1.0 - s->om;
+    }
     if (x < 1e-3) { /* series: x - om and x - om - om^2/2 */
         s->xm = x * x * (0.5 - x / 6.0 + x * x / 24.0 - x * x * x / 120.0);
         s->f = x * x * x * (1.0 / 3.0 - x / 4.0 + 7.0 * x * x / 60.0 - x * x * x / 24.0);
@@ -48,8 +53,9 @@ static inline void hev_rc_coeffs(double r, double c, double dt, hev_rc_step *s)
         s->xm = x - s->om;
         s->f = x - s->om - 0.5 * s->om * s->om;
     }
-    s->g = s->om / x;
-    s->one_m_g = s->xm / x;
+    const double inv_x = 1.0 / x;
+    s->g = s->om * inv_x;
+    s->one_m_g = s->xm * inv_x;
 }
 
 /* Full step for current i from v0; coefficients must be filled by hev_rc_coeffs. */
@@ -76,7 +82,8 @@ static inline void hev_rc_apply(double v0, double i, double r, double c, double 
 static inline void hev_thermal_step(double t0, double q, double k, double h, double tc,
                                     double mc, double dt, double *t1, double *int_t)
 {
-    double lam = (h - k) / mc, x = lam * dt, phi, psi;
+    const double inv_mc = 1.0 / mc;
+    double lam = (h - k) * inv_mc, x = lam * dt, phi, psi;
     if (fabs(x) < 1e-3) {
         phi = dt * (1.0 - x / 2.0 + x * x / 6.0 - x * x * x / 24.0 + x * x * x * x / 120.0);
         psi = dt * dt * (0.5 - x / 6.0 + x * x / 24.0 - x * x * x / 120.0 + x * x * x * x / 720.0);
@@ -85,8 +92,8 @@ static inline void hev_thermal_step(double t0, double q, double k, double h, dou
         psi = (dt - phi) / lam;
     }
     double A = q + h * tc - (h - k) * t0;
-    *t1 = t0 + A * phi / mc;
-    *int_t = t0 * dt + A * psi / mc;
+    *t1 = t0 + A * phi * inv_mc;
+    *int_t = t0 * dt + A * psi * inv_mc;
 }
 
 #endif /* HEV_STORE_MATH_H */
