@@ -405,7 +405,7 @@ static void table33_reproduced(void **state)
     hev_battery_params_at(d, 0.55, 298.15, false, &p);
     assert_rel(p.v_oc, 0.5 * (144.04 + 148.6), 1e-13);
     assert_rel(hev_battery_capacity_ah(f), 4.4, 1e-15);
-    /* nominal energy: 4.4 A*h x trapezoid of V_oc over SOC (hand sum: 141.066 V) */
+    /* nominal energy: 4.4 A*h x trapezoid of V_oc over SOC (hand sum: 140.69 V -> 619.04 Wh) */
     double s = 0.5 * (voc[0] + voc[10]);
     for (int i = 1; i < 10; ++i) s += voc[i];
     assert_rel(hev_battery_nominal_energy(d, 298.15), 4.4 * 3600.0 * s * 0.1, 1e-12);
