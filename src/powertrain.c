@@ -13,7 +13,7 @@ static const hev_pt_ops *const pt_table[HEV_ARCH_COUNT] = {
     [HEV_ARCH_CONVENTIONAL] = &hev_pt_conventional_ops,
     [HEV_ARCH_SERIES] = &hev_pt_series_ops,
     [HEV_ARCH_PARALLEL] = NULL,    /* LEAD: &hev_pt_parallel_ops (src/pt_parallel.c) */
-    [HEV_ARCH_POWER_SPLIT] = NULL, /* LEAD: &hev_pt_power_split_ops (src/pt_power_split.c) */
+    [HEV_ARCH_POWER_SPLIT] = &hev_pt_power_split_ops,
     [HEV_ARCH_BEV] = &hev_pt_bev_ops,
 };
 
@@ -173,7 +173,9 @@ static void motor_set(const hev_vehicle *veh, const hev_demand *d, double tau, d
     double wm = ev->mot_speed;
     ev->mot_torque = tau;
     ev->p_mot_elec = hev_motor_elec_power(&veh->motor, tau, wm);
-    ev->loss.motor = hev_motor_loss_power(&veh->motor, tau, wm);
+    /* motor.h: loss = P_elec - P_mech (hev_motor_loss_power), without a
+    ** second map look-up */
+    ev->loss.motor = ev->p_mot_elec - tau * wm;
     double tw = hev_driveline_wheel_torque(dl, tau * veh->motor_ratio);
     ev->wheel_force = hev_driveline_force_from_torque(dl, tw);
     ev->loss.final_drive = hev_driveline_loss(dl, tw, d->wheel_speed);
