@@ -33,7 +33,7 @@ static bool gen_point(const hev_vehicle *veh, double p, hev_eval *ev, double *p_
     ev->gen_speed = wg;
     ev->gen_torque = tau_g;
     ev->p_gen_elec = *p_elec;
-    ev->loss.generator = hev_motor_loss_power(&veh->generator, tau_g, wg);
+    ev->loss.generator = *p_elec - tau_g * wg; /* = hev_motor_loss_power (motor.h) */
     return true;
 }
 
@@ -60,6 +60,8 @@ static double gen_envelope_power(const hev_vehicle *veh, double p)
 /* Largest engine power (<= p) whose generator output is at most pmax (W). */
 static double gen_power_for_elec(const hev_vehicle *veh, double p, double pmax)
 {
+    if (pmax >= p) /* a generator never gives more than its shaft power */
+        return p;
     double pe;
     gen_point(veh, p, NULL, &pe);
     if (-pe <= pmax)
@@ -157,7 +159,7 @@ static double series_zero_store(const hev_vehicle *veh, const hev_pt_state *st,
     if (need <= 0.0)
         return 0.0;
     double p = need;
-    for (int i = 0; i < 4; ++i) {
+    for (int i = 0; i < 2; ++i) {
         double pe;
         gen_point(veh, p, NULL, &pe);
         double eta = p > 0.0 ? -pe / p : 0.9;

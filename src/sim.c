@@ -265,7 +265,7 @@ static hev_status eval_step(const hev_vehicle *veh, const hev_pt_state *ps, doub
                             double v0, double *v1, double grade, double p_eng, hev_demand *d,
                             hev_eval *ev)
 {
-    hev_demand_from_speeds(veh, t, dt, v0, *v1, grade, d);
+    /* d holds the demand of v0 -> *v1 already (computed for the EMS) */
     hev_status s = hev_pt_eval(veh, ps, d, p_eng, ev);
     if (s != HEV_OK || !(ev->flags & HEV_PT_SHORTFALL))
         return s;

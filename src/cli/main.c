@@ -32,11 +32,13 @@ static void usage(FILE *f)
     fprintf(f, "\nWith no command, hevsim runs its built-in default job.\n");
 }
 
-/* The built-in default: the seed's worked examples. */
+/* The built-in default: the seed's series HEV of Example 3.3 on UDDS
+** (`hevsim run seed-series --cycle udds`); the worked examples are
+** `hevsim example all`. */
 static int default_job(void)
 {
-    char *argv[] = {"example", "all", NULL};
-    return cmd_example(2, argv);
+    char *argv[] = {"run", "seed-series", "--cycle", "udds", NULL};
+    return cmd_run(4, argv);
 }
 
 int main(int argc, char **argv)

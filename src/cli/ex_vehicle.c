@@ -1,0 +1,213 @@
+/*
+** ex_vehicle.c - the seed's whole-vehicle examples:
+**   3.3  the series HEV (data/vehicles/seed-series.yaml) on UDDS: fuel
+**        economy, engine-shaft demand range (Fig. 3.9), operating line
+**        (Fig. 3.10); the seed's 1.06 L / 12 km = 8.85 L/100 km;
+**   3.4  the traction motor's bus current over US06 at 375 V with Table 3.2
+**        efficiencies (Eqs. 3.35-3.36), from the series vehicle's motor
+**        speed and demand-torque trace (Figs 3.14-3.15); Fig. 3.17 shows
+**        about -150...+200 A.
+*/
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "examples.h"
+#include "hevsim/cycle.h"
+#include "hevsim/io.h"
+#include "hevsim/motor.h"
+#include "hevsim/sim.h"
+#include "hevsim/units.h"
+#include "hevsim/vehicle.h"
+
+#define SEED_3_3_L_PER_100KM 8.85
+
+static int load_vc(const char *vname, const char *cname, hev_vehicle **veh, hev_cycle *cyc)
+{
+    hev_error err;
+    memset(cyc, 0, sizeof *cyc);
+    if (hev_vehicle_load_by_name(vname, veh, &err) != HEV_OK)
+        return cli_fail(&err);
+    if (hev_cycle_load(cname, cyc, &err) != HEV_OK) {
+        hev_vehicle_free(*veh);
+        return cli_fail(&err);
+    }
+    return -1;
+}
+
+int ex_series_udds(const cli_opts *o)
+{
+    hev_vehicle *veh = NULL;
+    hev_cycle cyc;
+    int rc = load_vc("seed-series", "udds", &veh, &cyc);
+    if (rc >= 0)
+        return rc;
+    hev_sim_options opt = hev_sim_options_default();
+    hev_sim *sim = NULL;
+    hev_results r;
+    hev_error err;
+    if (hev_sim_create(veh, &cyc, &opt, &sim, &err) != HEV_OK ||
+        hev_sim_run(sim, &r, &err) != HEV_OK) {
+        cli_fail(&err);
+        rc = CLI_EXIT_FAIL;
+        goto done;
+    }
+    if (o->out && hev_sim_write_csv(sim, o->out, &err) != HEV_OK) {
+        cli_fail(&err);
+        rc = CLI_EXIT_FAIL;
+        goto done;
+    }
+    double dev = r.fuel_l_per_100km / SEED_3_3_L_PER_100KM - 1.0;
+    if (o->json) {
+        cJSON *j = cJSON_CreateObject();
+        cli_json_num(j, "fuel_l_per_100km", r.fuel_l_per_100km);
+        cli_json_num(j, "fuel_l_per_100km_soc_corrected", r.fuel_l_per_100km_soc_corrected);
+        cli_json_num(j, "fuel_l", r.fuel_l);
+        cli_json_num(j, "distance_km", r.distance_m / 1e3);
+        cli_json_num(j, "engine_power_min_w", r.engine_power_min_w);
+        cli_json_num(j, "engine_power_max_w", r.engine_power_max_w);
+        cli_json_num(j, "soc_initial", r.soc_initial);
+        cli_json_num(j, "soc_final", r.soc_final);
+        cli_json_num(j, "seed_fuel_l_per_100km", SEED_3_3_L_PER_100KM);
+        cli_json_num(j, "deviation_rel", dev);
+        cli_json_num(j, "audit_residual_rel", r.audit.residual_rel);
+        cJSON *ol = cJSON_AddArrayToObject(j, "operating_line");
+        for (int i = 0; i <= 9; ++i) {
+            double p = 5e3 * i;
+            cJSON *pt = cJSON_CreateObject();
+            cli_json_num(pt, "power_w", p);
+            cli_json_num(pt, "speed_rpm", hev_table1d_eval(&veh->op_line, p) * HEV_RADS_TO_RPM);
+            cJSON_AddItemToArray(ol, pt);
+        }
+        cli_print_json(j);
+    } else {
+        printf("Series HEV (%s) on UDDS, backward-looking, %s\n", veh->name,
+               hev_ems_kind_name(veh->ems.kind));
+        printf("  fuel %.3f L over %.2f km = %.2f L/100 km (%+.1f %% vs the seed's 8.85); "
+               "SOC %.3f -> %.3f, SOC-corrected %.2f L/100 km\n",
+               r.fuel_l, r.distance_m / 1e3, r.fuel_l_per_100km, 100.0 * dev, r.soc_initial,
+               r.soc_final, r.fuel_l_per_100km_soc_corrected);
+        printf("  engine-shaft power demand (motor + accessories, Fig. 3.9): %.1f ... %.1f kW\n",
+               r.engine_power_min_w / 1e3, r.engine_power_max_w / 1e3);
+        printf("  operating line used (Fig. 3.10%s):\n",
+               veh->op_line_given ? ", as given in the vehicle file" : ", best BSFC of the map");
+        printf("    power kW :");
+        for (int i = 0; i <= 9; ++i)
+            printf(" %5.0f", 5.0 * i);
+        printf("\n    speed rpm:");
+        for (int i = 0; i <= 9; ++i)
+            printf(" %5.0f", hev_table1d_eval(&veh->op_line, 5e3 * i) * HEV_RADS_TO_RPM);
+        printf("\n  energy audit residual %.2e (relative)\n", r.audit.residual_rel);
+    }
+    rc = CLI_EXIT_OK;
+done:
+    hev_sim_free(sim);
+    hev_cycle_free(&cyc);
+    hev_vehicle_free(veh);
+    return rc;
+}
+
+int ex_series_us06_current(const cli_opts *o)
+{
+    hev_vehicle *veh = NULL;
+    hev_cycle raw, cyc;
+    int rc = load_vc("seed-series", "us06", &veh, &raw);
+    if (rc >= 0)
+        return rc;
+    memset(&cyc, 0, sizeof cyc);
+    double *w = NULL, *tau = NULL, *cur = NULL, *pe = NULL, *tq = NULL;
+    unsigned char *lim = NULL;
+    if (hev_cycle_resample(&raw, 1.0, &cyc) != HEV_OK) {
+        rc = CLI_EXIT_FAIL;
+        goto done;
+    }
+    int n = cyc.n - 1;
+    w = calloc((size_t)n, sizeof *w);
+    tau = calloc((size_t)n, sizeof *tau);
+    cur = calloc((size_t)n, sizeof *cur);
+    pe = calloc((size_t)n, sizeof *pe);
+    tq = calloc((size_t)n, sizeof *tq);
+    lim = calloc((size_t)n, 1);
+    if (!w || !tau || !cur || !pe || !tq || !lim) {
+        rc = CLI_EXIT_FAIL;
+        goto done;
+    }
+    /* the motor's speed and demand torque from the trace: wheel demand of
+    ** each step (road load + inertia, Section 7) reflected through the final
+    ** drive (Figs 3.14-3.15); Eqs. 3.35-3.36 then clip it to the envelope */
+    const double vbus = 375.0;
+    double wmax = 0.0, tmin = 0.0, tmax = 0.0;
+    for (int k = 0; k < n; ++k) {
+        hev_demand d;
+        hev_demand_from_speeds(veh, k * 1.0, 1.0, cyc.v[k], cyc.v[k + 1], 0.0, &d);
+        w[k] = veh->motor_ratio * hev_driveline_shaft_speed(&veh->driveline, d.v);
+        tau[k] = hev_driveline_shaft_torque(&veh->driveline, d.wheel_torque) / veh->motor_ratio;
+        if (w[k] > wmax)
+            wmax = w[k];
+        if (tau[k] < tmin)
+            tmin = tau[k];
+        if (tau[k] > tmax)
+            tmax = tau[k];
+    }
+    if (hev_motor_bus_current_trace(&veh->motor, n, w, tau, vbus, cur, pe, tq, lim) != HEV_OK) {
+        rc = CLI_EXIT_FAIL;
+        goto done;
+    }
+    double imin = 0.0, imax = 0.0;
+    int nlim = 0;
+    for (int k = 0; k < n; ++k) {
+        if (cur[k] < imin)
+            imin = cur[k];
+        if (cur[k] > imax)
+            imax = cur[k];
+        nlim += lim[k] ? 1 : 0;
+    }
+    if (o->out) {
+        hev_outfile f;
+        hev_error err;
+        if (hev_outfile_open(&f, o->out, &err) != HEV_OK) {
+            rc = cli_fail(&err);
+            goto done;
+        }
+        fprintf(f.f, "time_s,motor_speed_rpm,torque_demand_nm,torque_nm,elec_power_w,"
+                     "bus_current_a,limited\n");
+        for (int k = 0; k < n; ++k)
+            fprintf(f.f, "%d,%.6g,%.6g,%.6g,%.6g,%.6g,%d\n", k, w[k] * HEV_RADS_TO_RPM, tau[k],
+                    tq[k], pe[k], cur[k], lim[k] ? 1 : 0);
+        if (hev_outfile_commit(&f, &err) != HEV_OK) {
+            rc = cli_fail(&err);
+            goto done;
+        }
+    }
+    if (o->json) {
+        cJSON *j = cJSON_CreateObject();
+        cli_json_num(j, "current_min_a", imin);
+        cli_json_num(j, "current_max_a", imax);
+        cli_json_num(j, "bus_voltage_v", vbus);
+        cli_json_num(j, "motor_speed_max_rpm", wmax * HEV_RADS_TO_RPM);
+        cli_json_num(j, "torque_demand_min_nm", tmin);
+        cli_json_num(j, "torque_demand_max_nm", tmax);
+        cJSON_AddNumberToObject(j, "limited_steps", nlim);
+        cJSON_AddNumberToObject(j, "steps", n);
+        cli_print_json(j);
+    } else {
+        printf("Traction motor of %s on US06 at %.0f V (Eqs. 3.35-3.36, Table 3.2)\n",
+               veh->name, vbus);
+        printf("  motor speed 0 ... %.0f rpm (Fig. 3.14); demand torque %.0f ... %.0f N*m "
+               "(Fig. 3.15), clipped to the envelope in %d of %d s\n",
+               wmax * HEV_RADS_TO_RPM, tmin, tmax, nlim, n);
+        printf("  bus current %.1f ... %.1f A (Fig. 3.17: about -150 ... +200 A)\n", imin, imax);
+    }
+    rc = CLI_EXIT_OK;
+done:
+    free(w);
+    free(tau);
+    free(cur);
+    free(pe);
+    free(tq);
+    free(lim);
+    hev_cycle_free(&cyc);
+    hev_cycle_free(&raw);
+    hev_vehicle_free(veh);
+    return rc;
+}
