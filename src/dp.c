@@ -4,6 +4,8 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "hevsim/numerics.h"
+
 struct hev_dp {
     hev_dp_def def;
     double h;     /* grid spacing, fraction */
@@ -21,6 +23,7 @@ hev_dp_def hev_dp_def_default(void)
     d.soc_target = 0.6;
     d.soc_tol = 0.0;
     d.terminal_penalty = 1000.0;
+    d.window_penalty = INFINITY;
     return d;
 }
 
@@ -46,6 +49,9 @@ hev_status hev_dp_def_validate(const hev_dp_def *d, hev_error *err)
     if (!isfinite(d->soc_tol) || d->soc_tol < 0.0)
         return hev_error_set(err, HEV_ERR_VALUE, NULL, 0, 0, "dp.soc_tol",
                              "must be finite and >= 0 (got %g)", d->soc_tol);
+    if (!(d->window_penalty > 0.0)) /* also rejects NaN; +inf allowed */
+        return hev_error_set(err, HEV_ERR_VALUE, NULL, 0, 0, "dp.window_penalty",
+                             "must be > 0 or infinite (got %g)", d->window_penalty);
     if (!(d->terminal_penalty > 0.0)) /* also rejects NaN; +inf allowed */
         return hev_error_set(err, HEV_ERR_VALUE, NULL, 0, 0, "dp.terminal_penalty",
                              "must be > 0 or infinite (got %g)", d->terminal_penalty);
@@ -103,15 +109,29 @@ double hev_dp_grid_soc(const hev_dp *dp, int i)
     return dp->def.soc_min + (double)i * dp->h;
 }
 
+/* Cost of ending a step at soc: 0 inside [soc_min, soc_max], else
+** window_penalty per unit SOC outside (+inf when the window is hard). */
+static double window_cost(const hev_dp *dp, double soc)
+{
+    const hev_dp_def *d = &dp->def;
+    if (isnan(soc))
+        return INFINITY;
+    double out = soc < d->soc_min ? d->soc_min - soc : (soc > d->soc_max ? soc - d->soc_max : 0.0);
+    if (out <= 0.0)
+        return 0.0;
+    return d->window_penalty * out; /* +inf * positive = +inf, never NaN */
+}
+
 double hev_dp_terminal_cost(const hev_dp *dp, double soc)
 {
     const hev_dp_def *d = &dp->def;
-    if (!(soc >= d->soc_min && soc <= d->soc_max))
+    double w = window_cost(dp, soc);
+    if (isinf(w))
         return INFINITY;
     double excess = fabs(soc - d->soc_target) - d->soc_tol;
     if (excess <= 0.0)
-        return 0.0;
-    return d->terminal_penalty * excess; /* +inf * positive = +inf, never NaN */
+        return w;
+    return w + d->terminal_penalty * excess;
 }
 
 /* Linear interpolation of row V_k at soc; +inf outside the grid or when both
@@ -119,8 +139,7 @@ double hev_dp_terminal_cost(const hev_dp *dp, double soc)
 static double interp_row(const hev_dp *dp, const float *row, double soc)
 {
     const hev_dp_def *d = &dp->def;
-    if (!(soc >= d->soc_min && soc <= d->soc_max))
-        return INFINITY;
+    soc = hev_clamp(soc, d->soc_min, d->soc_max); /* outside: priced by window_cost */
     double x = (soc - d->soc_min) / dp->h;
     int j = (int)x;
     if (j >= d->n_soc - 1)
@@ -153,7 +172,10 @@ static double next_value(const hev_dp *dp, int k, double soc_next)
 {
     if (k == dp->def.n_steps - 1)
         return hev_dp_terminal_cost(dp, soc_next);
-    return interp_row(dp, dp->value + (size_t)(k + 1) * (size_t)dp->def.n_soc, soc_next);
+    double w = window_cost(dp, soc_next);
+    if (isinf(w))
+        return INFINITY;
+    return w + interp_row(dp, dp->value + (size_t)(k + 1) * (size_t)dp->def.n_soc, soc_next);
 }
 
 /* min over u of c + V_{k+1}(s'); returns argmin or -1. */
@@ -211,7 +233,10 @@ double hev_dp_cost_to_go(const hev_dp *dp, int k, double soc)
         return INFINITY;
     if (k == dp->def.n_steps)
         return hev_dp_terminal_cost(dp, soc);
-    return interp_row(dp, dp->value + (size_t)k * (size_t)dp->def.n_soc, soc);
+    double w = window_cost(dp, soc);
+    if (isinf(w))
+        return INFINITY;
+    return w + interp_row(dp, dp->value + (size_t)k * (size_t)dp->def.n_soc, soc);
 }
 
 int hev_dp_decide(const hev_dp *dp, int k, double soc, hev_dp_stage_fn stage, void *ctx,
@@ -228,7 +253,7 @@ int hev_dp_decide(const hev_dp *dp, int k, double soc, hev_dp_stage_fn stage, vo
 hev_status hev_dp_forward(const hev_dp *dp, double soc0, hev_dp_stage_fn stage, void *ctx,
                           int *u_seq, double *soc_seq, double *stage_cost, double *terminal)
 {
-    double s = soc0, total = 0.0;
+    double s = soc0, total = 0.0, pen = 0.0;
     hev_status status = HEV_OK;
     if (soc_seq)
         soc_seq[0] = s;
@@ -247,6 +272,8 @@ hev_status hev_dp_forward(const hev_dp *dp, double soc0, hev_dp_stage_fn stage, 
         }
         total += st.cost;
         s = st.soc_next;
+        if (k < dp->def.n_steps - 1)
+            pen += window_cost(dp, s); /* the last step's is in the terminal cost */
         if (u_seq)
             u_seq[k] = u;
         if (soc_seq)
@@ -255,6 +282,6 @@ hev_status hev_dp_forward(const hev_dp *dp, double soc0, hev_dp_stage_fn stage, 
     if (stage_cost)
         *stage_cost = status == HEV_OK ? total : INFINITY;
     if (terminal)
-        *terminal = status == HEV_OK ? hev_dp_terminal_cost(dp, s) : INFINITY;
+        *terminal = status == HEV_OK ? pen + hev_dp_terminal_cost(dp, s) : INFINITY;
     return status;
 }

@@ -4,7 +4,6 @@
 ** Formulation and simplifications: ems_opt.h, docs/energy-management.md.
 */
 #define _POSIX_C_SOURCE 200809L
-#include <stdio.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -171,6 +170,7 @@ static hev_status dp_init(const hev_vehicle *veh, const hev_ems_params *p,
     def.soc_target = hev_clamp(ctx->soc_initial, def.soc_min, def.soc_max);
     def.soc_tol = 0.0;
     def.terminal_penalty = HEV_DP_TERMINAL_PENALTY;
+    def.window_penalty = HEV_DP_TERMINAL_PENALTY; /* soft window: see dp.h */
     hev_status s = hev_dp_create(&def, &pl->dp, err);
     if (s != HEV_OK) {
         plan_free(pl);
@@ -236,17 +236,6 @@ static hev_status dp_init(const hev_vehicle *veh, const hev_ems_params *p,
     }
 
     hev_status bs = hev_dp_backward(pl->dp, plan_stage, pl);
-#ifdef DP_DEBUG
-    for (int k = 0; k <= pl->n_steps; ++k) {
-        int nf = 0, na = 0;
-        for (int i = 0; i < def.n_soc; ++i)
-            nf += isfinite(hev_dp_cost_to_go(pl->dp, k, hev_dp_grid_soc(pl->dp, i)));
-        for (int u = 0; k < pl->n_steps && u < DP_U; ++u)
-            na += pl->cand[(size_t)k * DP_U + (size_t)u].feasible;
-        if (nf < def.n_soc || na == 0)
-            fprintf(stderr, "k=%d finite %d/%d admissible %d\n", k, nf, def.n_soc, na);
-    }
-#endif
     double fuel = INFINITY, phi = INFINITY;
     double *socs = malloc((size_t)(pl->n_steps + 1) * sizeof *socs);
     if (!socs) {

@@ -31,7 +31,9 @@ static hev_status ecms_init(const hev_vehicle *veh, const hev_ems_params *p,
 /*
 ** One decision. Candidates: off, then HEV_ECMS_LEVELS powers over the
 ** engine's range. Infeasible candidates (demand not met, limits) are skipped;
-** so are those the store model cannot deliver. Minimum on/off times exclude
+** so are those the store model cannot deliver and those that would take the
+** SOC out of the vehicle's window [soc_min, soc_max] (regen with the engine
+** off excepted). Minimum on/off times exclude
 ** switching unless nothing else is feasible. When no candidate is feasible
 ** the one with the smallest shortfall is taken (the sim reports the miss).
 */
@@ -80,6 +82,10 @@ static hev_status ecms_decide(const hev_vehicle *veh, const hev_ems_params *p,
         double cur, pchem, dsoc;
         if (!hev_store_pt_power(&sp, ev[u].p_batt, d->dt, &cur, &pchem, &dsoc) && u != 0)
             continue; /* engine off keeps regen: excess goes to the friction brakes */
+        /* the vehicle's SOC window is a hard constraint (as in DP) */
+        if ((dsoc < 0.0 && pst->soc + dsoc < veh->soc_min) ||
+            (dsoc > 0.0 && u != 0 && pst->soc + dsoc > veh->soc_max))
+            continue;
         double j = ev[u].fuel_kg_s * lhv - sf * pchem; /* equivalent fuel power, W */
         if (!isfinite(j))
             continue;

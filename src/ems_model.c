@@ -108,22 +108,34 @@ int hev_store_pt_power(const hev_store_pt *pt, double p, double dt, double *curr
 int hev_ems_admissible(const hev_eval *ev, int n, int *adm)
 {
     const unsigned miss = HEV_PT_MOTOR_LIMIT | HEV_PT_SHORTFALL | HEV_PT_MAP_EXTRAPOLATED;
-    double smin = INFINITY;
+    double smin = INFINITY, smin_any = INFINITY;
     int count = 0;
     for (int i = 0; i < n; ++i) {
         adm[i] = ev[i].feasible ? 1 : 0;
         count += adm[i];
-        if (!ev[i].feasible && (ev[i].flags & ~miss) == 0 && ev[i].shortfall_force < smin)
+        if (ev[i].feasible || ev[i].flags == ~0u || !isfinite(ev[i].fuel_kg_s) ||
+            !isfinite(ev[i].p_batt))
+            continue;
+        if ((ev[i].flags & ~miss) == 0 && ev[i].shortfall_force < smin)
             smin = ev[i].shortfall_force;
+        if (ev[i].shortfall_force < smin_any)
+            smin_any = ev[i].shortfall_force;
     }
-    if (count > 0 || !isfinite(smin))
+    if (count > 0)
         return count;
-    double lim = smin * (1.0 + 1e-9) + 1e-6;
-    for (int i = 0; i < n; ++i)
-        if ((ev[i].flags & ~miss) == 0 && ev[i].shortfall_force <= lim && isfinite(ev[i].fuel_kg_s) &&
-            isfinite(ev[i].p_batt)) {
+    /* prefer misses due to the motor alone; else the smallest miss of any kind */
+    const int any = !isfinite(smin);
+    const double lim = (any ? smin_any : smin) * (1.0 + 1e-9) + 1e-6;
+    if (!isfinite(lim))
+        return 0;
+    for (int i = 0; i < n; ++i) {
+        if (ev[i].feasible || ev[i].flags == ~0u || !isfinite(ev[i].fuel_kg_s) ||
+            !isfinite(ev[i].p_batt))
+            continue;
+        if ((any || (ev[i].flags & ~miss) == 0) && ev[i].shortfall_force <= lim) {
             adm[i] = 1;
             ++count;
         }
+    }
     return count;
 }

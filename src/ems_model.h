@@ -40,10 +40,11 @@ int hev_store_pt_power(const hev_store_pt *pt, double p, double dt, double *curr
 
 /*
 ** Which of n evaluated candidates of one step an optimiser may pick:
-** feasible ones; or, when the demand cannot be met whatever the engine does
-** (motor envelope), those whose only limit is that shortfall and whose
-** shortfall force is no larger than the step's smallest (+1e-9 relative,
-** +1e-6 N). The simulation then reports the trace miss. adm[i] = 0/1.
+** feasible ones; or, when none is (the demand cannot be met whatever the
+** engine does), those with the step's smallest shortfall force (+1e-9
+** relative, +1e-6 N) -- among those whose only limit is the motor's if there
+** are any, else among all. The simulation then reports the trace miss.
+** Candidates with flags == ~0u (not evaluated) never qualify. adm[i] = 0/1.
 ** Returns the number admissible.
 */
 int hev_ems_admissible(const hev_eval *ev, int n, int *adm);

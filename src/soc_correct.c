@@ -12,7 +12,7 @@ hev_soc_corr_options hev_soc_corr_options_default(void)
     hev_soc_corr_options o;
     o.tol_soc = 1e-4;
     o.max_runs = 12;
-    o.spread = 0.05;
+    o.spread = 0.03;
     o.points = 3;
     o.soc_lo = 0.05;
     o.soc_hi = 0.95;
@@ -40,7 +40,7 @@ static double store_gain_j(const hev_results *r)
 }
 
 hev_status hev_sim_soc_corrected(hev_sim *sim, const hev_soc_corr_options *opt_in,
-                                 hev_soc_corrected *out, hev_results *balanced,
+                                 const hev_results *nominal, hev_soc_corrected *out, hev_results *balanced,
                                  hev_error *err)
 {
     hev_soc_corr_options opt = opt_in ? *opt_in : hev_soc_corr_options_default();
@@ -59,8 +59,10 @@ hev_status hev_sim_soc_corrected(hev_sim *sim, const hev_soc_corr_options *opt_i
 
     /* nominal run: the sim's own initial SOC */
     hev_results nom, r;
-    hev_status s = hev_sim_run(sim, &nom, err);
-    if (s != HEV_OK)
+    hev_status s = HEV_OK;
+    if (nominal)
+        nom = *nominal;
+    else if ((s = hev_sim_run(sim, &nom, err)) != HEV_OK)
         return s;
     const double s_nom = nom.soc_initial;
 
@@ -134,13 +136,17 @@ hev_status hev_sim_soc_corrected(hev_sim *sim, const hev_soc_corr_options *opt_i
     double sx = 0, sy = 0, sxx = 0, sxy = 0, demin = INFINITY, demax = -INFINITY;
     double fuel_energy = 0.0;
     int n = 0;
+    /* centred on the initial SOC closest to balance found by (a), so that
+    ** the points straddle dE = 0 (interpolation rather than extrapolation) */
+    const double s_c = hev_clamp(best.soc_initial, opt.soc_lo, opt.soc_hi);
+    out->lin_soc_centre = s_c;
     for (int j = 0; j < opt.points; ++j) {
-        double x = s_nom - opt.spread + 2.0 * opt.spread * (double)j / (double)(opt.points - 1);
+        double x = s_c - opt.spread + 2.0 * opt.spread * (double)j / (double)(opt.points - 1);
         x = hev_clamp(x, opt.soc_lo, opt.soc_hi);
         double g;
         const hev_results *rr = &r;
-        if (x == s_nom) {
-            rr = &nom;
+        if (x == best.soc_initial) {
+            rr = &best;
         } else {
             s = run_at(sim, x, &r, &g, err);
             if (s != HEV_OK) {
@@ -163,10 +169,12 @@ hev_status hev_sim_soc_corrected(hev_sim *sim, const hev_soc_corr_options *opt_i
     out->lin_de_max_j = demax;
     double mx = sx / n, my = sy / n, vxx = sxx / n - mx * mx;
     double scale = fmax(fuel_energy, 1.0);
-    if (fmax(fabs(demin), fabs(demax)) < 1e-4 * scale || vxx <= (1e-6 * scale) * (1e-6 * scale)) {
-        out->lin_slope = 0.0; /* already balanced, or no spread in dE */
+    if (demax - demin < 1e-3 * scale) {
+        /* no usable spread in dE (e.g. DP, which balances itself from any
+        ** start): the mean, valid when every run is already balanced */
+        out->lin_slope = 0.0;
         out->lin_fuel_l_per_100km = my;
-        out->lin_ok = fmax(fabs(demin), fabs(demax)) < 1e-4 * scale;
+        out->lin_ok = fmax(fabs(demin), fabs(demax)) < 1e-3 * scale;
     } else {
         double b = (sxy / n - mx * my) / vxx;
         out->lin_slope = b * 3.6e6; /* per kWh */

@@ -244,6 +244,74 @@ static void test_hard_window(void **state)
     hev_dp_free(dp);
 }
 
+/* ---- 5. soft state window: unavoidable violation, least cost ---------------
+** Two steps from the floor s0 = 0.5 of the window [0.5, 0.7], both controls
+** discharge: u0 (-0.02, cost 0) and u1 (-0.01, cost 5). Ending a step at s
+** below 0.5 costs W*(0.5 - s); terminal target 0.5 with a negligible 1e-3
+** penalty. By hand (cost + window penalties after step 1 and step 2):
+**   W = 100:  (u0,u0) 0+2+4 = 6;  (u1,u0) 5+1+3 = 9;  (u0,u1) 5+2+3 = 10;
+**             (u1,u1) 10+1+2 = 13  -> (u0,u0), 6 (+ 4e-5 terminal)
+**   W = 1000: (u0,u0) 20+40 = 60; (u1,u0) 5+10+30 = 45; (u0,u1) 5+20+30 = 55;
+**             (u1,u1) 10+10+20 = 40 -> (u1,u1), 40 (+ 2e-5 terminal)
+** The problem is never "infeasible", and a strong W minimises the violation. */
+static void floor_stage(void *ctx, int k, int u, double soc, int i_soc, hev_dp_stage *out)
+{
+    (void)ctx;
+    (void)k;
+    (void)i_soc;
+    out->feasible = 1;
+    out->cost = u == 0 ? 0.0 : 5.0;
+    out->soc_next = soc + (u == 0 ? -0.02 : -0.01);
+}
+
+static void test_soft_window(void **state)
+{
+    (void)state;
+    const double W[2] = {100.0, 1000.0}, expect[2] = {6.0 + 4e-5, 40.0 + 2e-5};
+    const int u_expect[2] = {0, 1};
+    for (int c = 0; c < 2; ++c) {
+        hev_dp_def d = hev_dp_def_default();
+        d.n_steps = 2;
+        d.n_controls = 2;
+        d.n_soc = 21;
+        d.soc_min = 0.5;
+        d.soc_max = 0.7;
+        d.soc_target = 0.5;
+        d.terminal_penalty = 1e-3;
+        d.window_penalty = W[c];
+        hev_dp *dp;
+        hev_error err;
+        assert_int_equal(hev_dp_create(&d, &dp, &err), HEV_OK);
+        assert_int_equal(hev_dp_backward(dp, floor_stage, NULL), HEV_OK);
+        int u[2];
+        double J, pen;
+        assert_int_equal(hev_dp_forward(dp, 0.5, floor_stage, NULL, u, NULL, &J, &pen), HEV_OK);
+        assert_close(J + pen, expect[c], 1e-9);
+        assert_int_equal(u[0], u_expect[c]);
+        assert_int_equal(u[1], u_expect[c]);
+        hev_dp_free(dp);
+    }
+    /* the same problem with the default hard window is infeasible from 0.5
+    ** (grid points from 0.54 up can afford two discharges) */
+    hev_dp_def d = hev_dp_def_default();
+    d.n_steps = 2;
+    d.n_controls = 2;
+    d.soc_min = 0.5;
+    d.soc_max = 0.7;
+    d.soc_target = 0.5;
+    hev_dp *dp;
+    hev_error err;
+    assert_int_equal(hev_dp_create(&d, &dp, &err), HEV_OK);
+    assert_int_equal(hev_dp_backward(dp, floor_stage, NULL), HEV_OK);
+    assert_true(isinf(hev_dp_cost_to_go(dp, 0, 0.5)));
+    assert_true(isfinite(hev_dp_cost_to_go(dp, 0, 0.54)));
+    double J, pen;
+    assert_int_equal(hev_dp_forward(dp, 0.5, floor_stage, NULL, NULL, NULL, &J, &pen),
+                     HEV_ERR_INFEASIBLE);
+    assert_true(isinf(J) && isinf(pen));
+    hev_dp_free(dp);
+}
+
 static void test_validate(void **state)
 {
     (void)state;
@@ -264,6 +332,10 @@ static void test_validate(void **state)
     assert_int_equal(hev_dp_def_validate(&d, &err), HEV_ERR_VALUE);
     assert_string_equal(err.key, "dp.terminal_penalty");
     d.terminal_penalty = 1.0;
+    d.window_penalty = 0.0;
+    assert_int_equal(hev_dp_def_validate(&d, &err), HEV_ERR_VALUE);
+    assert_string_equal(err.key, "dp.window_penalty");
+    d.window_penalty = INFINITY;
     d.n_controls = 70000;
     assert_int_equal(hev_dp_def_validate(&d, &err), HEV_ERR_VALUE);
     assert_string_equal(err.key, "dp.n_controls");
@@ -276,6 +348,7 @@ int main(void)
         cmocka_unit_test(test_brute_force_tiny_horizon),
         cmocka_unit_test(test_all_infeasible),
         cmocka_unit_test(test_hard_window),
+        cmocka_unit_test(test_soft_window),
         cmocka_unit_test(test_validate),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -15,7 +15,13 @@
 **     phi(s) = terminal_penalty * max(0, |s - soc_target| - soc_tol)
 **
 ** (terminal_penalty = INFINITY makes the window hard: phi = +inf outside).
-** States outside [soc_min, soc_max] are infeasible.
+** The state window [soc_min, soc_max] is hard by default (states outside are
+** infeasible); with a finite window_penalty W it is an exact (L1) penalty:
+** ending any step at s outside costs W * (distance to the window), and
+** V_{k+1} there is its value at the nearest window edge. With W above the
+** marginal value of SOC the window is kept whenever it can be, and a step
+** that cannot keep it (all candidates discharge at the floor) violates it by
+** the least amount instead of making the whole problem infeasible.
 **
 ** Backward value iteration: V_N = phi; for k = N-1..0 and every grid point
 **     V_k(s_i) = min_u  c_k(s_i, u) + V_{k+1}(f_k(s_i, u)),
@@ -72,10 +78,13 @@ typedef struct hev_dp_def {
     double soc_tol;          /* terminal window half-width without penalty, fraction, >= 0 */
     double terminal_penalty; /* cost per unit SOC outside the window (cost unit / 1.0 SOC);
                                 INFINITY = hard window; > 0 */
+    double window_penalty;   /* cost per unit SOC outside [soc_min, soc_max] at a step's
+                                end; INFINITY (default) = hard state bounds; > 0 */
 } hev_dp_def;
 
 /* Defaults: N = 0 (must be set), 101 points on [0.4, 0.8], target 0.6,
-** tol 0, penalty 1000 (cost units per unit SOC: 10 per 1 % SOC). */
+** tol 0, terminal penalty 1000 (cost units per unit SOC: 10 per 1 % SOC),
+** hard state window. */
 hev_dp_def hev_dp_def_default(void);
 
 /* Checks the fields; names the wrong one in err. */
@@ -97,7 +106,7 @@ const hev_dp_def *hev_dp_get_def(const hev_dp *dp);
 /* Grid point i (0..n_soc-1), fraction. */
 double hev_dp_grid_soc(const hev_dp *dp, int i);
 
-/* Terminal cost phi(s) (see above); +inf outside [soc_min, soc_max]. */
+/* Terminal cost phi(s) plus the window cost of ending at s (see above). */
 double hev_dp_terminal_cost(const hev_dp *dp, double soc);
 
 /*
@@ -122,7 +131,7 @@ int hev_dp_decide(const hev_dp *dp, int k, double soc, hev_dp_stage_fn stage,
 /*
 ** Forward pass from soc0 after hev_dp_backward: u_seq[N] (may be NULL),
 ** soc_seq[N+1] (may be NULL), *stage_cost = sum of stage costs, *terminal =
-** phi(s_N) (either may be NULL). HEV_ERR_INFEASIBLE if a step has no finite
+** phi(s_N) + the window penalties along the way (either may be NULL). HEV_ERR_INFEASIBLE if a step has no finite
 ** choice (the arrays are filled up to there).
 */
 hev_status hev_dp_forward(const hev_dp *dp, double soc0, hev_dp_stage_fn stage,

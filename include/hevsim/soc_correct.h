@@ -10,11 +10,13 @@
 **     The result is an actual run of the full model that ends where it
 **     started: no linearity assumption.
 ** (b) SAE J1711-style LINEAR correction: runs at n initial SOCs spread over
-**     s_nom +- spread, a least-squares line fuel = a + b*dE through the
+**     s_c +- spread, s_c = the initial SOC closest to balance that (a) found
+**     (so that the points straddle dE = 0), a least-squares line fuel = a + b*dE through the
 **     (net store energy change dE = energy gained by the store's chemistry,
 **     J; fuel in L/100 km) points; the corrected figure is the intercept a
-**     (fuel at dE = 0). If every |dE| is negligible (< 1e-4 of the fuel
-**     energy: already balanced) the mean fuel is used.
+**     (fuel at dE = 0). If the spread of dE is below 1e-3 of the fuel
+**     energy (e.g. DP, which balances itself from any start) the mean fuel
+**     is used (lin_ok only when every |dE| is that small too).
 **
 ** REPORTED: (a) when it converges, else (b) (e.g. a thermostat whose final
 ** SOC jumps with the initial SOC, so that g has no root). Why: (a) is a real
@@ -35,7 +37,7 @@
 typedef struct hev_soc_corr_options {
     double tol_soc;   /* (a) |SOC_final - SOC_initial| accepted, - (default 1e-4) */
     int max_runs;     /* (a) full runs at most (default 12) */
-    double spread;    /* (b) initial SOCs over s_nom +- spread, - (default 0.05) */
+    double spread;    /* (b) initial SOCs over s_c +- spread, - (default 0.03) */
     int points;       /* (b) number of initial SOCs, >= 2 (default 3) */
     double soc_lo;    /* initial SOCs tried stay in [soc_lo, soc_hi], - (default 0.05, */
     double soc_hi;    /*   0.95; set them to the vehicle's soc_min/soc_max) */
@@ -54,21 +56,25 @@ typedef struct hev_soc_corrected {
     double iter_fuel_l_per_100km;/* fuel of the balanced run, L/100 km (NAN if not converged) */
     /* (b) */
     bool lin_ok;
-    int lin_runs;
+    int lin_runs;                /* points of the regression */
+    double lin_soc_centre;       /* s_c, - */
     double lin_fuel_l_per_100km; /* intercept at dE = 0, L/100 km */
     double lin_slope;            /* d(fuel)/d(dE), L/100 km per kWh gained by the store */
     double lin_de_min_j, lin_de_max_j; /* range of dE over the runs, J */
 } hev_soc_corrected;
 
 /*
-** Runs both methods on sim (which is left set to its original initial SOC,
-** taken from a first run). balanced (may be NULL) receives the results of
+** Runs both methods on sim (which is left set to its original initial SOC).
+** nominal: the results of a run of sim at its own initial SOC if the caller
+** already has them (e.g. `hevsim run` after writing its CSV), else NULL (one
+** more run). The sim's time series afterwards are those of its last run, not
+** of the nominal one. balanced (may be NULL) receives the results of
 ** the reported method's representative run: the balanced run for (a), the
 ** nominal-SOC run for (b), with fuel_l_per_100km_soc_corrected, soc_correction
 ** filled. Errors from a run are returned (HEV_ERR_AUDIT included).
 */
 hev_status hev_sim_soc_corrected(hev_sim *sim, const hev_soc_corr_options *opt,
-                                 hev_soc_corrected *out, hev_results *balanced,
+                                 const hev_results *nominal, hev_soc_corrected *out, hev_results *balanced,
                                  hev_error *err);
 
 #endif /* HEVSIM_SOC_CORRECT_H */
