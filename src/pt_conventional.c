@@ -17,7 +17,8 @@
 **    tau_max(w) at the speed a gear gives. From the previous gear g:
 **      up-shift to g+1 if time in gear >= t_min_gear, w_in(g+1) >= w_up_min
 **      and L(g+1) <= l_up_f, or if w_in(g) > w_in_max;
-**      else down-shift to g-1 if w_in(g) < w_dn_min or L(g) > l_dn_f;
+**      else down-shift to g-1 if w_in(g) < w_dn_min, or L(g) > l_dn_f after
+**      t_min_gear in gear (a kick-down below covers an engine at full load);
 **    then, if the torque cannot be given in that gear, the highest lower
 **    gear that can; one shift per step (so no gear hunting within a step).
 */
@@ -51,6 +52,12 @@ static void gear_point(const hev_vehicle *veh, int g, double w_fd, double tau_fd
     double tmax = hev_engine_max_torque(eng, gp->w_e) - hev_engine_access_torque(eng, gp->w_e);
     gp->load = tmax > 0.0 ? gp->tau_e / tmax : 1e9;
     gp->ok = gp->w_in <= eng->w_max && gp->tau_e <= tmax;
+    if (gp->ok) { /* the fuel map must be defined there (Table 3.1 has holes) */
+        double kg;
+        unsigned f = hev_engine_fuel_rate(eng, gp->tau_e + hev_engine_access_torque(eng, gp->w_e),
+                                          gp->w_e, &kg);
+        gp->ok = !(f & HEV_LOOKUP_INFEASIBLE);
+    }
 }
 
 static int select_gear(const hev_vehicle *veh, const hev_pt_state *st, double w_fd, double tau_fd)
@@ -63,11 +70,12 @@ static int select_gear(const hev_vehicle *veh, const hev_pt_state *st, double w_
     if (g < n) {
         gear_point(veh, g + 1, w_fd, tau_fd, &up);
         bool up_ok = st->gear_time >= sh->t_min_gear && up.w_in >= sh->w_up_min &&
-                     up.load <= sh->l_up_f && up.ok;
+                     (up.load <= sh->l_up_f || (cur.w_in >= 2.0 * sh->w_up_min && up.load <= sh->l_dn_f)) && up.ok;
         if (up_ok || cur.w_in > sh->w_in_max)
             return g + 1;
     }
-    if (g > 1 && (cur.w_in < sh->w_dn_min || cur.load > sh->l_dn_f || !cur.ok))
+    bool settled = st->gear_time >= sh->t_min_gear;
+    if (g > 1 && (cur.w_in < sh->w_dn_min || (settled && cur.load > sh->l_dn_f) || !cur.ok))
         return g - 1;
     return g;
 }
@@ -83,7 +91,7 @@ static hev_status conv_eval(const hev_vehicle *veh, const hev_pt_state *st, cons
     double tw = hev_driveline_torque_from_force(dl, d->wheel_force);
     int n = veh->gearbox.n_gears;
 
-    if (d->wheel_force <= 0.0 || d->v <= 0.0) {
+    if (d->wheel_force <= 0.0) {
         /* idle, clutch open; friction brakes take any braking demand */
         int g = d->v <= 0.0 ? 1 : select_gear(veh, st, w_fd, 0.0);
         ev->gear = g;
@@ -104,9 +112,13 @@ static hev_status conv_eval(const hev_vehicle *veh, const hev_pt_state *st, cons
     int g = select_gear(veh, st, w_fd, tau_fd);
     gear_pt gp;
     gear_point(veh, g, w_fd, tau_fd, &gp);
-    while (!gp.ok && g > 1) { /* kick-down */
-        gear_point(veh, g - 1, w_fd, tau_fd, &gp);
-        --g;
+    for (int k = g - 1; !gp.ok && k >= 1; --k) { /* kick-down */
+        gear_point(veh, k, w_fd, tau_fd, &gp);
+        g = k;
+    }
+    for (int k = g + 1; !gp.ok && k <= n; ++k) { /* over-speed: a higher gear */
+        gear_point(veh, k, w_fd, tau_fd, &gp);
+        g = k;
     }
     if (!gp.ok) { /* the best gear cannot deliver: full load in that gear */
         int best = 1;
@@ -126,7 +138,9 @@ static hev_status conv_eval(const hev_vehicle *veh, const hev_pt_state *st, cons
         g = best;
         gear_point(veh, g, w_fd, tau_fd, &gp);
         double tmax = hev_engine_max_torque(eng, gp.w_e) - hev_engine_access_torque(eng, gp.w_e);
-        gp.tau_in = tmax - alt_torque(veh, gp.w_e);
+        double t_full = tmax - alt_torque(veh, gp.w_e);
+        if (t_full < gp.tau_in) /* never more than the demand (gp.ok may fail on speed) */
+            gp.tau_in = t_full;
         if (gp.tau_in < 0.0)
             gp.tau_in = 0.0;
         gp.tau_e = gp.tau_in + alt_torque(veh, gp.w_e);

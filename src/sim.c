@@ -337,6 +337,11 @@ hev_status hev_sim_run(hev_sim *sim, hev_results *res, hev_error *err)
         return s;
     hev_driver_state drv;
     hev_driver_reset(&drv);
+    /* the driver gets a model-based feed-forward (road load + inertia of the
+    ** trace over the powertrain's maximum force, below), which already holds
+    ** the trace acceleration: its own kff term would count it twice */
+    hev_driver_def drv_def = veh->driver;
+    drv_def.kff = 0.0;
     hev_pt_state ps;
     memset(&ps, 0, sizeof ps);
     pt_state_from_store(veh, &sim->store, dt, &ps);
@@ -380,7 +385,7 @@ hev_status hev_sim_run(hev_sim *sim, hev_results *res, hev_error *err)
                                                  : dref.wheel_force / f_brake_max;
             hev_driver_in din = {vr0, vr1, v, uff};
             hev_driver_out dout;
-            hev_driver_step(&veh->driver, &drv, &din, dt, &dout);
+            hev_driver_step(&drv_def, &drv, &din, dt, &dout);
             double f = dout.accel > 0.0 ? dout.accel * fm : -dout.brake * f_brake_max;
             v1 = end_speed_for_force(veh, v, f, grade, dt);
             if (v1 < 0.0)

@@ -1,0 +1,331 @@
+/* test_sim.c - drive-cycle simulation: the energy audit on every shipped
+** vehicle x every shared cycle, backward vs forward, dt convergence, the
+** seed's Examples 3.3 and 3.4, the BEV against a hand road-load integral. */
+#include "hev_test.h"
+
+#include <string.h>
+
+#include "hevsim/cycle.h"
+#include "hevsim/io.h"
+#include "hevsim/motor.h"
+#include "hevsim/sim.h"
+#include "hevsim/units.h"
+#include "hevsim/vehicle.h"
+
+static hev_vehicle *load(const char *name)
+{
+    hev_error err;
+    hev_vehicle *v = NULL;
+    if (hev_vehicle_load_by_name(name, &v, &err) != HEV_OK) {
+        char buf[1600];
+        hev_error_format(&err, buf, sizeof buf);
+        fail_msg("%s: %s", name, buf);
+    }
+    return v;
+}
+
+static void load_cycle(const char *name, hev_cycle *c)
+{
+    char path[1024];
+    hev_error err;
+    memset(c, 0, sizeof *c);
+    snprintf(path, sizeof path, "%s/cycles/%s.csv", hev_shared_dir(), name);
+    if (hev_cycle_load(path, c, &err) != HEV_OK)
+        fail_msg("cannot load %s: %s", path, err.message);
+}
+
+static hev_results run(const hev_vehicle *v, const hev_cycle *c, hev_sim_mode mode, double dt,
+                       const char *ems)
+{
+    hev_sim_options o = hev_sim_options_default();
+    o.mode = mode;
+    o.dt = dt;
+    o.ems = ems;
+    hev_results r;
+    hev_error err;
+    hev_status s = hev_simulate(v, c, &o, &r, &err);
+    if (s != HEV_OK) {
+        char buf[1600];
+        hev_error_format(&err, buf, sizeof buf);
+        fail_msg("%s on %s (%s, dt %g): %s", v->name, c->name,
+                 mode == HEV_SIM_FORWARD ? "forward" : "backward", dt, buf);
+    }
+    return r;
+}
+
+static void check_finite(const hev_results *r)
+{
+    const double *f[] = {&r->distance_m, &r->fuel_kg, &r->fuel_l, &r->fuel_l_per_100km,
+                         &r->mpg_us, &r->co2_g_per_km, &r->elec_wh_per_km, &r->soc_initial,
+                         &r->soc_final, &r->fuel_l_per_100km_soc_corrected,
+                         &r->max_speed_shortfall_mps, &r->audit.residual_rel,
+                         &r->audit.fuel_j, &r->audit.store_j, &r->audit.kinetic_j};
+    for (size_t i = 0; i < sizeof f / sizeof f[0]; ++i)
+        assert_finite(*f[i]);
+    for (int i = 0; i < HEV_SPECIES_COUNT; ++i)
+        assert_finite(r->emis_g_per_km[i]);
+    double tm = 0.0;
+    for (int i = 0; i < HEV_MODE_COUNT; ++i)
+        tm += r->time_in_mode_s[i];
+    assert_close(tm, r->duration_s, 1e-6 * r->duration_s); /* modes cover the run */
+}
+
+typedef struct names {
+    int n;
+    char name[64][128];
+} names;
+
+static void add(const char *name, const char *path, void *ctx)
+{
+    (void)path;
+    names *c = ctx;
+    if (c->n < 64)
+        snprintf(c->name[c->n++], sizeof c->name[0], "%s", name);
+}
+
+/* The main correctness net: every shipped vehicle on every cycle of
+** ../shared/cycles, backward at 1 s and forward at 0.1 s, closes its energy
+** audit within 1e-6 (hev_sim_run fails otherwise) and has no NaN. */
+static void audit_closes_everywhere(void **state)
+{
+    (void)state;
+    names veh = {0};
+    hev_vehicle_list(add, &veh);
+    assert_true(veh.n >= 3);
+    const char *cycles[] = {"udds", "ftp75", "hwfet", "us06", "sc03", "la92", "nycc",
+                            "wltc_class3b", "wltc_class3a", "nedc", "idc", "wmtc", "ftpmc1b"};
+    for (int i = 0; i < veh.n; ++i) {
+        hev_vehicle *v = load(veh.name[i]);
+        for (size_t j = 0; j < sizeof cycles / sizeof cycles[0]; ++j) {
+            hev_cycle c;
+            load_cycle(cycles[j], &c);
+            hev_results b = run(v, &c, HEV_SIM_BACKWARD, 1.0, NULL);
+            assert_true(b.audit.residual_rel <= HEV_AUDIT_TOL);
+            check_finite(&b);
+            hev_results f = run(v, &c, HEV_SIM_FORWARD, 0.1, NULL);
+            assert_true(f.audit.residual_rel <= HEV_AUDIT_TOL);
+            check_finite(&f);
+            /* the audit's kinetic term is the state's: 1/2 m_eff (v_end^2 - v_0^2) = 0
+            ** for cycles that start and end at rest */
+            assert_close(b.audit.kinetic_j, 0.0, 1e-9 * b.audit.right_j);
+            hev_cycle_free(&c);
+        }
+        hev_vehicle_free(v);
+    }
+}
+
+/* Backward and forward agree on fuel within 2 % where the trace is followed. */
+static void backward_forward_agree(void **state)
+{
+    (void)state;
+    const char *vs[] = {"seed-series", "conventional", "bev"};
+    const char *cs[] = {"udds", "hwfet"};
+    for (int i = 0; i < 3; ++i) {
+        hev_vehicle *v = load(vs[i]);
+        for (int j = 0; j < 2; ++j) {
+            hev_cycle c;
+            load_cycle(cs[j], &c);
+            hev_results b = run(v, &c, HEV_SIM_BACKWARD, 1.0, NULL);
+            hev_results f = run(v, &c, HEV_SIM_FORWARD, 0.1, NULL);
+            assert_false(b.trace_miss);
+            assert_false(f.trace_miss); /* the PI driver stays inside the EPA band */
+            if (v->has_engine)
+                assert_rel(f.fuel_kg, b.fuel_kg, 0.02);
+            else
+                assert_rel(f.elec_wh_per_km, b.elec_wh_per_km, 0.02);
+            assert_rel(f.distance_m, b.distance_m, 0.005);
+            hev_cycle_free(&c);
+        }
+        hev_vehicle_free(v);
+    }
+}
+
+/* Results converge as dt halves (1, 0.5, 0.25 s): successive changes shrink
+** or are already below 0.1 %. */
+static void converges_with_dt(void **state)
+{
+    (void)state;
+    const char *vs[] = {"seed-series", "conventional", "bev"};
+    hev_cycle c;
+    load_cycle("udds", &c);
+    for (int i = 0; i < 3; ++i) {
+        hev_vehicle *v = load(vs[i]);
+        for (int m = 0; m < 2; ++m) {
+            hev_sim_mode mode = m ? HEV_SIM_FORWARD : HEV_SIM_BACKWARD;
+            double dts[3] = {m ? 0.2 : 1.0, m ? 0.1 : 0.5, m ? 0.05 : 0.25};
+            double y[3];
+            for (int k = 0; k < 3; ++k) {
+                hev_results r = run(v, &c, mode, dts[k], NULL);
+                y[k] = v->has_engine ? r.fuel_kg : r.elec_wh_per_km;
+            }
+            double d1 = fabs(y[1] - y[0]) / y[2], d2 = fabs(y[2] - y[1]) / y[2];
+            if (!(d2 <= d1 + 1e-12 || d2 < 1e-3))
+                fail_msg("%s %s: %g %g %g do not converge", v->name, m ? "forward" : "backward",
+                         y[0], y[1], y[2]);
+            assert_true(d2 < 0.01);
+        }
+        hev_vehicle_free(v);
+    }
+    hev_cycle_free(&c);
+}
+
+/* Example 3.3: the series HEV on UDDS within +-15 % of the seed's 8.85 L/100 km;
+** the engine-shaft demand spans about -20...+40 kW (Fig. 3.9). */
+static void example_3_3(void **state)
+{
+    (void)state;
+    hev_vehicle *v = load("seed-series");
+    hev_cycle c;
+    load_cycle("udds", &c);
+    hev_results r = run(v, &c, HEV_SIM_BACKWARD, 1.0, NULL);
+    assert_close(r.fuel_l_per_100km, 8.85, 0.15 * 8.85);
+    assert_close(r.fuel_l_per_100km_soc_corrected, 8.85, 0.15 * 8.85);
+    assert_close(r.distance_m, 11990.2, 1.0); /* PROVENANCE.md: 11.9902 km */
+    assert_false(r.trace_miss);
+    assert_true(r.engine_power_min_w < -15e3 && r.engine_power_min_w > -30e3);
+    assert_true(r.engine_power_max_w > 30e3 && r.engine_power_max_w < 50e3);
+    /* charge-sustaining within a few % SOC */
+    assert_close(r.soc_final, r.soc_initial, 0.05);
+    /* fuel = fuel energy / LHV, and L = kg / density */
+    assert_rel(r.fuel_kg, r.audit.fuel_j / v->engine.fuel.lhv, 1e-9);
+    assert_rel(r.fuel_l, r.fuel_kg / v->engine.fuel.density_kg_per_l, 1e-12);
+    assert_rel(r.mpg_us, 235.214583 / r.fuel_l_per_100km, 1e-6); /* mpg x L/100km = 235.21 */
+    assert_rel(r.co2_g_per_km * r.distance_m / 1e3,
+               r.fuel_kg * 1e3 * v->engine.fuel.carbon_fraction * 44.01 / 12.011, 1e-9);
+    hev_cycle_free(&c);
+    hev_vehicle_free(v);
+}
+
+/* Example 3.4: bus current over US06 at 375 V (Eqs. 3.35-3.36). Tolerance:
+** Fig. 3.17 shows about -150...+200 A. Independently of the maps, the
+** envelope caps |P_mech| at 58.64 kW (Fig. 3.16), so motoring current <=
+** 58.64 kW / (0.85 * 375 V) = 184 A (Table 3.2 never goes below 89 %,
+** 0.85 leaves room for the out-of-map rule) and regenerating current >=
+** -58.64 kW / 375 V = -156 A (eta <= 1). US06's demand exceeds the envelope
+** both ways, so both ends must come close to it: max >= 120 A, min <= -80 A. */
+static void example_3_4(void **state)
+{
+    (void)state;
+    hev_vehicle *v = load("seed-series");
+    hev_cycle raw, c;
+    load_cycle("us06", &raw);
+    memset(&c, 0, sizeof c);
+    assert_int_equal(hev_cycle_resample(&raw, 1.0, &c), HEV_OK);
+    int n = c.n - 1;
+    double *w = calloc((size_t)n, sizeof *w), *tau = calloc((size_t)n, sizeof *tau);
+    double *cur = calloc((size_t)n, sizeof *cur);
+    for (int k = 0; k < n; ++k) {
+        hev_demand d;
+        hev_demand_from_speeds(v, k, 1.0, c.v[k], c.v[k + 1], 0.0, &d);
+        w[k] = hev_driveline_shaft_speed(&v->driveline, d.v);
+        tau[k] = hev_driveline_shaft_torque(&v->driveline, d.wheel_torque);
+    }
+    assert_int_equal(hev_motor_bus_current_trace(&v->motor, n, w, tau, 375.0, cur, NULL, NULL,
+                                                 NULL), HEV_OK);
+    double lo = 0, hi = 0;
+    for (int k = 0; k < n; ++k) {
+        lo = cur[k] < lo ? cur[k] : lo;
+        hi = cur[k] > hi ? cur[k] : hi;
+    }
+    assert_true(hi >= 120.0 && hi <= 184.0);
+    assert_true(lo <= -80.0 && lo >= -156.4);
+    free(w);
+    free(tau);
+    free(cur);
+    hev_cycle_free(&c);
+    hev_cycle_free(&raw);
+    hev_vehicle_free(v);
+}
+
+/* The BEV's consumption lies between two hand road-load integrals over UDDS:
+** lower = (positive wheel energy - all braking energy + accessories) / km
+** (every efficiency 1, every joule of braking recovered); upper = (positive
+** wheel energy / 0.8 + accessories) / km (no regen at all, 80 % chain). */
+static void bev_wh_per_km_band(void **state)
+{
+    (void)state;
+    hev_vehicle *v = load("bev");
+    hev_cycle c;
+    load_cycle("udds", &c);
+    hev_results r = run(v, &c, HEV_SIM_BACKWARD, 1.0, NULL);
+    /* numbers of data/vehicles/bev.yaml */
+    const double m = 1660.0, crr = 0.008, cd = 0.29, A = 2.27, rho = 1.2, rw = 0.315;
+    const double jw = 3.26, jm = 0.043, ifd = 7.94;
+    double me = m + (jw + jm * ifd * ifd) / (rw * rw);
+    double epos = 0.0, eneg = 0.0, dist = 0.0;
+    for (int k = 0; k + 1 < c.n; ++k) {
+        double v0 = c.v[k], v1 = c.v[k + 1], vm = 0.5 * (v0 + v1);
+        if (v0 == 0.0 && v1 == 0.0)
+            continue;
+        double f = me * (v1 - v0) + m * 9.80665 * crr + 0.5 * rho * cd * A * vm * vm;
+        double p = f * vm;
+        if (p > 0)
+            epos += p;
+        else
+            eneg += p;
+        dist += vm;
+    }
+    double eacc = 500.0 * (c.t[c.n - 1] - c.t[0]);
+    double lower = (epos + eneg + eacc) / 3600.0 / (dist / 1e3);
+    double upper = (epos / 0.8 + eacc) / 3600.0 / (dist / 1e3);
+    if (!(r.elec_wh_per_km > lower && r.elec_wh_per_km < upper))
+        fail_msg("BEV %.1f Wh/km outside [%.1f, %.1f]", r.elec_wh_per_km, lower, upper);
+    assert_true(r.soc_final < r.soc_initial);
+    assert_close(r.fuel_kg, 0.0, 0.0);
+    hev_cycle_free(&c);
+    hev_vehicle_free(v);
+}
+
+/* A vehicle that cannot follow the trace falls behind and says so: the
+** 220 N*m motor through 3.5:1 gives at most 220*3.5*0.97/0.30 = 2490 N, i.e.
+** about 1.6 m/s^2 for 1545 kg, far below US06's 3.75 m/s^2. */
+static void trace_miss_reported(void **state)
+{
+    (void)state;
+    hev_vehicle *v = load("seed-series");
+    hev_cycle c;
+    load_cycle("us06", &c);
+    hev_results r = run(v, &c, HEV_SIM_BACKWARD, 1.0, NULL);
+    assert_true(r.trace_miss);
+    assert_true(r.max_speed_shortfall_mps > 0.5);
+    assert_true(r.distance_error_m < 0.0);
+    assert_true(r.infeasible_s > 0.0);
+    assert_true(r.audit.residual_rel <= HEV_AUDIT_TOL);
+    hev_cycle_free(&c);
+    hev_vehicle_free(v);
+}
+
+/* Performance figures: top speed where max force meets road load; hand
+** check of the BEV's top speed from its motor limits. */
+static void performance(void **state)
+{
+    (void)state;
+    hev_vehicle *v = load("bev");
+    hev_perf p;
+    hev_error err;
+    assert_int_equal(hev_perf_run(v, 0.05, 50.0 * HEV_KMH_TO_MPS, &p, &err), HEV_OK);
+    assert_true(p.t_0_60mph_s > 5.0 && p.t_0_60mph_s < 20.0);
+    assert_true(p.t_0_100kmh_s > p.t_0_60mph_s);
+    /* motor max speed 10390 rpm through 7.94 on 0.315 m wheels: 155.7 km/h cap */
+    double vcap = 10390.0 * HEV_RPM_TO_RADS / 7.94 * 0.315;
+    assert_true(p.top_speed_mps <= vcap + 1e-6);
+    double f = hev_body_road_force(&v->body, p.top_speed_mps, 0.0);
+    assert_true(f > 0.0);
+    assert_true(p.gradeability > 0.1);
+    hev_vehicle_free(v);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(audit_closes_everywhere),
+        cmocka_unit_test(backward_forward_agree),
+        cmocka_unit_test(converges_with_dt),
+        cmocka_unit_test(example_3_3),
+        cmocka_unit_test(example_3_4),
+        cmocka_unit_test(bev_wh_per_km_band),
+        cmocka_unit_test(trace_miss_reported),
+        cmocka_unit_test(performance),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
