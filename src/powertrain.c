@@ -12,7 +12,7 @@
 static const hev_pt_ops *const pt_table[HEV_ARCH_COUNT] = {
     [HEV_ARCH_CONVENTIONAL] = &hev_pt_conventional_ops,
     [HEV_ARCH_SERIES] = &hev_pt_series_ops,
-    [HEV_ARCH_PARALLEL] = NULL,    /* LEAD: &hev_pt_parallel_ops (src/pt_parallel.c) */
+    [HEV_ARCH_PARALLEL] = &hev_pt_parallel_ops,
     [HEV_ARCH_POWER_SPLIT] = &hev_pt_power_split_ops,
     [HEV_ARCH_BEV] = &hev_pt_bev_ops,
 };
