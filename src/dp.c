@@ -9,6 +9,7 @@
 struct hev_dp {
     hev_dp_def def;
     double h;     /* grid spacing, fraction */
+    double inv_h; /* 1/h */
     float *value; /* (N+1) x n_soc, row k = V_k */
 };
 
@@ -75,6 +76,7 @@ hev_status hev_dp_create(const hev_dp_def *def, hev_dp **out, hev_error *err)
     }
     dp->def = *def;
     dp->h = (def->soc_max - def->soc_min) / (double)(def->n_soc - 1);
+    dp->inv_h = 1.0 / dp->h;
     dp->value = v;
     for (size_t i = 0; i < cells; ++i)
         v[i] = INFINITY;
@@ -138,31 +140,22 @@ double hev_dp_terminal_cost(const hev_dp *dp, double soc)
 ** bracketing points are infeasible; one infeasible end: the other's value. */
 static double interp_row(const hev_dp *dp, const float *row, double soc)
 {
-    const hev_dp_def *d = &dp->def;
-    soc = hev_clamp(soc, d->soc_min, d->soc_max); /* outside: priced by window_cost */
-    double x = (soc - d->soc_min) / dp->h;
+    const int n = dp->def.n_soc;
+    double x = (soc - dp->def.soc_min) * dp->inv_h; /* outside: priced by window_cost */
+    if (!(x > 0.0))
+        return (double)row[0];
+    if (x >= (double)(n - 1))
+        return (double)row[n - 1];
     int j = (int)x;
-    if (j >= d->n_soc - 1)
-        j = d->n_soc - 2;
-    double w = x - (double)j; /* weight of j+1, in [0, 1] up to round-off */
-    if (w < 0.0)
-        w = 0.0;
-    if (w > 1.0)
-        w = 1.0;
+    double w = x - (double)j; /* weight of j+1, in [0, 1) */
     double a = (double)row[j], b = (double)row[j + 1];
-    if (w == 0.0)
-        return a;
-    if (w == 1.0)
-        return b;
     /* Boundary of the feasible set inside [s_j, s_j+1]: take the feasible
     ** end's value (a conservative +inf would let the infeasible region creep
     ** one cell per step whenever steps move the SOC less than a grid cell).
     ** The forward pass still checks the real transitions. */
-    if (isinf(a) && isinf(b))
-        return INFINITY;
-    if (isinf(a))
+    if (a == INFINITY)
         return b;
-    if (isinf(b))
+    if (b == INFINITY)
         return a;
     return a + w * (b - a);
 }

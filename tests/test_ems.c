@@ -238,9 +238,14 @@ static void test_ecms_monotone(void **state)
 static void test_dp_grid_convergence(void **state)
 {
     (void)state;
-    hev_cycle rc;
+    /* the first 600 s of UDDS (hills 1-3; keeps the test fast under ASan) */
+    hev_cycle full, rc;
+    memset(&full, 0, sizeof full);
     memset(&rc, 0, sizeof rc);
-    assert_int_equal(hev_cycle_resample(&udds, 1.0, &rc), HEV_OK);
+    assert_int_equal(hev_cycle_resample(&udds, 1.0, &full), HEV_OK);
+    hev_error cerr;
+    assert_int_equal(hev_cycle_from_arrays(601, full.t, full.v, full.grade, "udds600", &rc, &cerr), HEV_OK);
+    hev_cycle_free(&full);
     const int pts[] = {51, 101, 201, 401};
     double J[4];
     hev_ems_params p = veh->ems;
