@@ -65,6 +65,14 @@ hev_status hev_sim_soc_corrected(hev_sim *sim, const hev_soc_corr_options *opt_i
     else if ((s = hev_sim_run(sim, &nom, err)) != HEV_OK)
         return s;
     const double s_nom = nom.soc_initial;
+    if (nom.soc_correction == HEV_SOCCOR_NONE || nom.soc_correction == HEV_SOCCOR_NOT_APPLICABLE) {
+        /* no store (conventional) or no fuel (BEV): nothing to balance */
+        out->method = nom.soc_correction;
+        out->fuel_l_per_100km = nom.fuel_l_per_100km_soc_corrected;
+        if (balanced)
+            *balanced = nom;
+        return HEV_OK;
+    }
 
     /* ---- (a) iterate the initial SOC ----------------------------------- */
     double x0 = s_nom, g0 = nom.soc_final - nom.soc_initial;

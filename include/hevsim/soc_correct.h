@@ -18,6 +18,9 @@
 **     energy (e.g. DP, which balances itself from any start) the mean fuel
 **     is used (lin_ok only when every |dE| is that small too).
 **
+** A vehicle without store (conventional) or without fuel (BEV) is returned
+** as the simulation reports it (method NONE / NOT_APPLICABLE, one run).
+**
 ** REPORTED: (a) when it converges, else (b) (e.g. a thermostat whose final
 ** SOC jumps with the initial SOC, so that g has no root). Why: (a) is a real
 ** charge-balanced trajectory (what "charge-sustaining" means, and how
@@ -46,7 +49,8 @@ typedef struct hev_soc_corr_options {
 hev_soc_corr_options hev_soc_corr_options_default(void);
 
 typedef struct hev_soc_corrected {
-    hev_soc_correction method;   /* what fuel_l_per_100km is: ITERATED or LINEAR */
+    hev_soc_correction method;   /* what fuel_l_per_100km is: ITERATED or LINEAR
+                                    (NONE / NOT_APPLICABLE without store / fuel) */
     double fuel_l_per_100km;     /* the reported charge-sustaining figure, L/100 km */
     /* (a) */
     bool iter_converged;

@@ -11,6 +11,8 @@ static const cli_command commands[] = {
     {"check", cmd_check, "FILE...", "validate component and vehicle files"},
     {"run", cmd_run, "VEHICLE --cycle CYCLE [--forward] [--ems NAME] [--dt S] [--out F] [--json]",
      "simulate a vehicle over a drive cycle"},
+    {"balance", cmd_balance, "VEHICLE --cycle CYCLE [--ems NAME] [--dt S] [--json]",
+     "SOC-corrected fuel economy: iterated initial SOC and SAE J1711-style"},
     {"list", cmd_list, "[--json]", "list shipped vehicles and cycles found"},
     {"bench", cmd_bench, "VEHICLE --cycle CYCLE [--forward] [--runs N] [--json]",
      "time a simulation in-process"},
