@@ -29,7 +29,8 @@ source: >-
   curve did not survive the text extraction (only its axes, 700-2700 rpm
   over 0-45 kW), so the operating line is a CALIBRATION, not a reading: a
   straight line from 2500 rpm at zero power to 2700 rpm at 45 kW, which with
-  Table 3.1 gives the seed's 8.85 L/100 km (SOC-corrected; 9.2 uncorrected).
+  Table 3.1 gives 9.23 L/100 km on UDDS (+4 % vs the seed's 8.85; 9.14
+  charge-balanced).
   With the best-BSFC line derived from Table 3.1 and the thermostat the same
   vehicle needs about 2 L/100 km, because Table 3.1 implies brake
   efficiencies up to 58 % (no real diesel exceeds about 45 %).

@@ -7,6 +7,7 @@
 #include "cli.h"
 #include "hevsim/cycle.h"
 #include "hevsim/sim.h"
+#include "hevsim/soc_correct.h"
 #include "hevsim/units.h"
 #include "hevsim/vehicle.h"
 #include "run_util.h"
@@ -194,6 +195,26 @@ int cli_run_setup(const cli_run_args *a, hev_vehicle **veh, hev_cycle *cyc,
     return -1;
 }
 
+void cli_soc_correct(const hev_vehicle *veh, hev_sim *sim, hev_results *res)
+{
+    if (!veh->has_engine || !veh->has_store)
+        return;
+    /* charge-sustaining figure: the control engineer's iterated balance
+    ** (J1711-style regression as fallback); keeps the sim's own linear
+    ** estimate if both fail */
+    hev_soc_corr_options o = hev_soc_corr_options_default();
+    o.soc_lo = veh->soc_min;
+    o.soc_hi = veh->soc_max;
+    hev_soc_corrected c;
+    hev_results bal;
+    hev_error err;
+    if (hev_sim_soc_corrected(sim, &o, res, &c, &bal, &err) == HEV_OK &&
+        isfinite(c.fuel_l_per_100km)) {
+        res->fuel_l_per_100km_soc_corrected = c.fuel_l_per_100km;
+        res->soc_correction = c.method;
+    }
+}
+
 const char *cli_ems_name(const hev_vehicle *veh, const char *ems)
 {
     return ems ? ems : hev_ems_kind_name(veh->ems.kind);
@@ -229,6 +250,7 @@ int cmd_run(int argc, char **argv)
         rc = CLI_EXIT_FAIL;
         goto done;
     }
+    cli_soc_correct(veh, sim, &res);
     if (a.o.json)
         cli_print_json(cli_results_json(veh, cyc.name, cli_ems_name(veh, a.ems), a.forward, &res));
     else

@@ -19,6 +19,7 @@
 #include "hevsim/sim.h"
 #include "hevsim/units.h"
 #include "hevsim/vehicle.h"
+#include "run_util.h"
 
 #define SEED_3_3_L_PER_100KM 8.85
 
@@ -57,6 +58,7 @@ int ex_series_udds(const cli_opts *o)
         rc = CLI_EXIT_FAIL;
         goto done;
     }
+    cli_soc_correct(veh, sim, &r);
     double dev = r.fuel_l_per_100km / SEED_3_3_L_PER_100KM - 1.0;
     if (o->json) {
         cJSON *j = cJSON_CreateObject();

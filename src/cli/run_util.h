@@ -26,6 +26,9 @@ int cli_run_parse(int argc, char **argv, cli_run_args *a, const char *cmd);
 /* Loads vehicle and cycle, fills options. Returns -1 on success, else an exit code. */
 int cli_run_setup(const cli_run_args *a, hev_vehicle **veh, hev_cycle *cyc,
                   hev_sim_options *opt);
+/* Replaces res' SOC-corrected figure by the iterated charge-balanced one
+** (soc_correct.h) for hybrids; reruns sim (write its series first). */
+void cli_soc_correct(const hev_vehicle *veh, hev_sim *sim, hev_results *res);
 const char *cli_ems_name(const hev_vehicle *veh, const char *ems);
 cJSON *cli_results_json(const hev_vehicle *veh, const char *cycle, const char *ems,
                         bool forward, const hev_results *r);
