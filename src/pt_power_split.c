@@ -99,6 +99,16 @@ static void ps_engine_on(const hev_vehicle *veh, double w_r, double p, ps_engine
         w = eng->w_idle;
     double tau = w > 0.0 ? p / w : 0.0;
     double tmax = eng_tmax(veh, w);
+    /* the line may sit on the full-load curve, which the engine's own
+    ** accessories lower: keep the power at a higher speed (w = p/tmax(w)) */
+    for (int i = 0; i < 8 && tau > tmax && w < hi && w < eng->w_max; ++i) {
+        double wn = p / (tmax > 1.0 ? tmax : 1.0) * (1.0 + 1e-9);
+        w = wn < hi ? wn : hi;
+        if (w > eng->w_max)
+            w = eng->w_max;
+        tau = p / w;
+        tmax = eng_tmax(veh, w);
+    }
     if (tau > tmax) {
         tau = tmax;
         *flags |= HEV_PT_ENGINE_LIMIT;
