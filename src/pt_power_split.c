@@ -147,7 +147,7 @@ static void ps_engine_off(const hev_vehicle *veh, double w_r, ps_engine *e)
 ** vehicle's driveline, so the set is solved at the ring).
 */
 static hev_status ps_fill(const hev_vehicle *veh, const hev_demand *d, const ps_engine *e,
-                          double t2, hev_eval *ev)
+                          double t2, bool fuel, hev_eval *ev)
 {
     const hev_driveline_def *dl = &veh->driveline;
     const hev_ecvt_def *set = &veh->ecvt;
@@ -169,7 +169,13 @@ static hev_status ps_fill(const hev_vehicle *veh, const hev_demand *d, const ps_
     hev_pt_eval_clear(ev);
     ev->flags = keep;
     ev->loss.accessory = acc;
-    if (e->fuelled) {
+    if (e->fuelled && !fuel) {
+        /* balance only (zero-store estimate): no fuel/emission look-up */
+        ev->engine_on = true;
+        ev->eng_speed = e->w;
+        ev->eng_torque = e->tau;
+        ev->p_engine = e->tau * e->w;
+    } else if (e->fuelled) {
         unsigned f = hev_pt_engine_run(veh, e->w, e->tau, ev);
         if (f & HEV_LOOKUP_INFEASIBLE)
             return HEV_ERR_INFEASIBLE; /* callers choose feasible torques */
@@ -224,13 +230,15 @@ static double ps_mg2_torque(const hev_vehicle *veh, const hev_demand *d, const p
     const double k2 = x->mg2_ratio;
     double w_r = dl->ratio * d->wheel_speed;
     double w2 = k2 * w_r;
-    double t2max = hev_motor_max_torque(&veh->motor, w2);
-    double t2reg = hev_motor_max_regen_torque(&veh->motor, w2);
+    /* MG2's envelope: the side the point needs (the other stays open) */
+    double tau_pg = x->n_ring / (x->n_sun + x->n_ring) * e->tau;
+    bool need_regen = d->wheel_force < 0.0 || tau_pg > 0.0;
+    double t2max = d->wheel_force >= 0.0 ? hev_motor_max_torque(&veh->motor, w2) : 1e30;
+    double t2reg = need_regen ? hev_motor_max_regen_torque(&veh->motor, w2) : 1e30;
     if (t2drv_cap < t2max)
         t2max = t2drv_cap;
     if (t2reg_cap < t2reg)
         t2reg = t2reg_cap;
-    double tau_pg = x->n_ring / (x->n_sun + x->n_ring) * e->tau;
     double tw_dem = hev_driveline_torque_from_force(dl, d->wheel_force);
     double t2;
     if (d->v <= 0.0 && d->wheel_force == 0.0) {
@@ -260,7 +268,7 @@ static double ps_mg2_torque(const hev_vehicle *veh, const hev_demand *d, const p
 
 /* Point at request p (< 0: off) with MG2 caps; fills ev. */
 static hev_status ps_point(const hev_vehicle *veh, const hev_demand *d, double p, double t2reg_cap,
-                           double t2drv_cap, ps_engine *e, hev_eval *ev)
+                           double t2drv_cap, bool fuel, ps_engine *e, hev_eval *ev)
 {
     unsigned flags = 0;
     double w_r = veh->driveline.ratio * d->wheel_speed;
@@ -270,17 +278,16 @@ static hev_status ps_point(const hev_vehicle *veh, const hev_demand *d, double p
         ps_engine_off(veh, w_r, e);
     double t2 = ps_mg2_torque(veh, d, e, t2reg_cap, t2drv_cap, &flags);
     ev->flags = flags;
-    return ps_fill(veh, d, e, t2, ev);
+    return ps_fill(veh, d, e, t2, fuel, ev);
 }
 
-static hev_status ps_eval(const hev_vehicle *veh, const hev_pt_state *st, const hev_demand *d,
-                          double p_engine, hev_eval *ev)
+static hev_status ps_eval_x(const hev_vehicle *veh, const hev_pt_state *st, const hev_demand *d,
+                            double p_engine, bool fuel, hev_eval *ev)
 {
     const double big = 1e30;
     const double pc = st->p_store_charge_max, pd = st->p_store_discharge_max;
     ps_engine e;
-    hev_pt_eval_clear(ev);
-    hev_status s = ps_point(veh, d, p_engine, big, big, &e, ev);
+    hev_status s = ps_point(veh, d, p_engine, big, big, fuel, &e, ev);
     if (s != HEV_OK)
         return s;
     unsigned lim = ev->flags & (HEV_PT_ENGINE_LIMIT | HEV_PT_GEN_LIMIT);
@@ -291,19 +298,19 @@ static hev_status ps_eval(const hev_vehicle *veh, const hev_pt_state *st, const 
         if (e.fuelled && e.tau > 0.0) {
             extra |= HEV_PT_BUS_IMBALANCE;
             double lo = 0.0, hi = e.tau * e.w;
-            if ((s = ps_point(veh, d, 0.0, big, big, &e, ev)) != HEV_OK)
+            if ((s = ps_point(veh, d, 0.0, big, big, fuel, &e, ev)) != HEV_OK)
                 return s;
             if (ev->p_batt <= pc) {
                 for (int i = 0; i < 40; ++i) {
                     double mid = 0.5 * (lo + hi);
-                    if ((s = ps_point(veh, d, mid, big, big, &e, ev)) != HEV_OK)
+                    if ((s = ps_point(veh, d, mid, big, big, fuel, &e, ev)) != HEV_OK)
                         return s;
                     if (ev->p_batt <= pc)
                         lo = mid;
                     else
                         hi = mid;
                 }
-                s = ps_point(veh, d, lo, big, big, &e, ev);
+                s = ps_point(veh, d, lo, big, big, fuel, &e, ev);
             } else {
                 p_engine = 0.0;
             }
@@ -314,14 +321,14 @@ static hev_status ps_eval(const hev_vehicle *veh, const hev_pt_state *st, const 
             double p_now = e.fuelled ? e.tau * e.w : -1.0;
             for (int i = 0; i < 50; ++i) {
                 double mid = 0.5 * (lo + hi);
-                if ((s = ps_point(veh, d, p_now, mid, big, &e, ev)) != HEV_OK)
+                if ((s = ps_point(veh, d, p_now, mid, big, fuel, &e, ev)) != HEV_OK)
                     return s;
                 if (ev->p_batt <= pc)
                     lo = mid;
                 else
                     hi = mid;
             }
-            s = ps_point(veh, d, p_now, lo, big, &e, ev);
+            s = ps_point(veh, d, p_now, lo, big, fuel, &e, ev);
         }
         if (s != HEV_OK)
             return s;
@@ -333,14 +340,14 @@ static hev_status ps_eval(const hev_vehicle *veh, const hev_pt_state *st, const 
         double p_now = p_engine >= 0.0 ? p_engine : -1.0;
         for (int i = 0; i < 50; ++i) {
             double mid = 0.5 * (lo + hi);
-            if ((s = ps_point(veh, d, p_now, big, mid, &e, ev)) != HEV_OK)
+            if ((s = ps_point(veh, d, p_now, big, mid, fuel, &e, ev)) != HEV_OK)
                 return s;
             if (ev->p_batt >= -pd)
                 lo = mid;
             else
                 hi = mid;
         }
-        if ((s = ps_point(veh, d, p_now, big, lo, &e, ev)) != HEV_OK)
+        if ((s = ps_point(veh, d, p_now, big, lo, fuel, &e, ev)) != HEV_OK)
             return s;
         ev->flags |= HEV_PT_STORE_LIMIT | lim;
         ev->feasible = false;
@@ -352,6 +359,12 @@ static hev_status ps_eval(const hev_vehicle *veh, const hev_pt_state *st, const 
     if (ev->flags & HEV_PT_ENGINE_LIMIT && p_engine > veh->p_engine_max)
         ev->feasible = false;
     return HEV_OK;
+}
+
+static hev_status ps_eval(const hev_vehicle *veh, const hev_pt_state *st, const hev_demand *d,
+                          double p_engine, hev_eval *ev)
+{
+    return ps_eval_x(veh, st, d, p_engine, true, ev);
 }
 
 /* Largest engine power worth asking: the engine's (within the MG1 speed
@@ -389,7 +402,7 @@ static double ps_zero_store(const hev_vehicle *veh, const hev_pt_state *st, cons
     hev_pt_state s2 = *st;
     s2.p_store_charge_max = s2.p_store_discharge_max = 1e30; /* no limits: just the balance */
     hev_eval ev;
-    if (ps_eval(veh, &s2, d, p0, &ev) != HEV_OK)
+    if (ps_eval_x(veh, &s2, d, p0, false, &ev) != HEV_OK)
         return p0;
     /* d(p_batt)/d(p_engine) is close to 1 (MG2 draw saved or MG1 output
     ** gained at the machines' efficiency): 0.93 as a typical value */
