@@ -31,5 +31,11 @@
 
 #include "hevsim/chemistry.h"
 #include "hevsim/hppc.h"
+/* powertrains, control, simulation */
+#include "hevsim/powertrain.h"
+#include "hevsim/vehicle.h"
+#include "hevsim/ems.h"
+#include "hevsim/results.h"
+#include "hevsim/sim.h"
 
 #endif /* HEVSIM_HEVSIM_H */
