@@ -144,6 +144,46 @@ static void ps_balances_sweep(void **state)
     hev_vehicle_free(veh);
 }
 
+/* MG1 overspeed rule: at 45 m/s the free MG1 would pass -w1max with the
+** engine at rest, so the unfuelled engine is spun at the speed holding MG1
+** at -w1max; with the engine on (60 m/s), its speed is raised to that
+** bound above the operating line. */
+static void ps_mg1_overspeed(void **state)
+{
+    (void)state;
+    hev_vehicle *veh = load("power-split");
+    hev_pt_state ps = open_state();
+    const double ns = veh->ecvt.n_sun, nr = veh->ecvt.n_ring, nt = ns + nr;
+    const double w1 = veh->generator.max_speed;
+    const double v = 45.0;
+    hev_demand d;
+    hev_demand_from_speeds(veh, 0.0, 1.0, v, v, 0.0, &d);
+    double w_r = veh->driveline.ratio * v / veh->driveline.wheel_radius;
+    assert_true(nr / ns * w_r > w1); /* would overspeed */
+    double w_lo = (nr * w_r - ns * w1) / nt;
+    hev_eval ev;
+    assert_int_equal(hev_pt_eval(veh, &ps, &d, -1.0, &ev), HEV_OK);
+    assert_false(ev.engine_on);
+    assert_close(ev.fuel_kg_s, 0.0, 0.0);
+    assert_rel(ev.eng_speed, w_lo, 1e-12);
+    assert_rel(ev.gen_speed, -w1, 1e-9);
+    assert_true(ev.eng_torque < 0.0); /* closed-throttle drag */
+    assert_rel(ev.loss.engine, -ev.eng_torque * ev.eng_speed, 1e-12);
+    check_chain(&d, &ev);
+    /* engine on at 60 m/s (beyond MG2's speed: what matters here is MG1) */
+    hev_demand_from_speeds(veh, 0.0, 1.0, 60.0, 60.0, 0.0, &d);
+    w_r = veh->driveline.ratio * 60.0 / veh->driveline.wheel_radius;
+    w_lo = (nr * w_r - ns * w1) / nt;
+    assert_int_equal(hev_pt_eval(veh, &ps, &d, 5e3, &ev), HEV_OK);
+    assert_true(ev.engine_on);
+    assert_true(hev_table1d_eval(&veh->op_line, 5e3) < w_lo);
+    assert_rel(ev.eng_speed, w_lo, 1e-12);
+    assert_rel(ev.eng_speed * ev.eng_torque, 5e3, 1e-9);
+    assert_true(ev.gen_speed >= -w1 * (1.0 + 1e-9));
+    check_chain(&d, &ev);
+    hev_vehicle_free(veh);
+}
+
 /* A motor with efficiency 1 everywhere (map box covering every point). */
 static void lossless_motor(hev_motor_def *m)
 {
@@ -498,6 +538,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(ps_engine_speed_held), cmocka_unit_test(ps_balances_sweep),
         cmocka_unit_test(ps_lossless_limit),    cmocka_unit_test(ps_zero_store),
+        cmocka_unit_test(ps_mg1_overspeed),
         cmocka_unit_test(par_mode_011),         cmocka_unit_test(par_mode_111_101),
         cmocka_unit_test(par_mode_110),         cmocka_unit_test(par_converter),
         cmocka_unit_test(par_no_hunting),       cmocka_unit_test(audits_udds_us06),
