@@ -158,20 +158,16 @@ static double series_zero_store(const hev_vehicle *veh, const hev_pt_state *st,
     double need = ev.p_mot_elec + veh->accessory_power; /* W the generator must give */
     if (need <= 0.0)
         return 0.0;
-    double p = need;
-    for (int i = 0; i < 2; ++i) {
-        double pe;
-        gen_point(veh, p, NULL, &pe);
-        double eta = p > 0.0 ? -pe / p : 0.9;
-        if (eta <= 0.05)
-            eta = 0.05;
-        p = need / eta;
-        if (p > veh->p_engine_max) {
-            p = veh->p_engine_max;
-            break;
-        }
-    }
-    return p;
+    /* one fixed-point pass on the generator efficiency, from a 90 % guess */
+    double p = need / 0.9, pe;
+    if (p > veh->p_engine_max)
+        p = veh->p_engine_max;
+    gen_point(veh, p, NULL, &pe);
+    double eta = p > 0.0 ? -pe / p : 0.9;
+    if (eta <= 0.05)
+        eta = 0.05;
+    p = need / eta;
+    return p > veh->p_engine_max ? veh->p_engine_max : p;
 }
 
 static hev_status series_prepare(hev_vehicle *veh, hev_error *err)

@@ -71,7 +71,6 @@ static void pt_state_from_store(const hev_vehicle *veh, const hev_store *s, doub
         ps->soc = hev_store_soc(s);
         ps->p_store_charge_max = pc;
         ps->p_store_discharge_max = pd;
-        ps->v_bus = hev_store_voltage(s);
     } else {
         ps->soc = 0.0;
         ps->p_store_charge_max = 0.0;
@@ -345,6 +344,7 @@ hev_status hev_sim_run(hev_sim *sim, hev_results *res, hev_error *err)
     hev_pt_state ps;
     memset(&ps, 0, sizeof ps);
     pt_state_from_store(veh, &sim->store, dt, &ps);
+    ps.v_bus = veh->has_store ? hev_store_voltage(&sim->store) : 0.0;
     ps.gear = 1;
     const double soc_init = veh->has_store ? hev_store_soc(&sim->store) : 0.0;
     double v = cyc->v[0];
@@ -480,6 +480,7 @@ hev_status hev_sim_run(hev_sim *sim, hev_results *res, hev_error *err)
         ps.engine_on = ev.engine_on;
         ps.engine_speed = ev.eng_speed;
         pt_state_from_store(veh, &sim->store, dt, &ps);
+        ps.v_bus = so.v_end; /* terminal voltage at the step's end */
         v = v1;
         if (veh->has_store) {
             double sc = ps.soc;
