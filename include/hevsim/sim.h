@@ -37,7 +37,8 @@ typedef struct hev_sim_options {
     double dt;           /* step, s (default 1 backward, 0.1 forward) */
     const char *ems;     /* strategy name, NULL = the vehicle's own */
     double soc_initial;  /* < 0: the vehicle's initial SOC */
-    bool record;         /* keep the time series (hev_sim_series) */
+    bool record;         /* keep the time series (hev_sim_series); the series is always
+                            recorded at present (the trace check needs it; it is cheap) */
     bool check_audit;    /* fail with HEV_ERR_AUDIT when the audit does not close (default true) */
 } hev_sim_options;
 

@@ -77,7 +77,6 @@ struct hev_vehicle {
     double soc_min, soc_max;      /* SOC window energy management keeps to, - */
     double temperature;           /* ambient = initial component temperature, K */
     hev_ems_params ems;           /* the vehicle's default strategy and its parameters */
-    char source[2048];            /* the file's `source:` note */
     bool op_line_given;           /* op_line comes from the file's `operating_line:` instead
                                      of hev_engine_operating_line (checked feasible at load) */
 
