@@ -243,6 +243,30 @@ static void ps_zero_store(void **state)
     hev_vehicle_free(veh);
 }
 
+/* A power-split vehicle whose driveline ratio disagrees with its ECVT file
+** is rejected, located at the driveline key. */
+static void ps_bad_ratio_rejected(void **state)
+{
+    (void)state;
+    const char *text = "kind: vehicle\n"
+                       "architecture: power_split\n"
+                       "driveline:\n"
+                       "  ratio: 3.0\n"
+                       "  wheel_radius_m: 0.3\n"
+                       "engine: ../engines/prius_2zr_fxe_1p8.yaml\n"
+                       "generator: ../motors/prius_mg1.yaml\n"
+                       "motor: ../motors/prius_mg2.yaml\n"
+                       "ecvt: ../ecvt/prius_like.yaml\n"
+                       "store: ../batteries/seed_table33.yaml\n";
+    hev_vehicle *veh = NULL;
+    hev_error err;
+    hev_status s = hev_vehicle_load_string("bad.yaml", text, HEV_DATA_DIR "/vehicles", &veh, &err);
+    assert_int_equal(s, HEV_ERR_VALUE);
+    assert_null(veh);
+    assert_int_equal(err.line, 3); /* the driveline mapping */
+    assert_non_null(strstr(err.message, "final_drive_ratio"));
+}
+
 /* ---- parallel ---------------------------------------------------------------- */
 
 typedef struct par_geo {
@@ -539,6 +563,7 @@ int main(void)
         cmocka_unit_test(ps_engine_speed_held), cmocka_unit_test(ps_balances_sweep),
         cmocka_unit_test(ps_lossless_limit),    cmocka_unit_test(ps_zero_store),
         cmocka_unit_test(ps_mg1_overspeed),
+        cmocka_unit_test(ps_bad_ratio_rejected),
         cmocka_unit_test(par_mode_011),         cmocka_unit_test(par_mode_111_101),
         cmocka_unit_test(par_mode_110),         cmocka_unit_test(par_converter),
         cmocka_unit_test(par_no_hunting),       cmocka_unit_test(audits_udds_us06),
