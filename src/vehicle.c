@@ -191,6 +191,19 @@ hev_status hev_vehicle_prepare(hev_vehicle *veh, hev_error *err)
         veh->co2_per_kg_fuel = 0.0;
     }
     if (veh->has_store) {
+        /* the vehicle's SOC window narrows the battery's own: the store's
+        ** power limits then keep every step inside it */
+        if (veh->store.kind == HEV_STORE_BATTERY) {
+            hev_battery_def *bd = &veh->store.def.battery;
+            if (veh->soc_min > bd->soc_min)
+                bd->soc_min = veh->soc_min;
+            if (veh->soc_max < bd->soc_max)
+                bd->soc_max = veh->soc_max;
+        }
+        if (veh->soc_initial < veh->soc_min || veh->soc_initial > veh->soc_max)
+            return hev_error_set(err, HEV_ERR_VALUE, veh->path, 0, 0, "soc_initial",
+                                 "%.3f is outside the SOC window [%.3f, %.3f]", veh->soc_initial,
+                                 veh->soc_min, veh->soc_max);
         if (veh->store.kind == HEV_STORE_BATTERY)
             veh->store.state.battery = hev_battery_state_init(veh->soc_initial, veh->temperature);
         else
