@@ -98,6 +98,9 @@ void cli_results_print(const hev_vehicle *veh, const char *cycle, const char *em
                r->emis_g_per_km[HEV_SPECIES_CO], r->emis_g_per_km[HEV_SPECIES_HC],
                r->emis_g_per_km[HEV_SPECIES_NOX], r->emis_g_per_km[HEV_SPECIES_PM]);
         printf("  engine on           %10.1f s, %d starts\n", r->engine_on_s, r->engine_starts);
+        if (r->map_extrapolated_s > 0.0)
+            printf("  fuel map            extrapolated above its top power row for %.1f s\n",
+                   r->map_extrapolated_s);
     }
     if (veh->has_store) {
         printf("  SOC                 %10.4f -> %.4f (min %.4f, max %.4f)\n", r->soc_initial,
@@ -111,6 +114,9 @@ void cli_results_print(const hev_vehicle *veh, const char *cycle, const char *em
         if (r->time_in_mode_s[i] > 0.0)
             printf(" %s %.0f s", hev_mode_name((hev_mode)i), r->time_in_mode_s[i]);
     printf("\n");
+    if (r->infeasible_s > 0.0)
+        printf("  demand not met      %10.1f s (the vehicle fell behind the trace)\n",
+               r->infeasible_s);
     printf("  trace               %s (%d samples outside the EPA band, largest shortfall "
            "%.2f m/s, distance error %.1f m)\n",
            r->trace_miss ? "MISSED" : "followed", r->trace_miss_samples,
