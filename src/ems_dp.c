@@ -169,8 +169,14 @@ static hev_status dp_init(const hev_vehicle *veh, const hev_ems_params *p,
                                                                        : veh->soc_max;
     def.soc_target = hev_clamp(ctx->soc_initial, def.soc_min, def.soc_max);
     def.soc_tol = 0.0;
-    def.terminal_penalty = HEV_DP_TERMINAL_PENALTY;
-    def.window_penalty = HEV_DP_TERMINAL_PENALTY; /* soft window: see dp.h */
+    /* soft terminal constraint and window, priced from a pessimistic fuel
+    ** value of SOC (ems_opt.h) */
+    double v_soc = hev_store_energy_capacity(&veh->store) /
+                   (veh->engine.fuel.lhv * HEV_DP_PENALTY_ETA);
+    if (!(v_soc > 0.0) || !isfinite(v_soc))
+        v_soc = 1.0;
+    def.terminal_penalty = HEV_DP_TERMINAL_FACTOR * v_soc;
+    def.window_penalty = HEV_DP_WINDOW_FACTOR * v_soc;
     hev_status s = hev_dp_create(&def, &pl->dp, err);
     if (s != HEV_OK) {
         plan_free(pl);
@@ -260,6 +266,8 @@ static hev_status dp_init(const hev_vehicle *veh, const hev_ems_params *p,
     pl->info.soc_min = def.soc_min;
     pl->info.soc_max = def.soc_max;
     pl->info.soc_target = def.soc_target;
+    pl->info.terminal_penalty = def.terminal_penalty;
+    pl->info.window_penalty = def.window_penalty;
     pl->info.fuel_kg = fuel;
     pl->info.memory_bytes = hev_dp_memory_bytes(pl->dp) +
                             (size_t)pl->n_steps * DP_U * sizeof *pl->cand +

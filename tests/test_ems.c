@@ -131,8 +131,9 @@ static void test_dp_not_above_causal(void **state)
 {
     (void)state;
     const int saved = veh->ems.dp_soc_points;
-    /* 201 points: DP's own grid error is ~0.1 % there (test below); at 101
-    ** points it is ~0.8 %, as large as the gap to a well-tuned ECMS. */
+    /* 201 points: DP's own grid error is ~0.03 % there (vs 401 points); at
+    ** 101 it is ~0.14 %, not far from the 0.2-0.3 % by which a well-tuned
+    ** ECMS trails the optimum on a highway cycle. */
     veh->ems.dp_soc_points = 201;
     const char *causal[] = {"thermostat", "power_follower", "rule", "ecms"};
     for (int i = 0; i < 4; ++i) {
@@ -268,8 +269,8 @@ static void test_dp_grid_convergence(void **state)
         if (!(fabs(J[i + 1] - J[3]) < fabs(J[i] - J[3])))
             fail_msg("n = %d: |J - J(401)| = %.3g kg not below n = %d's %.3g kg", pts[i + 1],
                      fabs(J[i + 1] - J[3]), pts[i], fabs(J[i] - J[3]));
-    /* and the finest two agree within 0.5 % */
-    assert_rel(J[2], J[3], 0.005);
+    /* and the finest two agree within 0.1 % */
+    assert_rel(J[2], J[3], 0.001);
     hev_cycle_free(&rc);
 }
 

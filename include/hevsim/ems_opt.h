@@ -39,7 +39,20 @@ struct hev_cycle;
 
 #define HEV_ECMS_LEVELS 40 /* engine-on power levels per step besides "off" */
 #define HEV_DP_LEVELS 40   /* engine-on power levels per step in DP besides "off" */
-#define HEV_DP_TERMINAL_PENALTY 1000.0 /* kg fuel per unit SOC outside the target (10 kg per 1 %) */
+/*
+** DP's terminal constraint SOC_N = SOC_0 and SOC window are soft, priced at
+** multiples of a PESSIMISTIC fuel value of one unit of SOC,
+**     v = E_store / (LHV * HEV_DP_PENALTY_ETA)      [kg fuel per unit SOC],
+** (E_store: hev_store_energy_capacity, J): terminal HEV_DP_TERMINAL_FACTOR*v,
+** window HEV_DP_WINDOW_FACTOR*v. Above the real marginal value of SOC
+** (fuel -> stored energy is ~25-35 % efficient) they act as constraints; a
+** penalty far steeper (the first version used 1000 kg per unit SOC) puts a
+** kink into V_k that linear interpolation on the grid smears, costing up to
+** 0.5 % fuel at 101 points (docs/energy-management.md).
+*/
+#define HEV_DP_PENALTY_ETA 0.15
+#define HEV_DP_TERMINAL_FACTOR 2.0
+#define HEV_DP_WINDOW_FACTOR 10.0
 
 /* The strategy table entries (registered in src/ems.c). */
 extern const hev_ems_strategy hev_ems_strategy_ecms;
@@ -52,6 +65,8 @@ typedef struct hev_dp_info {
     int controls;           /* candidates per step (1 + HEV_DP_LEVELS) */
     double soc_min, soc_max;/* grid window, - */
     double soc_target;      /* terminal target = initial SOC, - */
+    double terminal_penalty;/* kg fuel per unit SOC off the target at the end */
+    double window_penalty;  /* kg fuel per unit SOC outside the window, per step */
     double fuel_kg;         /* optimal fuel of the DP's own model, kg */
     double soc_final_model; /* final SOC of the DP model's forward pass, - */
     double solve_s;         /* wall time of precompute + backward + forward, s (informative) */
