@@ -1,6 +1,6 @@
 /* cmd_bench.c - `hevsim bench VEHICLE --cycle CYCLE [--forward] [--runs N]
 ** [--json]` (times the simulation in-process, after loading: median of
-** repeated runs) and `hevsim perf VEHICLE [--json]`. */
+** repeated runs) and `hevsim perf VEHICLE [--grade-speed-kmh V] [--json]`. */
 #define _POSIX_C_SOURCE 200809L
 #include <stdlib.h>
 #include <string.h>
@@ -99,9 +99,17 @@ int cmd_perf(int argc, char **argv)
 {
     cli_opts o = {0};
     const char *name = NULL;
+    double vg_kmh = 50.0;
     for (int i = 1; i < argc; ++i) {
         if (cli_common_opt(argc, argv, &i, &o))
             continue;
+        if (!strcmp(argv[i], "--grade-speed-kmh") && i + 1 < argc) {
+            char *end;
+            vg_kmh = strtod(argv[++i], &end);
+            if (*end || !(vg_kmh > 0.0 && vg_kmh < 400.0))
+                return cli_usage_error("perf: --grade-speed-kmh needs a speed in (0, 400)");
+            continue;
+        }
         if (argv[i][0] == '-' || name)
             return cli_usage_error("perf: unexpected argument '%s'", argv[i]);
         name = argv[i];
@@ -113,7 +121,7 @@ int cmd_perf(int argc, char **argv)
     if (hev_vehicle_load_by_name(name, &veh, &err) != HEV_OK)
         return cli_fail(&err);
     hev_perf p;
-    const double vg = 50.0 * HEV_KMH_TO_MPS;
+    const double vg = vg_kmh * HEV_KMH_TO_MPS;
     if (hev_perf_run(veh, 0.05, vg, &p, &err) != HEV_OK) {
         hev_vehicle_free(veh);
         cli_fail(&err);

@@ -16,7 +16,7 @@ static const cli_command commands[] = {
     {"list", cmd_list, "[--json]", "list shipped vehicles and cycles found"},
     {"bench", cmd_bench, "VEHICLE --cycle CYCLE [--forward] [--runs N] [--json]",
      "time a simulation in-process"},
-    {"perf", cmd_perf, "VEHICLE [--json]", "0-60 mph, 0-100 km/h, gradeability, top speed"},
+    {"perf", cmd_perf, "VEHICLE [--grade-speed-kmh V] [--json]", "0-60 mph, 0-100 km/h, gradeability, top speed"},
     {"example", cmd_example, "ID [--json] [--out FILE]", "run a worked example of the seed"},
     {"battery", cmd_battery, "FILE [peak-power|round-trip|summary] [--soc S] [--temp-c T] [--c-rate C] [--pulse-s P] [--json]", "battery characterization by simulation"},
     {"cycle", cmd_cycle, "NAME|FILE [--json] [--dt S] [--out FILE]", "drive-cycle statistics (and resampled CSV)"},
