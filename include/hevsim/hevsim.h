@@ -37,5 +37,8 @@
 #include "hevsim/ems.h"
 #include "hevsim/results.h"
 #include "hevsim/sim.h"
+#include "hevsim/dp.h"          /* control: generic SOC-grid DP */
+#include "hevsim/ems_opt.h"     /* control: ECMS and DP strategies */
+#include "hevsim/soc_correct.h" /* control: SOC-corrected fuel economy */
 
 #endif /* HEVSIM_HEVSIM_H */
