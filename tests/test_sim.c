@@ -315,6 +315,32 @@ static void performance(void **state)
     hev_vehicle_free(v);
 }
 
+/* Road-load terms against closed forms: 20 m/s for 200 s up a 5 % grade
+** (theta = atan 0.05): grade work m g sin(theta) d, rolling m g Crr cos(theta) d,
+** aero 1/2 rho Cd A v^3 t, kinetic 0; the audit still closes. */
+static void road_loads_closed_form(void **state)
+{
+    (void)state;
+    hev_vehicle *v = load("bev");
+    double t[3] = {0, 100, 200}, sp[3] = {20, 20, 20};
+    double th = atan(0.05), g[3] = {th, th, th};
+    hev_cycle c;
+    hev_error err;
+    memset(&c, 0, sizeof c);
+    assert_int_equal(hev_cycle_from_arrays(3, t, sp, g, "hill", &c, &err), HEV_OK);
+    hev_results r = run(v, &c, HEV_SIM_BACKWARD, 1.0, NULL);
+    const double m = 1660.0, d = 4000.0;
+    assert_rel(r.distance_m, d, 1e-12);
+    assert_rel(r.audit.grade_j, m * 9.80665 * sin(th) * d, 1e-9);
+    assert_rel(r.audit.rolling_j, m * 9.80665 * 0.008 * cos(th) * d, 1e-9);
+    assert_rel(r.audit.aero_j, 0.5 * 1.2 * 0.29 * 2.27 * 20.0 * 20.0 * 20.0 * 200.0, 1e-9);
+    assert_close(r.audit.kinetic_j, 0.0, 1e-6);
+    assert_close(r.audit.accessory_j, 500.0 * 200.0, 1e-6);
+    assert_true(r.audit.residual_rel <= 1e-9);
+    hev_cycle_free(&c);
+    hev_vehicle_free(v);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -326,6 +352,7 @@ int main(void)
         cmocka_unit_test(bev_wh_per_km_band),
         cmocka_unit_test(trace_miss_reported),
         cmocka_unit_test(performance),
+        cmocka_unit_test(road_loads_closed_form),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
