@@ -120,6 +120,30 @@ static void test_store_model_rint(void **state)
     assert_false(hev_store_pt_power(&sp, 1.01 * sp.p_chg_max + 1.0, 1.0, &cur, &pchem, &dsoc));
 }
 
+/* ultracap branch: V_c from the energy-based SOC, ESR, dSOC = V_c I dt / E_usable */
+static void test_store_model_ultracap(void **state)
+{
+    (void)state;
+    hev_ultracap_def d = hev_ultracap_def_default();
+    hev_store s;
+    hev_store_init_ultracap(&s, &d, 0.5, 298.15);
+    hev_store_pt sp;
+    hev_store_pt_at(&s, 0.5, &sp);
+    double vmin, vmax;
+    hev_ultracap_voltage_limits(&d, &vmin, &vmax);
+    double vc = sqrt(vmin * vmin + 0.5 * (vmax * vmax - vmin * vmin));
+    double r = hev_ultracap_esr(&d), e = hev_ultracap_usable_energy(&d);
+    assert_close(sp.v_oc_c, vc, 1e-9 * vc);
+    const double P[] = {-0.5 * sp.p_dis_max, 0.5 * sp.p_chg_max};
+    for (int i = 0; i < 2; ++i) {
+        double cur, pchem, dsoc;
+        assert_true(hev_store_pt_power(&sp, P[i], 1.0, &cur, &pchem, &dsoc));
+        assert_close((vc + cur * r) * cur, P[i], 1e-9 * fabs(P[i]));
+        assert_close(dsoc, vc * cur / e, 1e-12);
+        assert_close(pchem, vc * cur, 1e-9 * fabs(P[i]));
+    }
+}
+
 /* ---- DP is a lower bound of every causal strategy ------------------------ */
 static double deficit_fuel_kg(const hev_results *dp, const hev_results *ref)
 {
@@ -306,6 +330,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_store_model_rint),
+        cmocka_unit_test(test_store_model_ultracap),
         cmocka_unit_test(test_dp_not_above_causal),
         cmocka_unit_test(test_charge_sustaining),
         cmocka_unit_test(test_ecms_monotone),
