@@ -41,6 +41,8 @@ struct hev_sim {
     int *gear, *mode;
     double *block;
     int *iblock;
+    double dist_trace;        /* trapezoidal distance of the resampled trace, m */
+    double *band_lo, *band_hi;/* EPA band of the resampled trace at each sample, m/s (once) */
     double fmax[FMAX_N];      /* largest tractive force at each speed, N (forward driver) */
     hev_store store;          /* working copy */
     hev_ems_state ems;
@@ -182,7 +184,7 @@ hev_status hev_sim_create(const hev_vehicle *veh, const hev_cycle *cycle,
     snprintf(sim->cyc.name, sizeof sim->cyc.name, "%s", cycle->name);
     sim->steps = sim->cyc.n - 1;
     size_t n = (size_t)sim->cyc.n;
-    sim->block = calloc(n * S_NREAL, sizeof(double));
+    sim->block = calloc(n * (S_NREAL + 2), sizeof(double));
     sim->iblock = calloc(n * 2, sizeof(int));
     if (!sim->block || !sim->iblock) {
         hev_sim_free(sim);
@@ -192,6 +194,14 @@ hev_status hev_sim_create(const hev_vehicle *veh, const hev_cycle *cycle,
         sim->real[i] = sim->block + (size_t)i * n;
     sim->gear = sim->iblock;
     sim->mode = sim->iblock + n;
+    hev_cycle_summary cs;
+    sim->dist_trace = hev_cycle_stats(&sim->cyc, &cs) == HEV_OK ? cs.distance_m : 0.0;
+    /* the EPA band (cycle.h helper) depends on the trace only: once per sim */
+    sim->band_lo = sim->block + (size_t)S_NREAL * n;
+    sim->band_hi = sim->band_lo + n;
+    for (size_t j = 0; j < n; ++j)
+        hev_cycle_epa_band(&sim->cyc, sim->cyc.t[0] + (double)j * opt.dt, &sim->band_lo[j],
+                           &sim->band_hi[j]);
     /* forward driver's force scale: the powertrain's envelope at the initial state */
     hev_store st0 = veh->store;
     hev_pt_state ps;
@@ -518,9 +528,7 @@ hev_status hev_sim_run(hev_sim *sim, hev_results *res, hev_error *err)
     /* ---- results ------------------------------------------------------------ */
     res->duration_s = sim->steps * dt;
     res->distance_m = dist;
-    hev_cycle_summary cs;
-    if (hev_cycle_stats(cyc, &cs) == HEV_OK)
-        res->distance_trace_m = cs.distance_m;
+    res->distance_trace_m = sim->dist_trace;
     const double km = dist / 1000.0;
     res->fuel_kg = fuel_kg;
     res->fuel_l = veh->has_engine ? fuel_kg / veh->engine.fuel.density_kg_per_l : 0.0;
@@ -569,15 +577,36 @@ hev_status hev_sim_run(hev_sim *sim, hev_results *res, hev_error *err)
         res->soc_correction = HEV_SOCCOR_LINEAR;
     }
 
-    /* trace miss (EPA band, cycle.h) */
-    hev_trace_check tc;
-    if (hev_cycle_trace_check(cyc, R[S_T], R[S_V], cyc->n, &tc) == HEV_OK) {
-        res->trace_miss = tc.misses > 0;
-        res->trace_miss_samples = tc.misses;
-        res->longest_miss_s = tc.longest_miss_s;
-        res->max_speed_shortfall_mps = tc.max_shortfall_mps;
-        res->distance_error_m = tc.distance_error_m;
-        res->distance_error_rel = tc.distance_error_rel;
+    /* trace miss: the definitions of hev_cycle_trace_check (cycle.h) with the
+    ** band precomputed at create; every sample counts */
+    {
+        int misses = 0;
+        bool in_run = false;
+        double run_start = 0.0, longest = 0.0, shortfall = 0.0;
+        for (int j = 0; j < cyc->n; ++j) {
+            double vj = R[S_V][j], tj = R[S_T][j];
+            double lo = sim->band_lo[j], hi = sim->band_hi[j];
+            if (vj < lo || vj > hi) {
+                ++misses;
+                if (!in_run) {
+                    in_run = true;
+                    run_start = tj;
+                }
+                if (tj - run_start + dt > longest)
+                    longest = tj - run_start + dt;
+            } else {
+                in_run = false;
+            }
+            if (lo - vj > shortfall)
+                shortfall = lo - vj;
+        }
+        res->trace_miss = misses > 0;
+        res->trace_miss_samples = misses;
+        res->longest_miss_s = longest;
+        res->max_speed_shortfall_mps = shortfall;
+        res->distance_error_m = dist - res->distance_trace_m;
+        res->distance_error_rel =
+            res->distance_trace_m > 0.0 ? res->distance_error_m / res->distance_trace_m : 0.0;
     }
 
     /* energy audit */

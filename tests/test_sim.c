@@ -291,6 +291,22 @@ static void trace_miss_reported(void **state)
     assert_true(r.distance_error_m < 0.0);
     assert_true(r.infeasible_s > 0.0);
     assert_true(r.audit.residual_rel <= HEV_AUDIT_TOL);
+    /* the sim's trace figures (band precomputed at create) equal the cycle
+    ** module's own hev_cycle_trace_check on the recorded series */
+    hev_sim_options o = hev_sim_options_default();
+    hev_sim *sim = NULL;
+    hev_error err;
+    assert_int_equal(hev_sim_create(v, &c, &o, &sim, &err), HEV_OK);
+    hev_results r2;
+    assert_int_equal(hev_sim_run(sim, &r2, &err), HEV_OK);
+    hev_sim_series ser = hev_sim_get_series(sim);
+    hev_trace_check tc;
+    assert_int_equal(hev_cycle_trace_check(hev_sim_cycle(sim), ser.t, ser.v, ser.n, &tc), HEV_OK);
+    assert_int_equal(r2.trace_miss_samples, tc.misses);
+    assert_close(r2.longest_miss_s, tc.longest_miss_s, 1e-9);
+    assert_close(r2.max_speed_shortfall_mps, tc.max_shortfall_mps, 1e-12);
+    assert_close(r2.distance_error_m, tc.distance_error_m, 1e-6);
+    hev_sim_free(sim);
     hev_cycle_free(&c);
     hev_vehicle_free(v);
 }
