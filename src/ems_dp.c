@@ -81,7 +81,7 @@ static void plan_stage(void *ctx, int k, int u, double soc, int i_soc, hev_dp_st
     if (i_soc >= 0)
         sp = &pl->grid[i_soc];
     else
-        hev_store_pt_at(&pl->veh->store, soc, &local);
+        hev_store_pt_at(&pl->veh->store, soc, pl->dt, 0.0, &local);
     if (!store_transition(sp, u, (double)c->p_batt, pl->dt, soc, &out->soc_next))
         return;
     out->feasible = 1;
@@ -163,10 +163,16 @@ static hev_status dp_init(const hev_vehicle *veh, const hev_ems_params *p,
     def.n_steps = pl->n_steps;
     def.n_controls = DP_U;
     def.n_soc = p->dp_soc_points >= 2 ? p->dp_soc_points : 101;
-    def.soc_min = p->dp_soc_max > p->dp_soc_min && p->dp_soc_min > 0.0 ? p->dp_soc_min
-                                                                       : veh->soc_min;
-    def.soc_max = p->dp_soc_max > p->dp_soc_min && p->dp_soc_min > 0.0 ? p->dp_soc_max
-                                                                       : veh->soc_max;
+    /* grid: the vehicle's SOC window (the constraint every strategy has),
+    ** narrowed by dp_soc_min/max when those lie inside it */
+    def.soc_min = veh->soc_min;
+    def.soc_max = veh->soc_max;
+    if (p->dp_soc_max > p->dp_soc_min) {
+        if (p->dp_soc_min > def.soc_min && p->dp_soc_min < def.soc_max)
+            def.soc_min = p->dp_soc_min;
+        if (p->dp_soc_max < def.soc_max && p->dp_soc_max > def.soc_min)
+            def.soc_max = p->dp_soc_max;
+    }
     def.soc_target = hev_clamp(ctx->soc_initial, def.soc_min, def.soc_max);
     def.soc_tol = 0.0;
     /* soft terminal constraint and window, priced from a pessimistic fuel
@@ -193,14 +199,14 @@ static hev_status dp_init(const hev_vehicle *veh, const hev_ems_params *p,
     ** window, the SOC-dependent limits are applied in the transition */
     double pc_max = 0.0, pd_max = 0.0;
     for (int i = 0; i < def.n_soc; ++i) {
-        hev_store_pt_at(&veh->store, hev_dp_grid_soc(pl->dp, i), &pl->grid[i]);
+        hev_store_pt_at(&veh->store, hev_dp_grid_soc(pl->dp, i), ctx->dt, 0.0, &pl->grid[i]);
         if (pl->grid[i].p_chg_max > pc_max)
             pc_max = pl->grid[i].p_chg_max;
         if (pl->grid[i].p_dis_max > pd_max)
             pd_max = pl->grid[i].p_dis_max;
     }
     hev_store_pt sp0;
-    hev_store_pt_at(&veh->store, def.soc_target, &sp0);
+    hev_store_pt_at(&veh->store, def.soc_target, ctx->dt, 0.0, &sp0);
     hev_pt_state pst;
     memset(&pst, 0, sizeof pst);
     pst.soc = def.soc_target;
@@ -293,7 +299,7 @@ static hev_status dp_decide(const hev_vehicle *veh, const hev_ems_params *p,
     hev_eval ev[DP_U];
     double pe[DP_U];
     lc.dt = d->dt;
-    hev_store_pt_at(&veh->store, pst->soc, &lc.sp);
+    hev_store_pt_at(&veh->store, pst->soc, d->dt, pst->v_bus, &lc.sp);
     eval_candidates(veh, pst, d, pe, ev, lc.adm);
     for (int u = 0; u < DP_U; ++u) {
         lc.p_batt[u] = lc.adm[u] ? ev[u].p_batt : 0.0;

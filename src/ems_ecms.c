@@ -47,7 +47,7 @@ static hev_status ecms_decide(const hev_vehicle *veh, const hev_ems_params *p,
         return s;
     const double lhv = veh->engine.fuel.lhv;
     hev_store_pt sp;
-    hev_store_pt_at(&veh->store, pst->soc, &sp);
+    hev_store_pt_at(&veh->store, pst->soc, d->dt, pst->v_bus, &sp);
     const double sf = ecms_factor(p, st, pst->soc);
     const int have_on = pmax >= 0.0 && pmax >= pmin;
     const int n = 1 + (have_on ? HEV_ECMS_LEVELS : 0);

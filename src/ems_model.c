@@ -34,7 +34,17 @@ static double p_chg_limit(double voc, double r, double i_max, double v_max)
     return i * (voc + i * r);
 }
 
-void hev_store_pt_at(const hev_store *s, double soc, hev_store_pt *pt)
+/* Step-average factor of the RC branch's free response over dt. */
+static double rc_avg_factor(double r_dyn, double c_dyn, double dt)
+{
+    double tau = r_dyn * c_dyn;
+    if (!(tau > 0.0) || !(dt > 0.0))
+        return 1.0;
+    double x = dt / tau;
+    return x < 1e-8 ? 1.0 - 0.5 * x : -expm1(-x) / x;
+}
+
+void hev_store_pt_at(const hev_store *s, double soc, double dt, double v_bus, hev_store_pt *pt)
 {
     pt->soc = soc;
     double sc = soc < 0.0 ? 0.0 : (soc > 1.0 ? 1.0 : soc);
@@ -47,15 +57,23 @@ void hev_store_pt_at(const hev_store *s, double soc, hev_store_pt *pt)
         double vmin, vmax, ic, id;
         hev_battery_voltage_limits(d, &vmin, &vmax);
         hev_battery_current_max(d, &ic, &id);
+        /* V_dyn0 from the bus voltage at zero current (V_oc of the set the
+        ** battery uses at I = 0: charge set when V_dyn > 0) */
+        double vdyn = 0.0;
+        if (v_bus > 0.0)
+            vdyn = v_bus > pc.v_oc ? v_bus - pc.v_oc : v_bus - pd.v_oc;
+        double fc = rc_avg_factor(pc.r_dyn, pc.c_dyn, dt), fd = rc_avg_factor(pd.r_dyn, pd.c_dyn, dt);
         pt->v_oc_c = pc.v_oc;
-        pt->r_c = pc.r_ohm;
+        pt->v_oc_d = pd.v_oc;
+        pt->b_c = pc.v_oc + fc * vdyn;
+        pt->b_d = pd.v_oc + fd * vdyn;
+        pt->r_c = pc.r_ohm + pc.r_dyn * (1.0 - fc);
+        pt->r_d = pd.r_ohm + pd.r_dyn * (1.0 - fd);
         pt->eta_c = pc.eta;
         pt->k_c = pc.eta / pc.cap_c;
-        pt->v_oc_d = pd.v_oc;
-        pt->r_d = pd.r_ohm;
         pt->k_d = 1.0 / pd.cap_c;
-        pt->p_chg_max = p_chg_limit(pc.v_oc, pc.r_ohm, ic, vmax);
-        pt->p_dis_max = p_dis_limit(pd.v_oc, pd.r_ohm, id, vmin);
+        pt->p_chg_max = p_chg_limit(pt->b_c, pt->r_c, ic, vmax);
+        pt->p_dis_max = p_dis_limit(pt->b_d, pt->r_d, id, vmin);
     } else {
         const hev_ultracap_def *d = &s->def.ultracap;
         double vmin, vmax;
@@ -63,7 +81,7 @@ void hev_store_pt_at(const hev_store *s, double soc, hev_store_pt *pt)
         double vc = sqrt(vmin * vmin + sc * (vmax * vmax - vmin * vmin));
         double r = hev_ultracap_esr(d), imax = hev_ultracap_current_max(d);
         double e = hev_ultracap_usable_energy(d);
-        pt->v_oc_c = pt->v_oc_d = vc;
+        pt->v_oc_c = pt->v_oc_d = pt->b_c = pt->b_d = vc;
         pt->r_c = pt->r_d = r;
         pt->eta_c = 1.0;
         pt->k_c = pt->k_d = vc / e;
@@ -83,24 +101,26 @@ int hev_store_pt_power(const hev_store_pt *pt, double p, double dt, double *curr
         p = -pt->p_dis_max;
         ok = 0;
     }
-    double v, r, k, eta;
+    double b, r, k, voc, eta;
     if (p >= 0.0) {
-        v = pt->v_oc_c;
+        b = pt->b_c;
         r = pt->r_c;
         k = pt->k_c;
+        voc = pt->v_oc_c;
         eta = pt->eta_c;
     } else {
-        v = pt->v_oc_d;
+        b = pt->b_d;
         r = pt->r_d;
         k = pt->k_d;
+        voc = pt->v_oc_d;
         eta = 1.0;
     }
-    double disc = v * v + 4.0 * r * p; /* >= 0 below the maximum-power point */
+    double disc = b * b + 4.0 * r * p; /* >= 0 below the maximum-power point */
     if (disc < 0.0)
         disc = 0.0;
-    double i = 2.0 * p / (v + sqrt(disc)); /* stable root of R I^2 + V I - P = 0 */
+    double i = 2.0 * p / (b + sqrt(disc)); /* stable root of R I^2 + b I - P = 0 */
     *current = i;
-    *p_chem = v * eta * i;
+    *p_chem = voc * eta * i;
     *dsoc = k * i * dt;
     return ok;
 }

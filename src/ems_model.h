@@ -2,14 +2,20 @@
 ** ems_model.h - private: the reduced energy-store model that ECMS and the
 ** dynamic programming use to price and predict battery power.
 **
-** R-int model (RC branch of Eq. 3.40-3.41 neglected, i.e. V_dyn = 0):
-**   V_t = V_oc(SOC) + I*R_ohm(SOC)                     (Eqs. 3.37-3.39)
-**   P   = V_t*I  ->  I = 2P / (V_oc + sqrt(V_oc^2 + 4 R P))   (P, I > 0 charge)
-**   dSOC = k*I*dt with k = eta/(3600 Cap_Ah) (Eq. 3.43, eta on charge only)
-**   P_chem = V_oc*eta*I  (power into / out of the stored energy)
-** Ultracapacitor: V_oc -> V_c(SOC) from SOC = (V_c^2 - V_min^2)/(V_max^2 -
-** V_min^2), R -> ESR, k = V_c/E_usable (energy-based SOC), leakage neglected.
-** Parameters are frozen at the store's present temperature.
+** Battery (Eqs. 3.37-3.43), parameters frozen at the step's start (SOC,
+** present temperature) as in battery.h, current I held over the step:
+**   V_t,avg = V_oc + f*V_dyn0 + I*(R_ohm + R_dyn*(1 - f)),
+**   f = (tau/dt)*(1 - exp(-dt/tau)), tau = R_dyn*C_dyn   (step average of the
+**   exact RC solution; f -> 1 for dt << tau)
+**   P = V_t,avg*I  ->  I = 2P / (b + sqrt(b^2 + 4 R_eff P)),  b = V_oc + f V_dyn0
+**   dSOC = eta*I*dt/(3600 Cap_Ah)  (Eq. 3.43, eta on charge only)
+**   P_chem = V_oc*eta*I            (power into the stored energy)
+** V_dyn0 is estimated from the bus voltage at zero current
+** (hev_pt_state.v_bus = V_oc + V_dyn) when one is given, else 0 (RC branch
+** at rest: the DP's backward pass, where the RC state is unknown). With
+** V_dyn0 = 0 and dt of 1 s this is the R-int model up to R_dyn*(1 - f) ~ 2 %
+** of R_dyn. Ultracapacitor: V_oc -> V_c(SOC) from SOC = (V_c^2 - V_min^2) /
+** (V_max^2 - V_min^2), R -> ESR, dSOC = V_c*I*dt/E_usable, leakage neglected.
 */
 #ifndef HEVSIM_EMS_MODEL_H
 #define HEVSIM_EMS_MODEL_H
@@ -19,15 +25,18 @@
 
 typedef struct hev_store_pt {
     double soc;                /* - */
-    double v_oc_c, r_c, k_c;   /* charge set: V, Ohm, dSOC per A*s */
-    double v_oc_d, r_d, k_d;   /* discharge set */
+    double v_oc_c, v_oc_d;     /* open-circuit voltage, charge / discharge set, V */
+    double b_c, b_d;           /* V_oc + f*V_dyn0, V */
+    double r_c, r_d;           /* effective resistance R_ohm + R_dyn*(1 - f), Ohm */
+    double k_c, k_d;           /* dSOC per A*s */
     double eta_c;              /* coulombic efficiency on charge, - */
     double p_chg_max;          /* W, >= 0: current limit and V_max */
     double p_dis_max;          /* W, >= 0: current limit, V_min, maximum-power point */
 } hev_store_pt;
 
-/* Model parameters of store s (its kind, def, temperature) at soc. */
-void hev_store_pt_at(const hev_store *s, double soc, hev_store_pt *pt);
+/* Model of store s (its kind, def, temperature) at soc for a step of dt (s);
+** v_bus (V) = the bus voltage at zero current now, <= 0 when unknown. */
+void hev_store_pt_at(const hev_store *s, double soc, double dt, double v_bus, hev_store_pt *pt);
 
 /*
 ** Terminal power p (W, > 0 charges) held over dt: fills *current (A),

@@ -95,8 +95,17 @@ hev_status hev_sim_soc_corrected(hev_sim *sim, const hev_soc_corr_options *opt_i
                 break;
             s = run_at(sim, x1, &r, &g1, err);
             if (s != HEV_OK) {
-                hev_sim_set_soc_initial(sim, s_nom);
-                return s;
+                /* a run that fails from this initial SOC (e.g. the store
+                ** cannot take what the strategy asks at the window's edge)
+                ** ends the search: keep what was found, report the failure */
+                if (s == HEV_ERR_NOMEM || s == HEV_ERR_ARG) {
+                    hev_sim_set_soc_initial(sim, s_nom);
+                    return s;
+                }
+                out->failed_runs++;
+                out->first_failure = s;
+                s = HEV_OK;
+                break;
             }
             ++runs;
             if (fabs(g1) < best_abs) {
@@ -158,8 +167,15 @@ hev_status hev_sim_soc_corrected(hev_sim *sim, const hev_soc_corr_options *opt_i
         } else {
             s = run_at(sim, x, &r, &g, err);
             if (s != HEV_OK) {
-                hev_sim_set_soc_initial(sim, s_nom);
-                return s;
+                if (s == HEV_ERR_NOMEM || s == HEV_ERR_ARG) {
+                    hev_sim_set_soc_initial(sim, s_nom);
+                    return s;
+                }
+                out->failed_runs++; /* this point is left out of the regression */
+                if (out->first_failure == HEV_OK)
+                    out->first_failure = s;
+                s = HEV_OK;
+                continue;
             }
         }
         double de = store_gain_j(rr), f = rr->fuel_l_per_100km;
@@ -173,6 +189,14 @@ hev_status hev_sim_soc_corrected(hev_sim *sim, const hev_soc_corr_options *opt_i
         ++n;
     }
     out->lin_runs = n;
+    if (n < 2 && !out->iter_converged) {
+        hev_sim_set_soc_initial(sim, s_nom);
+        return hev_error_set(err, out->first_failure != HEV_OK ? out->first_failure
+                                                               : HEV_ERR_NUMERIC,
+                             NULL, 0, 0, "soc_correction",
+                             "no balanced run and fewer than 2 runs for the linear "
+                             "correction (%d runs failed)", out->failed_runs);
+    }
     out->lin_de_min_j = demin;
     out->lin_de_max_j = demax;
     double mx = sx / n, my = sy / n, vxx = sxx / n - mx * mx;

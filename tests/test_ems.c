@@ -1,6 +1,7 @@
 /*
 ** test_ems.c - optimisation-based energy management on a shipped vehicle
-** (seed-series over UDDS): the reduced store model ECMS and DP use, DP as a
+** (seed-series over UDDS): the reduced store model ECMS and DP use (against
+** the battery module's own step), DP as a
 ** lower bound of every causal strategy at the same start and end SOC, the
 ** SOC-corrected (charge-sustaining) fuel economy, ECMS monotone in its
 ** equivalence factor, DP converging as its SOC grid refines, no NaN.
@@ -84,37 +85,41 @@ static void balance(const char *ems, hev_soc_corrected *c, hev_results *b)
     assert_finite(b->fuel_l_per_100km_soc_corrected);
 }
 
-/* ---- the reduced store model against its defining equations ------------- */
-static void test_store_model_rint(void **state)
+/* ---- the reduced store model against the battery module's own step -------
+** For a current held over the step, the battery (battery.h) solves the
+** step-average power exactly; the reduced model must give the same current,
+** SOC change and stored energy from the same start state -- the RC state
+** entering only through the bus voltage at zero current, V_oc + V_dyn. */
+static void test_store_model_vs_battery(void **state)
 {
     (void)state;
-    hev_store_pt sp;
-    hev_store_pt_at(&veh->store, 0.6, &sp);
-    hev_battery_params pc, pd;
-    double temp = veh->store.state.battery.temperature;
-    hev_battery_params_at(&veh->store.def.battery, 0.6, temp, true, &pc);
-    hev_battery_params_at(&veh->store.def.battery, 0.6, temp, false, &pd);
-    const double P[] = {-20e3, -3e3, 0.0, 4e3, 25e3};
-    for (int i = 0; i < 5; ++i) {
-        double cur, pchem, dsoc;
-        assert_true(hev_store_pt_power(&sp, P[i], 2.0, &cur, &pchem, &dsoc));
-        const hev_battery_params *bp = P[i] >= 0.0 ? &pc : &pd;
-        /* Eqs. 3.37-3.39 with V_dyn = 0: V_t = V_oc + I R, P = V_t I */
-        double vt = bp->v_oc + cur * bp->r_ohm;
-        assert_close(vt * cur, P[i], 1e-9 * fabs(P[i]) + 1e-9);
-        assert_true(cur * P[i] >= 0.0);
-        /* Eq. 3.43: coulomb counting, eta on charge only */
-        double eta = P[i] > 0.0 ? bp->eta : 1.0;
-        assert_close(dsoc, eta * cur * 2.0 / bp->cap_c, 1e-15);
-        assert_close(pchem, bp->v_oc * eta * cur, 1e-9 * fabs(P[i]) + 1e-9);
-        /* stored power below terminal power on charge, above it (in
-        ** magnitude) on discharge: the ohmic loss I^2 R */
-        if (P[i] != 0.0)
-            assert_close(P[i] - pchem, cur * cur * bp->r_ohm + (1.0 - eta) * bp->v_oc * cur,
-                         1e-9 * fabs(P[i]));
+    const hev_battery_def *bd = &veh->store.def.battery;
+    const double temp = veh->store.state.battery.temperature;
+    const double vdyn0[] = {0.0, 0.8, -1.5};
+    const double P[] = {-20e3, -3e3, 4e3, 25e3};
+    const double dt = 1.0;
+    for (int j = 0; j < 3; ++j) {
+        hev_battery_state st = hev_battery_state_init(0.6, temp);
+        st.v_dyn = vdyn0[j];
+        double v_bus = hev_battery_voltage(bd, &st, 0.0);
+        hev_store_pt sp;
+        hev_store_pt_at(&veh->store, 0.6, dt, v_bus, &sp);
+        for (int i = 0; i < 4; ++i) {
+            double cur, pchem, dsoc;
+            assert_true(hev_store_pt_power(&sp, P[i], dt, &cur, &pchem, &dsoc));
+            hev_battery_state s2 = st;
+            hev_store_out o;
+            assert_int_equal(hev_battery_step_power(bd, &s2, P[i], dt, &o), HEV_OK);
+            assert_rel(cur, o.current, 1e-9);
+            assert_close(dsoc, o.soc - 0.6, 1e-12);
+            assert_rel(pchem * dt, o.e_stored, 1e-9); /* V_oc*eta*I*dt (Eq. 3.43) */
+            assert_true(cur * P[i] > 0.0);
+        }
     }
-    /* discharge limit never beyond the maximum-power point V_oc^2 / (4 R) */
-    assert_true(sp.p_dis_max <= pd.v_oc * pd.v_oc / (4.0 * pd.r_ohm) * (1 + 1e-12));
+    /* discharge limit never beyond the maximum-power point b^2 / (4 R) */
+    hev_store_pt sp;
+    hev_store_pt_at(&veh->store, 0.6, dt, 0.0, &sp);
+    assert_true(sp.p_dis_max <= sp.b_d * sp.b_d / (4.0 * sp.r_d) * (1 + 1e-12));
     double cur, pchem, dsoc;
     assert_false(hev_store_pt_power(&sp, -1.01 * sp.p_dis_max - 1.0, 1.0, &cur, &pchem, &dsoc));
     assert_false(hev_store_pt_power(&sp, 1.01 * sp.p_chg_max + 1.0, 1.0, &cur, &pchem, &dsoc));
@@ -128,7 +133,7 @@ static void test_store_model_ultracap(void **state)
     hev_store s;
     hev_store_init_ultracap(&s, &d, 0.5, 298.15);
     hev_store_pt sp;
-    hev_store_pt_at(&s, 0.5, &sp);
+    hev_store_pt_at(&s, 0.5, 1.0, 0.0, &sp);
     double vmin, vmax;
     hev_ultracap_voltage_limits(&d, &vmin, &vmax);
     double vc = sqrt(vmin * vmin + 0.5 * (vmax * vmax - vmin * vmin));
@@ -329,7 +334,7 @@ static void test_no_nan(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_store_model_rint),
+        cmocka_unit_test(test_store_model_vs_battery),
         cmocka_unit_test(test_store_model_ultracap),
         cmocka_unit_test(test_dp_not_above_causal),
         cmocka_unit_test(test_charge_sustaining),

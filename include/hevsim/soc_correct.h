@@ -65,6 +65,11 @@ typedef struct hev_soc_corrected {
     double lin_fuel_l_per_100km; /* intercept at dE = 0, L/100 km */
     double lin_slope;            /* d(fuel)/d(dE), L/100 km per kWh gained by the store */
     double lin_de_min_j, lin_de_max_j; /* range of dE over the runs, J */
+    /* runs that failed (their status; e.g. HEV_ERR_LIMIT when the store
+    ** cannot take what the strategy asks from a start at the window's edge):
+    ** (a) stops at the first, (b) leaves such points out */
+    int failed_runs;
+    hev_status first_failure;
 } hev_soc_corrected;
 
 /*
@@ -75,7 +80,9 @@ typedef struct hev_soc_corrected {
 ** of the nominal one. balanced (may be NULL) receives the results of
 ** the reported method's representative run: the balanced run for (a), the
 ** nominal-SOC run for (b), with fuel_l_per_100km_soc_corrected, soc_correction
-** filled. Errors from a run are returned (HEV_ERR_AUDIT included).
+** filled. A run that fails at a trial initial SOC is counted (failed_runs)
+** and skipped; an error is returned only when neither method has a result
+** (or for NOMEM / ARG, or when the nominal run fails).
 */
 hev_status hev_sim_soc_corrected(hev_sim *sim, const hev_soc_corr_options *opt,
                                  const hev_results *nominal, hev_soc_corrected *out, hev_results *balanced,

@@ -74,6 +74,7 @@ int cmd_balance(int argc, char **argv)
         cJSON *li = cJSON_AddObjectToObject(o, "linear_j1711");
         cJSON_AddBoolToObject(li, "ok", c.lin_ok);
         cJSON_AddNumberToObject(li, "runs", c.lin_runs);
+        cJSON_AddNumberToObject(o, "failed_runs", c.failed_runs);
         cli_json_num(li, "soc_centre", c.lin_soc_centre);
         cli_json_num(li, "fuel_l_per_100km", c.lin_fuel_l_per_100km);
         cli_json_num(li, "slope_l_per_100km_per_kwh", c.lin_slope);
@@ -98,6 +99,9 @@ int cmd_balance(int argc, char **argv)
                    c.lin_fuel_l_per_100km, c.lin_runs, c.lin_soc_centre, c.lin_de_min_j / 1e3,
                    c.lin_de_max_j / 1e3, c.lin_slope);
         }
+        if (c.failed_runs > 0)
+            printf("  note                 %d trial run(s) failed (%s) and were left out\n",
+                   c.failed_runs, hev_status_str(c.first_failure));
         printf("  SOC-corrected        %8.3f L/100 km (%s)\n", c.fuel_l_per_100km,
                method_name(c.method));
     }
