@@ -126,6 +126,8 @@ static void eval_candidates(const hev_vehicle *veh, const hev_pt_state *pst, con
         if (!ok) {
             ev[u].feasible = false;
             ev[u].flags = ~0u; /* never admissible */
+        } else {
+            hev_ems_check_store(pst, &ev[u]);
         }
     }
     hev_ems_admissible(ev, DP_U, adm);
@@ -165,8 +167,7 @@ static hev_status dp_init(const hev_vehicle *veh, const hev_ems_params *p,
     def.n_soc = p->dp_soc_points >= 2 ? p->dp_soc_points : 101;
     /* grid: the vehicle's SOC window (the constraint every strategy has),
     ** narrowed by dp_soc_min/max when those lie inside it */
-    def.soc_min = veh->soc_min;
-    def.soc_max = veh->soc_max;
+    hev_ems_soc_window(veh, &def.soc_min, &def.soc_max);
     if (p->dp_soc_max > p->dp_soc_min) {
         if (p->dp_soc_min > def.soc_min && p->dp_soc_min < def.soc_max)
             def.soc_min = p->dp_soc_min;

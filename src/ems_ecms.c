@@ -32,8 +32,8 @@ static hev_status ecms_init(const hev_vehicle *veh, const hev_ems_params *p,
 ** One decision. Candidates: off, then HEV_ECMS_LEVELS powers over the
 ** engine's range. Infeasible candidates (demand not met, limits) are skipped;
 ** so are those the store model cannot deliver and those that would take the
-** SOC out of the vehicle's window [soc_min, soc_max] (regen with the engine
-** off excepted). Minimum on/off times exclude
+** SOC out of the vehicle's window [soc_min, soc_max], kept 0.005 inside the
+** store's own hard window (regen with the engine off excepted). Minimum on/off times exclude
 ** switching unless nothing else is feasible. When no candidate is feasible
 ** the one with the smallest shortfall is taken (the sim reports the miss).
 */
@@ -49,6 +49,8 @@ static hev_status ecms_decide(const hev_vehicle *veh, const hev_ems_params *p,
     hev_store_pt sp;
     hev_store_pt_at(&veh->store, pst->soc, d->dt, pst->v_bus, &sp);
     const double sf = ecms_factor(p, st, pst->soc);
+    double win_lo, win_hi;
+    hev_ems_soc_window(veh, &win_lo, &win_hi);
     const int have_on = pmax >= 0.0 && pmax >= pmin;
     const int n = 1 + (have_on ? HEV_ECMS_LEVELS : 0);
     /* switching allowed by the minimum on / off times? */
@@ -67,6 +69,8 @@ static hev_status ecms_decide(const hev_vehicle *veh, const hev_ems_params *p,
         if (!ok[u]) {
             ev[u].feasible = false;
             ev[u].flags = ~0u;
+        } else {
+            hev_ems_check_store(pst, &ev[u]);
         }
         if (ok[u] && ev[u].shortfall_force < least_short) {
             least_short = ev[u].shortfall_force;
@@ -83,8 +87,8 @@ static hev_status ecms_decide(const hev_vehicle *veh, const hev_ems_params *p,
         if (!hev_store_pt_power(&sp, ev[u].p_batt, d->dt, &cur, &pchem, &dsoc) && u != 0)
             continue; /* engine off keeps regen: excess goes to the friction brakes */
         /* the vehicle's SOC window is a hard constraint (as in DP) */
-        if ((dsoc < 0.0 && pst->soc + dsoc < veh->soc_min) ||
-            (dsoc > 0.0 && u != 0 && pst->soc + dsoc > veh->soc_max))
+        if ((dsoc < 0.0 && pst->soc + dsoc < win_lo) ||
+            (dsoc > 0.0 && u != 0 && pst->soc + dsoc > win_hi))
             continue;
         double j = ev[u].fuel_kg_s * lhv - sf * pchem; /* equivalent fuel power, W */
         if (!isfinite(j))

@@ -125,6 +125,34 @@ int hev_store_pt_power(const hev_store_pt *pt, double p, double dt, double *curr
     return ok;
 }
 
+void hev_ems_soc_window(const hev_vehicle *veh, double *soc_min, double *soc_max)
+{
+    double lo = veh->soc_min, hi = veh->soc_max, slo = 0.0, shi = 1.0;
+    if (veh->store.kind == HEV_STORE_BATTERY) {
+        slo = veh->store.def.battery.soc_min;
+        shi = veh->store.def.battery.soc_max;
+    }
+    if (lo < slo + HEV_EMS_STORE_MARGIN)
+        lo = slo + HEV_EMS_STORE_MARGIN;
+    if (hi > shi - HEV_EMS_STORE_MARGIN)
+        hi = shi - HEV_EMS_STORE_MARGIN;
+    if (!(hi > lo)) { /* degenerate: keep the vehicle's */
+        lo = veh->soc_min;
+        hi = veh->soc_max;
+    }
+    *soc_min = lo;
+    *soc_max = hi;
+}
+
+void hev_ems_check_store(const hev_pt_state *pst, hev_eval *ev)
+{
+    double dis = pst->p_store_discharge_max, chg = pst->p_store_charge_max;
+    if (ev->p_batt < -(dis * (1.0 + 1e-9) + 1e-6) || ev->p_batt > chg * (1.0 + 1e-9) + 1e-6) {
+        ev->feasible = false;
+        ev->flags |= HEV_PT_STORE_LIMIT | HEV_EMS_BEYOND_STORE;
+    }
+}
+
 int hev_ems_admissible(const hev_eval *ev, int n, int *adm)
 {
     const unsigned miss = HEV_PT_MOTOR_LIMIT | HEV_PT_SHORTFALL | HEV_PT_MAP_EXTRAPOLATED;
@@ -133,8 +161,8 @@ int hev_ems_admissible(const hev_eval *ev, int n, int *adm)
     for (int i = 0; i < n; ++i) {
         adm[i] = ev[i].feasible ? 1 : 0;
         count += adm[i];
-        if (ev[i].feasible || ev[i].flags == ~0u || !isfinite(ev[i].fuel_kg_s) ||
-            !isfinite(ev[i].p_batt))
+        if (ev[i].feasible || ev[i].flags == ~0u || (ev[i].flags & HEV_EMS_BEYOND_STORE) ||
+            !isfinite(ev[i].fuel_kg_s) || !isfinite(ev[i].p_batt))
             continue;
         if ((ev[i].flags & ~miss) == 0 && ev[i].shortfall_force < smin)
             smin = ev[i].shortfall_force;
@@ -149,8 +177,8 @@ int hev_ems_admissible(const hev_eval *ev, int n, int *adm)
     if (!isfinite(lim))
         return 0;
     for (int i = 0; i < n; ++i) {
-        if (ev[i].feasible || ev[i].flags == ~0u || !isfinite(ev[i].fuel_kg_s) ||
-            !isfinite(ev[i].p_batt))
+        if (ev[i].feasible || ev[i].flags == ~0u || (ev[i].flags & HEV_EMS_BEYOND_STORE) ||
+            !isfinite(ev[i].fuel_kg_s) || !isfinite(ev[i].p_batt))
             continue;
         if ((any || (ev[i].flags & ~miss) == 0) && ev[i].shortfall_force <= lim) {
             adm[i] = 1;

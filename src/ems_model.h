@@ -22,6 +22,7 @@
 
 #include "hevsim/powertrain.h"
 #include "hevsim/store.h"
+#include "hevsim/vehicle.h"
 
 typedef struct hev_store_pt {
     double soc;                /* - */
@@ -47,13 +48,29 @@ void hev_store_pt_at(const hev_store *s, double soc, double dt, double v_bus, he
 int hev_store_pt_power(const hev_store_pt *pt, double p, double dt, double *current,
                        double *p_chem, double *dsoc);
 
+/* The SOC window ECMS and DP keep: the vehicle's [soc_min, soc_max], kept at
+** least HEV_EMS_STORE_MARGIN inside the store's own hard window (where the
+** store refuses even the accessory load). */
+#define HEV_EMS_STORE_MARGIN 0.005
+void hev_ems_soc_window(const hev_vehicle *veh, double *soc_min, double *soc_max);
+
+/* Private flag: the candidate's terminal power is beyond the store limits the
+** simulation will apply this step (executing it would fail the run). */
+#define HEV_EMS_BEYOND_STORE (1u << 30)
+
+/* Marks ev infeasible with HEV_EMS_BEYOND_STORE when its p_batt exceeds
+** pst's charge / discharge limits (1e-9 relative + 1e-6 W slack). Guards
+** against a powertrain that does not check a limit itself. */
+void hev_ems_check_store(const hev_pt_state *pst, hev_eval *ev);
+
 /*
 ** Which of n evaluated candidates of one step an optimiser may pick:
 ** feasible ones; or, when none is (the demand cannot be met whatever the
 ** engine does), those with the step's smallest shortfall force (+1e-9
 ** relative, +1e-6 N) -- among those whose only limit is the motor's if there
 ** are any, else among all. The simulation then reports the trace miss.
-** Candidates with flags == ~0u (not evaluated) never qualify. adm[i] = 0/1.
+** Candidates with flags == ~0u (not evaluated) or HEV_EMS_BEYOND_STORE never
+** qualify. adm[i] = 0/1.
 ** Returns the number admissible.
 */
 int hev_ems_admissible(const hev_eval *ev, int n, int *adm);
