@@ -229,57 +229,25 @@ hev_status hev_battery_def_read(hev_cfg *c, hev_node *map, hev_battery_def *d)
     return HEV_OK;
 }
 
+static void init_def(void *def)
+{
+    *(hev_battery_def *)def = hev_battery_def_default();
+}
+
+/* Reads and validates (validate() names the field; loaders add the file). */
+static hev_status read_valid(hev_cfg *c, hev_node *map, void *def)
+{
+    hev_status s = hev_battery_def_read(c, map, def);
+    return s == HEV_OK ? hev_battery_def_validate(def, c->err) : s;
+}
+
 /* `hevsim check` entry for kind: battery. */
 hev_status hev_battery_check(hev_cfg *c, hev_node *root)
 {
-    hev_battery_def *d = malloc(sizeof *d); /* large: keep off the stack */
-    if (!d)
-        return HEV_ERR_NOMEM;
-    *d = hev_battery_def_default();
-    hev_status s = hev_cfg_expect_kind(c, root, "battery");
-    if (s == HEV_OK)
-        s = hev_battery_def_read(c, root, d);
-    if (s == HEV_OK) {
-        s = hev_battery_def_validate(d, c->err);
-        if (s != HEV_OK && !c->err->file[0])
-            snprintf(c->err->file, sizeof c->err->file, "%.500s", c->path);
-    }
-    free(d);
-    return s;
+    return hev_def_check(c, root, "battery", init_def, read_valid, sizeof(hev_battery_def));
 }
 
 hev_status hev_battery_def_load(const char *path, hev_battery_def *def, hev_error *err)
 {
-    hev_cfg c;
-    hev_error_clear(err);
-    char full[1024];
-    if (hev_find_data(path, full, sizeof full) != HEV_OK)
-        snprintf(full, sizeof full, "%s", path);
-    hev_status s = hev_cfg_open(&c, full, err);
-    if (s != HEV_OK)
-        return s;
-    hev_node *root = hev_cfg_root(&c);
-    if (!root) {
-        hev_cfg_close(&c);
-        return err->status;
-    }
-    hev_battery_def *d = malloc(sizeof *d);
-    if (!d) {
-        hev_cfg_close(&c);
-        return HEV_ERR_NOMEM;
-    }
-    *d = hev_battery_def_default();
-    s = hev_cfg_expect_kind(&c, root, "battery");
-    if (s == HEV_OK)
-        s = hev_battery_def_read(&c, root, d);
-    if (s == HEV_OK) {
-        s = hev_battery_def_validate(d, err);
-        if (s != HEV_OK && !err->file[0])
-            snprintf(err->file, sizeof err->file, "%.500s", full);
-    }
-    if (s == HEV_OK)
-        *def = *d;
-    free(d);
-    hev_cfg_close(&c);
-    return s;
+    return hev_def_load_file(path, "battery", init_def, read_valid, def, sizeof *def, err);
 }

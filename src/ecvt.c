@@ -5,7 +5,6 @@
 #include <string.h>
 
 #include "loaders.h"
-#include "tx_io.h"
 
 /* Same numbers as data/ecvt/prius_like.yaml (sources there and in docs/ecvt.md). */
 hev_ecvt_def hev_ecvt_def_default(void)
@@ -64,8 +63,13 @@ hev_status hev_ecvt_def_read(hev_cfg *c, hev_node *map, hev_ecvt_def *d)
     hev_error e;
     hev_error_clear(&e);
     if (hev_ecvt_def_validate(d, &e) != HEV_OK)
-        return hev_tx_validate_error(c, map, &e);
+        return hev_cfg_error_from(c, map, &e);
     return HEV_OK;
+}
+
+static void init_def(void *def)
+{
+    *(hev_ecvt_def *)def = hev_ecvt_def_default();
 }
 
 static hev_status read_any(hev_cfg *c, hev_node *map, void *def)
@@ -75,17 +79,12 @@ static hev_status read_any(hev_cfg *c, hev_node *map, void *def)
 
 hev_status hev_ecvt_check(hev_cfg *c, hev_node *root)
 {
-    hev_status s = hev_cfg_expect_kind(c, root, "ecvt");
-    if (s != HEV_OK)
-        return s;
-    hev_ecvt_def d = hev_ecvt_def_default();
-    return hev_ecvt_def_read(c, root, &d);
+    return hev_def_check(c, root, "ecvt", init_def, read_any, sizeof(hev_ecvt_def));
 }
 
 hev_status hev_ecvt_def_load(const char *path, hev_ecvt_def *def, hev_error *err)
 {
-    hev_ecvt_def tmp;
-    return hev_tx_load(path, "ecvt", read_any, def, &tmp, sizeof tmp, err);
+    return hev_def_load_file(path, "ecvt", init_def, read_any, def, sizeof *def, err);
 }
 
 const char *hev_ecvt_mode_name(hev_ecvt_mode m)

@@ -394,37 +394,22 @@ hev_status hev_engine_def_read(hev_cfg *c, hev_node *root, hev_engine_def *d)
     return HEV_OK;
 }
 
+static void init_def(void *def)
+{
+    *(hev_engine_def *)def = hev_engine_def_default();
+}
+
+static hev_status read_any(hev_cfg *c, hev_node *map, void *def)
+{
+    return hev_engine_def_read(c, map, def);
+}
+
 hev_status hev_engine_check(hev_cfg *c, hev_node *root)
 {
-    hev_status s = hev_cfg_expect_kind(c, root, "engine");
-    if (s != HEV_OK)
-        return s;
-    hev_engine_def d = hev_engine_def_default();
-    return hev_engine_def_read(c, root, &d);
+    return hev_def_check(c, root, "engine", init_def, read_any, sizeof(hev_engine_def));
 }
 
 hev_status hev_engine_def_load(const char *path, hev_engine_def *def, hev_error *err)
 {
-    char full[1024];
-    hev_error_clear(err);
-    if (hev_find_data(path, full, sizeof full) != HEV_OK)
-        return hev_error_set(err, HEV_ERR_IO, path, 0, 0, NULL,
-                             "cannot find the engine file (also searched HEVSIM_DATA_PATH and data/)");
-    hev_cfg c;
-    hev_status s = hev_cfg_open(&c, full, err);
-    if (s != HEV_OK)
-        return s;
-    hev_node *root = hev_cfg_root(&c);
-    if (!root) {
-        hev_cfg_close(&c);
-        return err->status;
-    }
-    hev_engine_def d = hev_engine_def_default();
-    s = hev_cfg_expect_kind(&c, root, "engine");
-    if (s == HEV_OK)
-        s = hev_engine_def_read(&c, root, &d);
-    hev_cfg_close(&c);
-    if (s == HEV_OK)
-        *def = d;
-    return s;
+    return hev_def_load_file(path, "engine", init_def, read_any, def, sizeof *def, err);
 }

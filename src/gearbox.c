@@ -5,7 +5,6 @@
 #include <string.h>
 
 #include "loaders.h"
-#include "tx_io.h"
 
 /* Same numbers as data/transmissions/at6.yaml (ZF 6HP26 ratios; assumed
 ** efficiencies and inertia, see the file's source: note). */
@@ -90,8 +89,13 @@ hev_status hev_gearbox_def_read(hev_cfg *c, hev_node *map, hev_gearbox_def *d)
     hev_error err;
     hev_error_clear(&err);
     if (hev_gearbox_def_validate(d, &err) != HEV_OK)
-        return hev_tx_validate_error(c, map, &err);
+        return hev_cfg_error_from(c, map, &err);
     return HEV_OK;
+}
+
+static void init_def(void *def)
+{
+    *(hev_gearbox_def *)def = hev_gearbox_def_default();
 }
 
 static hev_status read_any(hev_cfg *c, hev_node *map, void *def)
@@ -101,17 +105,12 @@ static hev_status read_any(hev_cfg *c, hev_node *map, void *def)
 
 hev_status hev_gearbox_check(hev_cfg *c, hev_node *root)
 {
-    hev_status s = hev_cfg_expect_kind(c, root, "gearbox");
-    if (s != HEV_OK)
-        return s;
-    hev_gearbox_def d = hev_gearbox_def_default();
-    return hev_gearbox_def_read(c, root, &d);
+    return hev_def_check(c, root, "gearbox", init_def, read_any, sizeof(hev_gearbox_def));
 }
 
 hev_status hev_gearbox_def_load(const char *path, hev_gearbox_def *def, hev_error *err)
 {
-    hev_gearbox_def tmp;
-    return hev_tx_load(path, "gearbox", read_any, def, &tmp, sizeof tmp, err);
+    return hev_def_load_file(path, "gearbox", init_def, read_any, def, sizeof *def, err);
 }
 
 double hev_gearbox_ratio(const hev_gearbox_def *d, int gear)

@@ -26,6 +26,27 @@ extern const hev_kind hev_kinds[];
 /* Reads `kind:` of root and checks it equals expected (error otherwise). */
 hev_status hev_cfg_expect_kind(hev_cfg *c, hev_node *root, const char *expected);
 
+/*
+** One way to load a definition of any kind (loaders.c), so every module's
+** hev_xxx_def_load and `hevsim check` entry behaves the same:
+**   init(def)            fills the defaults (the file overrides them);
+**   read(cfg, map, def)  reads the mapping into def (and may validate).
+** hev_def_load_file finds path (as given, else through hev_find_data),
+** checks `kind:`, reads into a heap scratch copy (definitions can be large)
+** and copies it into *def only on success. hev_def_check does the same for
+** an open document and discards the result.
+*/
+typedef void (*hev_def_init_fn)(void *def);
+typedef hev_status (*hev_def_read_fn)(hev_cfg *c, hev_node *map, void *def);
+hev_status hev_def_load_file(const char *path, const char *kind, hev_def_init_fn init,
+                             hev_def_read_fn read, void *def, size_t size, hev_error *err);
+hev_status hev_def_check(hev_cfg *c, hev_node *root, const char *kind, hev_def_init_fn init,
+                         hev_def_read_fn read, size_t size);
+
+/* Turns a validate() error into a located cfg error: at the node of the
+** first key named by e->key inside map when present, else at map. */
+hev_status hev_cfg_error_from(hev_cfg *c, hev_node *map, const hev_error *e);
+
 /* motor.c: reader of a motor mapping (file root or inline) and `kind: motor` checker. */
 struct hev_motor_def;
 hev_status hev_motor_def_read(hev_cfg *c, hev_node *map, struct hev_motor_def *def);

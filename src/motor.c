@@ -641,36 +641,22 @@ hev_status hev_motor_def_read(hev_cfg *c, hev_node *map, hev_motor_def *def)
     return HEV_OK;
 }
 
+static void init_blank(void *def)
+{
+    *(hev_motor_def *)def = blank_def();
+}
+
+static hev_status read_any(hev_cfg *c, hev_node *map, void *def)
+{
+    return hev_motor_def_read(c, map, def);
+}
+
 hev_status hev_motor_check(hev_cfg *c, hev_node *root)
 {
-    hev_status s = hev_cfg_expect_kind(c, root, "motor");
-    if (s != HEV_OK)
-        return s;
-    hev_motor_def d = blank_def();
-    return hev_motor_def_read(c, root, &d);
+    return hev_def_check(c, root, "motor", init_blank, read_any, sizeof(hev_motor_def));
 }
 
 hev_status hev_motor_def_load(const char *path, hev_motor_def *def, hev_error *err)
 {
-    hev_cfg c;
-    hev_error_clear(err);
-    char full[1024];
-    if (hev_find_data(path, full, sizeof full) != HEV_OK)
-        snprintf(full, sizeof full, "%s", path);
-    hev_status s = hev_cfg_open(&c, full, err);
-    if (s != HEV_OK)
-        return s;
-    hev_node *root = hev_cfg_root(&c);
-    if (!root) {
-        hev_cfg_close(&c);
-        return err->status;
-    }
-    hev_motor_def d = blank_def();
-    s = hev_cfg_expect_kind(&c, root, "motor");
-    if (s == HEV_OK)
-        s = hev_motor_def_read(&c, root, &d);
-    hev_cfg_close(&c);
-    if (s == HEV_OK)
-        *def = d;
-    return s;
+    return hev_def_load_file(path, "motor", init_blank, read_any, def, sizeof *def, err);
 }

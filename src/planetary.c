@@ -5,7 +5,6 @@
 #include <stddef.h>
 
 #include "loaders.h"
-#include "tx_io.h"
 
 hev_planetary_def hev_planetary_def_default(void)
 {
@@ -60,8 +59,13 @@ hev_status hev_planetary_def_read(hev_cfg *c, hev_node *map, hev_planetary_def *
     hev_error e;
     hev_error_clear(&e);
     if (hev_planetary_def_validate(d, &e) != HEV_OK)
-        return hev_tx_validate_error(c, map, &e);
+        return hev_cfg_error_from(c, map, &e);
     return HEV_OK;
+}
+
+static void init_def(void *def)
+{
+    *(hev_planetary_def *)def = hev_planetary_def_default();
 }
 
 static hev_status read_any(hev_cfg *c, hev_node *map, void *def)
@@ -71,17 +75,12 @@ static hev_status read_any(hev_cfg *c, hev_node *map, void *def)
 
 hev_status hev_planetary_check(hev_cfg *c, hev_node *root)
 {
-    hev_status s = hev_cfg_expect_kind(c, root, "planetary");
-    if (s != HEV_OK)
-        return s;
-    hev_planetary_def d = hev_planetary_def_default();
-    return hev_planetary_def_read(c, root, &d);
+    return hev_def_check(c, root, "planetary", init_def, read_any, sizeof(hev_planetary_def));
 }
 
 hev_status hev_planetary_def_load(const char *path, hev_planetary_def *def, hev_error *err)
 {
-    hev_planetary_def tmp;
-    return hev_tx_load(path, "planetary", read_any, def, &tmp, sizeof tmp, err);
+    return hev_def_load_file(path, "planetary", init_def, read_any, def, sizeof *def, err);
 }
 
 /* ---- kinematics and statics (Eqs. 3.50-3.51) ---------------------------- */

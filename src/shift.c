@@ -6,7 +6,6 @@
 
 #include "hevsim/units.h"
 #include "loaders.h"
-#include "tx_io.h"
 
 hev_shift_def hev_shift_def_default(void)
 {
@@ -136,8 +135,13 @@ hev_status hev_shift_def_read(hev_cfg *c, hev_node *map, hev_shift_def *d)
     hev_error e;
     hev_error_clear(&e);
     if (hev_shift_def_validate(d, &e) != HEV_OK)
-        return hev_tx_validate_error(c, map, &e);
+        return hev_cfg_error_from(c, map, &e);
     return HEV_OK;
+}
+
+static void init_def(void *def)
+{
+    *(hev_shift_def *)def = hev_shift_def_default();
 }
 
 static hev_status read_any(hev_cfg *c, hev_node *map, void *def)
@@ -147,17 +151,12 @@ static hev_status read_any(hev_cfg *c, hev_node *map, void *def)
 
 hev_status hev_shift_check(hev_cfg *c, hev_node *root)
 {
-    hev_status s = hev_cfg_expect_kind(c, root, "shift");
-    if (s != HEV_OK)
-        return s;
-    hev_shift_def d = hev_shift_def_default();
-    return hev_shift_def_read(c, root, &d);
+    return hev_def_check(c, root, "shift", init_def, read_any, sizeof(hev_shift_def));
 }
 
 hev_status hev_shift_def_load(const char *path, hev_shift_def *def, hev_error *err)
 {
-    hev_shift_def tmp;
-    return hev_tx_load(path, "shift", read_any, def, &tmp, sizeof tmp, err);
+    return hev_def_load_file(path, "shift", init_def, read_any, def, sizeof *def, err);
 }
 
 /* ---- controller --------------------------------------------------------------- */

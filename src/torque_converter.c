@@ -7,7 +7,6 @@
 #include "hevsim/numerics.h"
 #include "hevsim/units.h"
 #include "loaders.h"
-#include "tx_io.h"
 
 /*
 ** The built-in preset equals data/transmissions/tc_generic.yaml: the classic
@@ -112,8 +111,13 @@ hev_status hev_tc_def_read(hev_cfg *c, hev_node *map, hev_tc_def *d)
     hev_error e;
     hev_error_clear(&e);
     if (hev_tc_def_validate(d, &e) != HEV_OK)
-        return hev_tx_validate_error(c, map, &e);
+        return hev_cfg_error_from(c, map, &e);
     return HEV_OK;
+}
+
+static void init_def(void *def)
+{
+    *(hev_tc_def *)def = hev_tc_def_default();
 }
 
 static hev_status read_any(hev_cfg *c, hev_node *map, void *def)
@@ -123,17 +127,12 @@ static hev_status read_any(hev_cfg *c, hev_node *map, void *def)
 
 hev_status hev_tc_check(hev_cfg *c, hev_node *root)
 {
-    hev_status s = hev_cfg_expect_kind(c, root, "torque_converter");
-    if (s != HEV_OK)
-        return s;
-    hev_tc_def d = hev_tc_def_default();
-    return hev_tc_def_read(c, root, &d);
+    return hev_def_check(c, root, "torque_converter", init_def, read_any, sizeof(hev_tc_def));
 }
 
 hev_status hev_tc_def_load(const char *path, hev_tc_def *def, hev_error *err)
 {
-    hev_tc_def tmp;
-    return hev_tx_load(path, "torque_converter", read_any, def, &tmp, sizeof tmp, err);
+    return hev_def_load_file(path, "torque_converter", init_def, read_any, def, sizeof *def, err);
 }
 
 /* ---- curves ---------------------------------------------------------------- */

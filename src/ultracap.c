@@ -385,46 +385,25 @@ hev_status hev_ultracap_def_read(hev_cfg *c, hev_node *map, hev_ultracap_def *d)
     return HEV_OK;
 }
 
+static void init_def(void *def)
+{
+    *(hev_ultracap_def *)def = hev_ultracap_def_default();
+}
+
+/* Reads and validates (validate() names the field; loaders add the file). */
+static hev_status read_valid(hev_cfg *c, hev_node *map, void *def)
+{
+    hev_status s = hev_ultracap_def_read(c, map, def);
+    return s == HEV_OK ? hev_ultracap_def_validate(def, c->err) : s;
+}
+
+/* `hevsim check` entry for kind: ultracap. */
 hev_status hev_ultracap_check(hev_cfg *c, hev_node *root)
 {
-    hev_ultracap_def d = hev_ultracap_def_default();
-    hev_status s = hev_cfg_expect_kind(c, root, "ultracap");
-    if (s == HEV_OK)
-        s = hev_ultracap_def_read(c, root, &d);
-    if (s == HEV_OK) {
-        s = hev_ultracap_def_validate(&d, c->err);
-        if (s != HEV_OK && !c->err->file[0])
-            snprintf(c->err->file, sizeof c->err->file, "%.500s", c->path);
-    }
-    return s;
+    return hev_def_check(c, root, "ultracap", init_def, read_valid, sizeof(hev_ultracap_def));
 }
 
 hev_status hev_ultracap_def_load(const char *path, hev_ultracap_def *def, hev_error *err)
 {
-    hev_cfg c;
-    hev_error_clear(err);
-    char full[1024];
-    if (hev_find_data(path, full, sizeof full) != HEV_OK)
-        snprintf(full, sizeof full, "%s", path);
-    hev_status s = hev_cfg_open(&c, full, err);
-    if (s != HEV_OK)
-        return s;
-    hev_node *root = hev_cfg_root(&c);
-    if (!root) {
-        hev_cfg_close(&c);
-        return err->status;
-    }
-    hev_ultracap_def d = hev_ultracap_def_default();
-    s = hev_cfg_expect_kind(&c, root, "ultracap");
-    if (s == HEV_OK)
-        s = hev_ultracap_def_read(&c, root, &d);
-    if (s == HEV_OK) {
-        s = hev_ultracap_def_validate(&d, err);
-        if (s != HEV_OK && !err->file[0])
-            snprintf(err->file, sizeof err->file, "%.500s", full);
-    }
-    if (s == HEV_OK)
-        *def = d;
-    hev_cfg_close(&c);
-    return s;
+    return hev_def_load_file(path, "ultracap", init_def, read_valid, def, sizeof *def, err);
 }
