@@ -130,6 +130,11 @@ hev_status hev_sim_soc_corrected(hev_sim *sim, const hev_soc_corr_options *opt_i
                 bisect_next = !bisect_next;
                 if (!(xn > fmin(ax, bx) && xn < fmax(ax, bx)))
                     xn = 0.5 * (ax + bx);
+            } else if (fabs(g1 - g0) < 0.05 * fabs(x1 - x0)) {
+                /* final SOC follows the initial one almost one-to-one (|dg/ds0|
+                ** < 0.05: the strategy returns to wherever it starts, e.g. DP):
+                ** no root within reach; (b) around the best point instead */
+                break;
             } else if (g1 != g0) {
                 xn = x1 - g1 * (x1 - x0) / (g1 - g0); /* secant */
                 xn = hev_clamp(xn, x1 - 0.2, x1 + 0.2); /* no bracket yet: bounded step */
@@ -203,9 +208,12 @@ hev_status hev_sim_soc_corrected(hev_sim *sim, const hev_soc_corr_options *opt_i
     double scale = fmax(fuel_energy, 1.0);
     if (demax - demin < 1e-3 * scale) {
         /* no usable spread in dE (e.g. DP, which balances itself from any
-        ** start): the mean, valid when every run is already balanced */
+        ** start): the centre run with the simulation's own single-run
+        ** correction of its small residual (results.h), valid when every
+        ** run is nearly balanced */
+        (void)my;
         out->lin_slope = 0.0;
-        out->lin_fuel_l_per_100km = my;
+        out->lin_fuel_l_per_100km = best.fuel_l_per_100km_soc_corrected;
         out->lin_ok = fmax(fabs(demin), fabs(demax)) < 1e-3 * scale;
     } else {
         double b = (sxy / n - mx * my) / vxx;

@@ -15,8 +15,11 @@
 **     (net store energy change dE = energy gained by the store's chemistry,
 **     J; fuel in L/100 km) points; the corrected figure is the intercept a
 **     (fuel at dE = 0). If the spread of dE is below 1e-3 of the fuel
-**     energy (e.g. DP, which balances itself from any start) the mean fuel
-**     is used (lin_ok only when every |dE| is that small too).
+**     energy (e.g. DP, which balances itself from any start) the centre
+**     run's own single-run correction (results.h) is used (lin_ok only when
+**     every |dE| is that small too).
+** (a) stops early when |dg/ds0| < 0.05 before a bracket is found (the final
+**     SOC follows the initial one: no root within reach).
 **
 ** A vehicle without store (conventional) or without fuel (BEV) is returned
 ** as the simulation reports it (method NONE / NOT_APPLICABLE, one run).

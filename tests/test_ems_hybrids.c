@@ -1,6 +1,7 @@
 /*
-** test_ems_power_split.c - DP as the lower bound of the causal strategies,
-** and charge-sustaining results, on the shipped power-split HEV over UDDS
+** test_ems_hybrids.c - DP as the lower bound of the causal strategies, and
+** charge-sustaining results, on the shipped power-split and parallel HEVs
+** over UDDS
 ** (the comparison rules are those stated at the top of test_ems.c: same
 ** start and end SOC, DP charged for any extra net store energy at a
 ** pessimistic 15 % fuel -> stored-energy efficiency; strategies without a
@@ -21,14 +22,25 @@
 static hev_vehicle *veh;
 static hev_cycle udds;
 
-static int setup(void **state)
+static int setup_vehicle(const char *name)
 {
-    (void)state;
     hev_error err;
-    if (hev_vehicle_load_by_name("power-split", &veh, &err) != HEV_OK)
+    if (hev_vehicle_load_by_name(name, &veh, &err) != HEV_OK)
         return -1;
     memset(&udds, 0, sizeof udds);
     return hev_cycle_load("udds", &udds, &err) == HEV_OK ? 0 : -1;
+}
+
+static int setup_power_split(void **state)
+{
+    (void)state;
+    return setup_vehicle("power-split");
+}
+
+static int setup_parallel(void **state)
+{
+    (void)state;
+    return setup_vehicle("seed-parallel");
 }
 
 static int teardown(void **state)
@@ -159,5 +171,7 @@ int main(void)
         cmocka_unit_test(test_charge_sustaining),
         cmocka_unit_test(test_no_nan_us06),
     };
-    return cmocka_run_group_tests(tests, setup, teardown);
+    int failed = cmocka_run_group_tests_name("power-split", tests, setup_power_split, teardown);
+    failed += cmocka_run_group_tests_name("seed-parallel", tests, setup_parallel, teardown);
+    return failed;
 }
