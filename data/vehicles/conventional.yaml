@@ -1,4 +1,4 @@
-# Conventional baseline: the seed's diesel through a 6-speed automatic.
+# Conventional baseline: a 2.0 L gasoline car through a 6-speed automatic.
 kind: vehicle
 name: conventional
 architecture: conventional
@@ -7,16 +7,19 @@ source: >-
   1450 kg = seed-series' 1500 kg less its motor, generator and pack, a
   documented estimate; Cd 0.30, A 2.2 m^2, Crr 0.009, wheel radius 0.30 m,
   wheel inertia 4 x 0.8 kg*m^2 from FASTSim's 0.815 per wheel in
-  ../shared/reference-vehicles) with the seed's 1.8 L diesel of Table 3.1
-  (data/engines/seed_diesel_1p8.yaml) and the 6-speed automatic's ratios
+  ../shared/reference-vehicles) with a 2.0 L port-injected gasoline engine
+  (data/engines/si_2p0_conventional.yaml: Willans-line map, 35 % peak brake
+  efficiency) and the 6-speed automatic's ratios
   (data/transmissions/at6.yaml, ZF 6HP26) shifted by the quasi-static
   schedule of pt_conventional.c with the shift_at6 thresholds. Final drive
   3.2 (documented choice: 6th gear at 120 km/h turns the engine at about
   2350 rpm), efficiency 0.97. Accessories 300 W through an alternator of
   efficiency 0.6 (documented assumption: claw-pole alternators run at about
-  50-65 %). No stop-start: the engine idles at stops at 770 rpm (Example
-  3.2), clutch open; braking is all friction (docs/vehicles.md). The torque
-  converter is not modelled here (launch by a slipping clutch).
+  50-65 %). No stop-start: the engine idles at stops (750 rpm), clutch open; braking is all friction (docs/vehicles.md). The torque
+  converter is not modelled here (launch by a slipping clutch). Why not the
+  seed's diesel: Table 3.1 implies brake efficiencies of 50-58 % (see
+  docs/vehicles.md), which would make a conventional car look like a hybrid
+  (3.75 L/100 km on UDDS); a baseline must be a realistic car.
 body:
   mass_kg: 1450
   cd: 0.30
@@ -30,7 +33,7 @@ driveline:
   wheel_inertia_kgm2: 3.2
 brakes:
   max_torque_nm: 6000
-engine: ../engines/seed_diesel_1p8.yaml
+engine: ../engines/si_2p0_conventional.yaml
 gearbox: ../transmissions/at6.yaml
 shift: ../transmissions/shift_at6.yaml
 accessory_power_w: 300
