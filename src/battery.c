@@ -526,6 +526,76 @@ hev_status hev_battery_step_power(const hev_battery_def *d, hev_battery_state *s
     return HEV_OK;
 }
 
+/* ---- prepared limits (see battery.h) -------------------------------------- */
+
+_Static_assert(sizeof(dir_limit) <= sizeof(((hev_battery_prep *)0)->priv[0]),
+               "hev_battery_prep.priv too small for dir_limit");
+
+static bool same_state(const hev_battery_state *a, const hev_battery_state *b)
+{
+    return a->soc == b->soc && a->v_dyn == b->v_dyn && a->temperature == b->temperature;
+}
+
+hev_status hev_battery_prepare(const hev_battery_def *d, const hev_battery_state *st, double dt,
+                               hev_battery_prep *prep)
+{
+    prep->valid = false;
+    prep->p_chg_max = prep->p_dis_max = 0.0;
+    if (bad_input(st->soc, dt))
+        return HEV_ERR_ARG;
+    dir_limit c, k;
+    direction_limit(d, st, dt, true, &c);
+    direction_limit(d, st, dt, false, &k);
+    prep->p_chg_max = direction_power(&c, true);  /* (both as hev_battery_power_limits) */
+    prep->p_dis_max = direction_power(&k, false);
+    memcpy(prep->priv[0], &c, sizeof c);
+    memcpy(prep->priv[1], &k, sizeof k);
+    prep->st = *st;
+    prep->dt = dt;
+    prep->valid = true;
+    return HEV_OK;
+}
+
+/* hev_battery_step_power with its direction_limit + direction_power taken
+** from prep (same state and dt: the same numbers). */
+hev_status hev_battery_step_power_prepared(const hev_battery_def *d, hev_battery_state *st,
+                                           const hev_battery_prep *prep, double power,
+                                           double dt, hev_store_out *out)
+{
+    if (!prep || !prep->valid || prep->dt != dt || !same_state(&prep->st, st))
+        return hev_battery_step_power(d, st, power, dt, out);
+    if (bad_input(power, dt))
+        return HEV_ERR_ARG;
+    dir_limit L;
+    if (power == 0.0) {
+        /* hev_battery_step_current(0): the set by V_dyn's sign, its RC
+        ** coefficients over dt are the prepared direction's */
+        memcpy(&L, prep->priv[use_charge_set(0.0, st->v_dyn) ? 0 : 1], sizeof L);
+        step_core(d, st, &L.p, &L.rc, 0.0, dt, out);
+        return HEV_OK;
+    }
+    const bool charge = power > 0.0;
+    memcpy(&L, prep->priv[charge ? 0 : 1], sizeof L);
+    const double pmax = charge ? prep->p_chg_max : prep->p_dis_max;
+    const double mag = fabs(power);
+    if (mag > pmax * (1.0 + 1e-12) + 1e-12) {
+        memset(out, 0, sizeof *out);
+        out->p_limit = charge ? pmax : -pmax;
+        out->limit_flags = L.flag;
+        out->soc = st->soc;
+        out->temperature = st->temperature;
+        return HEV_ERR_LIMIT;
+    }
+    double i = solve_current(&L, power);
+    if (!isfinite(i))
+        i = L.i_lim;
+    if (charge ? i > L.i_lim : i < L.i_lim)
+        i = L.i_lim;
+    step_core(d, st, &L.p, &L.rc, i, dt, out);
+    out->p_limit = charge ? pmax : -pmax;
+    return HEV_OK;
+}
+
 hev_status hev_battery_step_voltage(const hev_battery_def *d, hev_battery_state *st,
                                     double voltage, double dt, hev_store_out *out)
 {

@@ -64,15 +64,19 @@ hev_sim_options hev_sim_options_default(void)
 
 /* ---- small helpers ---------------------------------------------------------- */
 
+/* Store limits for the next step into ps; prep keeps them for that step's
+** hev_store_step_power_prepared (NULL: not kept). */
 static void pt_state_from_store(const hev_vehicle *veh, const hev_store *s, double dt,
-                                hev_pt_state *ps)
+                                hev_pt_state *ps, hev_store_prep *prep)
 {
     if (veh->has_store) {
-        double pc = 0.0, pd = 0.0;
-        hev_store_power_limits(s, dt, &pc, &pd);
+        hev_store_prep local;
+        if (!prep)
+            prep = &local;
+        hev_store_prepare(s, dt, prep);
         ps->soc = hev_store_soc(s);
-        ps->p_store_charge_max = pc;
-        ps->p_store_discharge_max = pd;
+        ps->p_store_charge_max = prep->p_chg_max;
+        ps->p_store_discharge_max = prep->p_dis_max;
     } else {
         ps->soc = 0.0;
         ps->p_store_charge_max = 0.0;
@@ -206,7 +210,7 @@ hev_status hev_sim_create(const hev_vehicle *veh, const hev_cycle *cycle,
     hev_store st0 = veh->store;
     hev_pt_state ps;
     memset(&ps, 0, sizeof ps);
-    pt_state_from_store(veh, &st0, opt.dt, &ps);
+    pt_state_from_store(veh, &st0, opt.dt, &ps, NULL);
     ps.gear = 1;
     for (int i = 0; i < FMAX_N; ++i)
         sim->fmax[i] = max_force_at(veh, &ps, i * FMAX_DV);
@@ -353,7 +357,8 @@ hev_status hev_sim_run(hev_sim *sim, hev_results *res, hev_error *err)
     drv_def.kff = 0.0;
     hev_pt_state ps;
     memset(&ps, 0, sizeof ps);
-    pt_state_from_store(veh, &sim->store, dt, &ps);
+    hev_store_prep prep; /* the store's limits for the step ahead, reused by its step */
+    pt_state_from_store(veh, &sim->store, dt, &ps, &prep);
     ps.v_bus = veh->has_store ? hev_store_voltage(&sim->store) : 0.0;
     ps.gear = 1;
     const double soc_init = veh->has_store ? hev_store_soc(&sim->store) : 0.0;
@@ -422,7 +427,7 @@ hev_status hev_sim_run(hev_sim *sim, hev_results *res, hev_error *err)
         hev_store_out so;
         memset(&so, 0, sizeof so);
         if (veh->has_store) {
-            s = hev_store_step_power(&sim->store, ev.p_batt, dt, &so);
+            s = hev_store_step_power_prepared(&sim->store, &prep, ev.p_batt, dt, &so);
             if (s != HEV_OK)
                 return hev_error_set(err, s == HEV_ERR_LIMIT ? HEV_ERR_LIMIT : s, NULL, 0, 0,
                                      "store",
@@ -489,7 +494,7 @@ hev_status hev_sim_run(hev_sim *sim, hev_results *res, hev_error *err)
         ps.gear = ev.gear > 0 ? ev.gear : ps.gear;
         ps.engine_on = ev.engine_on;
         ps.engine_speed = ev.eng_speed;
-        pt_state_from_store(veh, &sim->store, dt, &ps);
+        pt_state_from_store(veh, &sim->store, dt, &ps, &prep);
         ps.v_bus = so.v_end; /* terminal voltage at the step's end */
         v = v1;
         if (veh->has_store) {
@@ -673,7 +678,7 @@ hev_status hev_perf_run(const hev_vehicle *veh, double dt, double grade_speed_mp
     hev_store st = veh->store;
     hev_pt_state ps;
     memset(&ps, 0, sizeof ps);
-    pt_state_from_store(veh, &st, dt, &ps);
+    pt_state_from_store(veh, &st, dt, &ps, NULL);
     ps.gear = 1;
     /* full-accelerator run from rest on the level: the largest tractive force
     ** at the step's midpoint speed (two fixed-point passes), store limits at

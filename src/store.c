@@ -123,6 +123,29 @@ hev_status hev_store_power_limits(const hev_store *s, double dt, double *p_chg_m
                                            p_dis_max);
 }
 
+hev_status hev_store_prepare(const hev_store *s, double dt, hev_store_prep *prep)
+{
+    prep->kind = s->kind;
+    prep->battery.valid = false;
+    prep->p_chg_max = prep->p_dis_max = 0.0;
+    if (s->kind != HEV_STORE_BATTERY)
+        return hev_ultracap_power_limits(&s->def.ultracap, &s->state.ultracap, dt,
+                                         &prep->p_chg_max, &prep->p_dis_max);
+    hev_status st = hev_battery_prepare(&s->def.battery, &s->state.battery, dt, &prep->battery);
+    prep->p_chg_max = prep->battery.p_chg_max;
+    prep->p_dis_max = prep->battery.p_dis_max;
+    return st;
+}
+
+hev_status hev_store_step_power_prepared(hev_store *s, const hev_store_prep *prep, double power,
+                                         double dt, hev_store_out *out)
+{
+    if (s->kind != HEV_STORE_BATTERY || !prep || prep->kind != HEV_STORE_BATTERY)
+        return hev_store_step_power(s, power, dt, out);
+    return hev_battery_step_power_prepared(&s->def.battery, &s->state.battery, &prep->battery,
+                                           power, dt, out);
+}
+
 double hev_store_soc(const hev_store *s)
 {
     return s->kind == HEV_STORE_BATTERY ? s->state.battery.soc

@@ -146,6 +146,29 @@ hev_status hev_battery_current_limits(const hev_battery_def *def, const hev_batt
 hev_status hev_battery_power_limits(const hev_battery_def *def, const hev_battery_state *st,
                                     double dt, double *p_chg_max, double *p_dis_max);
 
+/*
+** Limits computed once, step reused (performance): hev_battery_prepare fills
+** both directions' limits at a state for a step of dt (the same numbers as
+** hev_battery_power_limits); hev_battery_step_power_prepared then takes the
+** step of hev_battery_step_power from that same state without recomputing
+** the parameters, RC coefficients and limits -- bit-identical results. If
+** the state or dt differ from the prepared ones it recomputes (still exact).
+*/
+typedef struct hev_battery_prep {
+    bool valid;              /* prepared without error */
+    hev_battery_state st;    /* the state it was prepared for */
+    double dt;               /* s, the step it was prepared for */
+    double p_chg_max;        /* W, >= 0, as hev_battery_power_limits */
+    double p_dis_max;        /* W, >= 0 */
+    double priv[2][32];      /* per direction (charge, discharge): private to battery.c */
+} hev_battery_prep;
+
+hev_status hev_battery_prepare(const hev_battery_def *def, const hev_battery_state *st,
+                               double dt, hev_battery_prep *prep);
+hev_status hev_battery_step_power_prepared(const hev_battery_def *def, hev_battery_state *st,
+                                           const hev_battery_prep *prep, double power,
+                                           double dt, hev_store_out *out);
+
 /* ---- characterization by simulation (src/battery_char.c) ------------------ */
 
 /*

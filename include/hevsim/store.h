@@ -52,6 +52,23 @@ hev_status hev_store_step_voltage(hev_store *s, double voltage, double dt, hev_s
 hev_status hev_store_power_limits(const hev_store *s, double dt, double *p_chg_max,
                                   double *p_dis_max);
 
+/*
+** Limits once, step reused (performance): hev_store_prepare gives the same
+** magnitudes as hev_store_power_limits and keeps what the store's next
+** hev_store_step_power_prepared needs (battery: parameters, RC coefficients
+** and limits at the present state); the step's results are bit-identical to
+** hev_store_step_power. A prep for another state or dt is recomputed.
+*/
+typedef struct hev_store_prep {
+    hev_store_kind kind;
+    double p_chg_max;          /* W, >= 0 */
+    double p_dis_max;          /* W, >= 0 */
+    hev_battery_prep battery;  /* battery stores only */
+} hev_store_prep;
+hev_status hev_store_prepare(const hev_store *s, double dt, hev_store_prep *prep);
+hev_status hev_store_step_power_prepared(hev_store *s, const hev_store_prep *prep, double power,
+                                         double dt, hev_store_out *out);
+
 double hev_store_soc(const hev_store *s);         /* 1 */
 double hev_store_voltage(const hev_store *s);     /* V, terminal voltage at zero current */
 double hev_store_terminal_voltage(const hev_store *s, double current); /* V, at current I */
