@@ -242,7 +242,7 @@ static hev_status dp_init(const hev_vehicle *veh, const hev_ems_params *p,
                 pst.gear_time = 0.0;
             else
                 pst.gear_time += ctx->dt;
-            pst.gear = ev0.gear;
+            pst.gear = ev0.gear > 0 ? ev0.gear : pst.gear; /* as the simulation keeps it */
             pst.engine_on = ev0.engine_on;
             pst.engine_speed = ev0.eng_speed;
         }
@@ -255,7 +255,7 @@ static hev_status dp_init(const hev_vehicle *veh, const hev_ems_params *p,
         plan_free(pl);
         return hev_error_set(err, HEV_ERR_NOMEM, NULL, 0, 0, "ems", "out of memory");
     }
-    hev_status fs = bs == HEV_OK ? hev_dp_forward(pl->dp, def.soc_target, plan_stage, pl,
+    hev_status fs = bs == HEV_OK ? hev_dp_forward(pl->dp, ctx->soc_initial, plan_stage, pl,
                                                   NULL, socs, &fuel, &phi)
                                  : bs;
     pl->info.soc_final_model = fs == HEV_OK ? socs[pl->n_steps] : NAN;
