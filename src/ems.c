@@ -81,12 +81,16 @@ static double p_max_of(const hev_vehicle *veh, const hev_ems_params *p)
 }
 
 /* Would driving with the engine off fail to meet the demand (store limit)? */
-static bool engine_needed(const hev_vehicle *veh, const hev_pt_state *pst, const hev_demand *d)
+/* (The engine-off evaluation is kept in st for the simulation to reuse.) */
+static bool engine_needed(const hev_vehicle *veh, hev_ems_state *st, const hev_pt_state *pst,
+                          const hev_demand *d)
 {
-    hev_eval ev;
-    if (hev_pt_eval(veh, pst, d, -1.0, &ev) != HEV_OK)
+    hev_eval *ev = &st->eval;
+    if (hev_pt_eval(veh, pst, d, -1.0, ev) != HEV_OK)
         return true;
-    return !ev.feasible && (ev.flags & HEV_PT_STORE_LIMIT) && d->wheel_force > 0.0;
+    st->eval_p = -1.0;
+    st->eval_valid = true;
+    return !ev->feasible && (ev->flags & HEV_PT_STORE_LIMIT) && d->wheel_force > 0.0;
 }
 
 /* Applies the minimum on / off times to a wanted state. */
@@ -114,7 +118,7 @@ static hev_status thermostat_decide(const hev_vehicle *veh, const hev_ems_params
         on = false;
     on = hold_times(p, st, on);
     double pw = p->p_on > 0.0 ? p->p_on : veh->p_engine_best;
-    if (!on && engine_needed(veh, pst, d)) {
+    if (!on && engine_needed(veh, st, pst, d)) {
         on = true;
         double pz = hev_pt_engine_power_for_zero_store(veh, pst, d);
         if (pz > pw)
@@ -144,7 +148,7 @@ static hev_status follower_decide(const hev_vehicle *veh, const hev_ems_params *
                     pst->soc >= p->soc_high))
         on = false;
     on = hold_times(p, st, on);
-    if (!on && engine_needed(veh, pst, d))
+    if (!on && engine_needed(veh, st, pst, d))
         on = true;
     if (!on) {
         *p_engine = -1.0;
@@ -169,7 +173,7 @@ static hev_status rule_decide(const hev_vehicle *veh, const hev_ems_params *p, h
     double thr = st->engine_on ? p->p_off_threshold : p->p_on_threshold;
     bool ev_ok = pst->soc > p->soc_ev_min && d->v < p->v_engine_on && pz < thr;
     bool on = hold_times(p, st, !ev_ok);
-    if (!on && engine_needed(veh, pst, d))
+    if (!on && engine_needed(veh, st, pst, d))
         on = true;
     if (!on) {
         *p_engine = -1.0;
@@ -288,9 +292,12 @@ hev_status hev_ems_decide(const hev_vehicle *veh, const hev_ems_params *p, hev_e
 {
     if (!st || !st->strategy)
         return HEV_ERR_ARG;
+    st->eval_valid = false;
     hev_status s = st->strategy->decide(veh, p, st, pst, d, p_engine);
     if (s != HEV_OK)
         return s;
+    if (st->eval_valid && st->eval_p != *p_engine)
+        st->eval_valid = false; /* kept for another power than decided */
     bool on = *p_engine >= 0.0;
     if (on) {
         st->t_on = st->engine_on ? st->t_on + d->dt : d->dt;

@@ -276,10 +276,15 @@ hev_sim_series hev_sim_get_series(const hev_sim *sim)
 ** (or raises it, for unmet braking) by bisection until the demand is met. */
 static hev_status eval_step(const hev_vehicle *veh, const hev_pt_state *ps, double t, double dt,
                             double v0, double *v1, double grade, double p_eng, hev_demand *d,
-                            hev_eval *ev)
+                            const hev_ems_state *ems, hev_eval *ev)
 {
-    /* d holds the demand of v0 -> *v1 already (computed for the EMS) */
-    hev_status s = hev_pt_eval(veh, ps, d, p_eng, ev);
+    /* d holds the demand of v0 -> *v1 already (computed for the EMS); the
+    ** EMS may have evaluated exactly this point (same ps, d, p_eng) */
+    hev_status s = HEV_OK;
+    if (ems->eval_valid && ems->eval_p == p_eng)
+        *ev = ems->eval;
+    else
+        s = hev_pt_eval(veh, ps, d, p_eng, ev);
     if (s != HEV_OK || !(ev->flags & HEV_PT_SHORTFALL))
         return s;
     /* coasting end speed: zero drive force; always deliverable unless the
@@ -419,7 +424,7 @@ hev_status hev_sim_run(hev_sim *sim, hev_results *res, hev_error *err)
 
         /* -- powertrain: what can be delivered (v1 lowered on a shortfall) */
         hev_eval ev;
-        if ((s = eval_step(veh, &ps, t, dt, v, &v1, grade, p_eng, &d, &ev)) != HEV_OK)
+        if ((s = eval_step(veh, &ps, t, dt, v, &v1, grade, p_eng, &d, &sim->ems, &ev)) != HEV_OK)
             return hev_error_set(err, s, NULL, 0, 0, "powertrain",
                                  "powertrain evaluation failed at t = %g s", t);
 

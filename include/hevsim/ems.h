@@ -73,6 +73,13 @@ typedef struct hev_ems_state {
     long step;           /* index of the step being decided */
     void *plan;          /* strategy-owned data (e.g. the DP policy), freed by release */
     double scratch[8];   /* strategy-defined */
+    /* An evaluation the strategy made while deciding, at the very state and
+    ** demand it was given and at engine power eval_p (W, < 0: off): the
+    ** simulation reuses it when the decision is that power instead of
+    ** evaluating again (hev_ems_decide clears it; strategies may leave it). */
+    bool eval_valid;
+    double eval_p;
+    hev_eval eval;
 } hev_ems_state;
 
 /*
