@@ -192,16 +192,48 @@ static void motor_set(const hev_vehicle *veh, const hev_demand *d, double tau, d
     }
 }
 
-/* Largest regenerating torque magnitude (<= tmax) whose electrical output
-** (W fed to the bus) is at most pmax. Bisection: only used at the limit. */
+/* Electrical power (W) a motor braking with torque magnitude t feeds the bus. */
+static double regen_out(const hev_motor_def *m, double wm, double t)
+{
+    return -hev_motor_elec_power(m, -t, wm);
+}
+
+/*
+** Largest regenerating torque magnitude (<= tmax) whose electrical output
+** (W fed to the bus) is at most pmax. The output w*t - P_loss(t) is concave
+** in t: at low speed it peaks and then falls, and beyond the peak more
+** braking torque would draw power from the bus (plugging). Braking there only
+** wastes energy, so regen stays within [0, t_peak] and the friction brakes
+** take the rest; on [0, t_peak] the output rises, so bisection is sound.
+** Only evaluated at the limits (peak search only when the output falls at tmax).
+*/
 static double regen_torque_for_power(const hev_motor_def *m, double wm, double tmax, double pmax)
 {
-    if (-hev_motor_elec_power(m, -tmax, wm) <= pmax)
-        return tmax;
-    double lo = 0.0, hi = tmax;
+    double cap = tmax;
+    if (regen_out(m, wm, tmax) < regen_out(m, wm, tmax * (1.0 - 1e-6))) {
+        const double gr = 0.6180339887498949; /* golden-section search for the peak */
+        double a = 0.0, b = tmax;
+        double x1 = b - gr * (b - a), x2 = a + gr * (b - a);
+        double f1 = regen_out(m, wm, x1), f2 = regen_out(m, wm, x2);
+        for (int i = 0; i < 60; ++i) {
+            if (f1 < f2) {
+                a = x1; x1 = x2; f1 = f2;
+                x2 = a + gr * (b - a);
+                f2 = regen_out(m, wm, x2);
+            } else {
+                b = x2; x2 = x1; f2 = f1;
+                x1 = b - gr * (b - a);
+                f1 = regen_out(m, wm, x1);
+            }
+        }
+        cap = a;
+    }
+    if (regen_out(m, wm, cap) <= pmax)
+        return cap;
+    double lo = 0.0, hi = cap;
     for (int i = 0; i < 60; ++i) {
         double mid = 0.5 * (lo + hi);
-        if (-hev_motor_elec_power(m, -mid, wm) <= pmax)
+        if (regen_out(m, wm, mid) <= pmax)
             lo = mid;
         else
             hi = mid;

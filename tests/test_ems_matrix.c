@@ -1,0 +1,89 @@
+/* test_ems_matrix.c - every shipped vehicle x every shared cycle x every
+** energy-management strategy its architecture supports runs to the end:
+** no error, no NaN, the energy audit closes (1e-6), the store stays inside
+** its SOC window. (test_sim covers each vehicle's default strategy in both
+** directions; this covers the strategies a user selects with --ems.) */
+#include "hev_test.h"
+
+#include <string.h>
+
+#include "hevsim/cycle.h"
+#include "hevsim/ems.h"
+#include "hevsim/io.h"
+#include "hevsim/sim.h"
+#include "hevsim/vehicle.h"
+
+static const char *const vehicles[] = {"seed-series", "seed-parallel", "power-split",
+                                       "conventional", "bev"};
+static const char *const cycles[] = {"udds", "ftp75", "hwfet", "us06", "sc03", "la92", "nycc",
+                                     "wltc_class3a", "wltc_class3b", "nedc", "idc", "wmtc",
+                                     "ftpmc1b"};
+/* DP solves the whole cycle first; three contrasting cycles keep it quick. */
+static const char *const dp_cycles[] = {"udds", "us06", "la92"};
+
+static bool in_list(const char *name, const char *const *list, size_t n)
+{
+    for (size_t i = 0; i < n; ++i)
+        if (!strcmp(name, list[i]))
+            return true;
+    return false;
+}
+
+static void all_strategies_run(void **state)
+{
+    (void)state;
+    int runs = 0;
+    for (size_t iv = 0; iv < sizeof vehicles / sizeof vehicles[0]; ++iv) {
+        hev_vehicle *v = NULL;
+        hev_error err;
+        if (hev_vehicle_load_by_name(vehicles[iv], &v, &err) != HEV_OK)
+            fail_msg("%s: %s", vehicles[iv], err.message);
+        for (size_t ic = 0; ic < sizeof cycles / sizeof cycles[0]; ++ic) {
+            char path[1024];
+            hev_cycle c;
+            memset(&c, 0, sizeof c);
+            snprintf(path, sizeof path, "%s/cycles/%s.csv", hev_shared_dir(), cycles[ic]);
+            if (hev_cycle_load(path, &c, &err) != HEV_OK)
+                fail_msg("cannot load %s: %s", path, err.message);
+            for (int k = 0; hev_ems_at(k); ++k) {
+                const hev_ems_strategy *s = hev_ems_at(k);
+                if (!(s->archs & (1u << v->arch)))
+                    continue;
+                if (!strcmp(s->name, "dp") &&
+                    !in_list(cycles[ic], dp_cycles, sizeof dp_cycles / sizeof dp_cycles[0]))
+                    continue;
+                hev_sim_options o = hev_sim_options_default();
+                o.ems = s->name;
+                hev_results r;
+                if (hev_simulate(v, &c, &o, &r, &err) != HEV_OK) {
+                    char buf[1600];
+                    hev_error_format(&err, buf, sizeof buf);
+                    fail_msg("%s on %s with --ems %s: %s", v->name, cycles[ic], s->name, buf);
+                }
+                assert_finite(r.fuel_kg);
+                assert_finite(r.soc_final);
+                assert_finite(r.fuel_l_per_100km_soc_corrected);
+                if (!(fabs(r.audit.residual_rel) <= 1e-6))
+                    fail_msg("%s on %s with --ems %s: audit residual %g", v->name, cycles[ic],
+                             s->name, r.audit.residual_rel);
+                if (v->has_store && !(r.soc_min >= v->soc_min - 1e-9 &&
+                                      r.soc_max <= v->soc_max + 1e-9))
+                    fail_msg("%s on %s with --ems %s: SOC %g..%g outside the window %g..%g",
+                             v->name, cycles[ic], s->name, r.soc_min, r.soc_max, v->soc_min,
+                             v->soc_max);
+                ++runs;
+            }
+            hev_cycle_free(&c);
+        }
+        hev_vehicle_free(v);
+    }
+    assert_true(runs >= 5 * 13); /* every vehicle ran at least its default on every cycle */
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(all_strategies_run),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
