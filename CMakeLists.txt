@@ -17,7 +17,7 @@ pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
 pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
 
 set(HEV_WARN -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wmissing-prototypes
-    -Wstrict-prototypes -Wno-sign-conversion)
+    -Wstrict-prototypes)
 if(HEV_WERROR)
   list(APPEND HEV_WARN -Werror)
 endif()

@@ -182,7 +182,7 @@ static void test_all_infeasible(void **state)
     for (int k = 0; k < 5; ++k)
         for (int i = 0; i < d.n_soc; ++i) {
             double v = hev_dp_cost_to_go(dp, k, hev_dp_grid_soc(dp, i));
-            assert_false(isnan(v));
+            assert_true(!isnan(v));
             assert_true(isinf(v) && v > 0);
         }
     double val = 0.0;
@@ -235,7 +235,7 @@ static void test_hard_window(void **state)
     assert_int_equal(hev_dp_backward(dp, win_stage, NULL), HEV_OK);
     for (int k = 0; k <= 10; ++k)
         for (int i = 0; i < d.n_soc; ++i)
-            assert_false(isnan(hev_dp_cost_to_go(dp, k, hev_dp_grid_soc(dp, i))));
+            assert_true(!isnan(hev_dp_cost_to_go(dp, k, hev_dp_grid_soc(dp, i))));
     double soc[11], J, phi;
     assert_int_equal(hev_dp_forward(dp, 0.6, win_stage, NULL, NULL, soc, &J, &phi), HEV_OK);
     assert_true(fabs(soc[10] - 0.6) <= 0.01 + 1e-12);
