@@ -177,9 +177,17 @@ void hev_battery_current_max(const hev_battery_def *d, double *i_chg, double *i_
 ** Bilinear stencil of a table at (x, y), with the same out-of-range rules as
 ** hev_table2d_lookup (battery tables have no infeasible cells: validated).
 */
+typedef struct axis_memo {
+    int n;           /* breakpoints of the axis last located (0: none yet) */
+    hev_oor rule;
+    int lo;          /* its interval */
+    double q, xlo, xhi, t; /* query, x[lo], x[lo+1], weight found */
+} axis_memo;
+
 typedef struct stencil {
     int i, j, i1, j1;
     double w00, w10, w01, w11;
+    axis_memo mx, my; /* the previous table's location on each axis */
 } stencil;
 
 /* hint: an interval index to try first (the previous table's): tables on the
@@ -213,11 +221,39 @@ static int find(const double *x, int n, double q, hev_oor rule, int hint, double
     return lo;
 }
 
+/*
+** find, reusing the previous table's result when it must be the same: find's
+** (lo, t) depends only on n, the rule, q and x[lo], x[lo+1] (each of its
+** branches picks lo from those: q <= x[0] gives lo = 0, q >= x[n-1] gives
+** lo = n-2, else the unique x[lo] <= q < x[lo+1]), so a table whose axis
+** has the same n and the same two breakpoints there gets the same numbers
+** (the charge and discharge tables of a pack usually share one SOC grid).
+*/
+static int find_memo(const double *x, int n, double q, hev_oor rule, axis_memo *m, double *w)
+{
+    if (n > 1 && m->n == n && m->rule == rule && m->q == q && x[m->lo] == m->xlo &&
+        x[m->lo + 1] == m->xhi) {
+        *w = m->t;
+        return m->lo;
+    }
+    int lo = find(x, n, q, rule, m->n == n ? m->lo : -1, w);
+    if (n > 1) {
+        m->n = n;
+        m->rule = rule;
+        m->lo = lo;
+        m->q = q;
+        m->xlo = x[lo];
+        m->xhi = x[lo + 1];
+        m->t = *w;
+    }
+    return lo;
+}
+
 static void stencil_of(const hev_table2d *t, double x, double y, stencil *s)
 {
     double u, v;
-    s->i = find(t->x, t->nx, x, t->x_rule, s->i, &u);
-    s->j = find(t->y, t->ny, y, t->y_rule, s->j, &v);
+    s->i = find_memo(t->x, t->nx, x, t->x_rule, &s->mx, &u);
+    s->j = find_memo(t->y, t->ny, y, t->y_rule, &s->my, &v);
     s->i1 = t->nx > 1 ? s->i + 1 : s->i;
     s->j1 = t->ny > 1 ? s->j + 1 : s->j;
     s->w00 = (1.0 - u) * (1.0 - v);
@@ -232,23 +268,34 @@ static double apply(const hev_table2d *t, const stencil *s)
            s->w01 * t->z[s->i][s->j1] + s->w11 * t->z[s->i1][s->j1];
 }
 
-/* Value of t at (x, y); s carries the previous table's interval as a hint. */
+/* Value of t at (x, y); s carries the previous table's location. */
 static double value(const hev_table2d *t, double x, double y, stencil *s)
 {
     if (t->ny == 1) { /* one temperature column (Table 3.3): 1-D in SOC */
         if (t->nx == 1)
             return t->z[0][0];
         double u;
-        int i = find(t->x, t->nx, x, t->x_rule, s->i, &u);
-        s->i = i;
+        int i = find_memo(t->x, t->nx, x, t->x_rule, &s->mx, &u);
         return (1.0 - u) * t->z[i][0] + u * t->z[i + 1][0];
     }
     stencil_of(t, x, y, s);
     return apply(t, s);
 }
 
+static void params_at_s(const hev_battery_def *d, double soc, double temp, bool charge,
+                        hev_battery_params *p, stencil *sp);
+
 void hev_battery_params_at(const hev_battery_def *d, double soc, double temp, bool charge,
                            hev_battery_params *p)
+{
+    stencil s;
+    memset(&s, 0, sizeof s);
+    params_at_s(d, soc, temp, charge, p, &s);
+}
+
+/* hev_battery_params_at with the location memo s carried in and out. */
+static void params_at_s(const hev_battery_def *d, double soc, double temp, bool charge,
+                        hev_battery_params *p, stencil *sp)
 {
     const double ns = d->n_series, np = d->n_parallel, rs = ns / np;
     double eta = 1.0;
@@ -257,13 +304,12 @@ void hev_battery_params_at(const hev_battery_def *d, double soc, double temp, bo
     const hev_table2d *t0 = charge ? &d->r_ohm_chg : &d->r_ohm_dis;
     const hev_table2d *t1 = charge ? &d->r_dyn_chg : &d->r_dyn_dis;
     const hev_table2d *tc = charge ? &d->c_dyn_chg : &d->c_dyn_dis;
-    stencil s = {-1, -1, 0, 0, 0, 0, 0, 0}; /* carries the interval hint along */
-    const double v = value(tv, soc, temp, &s);
-    const double r0 = value(t0, soc, temp, &s);
-    const double r1 = value(t1, soc, temp, &s);
-    const double c1 = value(tc, soc, temp, &s);
+    const double v = value(tv, soc, temp, sp);
+    const double r0 = value(t0, soc, temp, sp);
+    const double r1 = value(t1, soc, temp, sp);
+    const double c1 = value(tc, soc, temp, sp);
     if (charge)
-        eta = value(&d->eta_chg, soc, temp, &s);
+        eta = value(&d->eta_chg, soc, temp, sp);
     p->v_oc = v * ns;
     p->r_ohm = r0 * rs;
     p->r_dyn = r1 * rs;
@@ -390,11 +436,11 @@ typedef struct dir_limit {
     double reff, b; /* Ohm, V */
 } dir_limit;
 
-static void direction_limit(const hev_battery_def *d, const hev_battery_state *st, double dt,
-                            bool charge, dir_limit *L)
+static void direction_limit_s(const hev_battery_def *d, const hev_battery_state *st, double dt,
+                              bool charge, dir_limit *L, stencil *sp)
 {
     hev_battery_params *p = &L->p;
-    hev_battery_params_at(d, st->soc, st->temperature, charge, p);
+    params_at_s(d, st->soc, st->temperature, charge, p, sp);
     hev_rc_coeffs(p->r_dyn, p->c_dyn, dt, &L->rc);
     const hev_rc_step rc = L->rc;
     double vmin, vmax, ic, id;
@@ -428,6 +474,14 @@ static void direction_limit(const hev_battery_def *d, const hev_battery_state *s
         L->i_lim = lim < 0.0 ? lim : 0.0;
         L->flag = f;
     }
+}
+
+static void direction_limit(const hev_battery_def *d, const hev_battery_state *st, double dt,
+                            bool charge, dir_limit *L)
+{
+    stencil s;
+    memset(&s, 0, sizeof s);
+    direction_limit_s(d, st, dt, charge, L, &s);
 }
 
 static double quad_power(const dir_limit *L, double i)
@@ -544,8 +598,10 @@ hev_status hev_battery_prepare(const hev_battery_def *d, const hev_battery_state
     if (bad_input(st->soc, dt))
         return HEV_ERR_ARG;
     dir_limit c, k;
-    direction_limit(d, st, dt, true, &c);
-    direction_limit(d, st, dt, false, &k);
+    stencil sp; /* one location of (SOC, T) for both sets */
+    memset(&sp, 0, sizeof sp);
+    direction_limit_s(d, st, dt, true, &c, &sp);
+    direction_limit_s(d, st, dt, false, &k, &sp);
     prep->p_chg_max = direction_power(&c, true);  /* (both as hev_battery_power_limits) */
     prep->p_dis_max = direction_power(&k, false);
     memcpy(prep->priv[0], &c, sizeof c);
