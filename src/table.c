@@ -28,7 +28,7 @@ static hev_status check_axis(const double *x, int n, int max, const char *key,
 ** 0..n-2) and the weight w of x[i+1]. Outside the range the rule decides
 ** whether w is clamped to [0,1] or left free (linear extrapolation).
 */
-static int locate(const double *x, int n, double q, hev_oor rule, double *w,
+static inline int locate(const double *x, int n, double q, hev_oor rule, double *w,
                   unsigned *flags)
 {
     if (n == 1) {
@@ -134,9 +134,13 @@ unsigned hev_table1d_lookup(const hev_table1d *t, double x, double *out)
 
 double hev_table1d_eval(const hev_table1d *t, double x)
 {
-    double v;
-    (void)hev_table1d_lookup(t, x, &v);
-    return v;
+    /* hev_table1d_lookup without the flags (same arithmetic) */
+    if (t->n == 1)
+        return t->y[0];
+    unsigned flags = HEV_LOOKUP_OK;
+    double w;
+    int i = locate(t->x, t->n, x, t->rule, &w, &flags);
+    return t->y[i] + w * (t->y[i + 1] - t->y[i]);
 }
 
 hev_status hev_table1d_inverse(const hev_table1d *t, double v, double *x)
