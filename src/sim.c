@@ -44,10 +44,18 @@ struct hev_sim {
     double dist_trace;        /* trapezoidal distance of the resampled trace, m */
     double *band_lo, *band_hi;/* EPA band of the resampled trace at each sample, m/s (once) */
     double fmax[FMAX_N];      /* largest tractive force at each speed, N (forward driver) */
+    struct pre_step *pre;     /* backward: demand and road-load energies of each trace step (once) */
     hev_store store;          /* working copy */
     hev_ems_state ems;
     bool ran;
 };
+
+/* What a backward step on the trace needs that depends on the trace only:
+** computed once per sim, used while the vehicle is on the trace. */
+typedef struct pre_step {
+    hev_demand d;                 /* hev_demand_from_speeds of v[k] -> v[k+1] */
+    double aero, rolling, grade;  /* J, the step's road-load energies (as in the run) */
+} pre_step;
 
 hev_sim_options hev_sim_options_default(void)
 {
@@ -142,6 +150,15 @@ static double fmax_lookup(const hev_sim *sim, double v)
     return sim->fmax[i] + f * (sim->fmax[i + 1] - sim->fmax[i]);
 }
 
+/* Road-load energies (J) of a step at midpoint speed vm on grade. */
+static void road_energies(const hev_body_def *body, double vm, double grade, double dt,
+                          double *aero, double *rolling, double *grade_j)
+{
+    *aero = hev_body_aero_force(body, vm) * vm * dt;
+    *rolling = vm > 0.0 ? hev_body_rolling_force(body, vm, grade) * vm * dt : 0.0;
+    *grade_j = hev_body_grade_force(body, grade) * vm * dt;
+}
+
 /* ---- create / free ----------------------------------------------------------- */
 
 hev_status hev_sim_create(const hev_vehicle *veh, const hev_cycle *cycle,
@@ -206,6 +223,21 @@ hev_status hev_sim_create(const hev_vehicle *veh, const hev_cycle *cycle,
     for (size_t j = 0; j < n; ++j)
         hev_cycle_epa_band(&sim->cyc, sim->cyc.t[0] + (double)j * opt.dt, &sim->band_lo[j],
                            &sim->band_hi[j]);
+    if (opt.mode == HEV_SIM_BACKWARD) {
+        sim->pre = malloc((size_t)sim->steps * sizeof *sim->pre);
+        if (!sim->pre) {
+            hev_sim_free(sim);
+            return hev_error_set(err, HEV_ERR_NOMEM, NULL, 0, 0, NULL, "out of memory");
+        }
+        const hev_cycle *c = &sim->cyc;
+        for (int k = 0; k < sim->steps; ++k) {
+            pre_step *q = &sim->pre[k];
+            const double grade = 0.5 * (c->grade[k] + c->grade[k + 1]);
+            hev_demand_from_speeds(veh, c->t[0] + k * opt.dt, opt.dt, c->v[k], c->v[k + 1],
+                                   grade, &q->d);
+            road_energies(&veh->body, q->d.v, grade, opt.dt, &q->aero, &q->rolling, &q->grade);
+        }
+    }
     /* forward driver's force scale: the powertrain's envelope at the initial state */
     hev_store st0 = veh->store;
     hev_pt_state ps;
@@ -226,6 +258,7 @@ void hev_sim_free(hev_sim *sim)
     hev_cycle_free(&sim->cyc);
     free(sim->block);
     free(sim->iblock);
+    free(sim->pre);
     free(sim);
 }
 
@@ -416,7 +449,12 @@ hev_status hev_sim_run(hev_sim *sim, hev_results *res, hev_error *err)
 
         /* -- energy management: decide on the demand of the target */
         hev_demand d;
-        hev_demand_from_speeds(veh, t, dt, v, v1, grade, &d);
+        /* backward and on the trace: the demand precomputed from it */
+        const pre_step *pre = sim->pre && v == vr0 ? &sim->pre[k] : NULL;
+        if (pre)
+            d = pre->d;
+        else
+            hev_demand_from_speeds(veh, t, dt, v, v1, grade, &d);
         double p_eng = -1.0;
         if ((s = hev_ems_decide(veh, &veh->ems, &sim->ems, &ps, &d, &p_eng)) != HEV_OK)
             return hev_error_set(err, s, NULL, 0, 0, "ems", "energy management failed at t = %g s",
@@ -443,9 +481,19 @@ hev_status hev_sim_run(hev_sim *sim, hev_results *res, hev_error *err)
 
         /* -- vehicle dynamics: road loads and kinetic energy over the step */
         const double vm = d.v;
-        A.aero_j += hev_body_aero_force(body, vm) * vm * dt;
-        A.rolling_j += (vm > 0.0 ? hev_body_rolling_force(body, vm, grade) * vm * dt : 0.0);
-        A.grade_j += hev_body_grade_force(body, grade) * vm * dt;
+        {
+            double ea, er, eg;
+            if (pre && v1 == vr1) { /* the step stayed on the trace */
+                ea = pre->aero;
+                er = pre->rolling;
+                eg = pre->grade;
+            } else {
+                road_energies(body, vm, grade, dt, &ea, &er, &eg);
+            }
+            A.aero_j += ea;
+            A.rolling_j += er;
+            A.grade_j += eg;
+        }
         A.kinetic_j += 0.5 * veh->m_eff * (v1 * v1 - v * v);
 
         /* -- integration: energies, fuel, distance; next state */
