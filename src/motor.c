@@ -356,7 +356,20 @@ static double out_loss(const hev_table2d *m, const hev_motor_loss_fit *f, bool r
     double tb = hev_clamp(t, m->y[0], m->y[m->ny - 1]);
     double wb = hev_clamp(w, m->x[0], m->x[m->nx - 1]);
     double fb = fit_eval(f, tb, wb);
-    double lb = map_loss(tb * wb, map_eta(m, tb, wb), regen);
+    /* the nearest box point lies on an edge: the map there without locating
+    ** the clamped axis (table.h: the same value as map_eta, bit for bit) */
+    double eta;
+    if (tb == m->y[0])
+        (void)hev_table2d_lookup_row(m, wb, 0, &eta);
+    else if (tb == m->y[m->ny - 1])
+        (void)hev_table2d_lookup_row(m, wb, m->ny - 1, &eta);
+    else if (wb == m->x[0])
+        (void)hev_table2d_lookup_col(m, 0, tb, &eta);
+    else if (wb == m->x[m->nx - 1])
+        (void)hev_table2d_lookup_col(m, m->nx - 1, tb, &eta);
+    else
+        eta = map_eta(m, tb, wb);
+    double lb = map_loss(tb * wb, eta, regen);
     double s = fb > 0.0 ? lb / fb : 0.0;
     double l = s * fit_eval(f, t, w);
     *unfactored = l;

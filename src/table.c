@@ -254,6 +254,49 @@ unsigned hev_table2d_lookup(const hev_table2d *t, double x, double y, double *ou
     return flags;
 }
 
+/*
+** At y = y[j] the y-location of hev_table2d_lookup gives weight v = 0 on
+** row j (j < ny-1: x[j] <= q < x[j+1], or the single row) or v = 1 on row
+** ny-1 (q >= x[ny-1]: lo = ny-2, t = 1 exactly), and no flag; the corner
+** weights are then exactly (1-u) and u on that row and 0 elsewhere, summed
+** in the same order. Same for a column.
+*/
+unsigned hev_table2d_lookup_row(const hev_table2d *t, double x, int j, double *out)
+{
+    unsigned flags = HEV_LOOKUP_OK;
+    double u;
+    int i = locate(t->x, t->nx, x, t->x_rule, &u, &flags);
+    int i1 = t->nx > 1 ? i + 1 : i;
+    const double w0 = 1.0 - u, w1 = u;
+    if ((w0 != 0.0 && t->infeasible[i][j]) || (w1 != 0.0 && t->infeasible[i1][j])) {
+        *out = 0.0;
+        return flags | HEV_LOOKUP_INFEASIBLE;
+    }
+    double z = 0.0;
+    if (w0 != 0.0) z += w0 * t->z[i][j];
+    if (w1 != 0.0) z += w1 * t->z[i1][j];
+    *out = z;
+    return flags;
+}
+
+unsigned hev_table2d_lookup_col(const hev_table2d *t, int i, double y, double *out)
+{
+    unsigned flags = HEV_LOOKUP_OK;
+    double v;
+    int j = locate(t->y, t->ny, y, t->y_rule, &v, &flags);
+    int j1 = t->ny > 1 ? j + 1 : j;
+    const double w0 = 1.0 - v, w1 = v;
+    if ((w0 != 0.0 && t->infeasible[i][j]) || (w1 != 0.0 && t->infeasible[i][j1])) {
+        *out = 0.0;
+        return flags | HEV_LOOKUP_INFEASIBLE;
+    }
+    double z = 0.0;
+    if (w0 != 0.0) z += w0 * t->z[i][j];
+    if (w1 != 0.0) z += w1 * t->z[i][j1];
+    *out = z;
+    return flags;
+}
+
 double hev_table2d_eval(const hev_table2d *t, double x, double y, double fallback)
 {
     double z;

@@ -82,6 +82,11 @@ void hev_table2d_constant(hev_table2d *t, double v);
 /* Bilinear value at (x, y); returns HEV_LOOKUP_* flags. When the result is
 ** infeasible, *out is 0 and must not be used. */
 unsigned hev_table2d_lookup(const hev_table2d *t, double x, double y, double *out);
+/* On a breakpoint line (performance): hev_table2d_lookup(t, x, t->y[j], out)
+** and hev_table2d_lookup(t, t->x[i], y, out), bit for bit, without locating
+** the axis whose breakpoint is given (0 <= j < ny, 0 <= i < nx). */
+unsigned hev_table2d_lookup_row(const hev_table2d *t, double x, int j, double *out);
+unsigned hev_table2d_lookup_col(const hev_table2d *t, int i, double y, double *out);
 /* Convenience: the value, or `fallback` when infeasible. */
 double hev_table2d_eval(const hev_table2d *t, double x, double y, double fallback);
 

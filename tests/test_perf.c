@@ -1,0 +1,244 @@
+/*
+** test_perf.c - the performance shortcuts give exactly the numbers of the
+** plain paths they replace (docs/performance.md):
+**   - table interval search (interpolation guess) = the unique bracketing
+**     interval, checked against an independent linear-scan interpolation;
+**   - hev_table2d_lookup_row / _col = hev_table2d_lookup on a breakpoint line;
+**   - hev_battery_prepare + hev_battery_step_power_prepared = the limits of
+**     hev_battery_power_limits and the step of hev_battery_step_power,
+**     including a stale prep (another state) and an over-limit request;
+**   - hev_store_prepare / hev_store_step_power_prepared for a battery store.
+** "Exactly" is bit for bit: the shortcuts are meant to change nothing.
+*/
+#include "hev_test.h"
+
+#include <string.h>
+
+#include "hevsim/battery.h"
+#include "hevsim/store.h"
+#include "hevsim/table.h"
+
+/* bitwise equality of two doubles (NaN payloads aside, which never occur here) */
+#define assert_same(a, b)                                                              \
+    do {                                                                               \
+        double a_ = (a), b_ = (b);                                                     \
+        if (memcmp(&a_, &b_, sizeof a_) != 0)                                          \
+            fail_msg("%s = %.17g differs from %s = %.17g", #a, a_, #b, b_);            \
+    } while (0)
+
+/* Reference 1-D interpolation by a linear scan (independent of table.c's
+** search): the interval i with x[i] <= q < x[i+1], ends as in table.h. */
+static double ref_interp(const hev_table1d *t, double q)
+{
+    int n = t->n, i = 0;
+    if (q >= t->x[n - 1])
+        i = n - 2;
+    else
+        while (i < n - 2 && t->x[i + 1] <= q)
+            ++i;
+    double w = (q - t->x[i]) / (t->x[i + 1] - t->x[i]);
+    if (t->rule == HEV_OOR_CLAMP && (w < 0.0 || w > 1.0))
+        w = w < 0.0 ? 0.0 : 1.0;
+    return t->y[i] + w * (t->y[i + 1] - t->y[i]);
+}
+
+static void table1d_search_matches_scan(void **state)
+{
+    (void)state;
+    /* uneven axes: geometric (a motor envelope), clustered, two points */
+    double xg[20], yg[20], xc[9] = {0, 0.001, 0.002, 0.5, 7, 7.5, 8, 100, 1000};
+    double yc[9] = {3, -1, 4, 1, -5, 9, 2, 6, 5};
+    for (int i = 0; i < 20; ++i) {
+        xg[i] = i == 0 ? 0.0 : 10.0 * pow(1.4, i);
+        yg[i] = sin(0.7 * i) + 0.1 * i;
+    }
+    double x2[2] = {-1, 3}, y2[2] = {2, -4};
+    struct { int n; const double *x, *y; } axes[3] = {{20, xg, yg}, {9, xc, yc}, {2, x2, y2}};
+    int checked = 0;
+    for (int a = 0; a < 3; ++a)
+        for (int rule = 0; rule < 2; ++rule) {
+            hev_table1d t;
+            assert_int_equal(hev_table1d_init(&t, axes[a].n, axes[a].x, axes[a].y,
+                                              (hev_oor)rule, "t", NULL), HEV_OK);
+            double lo = t.x[0], hi = t.x[t.n - 1], span = hi - lo;
+            for (int k = -50; k <= 1050; ++k) {
+                double q = lo + span * (k / 1000.0) * (k / 1000.0 > 0 ? k / 1000.0 : 1.0);
+                assert_same(hev_table1d_eval(&t, q), ref_interp(&t, q));
+                ++checked;
+            }
+            for (int i = 0; i < t.n; ++i) { /* every breakpoint itself */
+                assert_same(hev_table1d_eval(&t, t.x[i]), ref_interp(&t, t.x[i]));
+                assert_same(hev_table1d_eval(&t, t.x[i]), t.y[i]);
+            }
+        }
+    assert_true(checked > 6000);
+}
+
+static void table2d_row_col_equal_lookup(void **state)
+{
+    (void)state;
+    const double x[5] = {0, 1, 2.5, 4, 10}, y[4] = {-2, 0, 3, 3.5};
+    double z[20];
+    unsigned char bad[20] = {0};
+    for (int i = 0; i < 20; ++i)
+        z[i] = cos(1.3 * i) * 10.0 + i;
+    bad[1 * 4 + 2] = 1; /* one infeasible cell: stencils touching it must say so */
+    for (int rule = 0; rule < 4; ++rule) {
+        hev_table2d t;
+        assert_int_equal(hev_table2d_init(&t, 5, x, 4, y, z, bad, (hev_oor)(rule & 1),
+                                          (hev_oor)(rule >> 1), "t", NULL), HEV_OK);
+        int n_inf = 0;
+        for (int k = -20; k <= 120; ++k) {
+            double qx = -1.0 + 12.0 * k / 100.0, qy = -3.0 + 7.0 * k / 100.0;
+            for (int j = 0; j < t.ny; ++j) {
+                double a, b;
+                unsigned fa = hev_table2d_lookup_row(&t, qx, j, &a);
+                unsigned fb = hev_table2d_lookup(&t, qx, t.y[j], &b);
+                assert_int_equal(fa, fb);
+                assert_same(a, b);
+                n_inf += (fa & HEV_LOOKUP_INFEASIBLE) != 0;
+            }
+            for (int i = 0; i < t.nx; ++i) {
+                double a, b;
+                unsigned fa = hev_table2d_lookup_col(&t, i, qy, &a);
+                unsigned fb = hev_table2d_lookup(&t, t.x[i], qy, &b);
+                assert_int_equal(fa, fb);
+                assert_same(a, b);
+                n_inf += (fa & HEV_LOOKUP_INFEASIBLE) != 0;
+            }
+        }
+        assert_true(n_inf > 0); /* the infeasible cell was met */
+    }
+    /* one-row / one-column tables */
+    hev_table2d c;
+    double z1[5] = {1, 2, 3, 4, 5};
+    double y1[1] = {7};
+    assert_int_equal(hev_table2d_init(&c, 5, x, 1, y1, z1, NULL, HEV_OOR_CLAMP, HEV_OOR_CLAMP,
+                                      "c", NULL), HEV_OK);
+    for (int k = 0; k <= 24; ++k) {
+        double a, b, q = -1.0 + 0.5 * k;
+        assert_int_equal(hev_table2d_lookup_row(&c, q, 0, &a), hev_table2d_lookup(&c, q, 7, &b));
+        assert_same(a, b);
+        assert_int_equal(hev_table2d_lookup_col(&c, 2, q, &a), hev_table2d_lookup(&c, 2.5, q, &b));
+        assert_same(a, b);
+    }
+}
+
+static void assert_same_out(const hev_store_out *a, const hev_store_out *b)
+{
+    assert_same(a->current, b->current);
+    assert_same(a->power, b->power);
+    assert_same(a->v_terminal, b->v_terminal);
+    assert_same(a->v_start, b->v_start);
+    assert_same(a->v_end, b->v_end);
+    assert_same(a->v_oc, b->v_oc);
+    assert_same(a->soc, b->soc);
+    assert_same(a->temperature, b->temperature);
+    assert_same(a->e_terminal, b->e_terminal);
+    assert_same(a->e_stored, b->e_stored);
+    assert_same(a->e_ohmic, b->e_ohmic);
+    assert_same(a->e_rc_heat, b->e_rc_heat);
+    assert_same(a->e_rc_cap, b->e_rc_cap);
+    assert_same(a->e_coulombic, b->e_coulombic);
+    assert_same(a->e_reversible, b->e_reversible);
+    assert_same(a->e_dissipated, b->e_dissipated);
+    assert_same(a->heat, b->heat);
+    assert_same(a->p_limit, b->p_limit);
+    assert_int_equal(a->limit_flags, b->limit_flags);
+}
+
+static void battery_prepared_step_equals_plain(void **state)
+{
+    (void)state;
+    hev_battery_def d = hev_battery_def_default();
+    d.d_entropy = -20.0; /* reversible heat on: the thermal step depends on the current */
+    d.soc_max = 0.95;
+    const double socs[5] = {0.02, 0.31, 0.6, 0.949, 0.9999};
+    const double vdyn[3] = {0.0, 0.8, -1.1};
+    const double dts[2] = {1.0, 0.01};
+    int n_limit = 0, n_ok = 0;
+    for (int a = 0; a < 5; ++a)
+        for (int b = 0; b < 3; ++b)
+            for (int c = 0; c < 2; ++c) {
+                hev_battery_state st0 = {socs[a], vdyn[b], 300.0};
+                hev_battery_prep prep;
+                assert_int_equal(hev_battery_prepare(&d, &st0, dts[c], &prep), HEV_OK);
+                double pc, pd;
+                assert_int_equal(hev_battery_power_limits(&d, &st0, dts[c], &pc, &pd), HEV_OK);
+                assert_same(prep.p_chg_max, pc);
+                assert_same(prep.p_dis_max, pd);
+                /* powers: zero, inside both limits, at them, beyond them */
+                const double pw[9] = {0.0, 0.3 * pc, -0.3 * pd, pc, -pd, 1.5 * pc + 1.0,
+                                      -1.5 * pd - 1.0, 1e-3, -1e-3};
+                for (int k = 0; k < 9; ++k) {
+                    hev_battery_state s1 = st0, s2 = st0;
+                    hev_store_out o1, o2;
+                    hev_status r1 = hev_battery_step_power(&d, &s1, pw[k], dts[c], &o1);
+                    hev_status r2 =
+                        hev_battery_step_power_prepared(&d, &s2, &prep, pw[k], dts[c], &o2);
+                    assert_int_equal(r1, r2);
+                    assert_same_out(&o1, &o2);
+                    assert_same(s1.soc, s2.soc);
+                    assert_same(s1.v_dyn, s2.v_dyn);
+                    assert_same(s1.temperature, s2.temperature);
+                    n_limit += r1 == HEV_ERR_LIMIT;
+                    n_ok += r1 == HEV_OK;
+                    /* a prep for another state (s1 after the step) or dt is not used */
+                    if (r1 == HEV_OK && pw[k] != 0.0) {
+                        hev_battery_state s3 = s1, s4 = s1;
+                        hev_store_out o3, o4;
+                        assert_int_equal(hev_battery_step_power(&d, &s3, 0.5 * pw[k], dts[c], &o3),
+                                         hev_battery_step_power_prepared(&d, &s4, &prep,
+                                                                         0.5 * pw[k], dts[c], &o4));
+                        assert_same_out(&o3, &o4);
+                        hev_battery_state s5 = st0;
+                        hev_store_out o5;
+                        hev_battery_state s6 = st0;
+                        hev_store_out o6;
+                        assert_int_equal(hev_battery_step_power(&d, &s5, pw[k], 2.0 * dts[c], &o5),
+                                         hev_battery_step_power_prepared(&d, &s6, &prep, pw[k],
+                                                                         2.0 * dts[c], &o6));
+                        assert_same_out(&o5, &o6);
+                    }
+                }
+            }
+    assert_true(n_limit > 0 && n_ok > 0);
+}
+
+static void store_prepared_step_equals_plain(void **state)
+{
+    (void)state;
+    hev_battery_def d = hev_battery_def_default();
+    hev_store s1, s2;
+    hev_store_init_battery(&s1, &d, 0.55, 298.15);
+    hev_store_init_battery(&s2, &d, 0.55, 298.15);
+    /* a drive-cycle-like power sequence, stepping both stores */
+    for (int k = 0; k < 200; ++k) {
+        hev_store_prep prep;
+        assert_int_equal(hev_store_prepare(&s2, 1.0, &prep), HEV_OK);
+        double pc, pd;
+        assert_int_equal(hev_store_power_limits(&s1, 1.0, &pc, &pd), HEV_OK);
+        assert_same(prep.p_chg_max, pc);
+        assert_same(prep.p_dis_max, pd);
+        double p = 4000.0 * sin(0.21 * k) - 500.0 * cos(0.05 * k);
+        if (k % 17 == 0)
+            p = 0.0;
+        hev_store_out o1, o2;
+        assert_int_equal(hev_store_step_power(&s1, p, 1.0, &o1),
+                         hev_store_step_power_prepared(&s2, &prep, p, 1.0, &o2));
+        assert_same_out(&o1, &o2);
+        assert_same(hev_store_soc(&s1), hev_store_soc(&s2));
+    }
+    assert_true(fabs(hev_store_soc(&s1) - 0.55) > 1e-6); /* it really moved */
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(table1d_search_matches_scan),
+        cmocka_unit_test(table2d_row_col_equal_lookup),
+        cmocka_unit_test(battery_prepared_step_equals_plain),
+        cmocka_unit_test(store_prepared_step_equals_plain),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
