@@ -192,7 +192,7 @@ typedef struct stencil {
 
 /* hint: an interval index to try first (the previous table's): tables on the
 ** same grid then skip the binary search; any other grid still gets it right. */
-static int find(const double *x, int n, double q, hev_oor rule, int hint, double *w)
+static inline int find(const double *x, int n, double q, hev_oor rule, int hint, double *w)
 {
     if (n == 1) {
         *w = 0.0;
@@ -229,7 +229,7 @@ static int find(const double *x, int n, double q, hev_oor rule, int hint, double
 ** has the same n and the same two breakpoints there gets the same numbers
 ** (the charge and discharge tables of a pack usually share one SOC grid).
 */
-static int find_memo(const double *x, int n, double q, hev_oor rule, axis_memo *m, double *w)
+static inline int find_memo(const double *x, int n, double q, hev_oor rule, axis_memo *m, double *w)
 {
     if (n > 1 && m->n == n && m->rule == rule && m->q == q && x[m->lo] == m->xlo &&
         x[m->lo + 1] == m->xhi) {
@@ -268,18 +268,32 @@ static double apply(const hev_table2d *t, const stencil *s)
            s->w01 * t->z[s->i][s->j1] + s->w11 * t->z[s->i1][s->j1];
 }
 
-/* Value of t at (x, y); s carries the previous table's location. */
-static double value(const hev_table2d *t, double x, double y, stencil *s)
+/* The general (2-D) case of value, kept out of line. */
+static double value_2d(const hev_table2d *t, double x, double y, stencil *s)
 {
-    if (t->ny == 1) { /* one temperature column (Table 3.3): 1-D in SOC */
-        if (t->nx == 1)
-            return t->z[0][0];
+    if (t->nx == 1 && t->ny == 1)
+        return t->z[0][0];
+    stencil_of(t, x, y, s);
+    return apply(t, s);
+}
+
+/* Value of t at (x, y); s carries the previous table's location. One
+** temperature column (Table 3.3) is 1-D in SOC: when the previous table's
+** interval and weight hold for this one (find_memo's rule), inline. */
+static inline double value(const hev_table2d *t, double x, double y, stencil *s)
+{
+    if (t->ny == 1 && t->nx > 1) {
+        const axis_memo *m = &s->mx;
+        if (m->n == t->nx && m->rule == t->x_rule && m->q == x && t->x[m->lo] == m->xlo &&
+            t->x[m->lo + 1] == m->xhi) {
+            const double u = m->t;
+            return (1.0 - u) * t->z[m->lo][0] + u * t->z[m->lo + 1][0];
+        }
         double u;
         int i = find_memo(t->x, t->nx, x, t->x_rule, &s->mx, &u);
         return (1.0 - u) * t->z[i][0] + u * t->z[i + 1][0];
     }
-    stencil_of(t, x, y, s);
-    return apply(t, s);
+    return value_2d(t, x, y, s);
 }
 
 static void params_at_s(const hev_battery_def *d, double soc, double temp, bool charge,
