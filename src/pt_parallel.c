@@ -150,6 +150,17 @@ static double tc_gain(const hev_tc_def *tc, double s)
     return hev_tc_torque_ratio(tc, s) * hev_table1d_eval(&tc->eta, s);
 }
 
+/* K(s) and gain(s) = hev_tc_k_factor(tc, s), tc_gain(tc, s), bit for bit,
+** with the speed-ratio axis located once when the tables share it. */
+static void tc_k_gain(const hev_tc_def *tc, double s, double *k, double *gain)
+{
+    const hev_table1d *ts[3] = {&tc->k_factor, &tc->torque_ratio, &tc->eta};
+    double v[3];
+    hev_table1d_eval_many(ts, 3, s, v);
+    *k = v[0];
+    *gain = v[1] * v[2];
+}
+
 static void tc_backward(const hev_tc_def *tc, double w_t, double tau_t, par_tx *x)
 {
     double smax = tc->k_factor.x[tc->k_factor.n - 1];
@@ -162,16 +173,20 @@ static void tc_backward(const hev_tc_def *tc, double w_t, double tau_t, par_tx *
         return;
     }
     /* turbine torque at ratio s: gain(s) * (w_t/(s K(s)))^2, falling in s */
-    double kt = w_t / (smax * hev_tc_k_factor(tc, smax));
-    if (tc_gain(tc, smax) * kt * kt >= tau_t) {
+    double k_s, g_s;
+    tc_k_gain(tc, smax, &k_s, &g_s);
+    double kt = w_t / (smax * k_s);
+    if (g_s * kt * kt >= tau_t) {
         /* lighter than the converter's coupling point can slip: coupled */
         x->s = smax;
     } else {
         double lo = 1e-6, hi = smax;
         for (int i = 0; i < 48; ++i) {
             double mid = 0.5 * (lo + hi);
-            double q = w_t / (mid * hev_tc_k_factor(tc, mid));
-            if (tc_gain(tc, mid) * q * q > tau_t)
+            double k_m, g_m;
+            tc_k_gain(tc, mid, &k_m, &g_m);
+            double q = w_t / (mid * k_m);
+            if (g_m * q * q > tau_t)
                 lo = mid;
             else
                 hi = mid;

@@ -143,6 +143,34 @@ double hev_table1d_eval(const hev_table1d *t, double x)
     return t->y[i] + w * (t->y[i + 1] - t->y[i]);
 }
 
+/*
+** locate's (lo, t) depends only on n, the rule, q and x[lo], x[lo+1]: each
+** branch picks lo from those (q <= x[0]: 0; q >= x[n-1]: n-2; else the unique
+** x[lo] <= q < x[lo+1]), so a table with the same n, rule and the same two
+** breakpoints there gets the same interval and weight.
+*/
+void hev_table1d_eval_many(const hev_table1d *const *ts, int k, double x, double *out)
+{
+    const hev_table1d *a = ts[0];
+    if (a->n == 1) {
+        for (int i = 0; i < k; ++i)
+            out[i] = hev_table1d_eval(ts[i], x);
+        return;
+    }
+    unsigned flags = HEV_LOOKUP_OK;
+    double w;
+    const int lo = locate(a->x, a->n, x, a->rule, &w, &flags);
+    out[0] = a->y[lo] + w * (a->y[lo + 1] - a->y[lo]);
+    for (int i = 1; i < k; ++i) {
+        const hev_table1d *b = ts[i];
+        if (b->n == a->n && b->rule == a->rule && b->x[lo] == a->x[lo] &&
+            b->x[lo + 1] == a->x[lo + 1])
+            out[i] = b->y[lo] + w * (b->y[lo + 1] - b->y[lo]);
+        else
+            out[i] = hev_table1d_eval(b, x);
+    }
+}
+
 hev_status hev_table1d_inverse(const hev_table1d *t, double v, double *x)
 {
     if (t->n < 2)

@@ -4,6 +4,7 @@
 **   - table interval search (interpolation guess) = the unique bracketing
 **     interval, checked against an independent linear-scan interpolation;
 **   - hev_table2d_lookup_row / _col = hev_table2d_lookup on a breakpoint line;
+**   - hev_table1d_eval_many = hev_table1d_eval on shared and other axes;
 **   - hev_battery_prepare + hev_battery_step_power_prepared = the limits of
 **     hev_battery_power_limits and the step of hev_battery_step_power,
 **     including a stale prep (another state) and an over-limit request;
@@ -124,6 +125,32 @@ static void table2d_row_col_equal_lookup(void **state)
     }
 }
 
+static void table1d_eval_many_equals_eval(void **state)
+{
+    (void)state;
+    const double xa[6] = {0, 0.2, 0.5, 0.8, 0.9, 1.0}, xb[6] = {0, 0.2, 0.55, 0.8, 0.9, 1.0};
+    const double y1[6] = {2, 1.8, 1.5, 1.2, 1.1, 1.0}, y2[6] = {140, 150, 170, 200, 260, 500};
+    const double y3[6] = {0.1, 0.5, 0.8, 0.9, 0.95, 0.97}, y4[6] = {1, 2, 4, 8, 16, 32};
+    hev_table1d t1, t2, t3, t4, t5, t6;
+    hev_table1d_init(&t1, 6, xa, y1, HEV_OOR_CLAMP, "t1", NULL);
+    hev_table1d_init(&t2, 6, xa, y2, HEV_OOR_CLAMP, "t2", NULL);
+    hev_table1d_init(&t3, 6, xa, y3, HEV_OOR_EXTRAPOLATE, "t3", NULL); /* other rule */
+    hev_table1d_init(&t4, 6, xb, y4, HEV_OOR_CLAMP, "t4", NULL);       /* other axis */
+    hev_table1d_init(&t5, 5, xa, y4, HEV_OOR_CLAMP, "t5", NULL);       /* other size */
+    hev_table1d_constant(&t6, 3.25);
+    const hev_table1d *ts[6] = {&t1, &t2, &t3, &t4, &t5, &t6};
+    for (int k = -30; k <= 130; ++k) {
+        double q = k / 100.0 + (k % 7 == 0 ? 0.05 : 0.0), out[6];
+        hev_table1d_eval_many(ts, 6, q, out);
+        for (int i = 0; i < 6; ++i)
+            assert_same(out[i], hev_table1d_eval(ts[i], q));
+        const hev_table1d *first_const[2] = {&t6, &t1};
+        hev_table1d_eval_many(first_const, 2, q, out);
+        assert_same(out[0], 3.25);
+        assert_same(out[1], hev_table1d_eval(&t1, q));
+    }
+}
+
 static void assert_same_out(const hev_store_out *a, const hev_store_out *b)
 {
     assert_same(a->current, b->current);
@@ -237,6 +264,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(table1d_search_matches_scan),
         cmocka_unit_test(table2d_row_col_equal_lookup),
+        cmocka_unit_test(table1d_eval_many_equals_eval),
         cmocka_unit_test(battery_prepared_step_equals_plain),
         cmocka_unit_test(store_prepared_step_equals_plain),
     };

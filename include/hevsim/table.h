@@ -65,6 +65,10 @@ void hev_table1d_constant(hev_table1d *t, double v);
 double hev_table1d_eval(const hev_table1d *t, double x);
 /* Same, returning HEV_LOOKUP_* flags. */
 unsigned hev_table1d_lookup(const hev_table1d *t, double x, double *out);
+/* Several tables on one axis (performance): out[i] = hev_table1d_eval(ts[i], x)
+** bit for bit; the interval found for ts[0] is reused by every table whose
+** axis has the same size, rule and bracketing breakpoints. */
+void hev_table1d_eval_many(const hev_table1d *const *ts, int k, double x, double *out);
 /* Inverse of a strictly monotone table: the x where y = v (clamped to the
 ** breakpoint range). Returns HEV_ERR_TABLE if y is not strictly monotone. */
 hev_status hev_table1d_inverse(const hev_table1d *t, double v, double *x);
