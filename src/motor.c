@@ -399,6 +399,12 @@ double hev_motor_efficiency(const hev_motor_def *def, double torque, double w)
 
 double hev_motor_elec_power(const hev_motor_def *def, double torque, double w)
 {
+    /* Zero torque is below the map (validated: tau_0 > 0): the out-of-map
+    ** loss carries the factor |tau|/tau_0 = 0 times a finite, non-negative
+    ** loss (eta in (0, 1], fit coefficients >= 0), so the result below is
+    ** exactly +0 W for any sane speed; return it without the look-ups. */
+    if (torque == 0.0 && fabs(w) <= 1e6)
+        return 0.0;
     double p = torque * w;
     bool regen = p < 0.0;
     const hev_table2d *m = regen ? &def->eff_regen : &def->eff_motor;

@@ -8,7 +8,8 @@
 **   - hev_battery_prepare + hev_battery_step_power_prepared = the limits of
 **     hev_battery_power_limits and the step of hev_battery_step_power,
 **     including a stale prep (another state) and an over-limit request;
-**   - hev_store_prepare / hev_store_step_power_prepared for a battery store.
+**   - hev_store_prepare / hev_store_step_power_prepared for a battery store;
+**   - the motor's zero-torque shortcut (+0 W) is the limit of the full model.
 ** "Exactly" is bit for bit: the shortcuts are meant to change nothing.
 */
 #include "hev_test.h"
@@ -16,6 +17,7 @@
 #include <string.h>
 
 #include "hevsim/battery.h"
+#include "hevsim/motor.h"
 #include "hevsim/store.h"
 #include "hevsim/table.h"
 
@@ -151,6 +153,25 @@ static void table1d_eval_many_equals_eval(void **state)
     }
 }
 
+/* Zero torque: +0 W without the look-ups; the full out-of-map formula tends
+** to 0 with the torque (loss ~ |tau|/tau_0), continuous from both sides. */
+static void motor_zero_torque_draws_nothing(void **state)
+{
+    (void)state;
+    hev_motor_def m = hev_motor_def_default();
+    assert_int_equal(hev_motor_def_prepare(&m, NULL), HEV_OK);
+    const double ws[5] = {0.0, 1.0, 150.0, -300.0, 0.999 * m.max_speed};
+    for (int i = 0; i < 5; ++i) {
+        assert_same(hev_motor_elec_power(&m, 0.0, ws[i]), 0.0);
+        assert_same(hev_motor_elec_power(&m, -0.0, ws[i]), 0.0);
+        double lp = hev_motor_elec_power(&m, 1e-9, ws[i]);
+        double ln = hev_motor_elec_power(&m, -1e-9, ws[i]);
+        assert_true(fabs(lp) < 1e-3 && fabs(ln) < 1e-3);
+        if (ws[i] > 0.0)
+            assert_true(lp > 0.0); /* motoring just above zero torque draws power */
+    }
+}
+
 static void assert_same_out(const hev_store_out *a, const hev_store_out *b)
 {
     assert_same(a->current, b->current);
@@ -265,6 +286,7 @@ int main(void)
         cmocka_unit_test(table1d_search_matches_scan),
         cmocka_unit_test(table2d_row_col_equal_lookup),
         cmocka_unit_test(table1d_eval_many_equals_eval),
+        cmocka_unit_test(motor_zero_torque_draws_nothing),
         cmocka_unit_test(battery_prepared_step_equals_plain),
         cmocka_unit_test(store_prepared_step_equals_plain),
     };
