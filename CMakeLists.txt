@@ -15,6 +15,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(FYAML REQUIRED IMPORTED_TARGET libfyaml)
 pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
 pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
+# PLplot draws `hevsim plot` figures: the command line only, not the library.
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
 
 set(HEV_WARN -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wmissing-prototypes
     -Wstrict-prototypes)
@@ -58,7 +60,7 @@ file(GLOB HEV_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/
 add_executable(hevsim ${HEV_CLI_SOURCES})
 target_include_directories(hevsim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src
                                           ${CMAKE_CURRENT_SOURCE_DIR}/src/cli)
-target_link_libraries(hevsim PRIVATE hevsim_static)
+target_link_libraries(hevsim PRIVATE hevsim_static PkgConfig::PLPLOT)
 
 # ---- tests: one cmocka binary per tests/test_*.c ---------------------------
 enable_testing()

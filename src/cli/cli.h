@@ -36,6 +36,7 @@ int cmd_battery(int argc, char **argv);
 int cmd_cycle(int argc, char **argv);
 int cmd_hppc(int argc, char **argv);
 int cmd_chemistry(int argc, char **argv);
+int cmd_plot(int argc, char **argv); /* cmd_plot.c (PLplot figures) */
 
 /* Prints the formatted error to stderr; returns CLI_EXIT_INPUT. */
 int cli_fail(const hev_error *err);

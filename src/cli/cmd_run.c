@@ -1,5 +1,5 @@
 /* cmd_run.c - `hevsim run VEHICLE --cycle CYCLE [--forward] [--ems NAME]
-** [--dt S] [--soc S] [--out results.csv] [--json]`. */
+** [--dt S] [--soc S] [--out results.csv] [--plot FIG.svg] [--json]`. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -10,6 +10,7 @@
 #include "hevsim/soc_correct.h"
 #include "hevsim/units.h"
 #include "hevsim/vehicle.h"
+#include "plot.h"
 #include "run_util.h"
 
 static void add_audit(cJSON *o, const hev_audit *a)
@@ -167,6 +168,9 @@ int cli_run_parse(int argc, char **argv, cli_run_args *a, const char *cmd)
             a->runs = atoi(argv[++i]);
             if (a->runs < 1)
                 return cli_usage_error("%s: --runs needs a positive count", cmd);
+        } else if (!strcmp(cmd, "run") && !strcmp(argv[i], "--plot") && i + 1 < argc) {
+            if (!cli_plot_format_ok(a->plot = argv[++i]))
+                return cli_usage_error("run: --plot '%s': give a .svg or .png file", a->plot);
         } else if (argv[i][0] == '-')
             return cli_usage_error("%s: unknown option '%s'", cmd, argv[i]);
         else if (!a->vehicle)
@@ -256,6 +260,9 @@ int cmd_run(int argc, char **argv)
         rc = CLI_EXIT_FAIL;
         goto done;
     }
+    if (a.plot && (rc = cli_plot_run(sim, a.o.out, a.plot, veh->name, cyc.name,
+                                     cli_ems_name(veh, a.ems), a.forward)) != CLI_EXIT_OK)
+        goto done;
     cli_soc_correct(veh, sim, &res);
     if (a.o.json)
         cli_print_json(cli_results_json(veh, cyc.name, cli_ems_name(veh, a.ems), a.forward, &res));

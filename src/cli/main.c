@@ -22,6 +22,7 @@ static const cli_command commands[] = {
     {"cycle", cmd_cycle, "NAME|FILE [--json] [--dt S] [--out FILE]", "drive-cycle statistics (and resampled CSV)"},
     {"hppc", cmd_hppc, "generate [--pack FILE] [--dt S] --out FILE.csv | identify FILE.csv [--capacity-ah X] [--series N] [--out FILE.yaml] [--json]", "HPPC test (Fig. 3.20): generate on a pack, identify parameters"},
     {"chemistry", cmd_chemistry, "[NAME] [--energy-kwh E --power-kw P --voltage V] [--cell-ah A] [--json]", "chemistry presets (Tables 2.1-2.5) and pack sizing"},
+    {"plot", cmd_plot, "CSV [--out FIG.svg|FIG.png] [--x COLUMN] [--y COL1,COL2+COL3,...] [--title T]", "draw a hevsim CSV as stacked panels (PLplot)"},
 };
 static const int n_commands = (int)(sizeof commands / sizeof commands[0]);
 

@@ -19,6 +19,7 @@ typedef struct cli_run_args {
     double dt;           /* < 0: default (1 s backward, 0.1 s forward) */
     double soc;          /* < 0: the vehicle's */
     int runs;            /* bench: repetitions (0: default) */
+    const char *plot;    /* run: --plot FIG.svg|FIG.png (plot.h), or NULL */
 } cli_run_args;
 
 /* Returns -1 when parsed, else the exit code (usage error printed). */

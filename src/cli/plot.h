@@ -1,0 +1,71 @@
+/*
+** plot.h - `hevsim plot` (and `hevsim run ... --plot`): figures of a hevsim
+** CSV drawn with PLplot. Private to the command line: the library does not
+** depend on PLplot.
+**
+** A hevsim CSV has one header line naming each column with its unit as a
+** suffix (time_s, speed_mps, engine_power_w, fuel_rate_g_per_s, soc ...) and
+** numeric rows; a column whose first row is not a number (mode) is a text
+** column, kept but not plottable.
+*/
+#ifndef HEVSIM_CLI_PLOT_H
+#define HEVSIM_CLI_PLOT_H
+
+#include <stdbool.h>
+
+#include "hevsim/sim.h"
+#include "hevsim/status.h"
+
+/* ---- the CSV table (plot_csv.c) ------------------------------------------ */
+typedef struct plot_column {
+    char *name;    /* header name, e.g. "engine_power_w" */
+    int header_col; /* 1-based character column of the name in the header */
+    bool numeric;  /* false: text column (its values are not kept) */
+    int first_line, first_col; /* where its first value is (1-based) */
+    double *v;     /* nrow values in the file's units when numeric, else NULL */
+} plot_column;
+
+typedef struct plot_table {
+    char file[512];
+    int ncol;
+    int nrow;
+    plot_column *col;
+} plot_table;
+
+/*
+** Reads a CSV: header line, then rows with as many fields as the header.
+** Errors name the place: "file:line:col: column: what is wrong"
+** (HEV_ERR_PARSE / HEV_ERR_IO / HEV_ERR_NOMEM). On failure t holds nothing.
+*/
+hev_status plot_table_read(const char *path, plot_table *t, hev_error *err);
+void plot_table_free(plot_table *t);
+/* Index of the column called name, or -1. */
+int plot_table_find(const plot_table *t, const char *name);
+
+/* ---- the figure (cmd_plot.c) --------------------------------------------- */
+typedef struct plot_opts {
+    const char *out;   /* figure file, .svg or .png */
+    const char *x;     /* x column; NULL: the first column */
+    const char *y;     /* panels "a,b+c,d" ('+' overlays in one panel); NULL: default set */
+    const char *title; /* NULL: "hevsim: <csv file name>" */
+} plot_opts;
+
+/*
+** Draws csv into o->out (written under a temporary name and renamed, so a
+** failure leaves no file). Prints errors to stderr; returns the exit code:
+** 0 ok, 2 bad CSV / column / option, 1 output could not be produced.
+*/
+int cli_plot_csv(const char *csv, const plot_opts *o);
+
+/*
+** `hevsim run ... --plot FIG`: plots the run's recorded series (sim has run),
+** titled "VEHICLE on CYCLE (EMS, forward|backward)". csv: the CSV the run
+** already wrote (--out), or NULL to write a temporary one beside fig and
+** remove it afterwards. Returns an exit code as above.
+*/
+int cli_plot_run(const hev_sim *sim, const char *csv, const char *fig, const char *vehicle,
+                 const char *cycle, const char *ems, bool forward);
+/* True if path names a figure format plot can write (.svg, .png). */
+bool cli_plot_format_ok(const char *path);
+
+#endif /* HEVSIM_CLI_PLOT_H */
