@@ -210,7 +210,9 @@ static double regen_out(const hev_motor_def *m, double wm, double t)
 static double regen_torque_for_power(const hev_motor_def *m, double wm, double tmax, double pmax)
 {
     double cap = tmax;
-    if (regen_out(m, wm, tmax) < regen_out(m, wm, tmax * (1.0 - 1e-6))) {
+    const double f_tmax = regen_out(m, wm, tmax);
+    double f_cap = f_tmax;
+    if (f_tmax < regen_out(m, wm, tmax * (1.0 - 1e-6))) {
         const double gr = 0.6180339887498949; /* golden-section search for the peak */
         double a = 0.0, b = tmax;
         double x1 = b - gr * (b - a), x2 = a + gr * (b - a);
@@ -227,16 +229,23 @@ static double regen_torque_for_power(const hev_motor_def *m, double wm, double t
             }
         }
         cap = a;
+        f_cap = regen_out(m, wm, cap);
     }
-    if (regen_out(m, wm, cap) <= pmax)
+    if (f_cap <= pmax)
         return cap;
     double lo = 0.0, hi = cap;
+    bool lo_tested = false;
     for (int i = 0; i < 60; ++i) {
         double mid = 0.5 * (lo + hi);
-        if (regen_out(m, wm, mid) <= pmax)
+        /* converged to adjacent doubles: every further pass repeats this one */
+        if (mid == hi || (mid == lo && lo_tested))
+            break;
+        if (regen_out(m, wm, mid) <= pmax) {
             lo = mid;
-        else
+            lo_tested = true;
+        } else {
             hi = mid;
+        }
     }
     return lo;
 }
