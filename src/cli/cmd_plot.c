@@ -30,6 +30,11 @@ const char *__lsan_default_suppressions(void)
 {
     return "leak:libfontconfig.so\nleak:libltdl.so\n";
 }
+const char *__lsan_default_options(void);
+const char *__lsan_default_options(void)
+{
+    return "print_suppressions=0";
+}
 #endif
 
 #define PLOT_MAX_PANELS 16
