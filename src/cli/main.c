@@ -9,7 +9,7 @@
 
 static const cli_command commands[] = {
     {"check", cmd_check, "FILE...", "validate component and vehicle files"},
-    {"run", cmd_run, "VEHICLE --cycle CYCLE [--forward] [--ems NAME] [--dt S] [--out F] [--json]",
+    {"run", cmd_run, "VEHICLE --cycle CYCLE [--forward] [--ems NAME] [--dt S] [--soc S] [--out F.csv] [--plot F.svg] [--json]",
      "simulate a vehicle over a drive cycle"},
     {"balance", cmd_balance, "VEHICLE --cycle CYCLE [--ems NAME] [--dt S] [--json]",
      "SOC-corrected fuel economy: iterated initial SOC and SAE J1711-style"},
@@ -30,7 +30,7 @@ static void usage(FILE *f)
 {
     fprintf(f, "usage: hevsim COMMAND [ARGS]\n\ncommands:\n");
     for (int i = 0; i < n_commands; ++i)
-        fprintf(f, "  %-8s %-40s %s\n", commands[i].name, commands[i].usage,
+        fprintf(f, "  hevsim %s %s\n      %s\n", commands[i].name, commands[i].usage,
                 commands[i].summary);
     fprintf(f, "\nWith no command, hevsim runs its built-in default job.\n");
 }
