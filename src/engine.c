@@ -366,6 +366,19 @@ double hev_engine_temp_factor(const hev_engine_def *d, hev_species s, double tem
     return hev_table1d_eval(&d->temp_factor[s], temp);
 }
 
+unsigned hev_engine_emission_rates_lam(const hev_engine_def *d, double tb, double w,
+                                       const double lam[HEV_SPECIES_COUNT],
+                                       double g_s[HEV_SPECIES_COUNT])
+{
+    double hot;
+    unsigned f = hev_engine_fuel_rate(d, tb, w, &hot);
+    /* Eqs. 3.15-3.19, as hev_engine_emission_rates */
+    g_s[HEV_SPECIES_FUEL] = 1e3 * hot * lam[HEV_SPECIES_FUEL];
+    for (int k = 1; k < HEV_SPECIES_COUNT; ++k)
+        g_s[k] = d->emission_index[k] * hot * lam[k];
+    return f;
+}
+
 unsigned hev_engine_emission_rates(const hev_engine_def *d, double tb, double w, double temp,
                                    double g_s[HEV_SPECIES_COUNT])
 {

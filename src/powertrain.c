@@ -141,7 +141,7 @@ unsigned hev_pt_engine_run(const hev_vehicle *veh, double w, double tau_load, he
     double tau_acc = hev_engine_access_torque(eng, w);
     double tau_map = tau_load + tau_acc;
     double g[HEV_SPECIES_COUNT];
-    unsigned f = hev_engine_emission_rates(eng, tau_map, w, eng->t_thermostat, g);
+    unsigned f = hev_engine_emission_rates_lam(eng, tau_map, w, veh->lambda_hot, g);
     if (f & HEV_LOOKUP_INFEASIBLE)
         return f;
     double fuel = g[HEV_SPECIES_FUEL] * 1e-3; /* g/s -> kg/s */

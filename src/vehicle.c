@@ -184,6 +184,9 @@ hev_status hev_vehicle_prepare(hev_vehicle *veh, hev_error *err)
                                   ? veh->engine.fuel_map.x[veh->engine.fuel_map.nx - 1]
                                   : 0.0;
         veh->co2_per_kg_fuel = hev_fuel_co2_per_kg(&veh->engine.fuel);
+        for (int k = 0; k < HEV_SPECIES_COUNT; ++k)
+            veh->lambda_hot[k] =
+                hev_engine_temp_factor(&veh->engine, (hev_species)k, veh->engine.t_thermostat);
     } else {
         veh->p_engine_max = 0.0;
         veh->p_engine_best = 0.0;

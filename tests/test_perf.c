@@ -9,7 +9,8 @@
 **     hev_battery_power_limits and the step of hev_battery_step_power,
 **     including a stale prep (another state) and an over-limit request;
 **   - hev_store_prepare / hev_store_step_power_prepared for a battery store;
-**   - the motor's zero-torque shortcut (+0 W) is the limit of the full model.
+**   - the motor's zero-torque shortcut (+0 W) is the limit of the full model;
+**   - hev_engine_emission_rates_lam = hev_engine_emission_rates.
 ** "Exactly" is bit for bit: the shortcuts are meant to change nothing.
 */
 #include "hev_test.h"
@@ -17,6 +18,7 @@
 #include <string.h>
 
 #include "hevsim/battery.h"
+#include "hevsim/engine.h"
 #include "hevsim/motor.h"
 #include "hevsim/store.h"
 #include "hevsim/table.h"
@@ -172,6 +174,33 @@ static void motor_zero_torque_draws_nothing(void **state)
     }
 }
 
+/* Emission rates with precomputed temperature factors = with the temperature. */
+static void engine_rates_with_factors_equal_plain(void **state)
+{
+    (void)state;
+    hev_engine_def e = hev_engine_def_default();
+    const double temps[3] = {253.15, 300.0, e.t_thermostat};
+    int n = 0;
+    for (int a = 0; a < 3; ++a) {
+        double lam[HEV_SPECIES_COUNT];
+        for (int k = 0; k < HEV_SPECIES_COUNT; ++k)
+            lam[k] = hev_engine_temp_factor(&e, (hev_species)k, temps[a]);
+        for (int i = 0; i <= 20; ++i)
+            for (int j = -2; j <= 20; ++j) {
+                double w = e.w_idle + (e.w_max - e.w_idle) * i / 20.0;
+                double tb = hev_engine_max_torque(&e, w) * j / 19.0;
+                double g1[HEV_SPECIES_COUNT], g2[HEV_SPECIES_COUNT];
+                unsigned f1 = hev_engine_emission_rates(&e, tb, w, temps[a], g1);
+                unsigned f2 = hev_engine_emission_rates_lam(&e, tb, w, lam, g2);
+                assert_int_equal(f1, f2);
+                for (int k = 0; k < HEV_SPECIES_COUNT; ++k)
+                    assert_same(g1[k], g2[k]);
+                n += g1[HEV_SPECIES_FUEL] > 0.0;
+            }
+    }
+    assert_true(n > 100);
+}
+
 static void assert_same_out(const hev_store_out *a, const hev_store_out *b)
 {
     assert_same(a->current, b->current);
@@ -287,6 +316,7 @@ int main(void)
         cmocka_unit_test(table2d_row_col_equal_lookup),
         cmocka_unit_test(table1d_eval_many_equals_eval),
         cmocka_unit_test(motor_zero_torque_draws_nothing),
+        cmocka_unit_test(engine_rates_with_factors_equal_plain),
         cmocka_unit_test(battery_prepared_step_equals_plain),
         cmocka_unit_test(store_prepared_step_equals_plain),
     };

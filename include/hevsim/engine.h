@@ -170,6 +170,11 @@ double hev_engine_temp_factor(const hev_engine_def *def, hev_species s, double t
 ** rate g/s with lambda_fuel (Eq. 3.15). Returns the fuel map's flags. */
 unsigned hev_engine_emission_rates(const hev_engine_def *def, double torque_nm, double w,
                                    double temp, double g_s[HEV_SPECIES_COUNT]);
+/* The same with the temperature factors given, lam[k] = hev_engine_temp_factor(def, k, T)
+** (performance: factors computed once for a fixed temperature); bit-identical. */
+unsigned hev_engine_emission_rates_lam(const hev_engine_def *def, double torque_nm, double w,
+                                       const double lam[HEV_SPECIES_COUNT],
+                                       double g_s[HEV_SPECIES_COUNT]);
 /* Brake thermal efficiency tau*w / (m_fuel_hot * LHV) in [0, 1); 0 when
 ** infeasible, at zero fuel or non-positive brake power. */
 double hev_engine_brake_efficiency(const hev_engine_def *def, double torque_nm, double w);

@@ -89,6 +89,10 @@ struct hev_vehicle {
     double eta_engine_best;       /* brake efficiency there, - */
     double fuel_top_power;        /* fuel map: highest power breakpoint (power-axis maps), W */
     double co2_per_kg_fuel;       /* kg CO2 per kg fuel */
+    /* emission/fuel temperature factors at the engine's thermostat
+    ** temperature (hev_engine_temp_factor), -, used by every engine
+    ** evaluation; like the fields above, refreshed by preparing the vehicle */
+    double lambda_hot[HEV_SPECIES_COUNT];
 };
 
 /* Reads a `kind: vehicle` file (path, or a name under data/vehicles/ via
