@@ -49,34 +49,43 @@ static void gear_point(const hev_vehicle *veh, int g, double w_fd, double tau_fd
         return;
     gp->w_e = gp->w_in > eng->w_idle ? gp->w_in : eng->w_idle;
     gp->tau_e = gp->tau_in + alt_torque(veh, gp->w_e);
-    double tmax = hev_engine_max_torque(eng, gp->w_e) - hev_engine_access_torque(eng, gp->w_e);
+    const double t_acc = hev_engine_access_torque(eng, gp->w_e);
+    double tmax = hev_engine_max_torque(eng, gp->w_e) - t_acc;
     gp->load = tmax > 0.0 ? gp->tau_e / tmax : 1e9;
     gp->ok = gp->w_in <= eng->w_max && gp->tau_e <= tmax;
     if (gp->ok) { /* the fuel map must be defined there (Table 3.1 has holes) */
         double kg;
-        unsigned f = hev_engine_fuel_rate(eng, gp->tau_e + hev_engine_access_torque(eng, gp->w_e),
-                                          gp->w_e, &kg);
+        unsigned f = hev_engine_fuel_rate(eng, gp->tau_e + t_acc, gp->w_e, &kg);
         gp->ok = !(f & HEV_LOOKUP_INFEASIBLE);
     }
 }
 
-static int select_gear(const hev_vehicle *veh, const hev_pt_state *st, double w_fd, double tau_fd)
+/* The gear for the step; *sel gets its gear_point when that was computed
+** on the way (*have), so the caller need not compute it again. */
+static int select_gear(const hev_vehicle *veh, const hev_pt_state *st, double w_fd, double tau_fd,
+                       gear_pt *sel, bool *have)
 {
     const hev_shift_def *sh = &veh->shift;
     int n = veh->gearbox.n_gears;
     int g = st->gear < 1 ? 1 : (st->gear > n ? n : st->gear);
     gear_pt cur, up;
+    *have = false;
     gear_point(veh, g, w_fd, tau_fd, &cur);
     if (g < n) {
         gear_point(veh, g + 1, w_fd, tau_fd, &up);
         bool up_ok = st->gear_time >= sh->t_min_gear && up.w_in >= sh->w_up_min &&
                      (up.load <= sh->l_up_f || (cur.w_in >= 2.0 * sh->w_up_min && up.load <= sh->l_dn_f)) && up.ok;
-        if (up_ok || cur.w_in > sh->w_in_max)
+        if (up_ok || cur.w_in > sh->w_in_max) {
+            *sel = up;
+            *have = true;
             return g + 1;
+        }
     }
     bool settled = st->gear_time >= sh->t_min_gear;
     if (g > 1 && (cur.w_in < sh->w_dn_min || (settled && cur.load > sh->l_dn_f) || !cur.ok))
         return g - 1;
+    *sel = cur;
+    *have = true;
     return g;
 }
 
@@ -93,7 +102,9 @@ static hev_status conv_eval(const hev_vehicle *veh, const hev_pt_state *st, cons
 
     if (d->wheel_force <= 0.0) {
         /* idle, clutch open; friction brakes take any braking demand */
-        int g = d->v <= 0.0 ? 1 : select_gear(veh, st, w_fd, 0.0);
+        gear_pt unused;
+        bool have_unused;
+        int g = d->v <= 0.0 ? 1 : select_gear(veh, st, w_fd, 0.0, &unused, &have_unused);
         ev->gear = g;
         double w = eng->w_idle;
         double ta = alt_torque(veh, w);
@@ -109,9 +120,11 @@ static hev_status conv_eval(const hev_vehicle *veh, const hev_pt_state *st, cons
     }
 
     double tau_fd = hev_driveline_shaft_torque(dl, tw);
-    int g = select_gear(veh, st, w_fd, tau_fd);
     gear_pt gp;
-    gear_point(veh, g, w_fd, tau_fd, &gp);
+    bool have;
+    int g = select_gear(veh, st, w_fd, tau_fd, &gp, &have);
+    if (!have)
+        gear_point(veh, g, w_fd, tau_fd, &gp);
     for (int k = g - 1; !gp.ok && k >= 1; --k) { /* kick-down */
         gear_point(veh, k, w_fd, tau_fd, &gp);
         g = k;
