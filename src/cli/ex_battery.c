@@ -24,7 +24,7 @@ int ex_battery_profile(const cli_opts *o)
     if (o->out) {
         if (hev_outfile_open(&of, o->out, &err) != HEV_OK)
             return cli_fail(&err);
-        fprintf(of.f, "t_s,current_a,v_terminal_v,v_oc_v,v_dyn_v,soc_pct,temp_c\n");
+        fprintf(of.f, "time_s,current_a,v_terminal_v,v_oc_v,v_dyn_v,soc_pct,temp_c\n");
     }
     double vmin = INFINITY, vmax = -INFINITY, smin = st.soc, smax = st.soc;
     double i_min = INFINITY, i_max = -INFINITY, e_res = 0.0, e_abs = 0.0;
