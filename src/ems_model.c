@@ -115,13 +115,15 @@ int hev_store_pt_power(const hev_store_pt *pt, double p, double dt, double *curr
         voc = pt->v_oc_d;
         eta = 1.0;
     }
+    /* Eqs. 3.37-3.41 averaged over the step (b = V_oc + f*V_dyn0, r = R_eff):
+    ** P = (b + r*I)*I, solved for I */
     double disc = b * b + 4.0 * r * p; /* >= 0 below the maximum-power point */
     if (disc < 0.0)
         disc = 0.0;
     double i = 2.0 * p / (b + sqrt(disc)); /* stable root of R I^2 + b I - P = 0 */
     *current = i;
     *p_chem = voc * eta * i;
-    *dsoc = k * i * dt;
+    *dsoc = k * i * dt; /* Eq. 3.43: k = eta / capacity in coulombs (battery) */
     return ok;
 }
 
