@@ -44,14 +44,15 @@ struct hev_sim {
     double dist_trace;        /* trapezoidal distance of the resampled trace, m */
     double *band_lo, *band_hi;/* EPA band of the resampled trace at each sample, m/s (once) */
     double fmax[FMAX_N];      /* largest tractive force at each speed, N (forward driver) */
-    struct pre_step *pre;     /* backward: demand and road-load energies of each trace step (once) */
+    struct pre_step *pre;     /* demand and road-load energies of each trace step (once) */
     hev_store store;          /* working copy */
     hev_ems_state ems;
     bool ran;
 };
 
-/* What a backward step on the trace needs that depends on the trace only:
-** computed once per sim, used while the vehicle is on the trace. */
+/* What a step on the trace needs that depends on the trace only, computed
+** once per sim: a backward step uses it while the vehicle is on the trace;
+** a forward step takes the driver's feed-forward reference from it. */
 typedef struct pre_step {
     hev_demand d;                 /* hev_demand_from_speeds of v[k] -> v[k+1] */
     double aero, rolling, grade;  /* J, the step's road-load energies (as in the run) */
@@ -223,7 +224,7 @@ hev_status hev_sim_create(const hev_vehicle *veh, const hev_cycle *cycle,
     for (size_t j = 0; j < n; ++j)
         hev_cycle_epa_band(&sim->cyc, sim->cyc.t[0] + (double)j * opt.dt, &sim->band_lo[j],
                            &sim->band_hi[j]);
-    if (opt.mode == HEV_SIM_BACKWARD) {
+    { /* backward: the steps' demands; forward: the driver's feed-forward reference */
         sim->pre = malloc((size_t)sim->steps * sizeof *sim->pre);
         if (!sim->pre) {
             hev_sim_free(sim);
@@ -431,11 +432,10 @@ hev_status hev_sim_run(hev_sim *sim, hev_results *res, hev_error *err)
         if (!fwd) {
             v1 = vr1; /* backward: the trace itself */
         } else {
-            hev_demand dref;
-            hev_demand_from_speeds(veh, t, dt, vr0, vr1, grade, &dref);
+            const hev_demand *dref = &sim->pre[k].d; /* the trace's own step */
             double fm = fmax_lookup(sim, v);
-            double uff = dref.wheel_force >= 0.0 ? (fm > 0.0 ? dref.wheel_force / fm : 0.0)
-                                                 : dref.wheel_force / f_brake_max;
+            double uff = dref->wheel_force >= 0.0 ? (fm > 0.0 ? dref->wheel_force / fm : 0.0)
+                                                  : dref->wheel_force / f_brake_max;
             hev_driver_in din = {vr0, vr1, v, uff};
             hev_driver_out dout;
             hev_driver_step(&drv_def, &drv, &din, dt, &dout);
@@ -450,7 +450,7 @@ hev_status hev_sim_run(hev_sim *sim, hev_results *res, hev_error *err)
         /* -- energy management: decide on the demand of the target */
         hev_demand d;
         /* backward and on the trace: the demand precomputed from it */
-        const pre_step *pre = sim->pre && v == vr0 ? &sim->pre[k] : NULL;
+        const pre_step *pre = !fwd && v == vr0 ? &sim->pre[k] : NULL;
         if (pre)
             d = pre->d;
         else
