@@ -40,41 +40,18 @@ static inline int locate(const double *x, int n, double q, hev_oor rule, double 
     const double x0 = x[0], xn = x[n - 1];
     int lo = 0;
     if (q > x0 && q < xn) {
-        /* interpolation guess (exact on an evenly spaced axis), then
-        ** verified; a wrong guess falls back to bisection inside the side
-        ** it missed. The interval found, x[lo] <= q < x[lo+1], is unique,
-        ** so the result equals a plain binary search's. */
-        int g = (int)((q - x0) / (xn - x0) * (double)(n - 1));
-        if (g > n - 2)
-            g = n - 2;
-        if (x[g] <= q) {
-            if (q < x[g + 1]) {
-                lo = g;
-            } else if (g + 2 < n && q < x[g + 2]) {
-                lo = g + 1;
-            } else {
-                int hi = n - 1;
-                lo = g + 1;
-                while (hi - lo > 1) { /* x[lo] <= q < x[hi] */
-                    int mid = (lo + hi) / 2;
-                    if (x[mid] <= q)
-                        lo = mid;
-                    else
-                        hi = mid;
-                }
-            }
-        } else if (g > 0 && x[g - 1] <= q) {
-            lo = g - 1;
-        } else {
-            int hi = g;
-            while (hi - lo > 1) {
-                int mid = (lo + hi) / 2;
-                if (x[mid] <= q)
-                    lo = mid;
-                else
-                    hi = mid;
-            }
+        /* branch-free bisection over the n-1 intervals: the last i with
+        ** x[i] <= q (x[0] < q < x[n-1]); the interval found, x[lo] <= q <
+        ** x[lo+1], is unique, so any correct search gives the same result
+        ** (tests/test_perf.c checks it against a linear scan) */
+        const double *base = x;
+        int len = n - 1;
+        while (len > 1) {
+            const int half = len / 2;
+            base = base[half] <= q ? base + half : base;
+            len -= half;
         }
+        lo = (int)(base - x);
     } else if (q >= xn) {
         lo = n - 2;
     }
