@@ -77,7 +77,9 @@ typedef struct hev_sim_series {
 
 /*
 ** Creates a simulation of veh over cycle (the raw trace; resampled to
-** opt->dt inside). veh and cycle must outlive the sim. Errors: HEV_ERR_ARG
+** opt->dt inside). veh and cycle must outlive the sim, and veh must not
+** change while it exists (the trace's demands, the EPA band and the forward
+** driver's force scale are computed here, once). Errors: HEV_ERR_ARG
 ** (bad options), HEV_ERR_NOT_FOUND (unknown EMS name), HEV_ERR_MODE (EMS
 ** does not support the architecture), HEV_ERR_NOMEM.
 */
