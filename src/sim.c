@@ -239,6 +239,7 @@ hev_status hev_sim_create(const hev_vehicle *veh, const hev_cycle *cycle,
             road_energies(&veh->body, q->d.v, grade, opt.dt, &q->aero, &q->rolling, &q->grade);
         }
     }
+    sim->store = veh->store; /* working copy: definition once, state reset per run */
     /* forward driver's force scale: the powertrain's envelope at the initial state */
     hev_store st0 = veh->store;
     hev_pt_state ps;
@@ -373,8 +374,9 @@ hev_status hev_sim_run(hev_sim *sim, hev_results *res, hev_error *err)
     res->dt = dt;
     res->steps = sim->steps;
 
-    /* initial state */
-    sim->store = veh->store;
+    /* initial state (the store's definition was copied at create: the
+    ** vehicle does not change while the sim exists, sim.h) */
+    sim->store.state = veh->store.state;
     if (veh->has_store) {
         if (sim->store.kind == HEV_STORE_BATTERY)
             sim->store.state.battery = hev_battery_state_init(sim->soc0, veh->temperature);
