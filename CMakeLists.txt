@@ -23,7 +23,7 @@ set(HEV_WARN -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wmissing-prototypes
 if(HEV_WERROR)
   list(APPEND HEV_WARN -Werror)
 endif()
-add_compile_options(${HEV_WARN} -ffp-contract=off)
+add_compile_options(${HEV_WARN} -ffp-contract=off -fno-semantic-interposition)
 if(HEV_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
