@@ -38,7 +38,7 @@ hev_ems_params hev_ems_params_default(void)
     p.ecms_s0 = 2.5;
     p.ecms_kp = 5.0;
     p.ecms_ki = 0.0;
-    p.dp_soc_points = 101;
+    p.dp_soc_points = 201; /* 101 can tie ECMS within the grid error (docs) */
     p.dp_soc_min = 0.30;
     p.dp_soc_max = 0.80;
     return p;
