@@ -76,3 +76,4 @@ ems:
   k_soc_kw: 200         # 2 kW per 1 % SOC below target
   p_on_kw: 0            # thermostat power: best efficiency on the line
   t_min_on_s: 10
+  ecms_s0: 2.9          # --ems ecms: equivalence factor tuned to end UDDS at its start SOC (2.5 ends at 0.548)
