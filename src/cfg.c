@@ -228,6 +228,50 @@ hev_status hev_cfg_check_keys(hev_cfg *c, hev_node *map, const char *const *allo
     return HEV_OK;
 }
 
+hev_status hev_cfg_set(hev_cfg *c, const char *key_path, const char *yaml_value)
+{
+    hev_node *map = c->doc ? fy_document_root(c->doc) : NULL;
+    char path[256];
+    if (!key_path || !yaml_value || snprintf(path, sizeof path, "%s", key_path) >= (int)sizeof path)
+        return hev_error_set(c->err, HEV_ERR_ARG, NULL, 0, 0, key_path, "bad key path");
+    char *seg = path, *dot;
+    while ((dot = strchr(seg, '.')) != NULL) {
+        *dot = '\0';
+        hev_node *next = hev_cfg_is_map(map) ? fy_node_mapping_lookup_by_string(map, seg, FY_NT)
+                                             : NULL;
+        if (!hev_cfg_is_map(next))
+            return hev_error_set(c->err, HEV_ERR_KEY, NULL, 0, 0, key_path,
+                                 "'%s' is not a mapping in %s (a component given as a file "
+                                 "name cannot be changed key by key: hold it inline)",
+                                 seg, c->path);
+        map = next;
+        seg = dot + 1;
+    }
+    if (!hev_cfg_is_map(map) || !seg[0])
+        return hev_error_set(c->err, HEV_ERR_KEY, NULL, 0, 0, key_path, "bad key path");
+    hev_node *v = fy_node_build_from_string(c->doc, yaml_value, FY_NT);
+    if (!v)
+        return hev_error_set(c->err, HEV_ERR_PARSE, NULL, 0, 0, key_path,
+                             "'%s' is not a YAML value", yaml_value);
+    /* replace = remove + append: append is what sets the new node's parent,
+    ** which its key path and location in messages need */
+    if (fy_node_mapping_lookup_pair_by_string(map, seg, FY_NT)) {
+        hev_node *kq = fy_node_create_scalar_copy(c->doc, seg, FY_NT); /* consumed */
+        hev_node *old = kq ? fy_node_mapping_remove_by_key(map, kq) : NULL;
+        if (old)
+            fy_node_free(old);
+    }
+    hev_node *k = fy_node_create_scalar_copy(c->doc, seg, FY_NT);
+    int rc = k ? fy_node_mapping_append(map, k, v) : -1;
+    if (rc != 0 && k)
+        fy_node_free(k);
+    if (rc != 0) {
+        fy_node_free(v);
+        return hev_error_set(c->err, HEV_ERR_NOMEM, NULL, 0, 0, key_path, "cannot set the value");
+    }
+    return HEV_OK;
+}
+
 /* --- scalars ------------------------------------------------------------- */
 
 static bool scalar_text(hev_node *n, char *buf, size_t size)

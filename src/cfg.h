@@ -95,6 +95,14 @@ hev_status hev_cfg_table2d(hev_cfg *c, hev_node *map, const char *key,
                            double yscale, const char *zkey, double zscale,
                            bool required, hev_table2d *t);
 
+/*
+** Sets the value at a dotted key path ("body.mass_kg") of the open document
+** to `yaml_value` (parsed as YAML: a number, a word, a [list]). Intermediate
+** keys must exist and be mappings; the last key is replaced or added.
+** Errors fill err with the key path as key.
+*/
+hev_status hev_cfg_set(hev_cfg *c, const char *key_path, const char *yaml_value);
+
 /* Every key of map must be in allowed[] (NULL-terminated): catches typos. */
 hev_status hev_cfg_check_keys(hev_cfg *c, hev_node *map, const char *const *allowed);
 

@@ -575,15 +575,10 @@ static void dir_of(const char *path, char *dir, size_t n)
         snprintf(dir, n, ".");
 }
 
-hev_status hev_vehicle_load(const char *path, hev_vehicle **out, hev_error *err)
+/* Opens the file `full`, applies the overrides and reads the vehicle. */
+static hev_status load_file(const char *full, const hev_override *ov, int n_ov,
+                            hev_vehicle **out, hev_error *err)
 {
-    char full[1024];
-    hev_error_clear(err);
-    *out = NULL;
-    if (hev_find_data(path, full, sizeof full) != HEV_OK)
-        return hev_error_set(err, HEV_ERR_NOT_FOUND, path, 0, 0, NULL,
-                             "cannot find the vehicle file (also searched HEVSIM_DATA_PATH "
-                             "and data/)");
     hev_cfg c;
     hev_status s = hev_cfg_open(&c, full, err);
     if (s != HEV_OK)
@@ -593,11 +588,39 @@ hev_status hev_vehicle_load(const char *path, hev_vehicle **out, hev_error *err)
         hev_cfg_close(&c);
         return err->status;
     }
+    for (int i = 0; i < n_ov && s == HEV_OK; ++i)
+        s = hev_cfg_set(&c, ov[i].key, ov[i].value);
     char dir[1024];
     dir_of(full, dir, sizeof dir);
-    s = read_vehicle(&c, root, dir, out);
+    if (s == HEV_OK)
+        s = read_vehicle(&c, root, dir, out);
     hev_cfg_close(&c);
+    if (s != HEV_OK && n_ov > 0) {
+        /* an error at an overridden key is the override's, not the file's */
+        for (int i = 0; i < n_ov; ++i) {
+            size_t len = strlen(ov[i].key);
+            if (!strncmp(err->key, ov[i].key, len) &&
+                (err->key[len] == '\0' || err->key[len] == '.' || err->key[len] == '[')) {
+                snprintf(err->file, sizeof err->file, "--set %.200s=%.200s", ov[i].key,
+                         ov[i].value);
+                err->line = err->column = 0;
+                break;
+            }
+        }
+    }
     return s;
+}
+
+hev_status hev_vehicle_load(const char *path, hev_vehicle **out, hev_error *err)
+{
+    char full[1024];
+    hev_error_clear(err);
+    *out = NULL;
+    if (hev_find_data(path, full, sizeof full) != HEV_OK)
+        return hev_error_set(err, HEV_ERR_NOT_FOUND, path, 0, 0, NULL,
+                             "cannot find the vehicle file (also searched HEVSIM_DATA_PATH "
+                             "and data/)");
+    return load_file(full, NULL, 0, out, err);
 }
 
 hev_status hev_vehicle_load_string(const char *name, const char *text, const char *dir,
@@ -619,14 +642,15 @@ hev_status hev_vehicle_load_string(const char *name, const char *text, const cha
     return s;
 }
 
-hev_status hev_vehicle_load_by_name(const char *name, hev_vehicle **out, hev_error *err)
+hev_status hev_vehicle_load_with(const char *name, const hev_override *ov, int n_ov,
+                                 hev_vehicle **out, hev_error *err)
 {
     hev_error_clear(err);
     *out = NULL;
     if (!name || !name[0])
         return hev_error_set(err, HEV_ERR_ARG, NULL, 0, 0, NULL, "no vehicle name");
     if (access(name, R_OK) == 0)
-        return hev_vehicle_load(name, out, err);
+        return load_file(name, ov, n_ov, out, err);
     char rel[600], full[1024];
     snprintf(rel, sizeof rel, "vehicles/%s.yaml", name);
     if (hev_find_data(rel, full, sizeof full) != HEV_OK) {
@@ -648,7 +672,12 @@ hev_status hev_vehicle_load_by_name(const char *name, hev_vehicle **out, hev_err
         return hev_error_set(err, HEV_ERR_NOT_FOUND, name, 0, 0, NULL,
                              "no such vehicle file or shipped vehicle (shipped: %s)", list);
     }
-    return hev_vehicle_load(full, out, err);
+    return load_file(full, ov, n_ov, out, err);
+}
+
+hev_status hev_vehicle_load_by_name(const char *name, hev_vehicle **out, hev_error *err)
+{
+    return hev_vehicle_load_with(name, NULL, 0, out, err);
 }
 
 static int cmp_str(const void *a, const void *b)

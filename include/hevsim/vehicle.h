@@ -106,6 +106,22 @@ hev_status hev_vehicle_load_string(const char *name, const char *text, const cha
                                    hev_vehicle **out, hev_error *err);
 void hev_vehicle_free(hev_vehicle *veh);
 
+/* One change to a vehicle file before it is read: a dotted key path into
+** the file ("body.mass_kg", "ems.soc_target", "driveline.ratio") and the
+** new value as YAML text ("1500", "0.55", "rule", "[0, 45]"). */
+typedef struct hev_override {
+    const char *key;
+    const char *value;
+} hev_override;
+
+/* Like hev_vehicle_load_by_name, with the overrides applied to the file's
+** document before it is read (so every check a file gets applies to them).
+** An override that names a key inside a component given by file name is an
+** error (hold that component inline to change it key by key). An invalid
+** override value is reported as "--set KEY=VALUE: key: what is wrong". */
+hev_status hev_vehicle_load_with(const char *name, const hev_override *ov, int n_ov,
+                                 hev_vehicle **out, hev_error *err);
+
 /* A vehicle of an architecture with every component at its default
 ** (seed presets); not prepared. NULL on allocation failure. */
 hev_vehicle *hev_vehicle_new(hev_arch arch);
