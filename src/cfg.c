@@ -205,6 +205,14 @@ hev_node *hev_cfg_map(hev_cfg *c, hev_node *map, const char *key, bool required)
     return n;
 }
 
+hev_status hev_cfg_require(hev_cfg *c, hev_node *map, const char *const *required)
+{
+    for (int i = 0; required[i]; ++i)
+        if (!hev_cfg_get(c, map, required[i]))
+            return missing(c, map, required[i]);
+    return HEV_OK;
+}
+
 hev_status hev_cfg_check_keys(hev_cfg *c, hev_node *map, const char *const *allowed)
 {
     if (!hev_cfg_is_map(map))

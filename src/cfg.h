@@ -103,6 +103,9 @@ hev_status hev_cfg_table2d(hev_cfg *c, hev_node *map, const char *key,
 */
 hev_status hev_cfg_set(hev_cfg *c, const char *key_path, const char *yaml_value);
 
+/* Every key of required[] (NULL-terminated) must be present in map. */
+hev_status hev_cfg_require(hev_cfg *c, hev_node *map, const char *const *required);
+
 /* Every key of map must be in allowed[] (NULL-terminated): catches typos. */
 hev_status hev_cfg_check_keys(hev_cfg *c, hev_node *map, const char *const *allowed);
 

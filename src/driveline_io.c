@@ -21,7 +21,7 @@ static hev_status located(hev_cfg *c, hev_node *map, hev_status s, hev_error *tm
 hev_status hev_body_def_read(hev_cfg *c, hev_node *map, hev_body_def *d)
 {
     static const char *const keys[] = {"mass_kg", "crr", "crr_speed_s_per_m", "cd",
-                                       "frontal_area_m2", "air_density_kg_m3",
+                                       "frontal_area_m2", "air_density_kg_per_m3",
                                        "rotating_mass_factor", "source", "note", NULL};
     hev_status s;
     if ((s = hev_cfg_check_keys(c, map, keys)) ||
@@ -30,7 +30,8 @@ hev_status hev_body_def_read(hev_cfg *c, hev_node *map, hev_body_def *d)
         (s = hev_cfg_num(c, map, "crr_speed_s_per_m", 1.0, 0.0, 1.0, false, &d->crr_speed)) ||
         (s = hev_cfg_num(c, map, "cd", 1.0, 0.0, 10.0, false, &d->cd)) ||
         (s = hev_cfg_num(c, map, "frontal_area_m2", 1.0, 0.0, 100.0, false, &d->frontal_area)) ||
-        (s = hev_cfg_num(c, map, "air_density_kg_m3", 1.0, 0.01, 10.0, false, &d->air_density)) ||
+        (s = hev_cfg_num(c, map, "air_density_kg_per_m3", 1.0, 0.01, 10.0, false,
+                         &d->air_density)) ||
         (s = hev_cfg_num(c, map, "rotating_mass_factor", 1.0, 0.0, 10.0, false,
                          &d->rotating_mass_factor)))
         return s;
@@ -40,12 +41,17 @@ hev_status hev_body_def_read(hev_cfg *c, hev_node *map, hev_body_def *d)
 
 hev_status hev_driveline_def_read(hev_cfg *c, hev_node *map, hev_driveline_def *d)
 {
-    static const char *const keys[] = {"ratio", "eff_drive", "eff_coast", "wheel_radius_m",
-                                       "wheel_inertia_kgm2", "shaft_inertia_kgm2", "source",
-                                       "note", NULL};
+    static const char *const keys[] = {"ratio", "efficiency", "eff_drive", "eff_coast",
+                                       "wheel_radius_m", "wheel_inertia_kgm2",
+                                       "shaft_inertia_kgm2", "source", "note", NULL};
     hev_status s;
+    double eff = -1.0; /* `efficiency`: one value for both directions */
     if ((s = hev_cfg_check_keys(c, map, keys)) ||
-        (s = hev_cfg_num(c, map, "ratio", 1.0, 1e-3, 1e3, false, &d->ratio)) ||
+        (s = hev_cfg_num(c, map, "efficiency", 1.0, 1e-3, 1.0, false, &eff)))
+        return s;
+    if (eff > 0.0)
+        d->eff_drive = d->eff_coast = eff;
+    if ((s = hev_cfg_num(c, map, "ratio", 1.0, 1e-3, 1e3, false, &d->ratio)) ||
         (s = hev_cfg_num(c, map, "eff_drive", 1.0, 1e-3, 1.0, false, &d->eff_drive)) ||
         (s = hev_cfg_num(c, map, "eff_coast", 1.0, 1e-3, 1.0, false, &d->eff_coast)) ||
         (s = hev_cfg_num(c, map, "wheel_radius_m", 1.0, 0.01, 10.0, false, &d->wheel_radius)) ||

@@ -93,7 +93,7 @@ hev_status hev_engine_check(hev_cfg *c, hev_node *root);
 
 /* driveline_io.c: readers of inline body / driveline / brakes / driver mappings
 ** (fill defaults first: absent keys keep the def's value). Keys: body {mass_kg,
-** crr, crr_speed_s_per_m, cd, frontal_area_m2, air_density_kg_m3,
+** crr, crr_speed_s_per_m, cd, frontal_area_m2, air_density_kg_per_m3,
 ** rotating_mass_factor}; driveline {ratio, eff_drive, eff_coast, wheel_radius_m,
 ** wheel_inertia_kgm2, shaft_inertia_kgm2}; brakes {max_torque_nm, blending:
 ** series|parallel, regen_share, regen_fade_speed_kmh}; driver {kp, ki, kff,

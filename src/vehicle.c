@@ -219,95 +219,49 @@ hev_status hev_vehicle_prepare(hev_vehicle *veh, hev_error *err)
 
 /* ---- reading ---------------------------------------------------------------- */
 
-static hev_status read_body(hev_cfg *c, hev_node *root, hev_body_def *b)
+/* The body, driveline, brakes and driver mappings are read by their modules'
+** readers (driveline_io.c). A section may be left out (defaults), but one
+** that is given must state its main numbers rather than inherit defaults. */
+typedef hev_status (*section_read_fn)(hev_cfg *c, hev_node *map, void *def);
+
+static hev_status read_section(hev_cfg *c, hev_node *root, const char *key,
+                               const char *const *required, section_read_fn read, void *def)
 {
-    hev_node *m = hev_cfg_map(c, root, "body", false);
+    hev_node *m = hev_cfg_map(c, root, key, false); /* a section may be left out */
     if (!m)
         return c->err->status;
-    static const char *const keys[] = {"mass_kg", "crr", "crr_speed_s_per_m", "cd",
-                                       "frontal_area_m2", "air_density_kg_per_m3",
-                                       "rotating_mass_factor", "source", "note", NULL};
-    hev_status s;
-    if ((s = hev_cfg_check_keys(c, m, keys)) ||
-        (s = hev_cfg_num(c, m, "mass_kg", 1.0, 1.0, 1e6, true, &b->mass)) ||
-        (s = hev_cfg_num(c, m, "crr", 1.0, 0.0, 1.0, true, &b->crr)) ||
-        (s = hev_cfg_num(c, m, "crr_speed_s_per_m", 1.0, 0.0, 1.0, false, &b->crr_speed)) ||
-        (s = hev_cfg_num(c, m, "cd", 1.0, 0.0, 5.0, true, &b->cd)) ||
-        (s = hev_cfg_num(c, m, "frontal_area_m2", 1.0, 0.0, 100.0, true, &b->frontal_area)) ||
-        (s = hev_cfg_num(c, m, "air_density_kg_per_m3", 1.0, 0.1, 5.0, false, &b->air_density)) ||
-        (s = hev_cfg_num(c, m, "rotating_mass_factor", 1.0, 0.0, 2.0, false,
-                         &b->rotating_mass_factor)))
-        return s;
-    return HEV_OK;
+    hev_status s = read(c, m, def); /* typos and bad values first */
+    return s == HEV_OK && required ? hev_cfg_require(c, m, required) : s;
+}
+
+static hev_status body_read(hev_cfg *c, hev_node *m, void *d) { return hev_body_def_read(c, m, d); }
+static hev_status driveline_read(hev_cfg *c, hev_node *m, void *d)
+{
+    return hev_driveline_def_read(c, m, d);
+}
+static hev_status brakes_read(hev_cfg *c, hev_node *m, void *d) { return hev_brake_def_read(c, m, d); }
+static hev_status driver_read(hev_cfg *c, hev_node *m, void *d) { return hev_driver_def_read(c, m, d); }
+
+static hev_status read_body(hev_cfg *c, hev_node *root, hev_body_def *b)
+{
+    static const char *const need[] = {"mass_kg", "crr", "cd", "frontal_area_m2", NULL};
+    return read_section(c, root, "body", need, body_read, b);
 }
 
 static hev_status read_driveline(hev_cfg *c, hev_node *root, hev_driveline_def *d)
 {
-    hev_node *m = hev_cfg_map(c, root, "driveline", false);
-    if (!m)
-        return c->err->status;
-    static const char *const keys[] = {"ratio", "efficiency", "eff_drive", "eff_coast",
-                                       "wheel_radius_m", "wheel_inertia_kgm2",
-                                       "shaft_inertia_kgm2", "source", "note", NULL};
-    hev_status s;
-    double eff = -1.0;
-    if ((s = hev_cfg_check_keys(c, m, keys)) ||
-        (s = hev_cfg_num(c, m, "ratio", 1.0, 0.01, 100.0, true, &d->ratio)) ||
-        (s = hev_cfg_num(c, m, "efficiency", 1.0, 0.01, 1.0, false, &eff)))
-        return s;
-    if (eff > 0.0)
-        d->eff_drive = d->eff_coast = eff;
-    if ((s = hev_cfg_num(c, m, "eff_drive", 1.0, 0.01, 1.0, false, &d->eff_drive)) ||
-        (s = hev_cfg_num(c, m, "eff_coast", 1.0, 0.01, 1.0, false, &d->eff_coast)) ||
-        (s = hev_cfg_num(c, m, "wheel_radius_m", 1.0, 0.05, 5.0, true, &d->wheel_radius)) ||
-        (s = hev_cfg_num(c, m, "wheel_inertia_kgm2", 1.0, 0.0, 1e4, false, &d->wheel_inertia)) ||
-        (s = hev_cfg_num(c, m, "shaft_inertia_kgm2", 1.0, 0.0, 1e3, false, &d->shaft_inertia)))
-        return s;
-    return HEV_OK;
+    static const char *const need[] = {"ratio", "wheel_radius_m", NULL};
+    return read_section(c, root, "driveline", need, driveline_read, d);
 }
 
 static hev_status read_brakes(hev_cfg *c, hev_node *root, hev_brake_def *b)
 {
-    hev_node *m = hev_cfg_map(c, root, "brakes", false);
-    if (!m)
-        return c->err->status;
-    static const char *const keys[] = {"max_torque_nm", "blending", "regen_share",
-                                       "regen_fade_speed_kmh", "source", "note", NULL};
-    static const char *const rules[] = {"series", "parallel", NULL};
-    int rule = (int)b->rule;
-    hev_status s;
-    if ((s = hev_cfg_check_keys(c, m, keys)) ||
-        (s = hev_cfg_num(c, m, "max_torque_nm", 1.0, 1.0, 1e6, false, &b->max_torque)) ||
-        (s = hev_cfg_enum(c, m, "blending", rules, false, &rule)) ||
-        (s = hev_cfg_num(c, m, "regen_share", 1.0, 0.0, 1.0, false, &b->regen_share)) ||
-        (s = hev_cfg_num(c, m, "regen_fade_speed_kmh", HEV_KMH_TO_MPS, 0.0, 100.0, false,
-                         &b->regen_fade_speed)))
-        return s;
-    b->rule = (hev_blend_rule)rule;
-    return HEV_OK;
+    return read_section(c, root, "brakes", NULL, brakes_read, b);
 }
 
 static hev_status read_driver(hev_cfg *c, hev_node *root, hev_driver_def *d)
 {
-    hev_node *m = hev_cfg_map(c, root, "driver", false);
-    if (!m)
-        return c->err->status;
-    static const char *const keys[] = {"kp", "ki", "kff", "antiwindup", "t_track_s",
-                                       "stop_speed_mps", "stop_brake", "source", "note", NULL};
-    static const char *const aw[] = {"clamp", "backcalc", "none", NULL};
-    int a = (int)d->antiwindup;
-    hev_status s;
-    if ((s = hev_cfg_check_keys(c, m, keys)) ||
-        (s = hev_cfg_num(c, m, "kp", 1.0, 0.0, 1e3, false, &d->kp)) ||
-        (s = hev_cfg_num(c, m, "ki", 1.0, 0.0, 1e3, false, &d->ki)) ||
-        (s = hev_cfg_num(c, m, "kff", 1.0, 0.0, 1e3, false, &d->kff)) ||
-        (s = hev_cfg_enum(c, m, "antiwindup", aw, false, &a)) ||
-        (s = hev_cfg_num(c, m, "t_track_s", 1.0, 1e-3, 1e3, false, &d->t_track)) ||
-        (s = hev_cfg_num(c, m, "stop_speed_mps", 1.0, 0.0, 10.0, false, &d->stop_speed)) ||
-        (s = hev_cfg_num(c, m, "stop_brake", 1.0, 0.0, 1.0, false, &d->stop_brake)))
-        return s;
-    d->antiwindup = (hev_antiwindup)a;
-    return HEV_OK;
+    return read_section(c, root, "driver", NULL, driver_read, d);
 }
 
 static hev_status read_ems(hev_cfg *c, hev_node *root, hev_ems_params *p)
