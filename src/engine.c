@@ -366,6 +366,24 @@ double hev_engine_temp_factor(const hev_engine_def *d, hev_species s, double tem
     return hev_table1d_eval(&d->temp_factor[s], temp);
 }
 
+double hev_engine_coolant_step(const hev_engine_def *d, double temp, double fuel_power,
+                               double ambient_temp, double dt)
+{
+    /* Lumped coolant: C dT/dt = f P_fuel - UA (T - T_amb), exact over dt. */
+    const double q = d->coolant_fraction * fuel_power;
+    double t1;
+    if (d->ua_ambient > 0.0)
+        t1 = ambient_temp + hev_lag_step(temp - ambient_temp, q / d->ua_ambient,
+                                         d->thermal_capacity / d->ua_ambient, dt);
+    else
+        t1 = temp + q * dt / d->thermal_capacity;
+    if (t1 > d->t_thermostat && temp <= d->t_thermostat)
+        t1 = d->t_thermostat; /* thermostat opens: radiator rejects the rest */
+    else if (t1 > temp && temp > d->t_thermostat)
+        t1 = temp;
+    return t1;
+}
+
 unsigned hev_engine_emission_rates_lam(const hev_engine_def *d, double tb, double w,
                                        const double lam[HEV_SPECIES_COUNT],
                                        double g_s[HEV_SPECIES_COUNT])
@@ -685,18 +703,7 @@ static void step_one(const hev_engine_def *d, hev_engine_state *st, const hev_en
     out->fuel_power = fuel * d->fuel.lhv;
     out->lookup_flags = flags;
 
-    /* Lumped coolant: C dT/dt = f P_fuel - UA (T - T_amb), exact over dt. */
-    const double q = d->coolant_fraction * out->fuel_power;
-    double t1;
-    if (d->ua_ambient > 0.0)
-        t1 = in->ambient_temp + hev_lag_step(temp - in->ambient_temp, q / d->ua_ambient,
-                                             d->thermal_capacity / d->ua_ambient, dt);
-    else
-        t1 = temp + q * dt / d->thermal_capacity;
-    if (t1 > d->t_thermostat && temp <= d->t_thermostat)
-        t1 = d->t_thermostat; /* thermostat opens: radiator rejects the rest */
-    else if (t1 > temp && temp > d->t_thermostat)
-        t1 = temp;
+    const double t1 = hev_engine_coolant_step(d, temp, out->fuel_power, in->ambient_temp, dt);
 
     st->mode = mode;
     st->speed = w1;

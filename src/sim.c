@@ -28,7 +28,8 @@
 #define FMAX_DV 1.0    /* m/s */
 
 enum { S_T, S_VTRACE, S_V, S_FW, S_PENG, S_WENG, S_TENG, S_WMOT, S_TMOT, S_WGEN, S_TGEN,
-       S_PBATT, S_IBATT, S_VBATT, S_SOC, S_FUEL, S_FUELCUM, S_BRAKE, S_NREAL };
+       S_PBATT, S_IBATT, S_VBATT, S_SOC, S_FUEL, S_FUELCUM, S_BRAKE, S_TSTORE, S_HSTORE,
+       S_TCOOL, S_NREAL };
 
 struct hev_sim {
     const hev_vehicle *veh;
@@ -68,6 +69,7 @@ hev_sim_options hev_sim_options_default(void)
     o.soc_initial = -1.0;
     o.record = true;
     o.check_audit = true;
+    o.engine_start_temp = HEV_SIM_ENGINE_HOT;
     return o;
 }
 
@@ -173,6 +175,10 @@ hev_status hev_sim_create(const hev_vehicle *veh, const hev_cycle *cycle,
     if (!(opt.dt > 0.0) || !isfinite(opt.dt) || opt.dt > 10.0)
         return hev_error_set(err, HEV_ERR_ARG, NULL, 0, 0, "dt",
                              "step must be in (0, 10] s, got %g", opt.dt);
+    if (!isfinite(opt.engine_start_temp) || opt.engine_start_temp > 1000.0)
+        return hev_error_set(err, HEV_ERR_ARG, NULL, 0, 0, "engine_start_temp",
+                             "engine start temperature must be <= 1000 K (<= 0: hot), got %g",
+                             opt.engine_start_temp);
     const hev_ems_strategy *strat =
         opt.ems ? hev_ems_find(opt.ems) : hev_ems_by_kind(veh->ems.kind);
     if (!strat) {
@@ -300,6 +306,9 @@ hev_sim_series hev_sim_get_series(const hev_sim *sim)
     r.fuel_g_s = sim->real[S_FUEL];
     r.fuel_cum_l = sim->real[S_FUELCUM];
     r.brake_force = sim->real[S_BRAKE];
+    r.store_temp = sim->real[S_TSTORE];
+    r.store_heat = sim->real[S_HSTORE];
+    r.eng_temp = sim->real[S_TCOOL];
     r.gear = sim->gear;
     r.mode = sim->mode;
     return r;
@@ -404,6 +413,19 @@ hev_status hev_sim_run(hev_sim *sim, hev_results *res, hev_error *err)
     ps.gear = 1;
     const double soc_init = veh->has_store ? hev_store_soc(&sim->store) : 0.0;
     double v = cyc->v[0];
+
+    /* engine coolant (cold start, docs/simulation.md): below the hot
+    ** temperature the coolant follows the engine's warm-up model and the fuel
+    ** and emission rates of the (hot-map) evaluation are multiplied by
+    ** lambda_x(T)/lambda_x(T_hot), Eqs. 3.15-3.19. A coolant at or above T_hot
+    ** is warm and held there for the rest of the run. */
+    const double t_hot = veh->has_engine ? veh->engine.t_thermostat : 0.0;
+    double t_cool = 0.0;
+    if (veh->has_engine)
+        t_cool = sim->opt.engine_start_temp > 0.0 ? sim->opt.engine_start_temp : t_hot;
+    res->cold_start = veh->has_engine && t_cool < t_hot;
+    res->engine_temp_initial = t_cool;
+    double cold_extra_kg = 0.0;
     double f_brake_max = veh->brakes.max_torque / veh->driveline.wheel_radius;
 
     /* accumulators (J, kg, g, s) */
@@ -421,6 +443,11 @@ hev_status hev_sim_run(hev_sim *sim, hev_results *res, hev_error *err)
     R[S_V][0] = v;
     R[S_SOC][0] = soc_init;
     R[S_VBATT][0] = ps.v_bus;
+    R[S_TSTORE][0] = veh->has_store ? hev_store_temperature(&sim->store) : 0.0;
+    R[S_TCOOL][0] = t_cool;
+    res->store_temp_initial = R[S_TSTORE][0];
+    double st_max = R[S_TSTORE][0];
+    double i_min = INFINITY, i_max = -INFINITY, u_min = INFINITY, u_max = -INFINITY;
     sim->gear[0] = 1;
 
     for (int k = 0; k < sim->steps; ++k) {
@@ -467,6 +494,34 @@ hev_status hev_sim_run(hev_sim *sim, hev_results *res, hev_error *err)
         if ((s = eval_step(veh, &ps, t, dt, v, &v1, grade, p_eng, &d, &sim->ems, &ev)) != HEV_OK)
             return hev_error_set(err, s, NULL, 0, 0, "powertrain",
                                  "powertrain evaluation failed at t = %g s", t);
+
+        /* -- engine coolant: cold-start factors at the step's start temperature,
+        ** the extra fuel energy booked as engine loss (the audit stays closed),
+        ** then the warm-up model from the fuel power actually burnt */
+        if (veh->has_engine) {
+            if (t_cool != t_hot && ev.p_fuel > 0.0) {
+                const hev_engine_def *eng = &veh->engine;
+                double r[HEV_SPECIES_COUNT];
+                for (int i = 0; i < HEV_SPECIES_COUNT; ++i) {
+                    double lh = veh->lambda_hot[i];
+                    /* a species with a zero hot factor has no hot rate to scale */
+                    r[i] = lh > 0.0 ? hev_engine_temp_factor(eng, (hev_species)i, t_cool) / lh
+                                    : 1.0;
+                }
+                const double rf = r[HEV_SPECIES_FUEL];
+                const double p_hot = ev.p_fuel, m_hot = ev.fuel_kg_s;
+                ev.fuel_kg_s *= rf;
+                ev.p_fuel *= rf;
+                ev.co2_g_s *= rf; /* CO2 from the fuel's carbon */
+                for (int i = 0; i < HEV_SPECIES_COUNT; ++i)
+                    ev.emis_g_s[i] *= r[i];
+                ev.loss.engine += ev.p_fuel - p_hot;
+                cold_extra_kg += (ev.fuel_kg_s - m_hot) * dt;
+            }
+            if (t_cool < t_hot)
+                t_cool = hev_engine_coolant_step(&veh->engine, t_cool, ev.p_fuel,
+                                                 veh->temperature, dt);
+        }
 
         /* -- store: the terminal power the bus needs */
         hev_store_out so;
@@ -580,6 +635,17 @@ hev_status hev_sim_run(hev_sim *sim, hev_results *res, hev_error *err)
         R[S_FUEL][j] = ev.fuel_kg_s * 1e3;
         R[S_FUELCUM][j] = veh->has_engine ? fuel_kg / veh->engine.fuel.density_kg_per_l : 0.0;
         R[S_BRAKE][j] = ev.brake_force;
+        R[S_TSTORE][j] = so.temperature;
+        R[S_HSTORE][j] = (so.e_ohmic + so.e_rc_heat + so.e_leak + so.e_reversible) / dt;
+        R[S_TCOOL][j] = t_cool;
+        if (veh->has_store) {
+            if (so.temperature > st_max)
+                st_max = so.temperature;
+            i_min = fmin(i_min, so.current);
+            i_max = fmax(i_max, so.current);
+            u_min = fmin(u_min, so.v_terminal);
+            u_max = fmax(u_max, so.v_terminal);
+        }
         sim->gear[j] = ev.gear;
         sim->mode[j] = (int)ev.mode;
     }
@@ -610,6 +676,18 @@ hev_status hev_sim_run(hev_sim *sim, hev_results *res, hev_error *err)
     res->engine_starts = starts;
     res->engine_power_min_w = isfinite(pdem_min) ? pdem_min : 0.0;
     res->engine_power_max_w = isfinite(pdem_max) ? pdem_max : 0.0;
+    if (veh->has_store && sim->steps > 0) {
+        res->store_current_min_a = i_min;
+        res->store_current_max_a = i_max;
+        res->store_voltage_min_v = u_min;
+        res->store_voltage_max_v = u_max;
+        res->store_temp_max = st_max;
+        res->store_temp_final = hev_store_temperature(&sim->store);
+    } else {
+        res->store_temp_max = res->store_temp_final = res->store_temp_initial;
+    }
+    res->engine_temp_final = t_cool;
+    res->cold_fuel_extra_kg = cold_extra_kg;
 
     /* SOC correction (SAE J1711-style, linear): the net chemical energy the
     ** store gave (A.store_j) is charged back at the run's own engine-to-store
@@ -708,16 +786,20 @@ hev_status hev_sim_write_csv(const hev_sim *sim, const char *path, hev_error *er
     fprintf(o.f, "time_s,speed_trace_mps,speed_mps,wheel_force_n,engine_power_w,"
                  "engine_speed_rpm,engine_torque_nm,motor_speed_rpm,motor_torque_nm,"
                  "generator_speed_rpm,generator_torque_nm,store_power_w,store_current_a,"
-                 "store_voltage_v,soc,fuel_rate_g_per_s,fuel_cum_l,brake_force_n,gear,mode\n");
+                 "store_voltage_v,soc,store_temp_c,store_heat_w,fuel_rate_g_per_s,fuel_cum_l,"
+                 "engine_temp_c,brake_force_n,gear,mode\n");
     double *const *R = sim->real;
     for (int j = 0; j < sim->cyc.n; ++j)
         fprintf(o.f, "%.3f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,"
-                     "%.6f,%.6g,%.6g,%.6g,%d,%s\n",
+                     "%.6f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%d,%s\n",
                 R[S_T][j], R[S_VTRACE][j], R[S_V][j], R[S_FW][j], R[S_PENG][j],
                 R[S_WENG][j] * HEV_RADS_TO_RPM, R[S_TENG][j], R[S_WMOT][j] * HEV_RADS_TO_RPM,
                 R[S_TMOT][j], R[S_WGEN][j] * HEV_RADS_TO_RPM, R[S_TGEN][j], R[S_PBATT][j],
-                R[S_IBATT][j], R[S_VBATT][j], R[S_SOC][j], R[S_FUEL][j], R[S_FUELCUM][j],
-                R[S_BRAKE][j], sim->gear[j], hev_mode_name((hev_mode)sim->mode[j]));
+                R[S_IBATT][j], R[S_VBATT][j], R[S_SOC][j],
+                R[S_TSTORE][j] > 0.0 ? R[S_TSTORE][j] - HEV_CELSIUS_K : 0.0, R[S_HSTORE][j],
+                R[S_FUEL][j], R[S_FUELCUM][j],
+                R[S_TCOOL][j] > 0.0 ? R[S_TCOOL][j] - HEV_CELSIUS_K : 0.0, R[S_BRAKE][j],
+                sim->gear[j], hev_mode_name((hev_mode)sim->mode[j]));
     return hev_outfile_commit(&o, err);
 }
 

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# cli_run.sh - `hevsim run/list/bench/perf` and `example 3.3/3.4`: JSON keys,
+# cli_run.sh - `hevsim run/list/bench/perf` and `example 3.3/3.4`: JSON keys
+# (incl. store temperature/current/voltage ranges, cold start --cold/--engine-temp-c),
 # CSV header with units, exit 2 with a located message for a bad vehicle file
 # and no --out file left behind, unknown EMS, list structure, default job.
 set -u
@@ -31,6 +32,35 @@ echo "$out" | grep -q '"trace_miss":true' || fail "us06 should miss the trace: $
 head -1 "$TMP/r.csv" | grep -q '^time_s,speed_trace_mps,speed_mps,' || fail "CSV header: $(head -1 "$TMP/r.csv")"
 lines=$(wc -l < "$TMP/r.csv")
 [ "$lines" -eq 2740 ] || fail "CSV rows: $lines (expected 1 + 1369/0.5 + 1 = 2740)"
+
+# 2b. temperatures and ranges in the JSON; CSV columns; cold start
+out=$("$BIN" run seed-series --cycle udds --json) || fail "run --json exit $?"
+for k in store_temp_initial_c store_temp_max_c store_temp_final_c store_current_min_a \
+         store_current_max_a store_voltage_min_v store_voltage_max_v engine_temp_final_c cold_start; do
+    echo "$out" | grep -q "\"$k\":" || fail "key $k missing in: $out"
+done
+echo "$out" | grep -q '"cold_start":false' || fail "hot run: cold_start not false"
+# the store starts at the vehicle's ambient (25 degC) and warms (ohmic heat)
+awk -v a="$(num store_temp_initial_c "$out")" -v b="$(num store_temp_final_c "$out")" \
+    -v m="$(num store_temp_max_c "$out")" 'BEGIN{exit !(a == 25 && b > a && m >= b && m < 60)}' \
+    || fail "store temperatures: $out"
+hot=$(num fuel_l "$out")
+cold=$("$BIN" run seed-series --cycle udds --cold --json) || fail "run --cold exit $?"
+echo "$cold" | grep -q '"cold_start":true' || fail "--cold: cold_start not true: $cold"
+awk -v h="$hot" -v c="$(num fuel_l "$cold")" 'BEGIN{exit !(c > h && c < 1.2 * h)}' || fail "cold fuel"
+awk -v r="$(num audit_residual_rel "$cold")" 'BEGIN{exit !(r >= 0 && r <= 1e-6)}' || fail "cold audit"
+# an explicit hot start (the thermostat, 90 degC) is the default run
+same=$("$BIN" run seed-series --cycle udds --engine-temp-c 90 --json) || fail "--engine-temp-c exit $?"
+[ "$(num fuel_l "$same")" = "$hot" ] || fail "--engine-temp-c 90 differs from the default"
+"$BIN" run seed-series --cycle udds --cold --engine-temp-c 20 > /dev/null 2>&1
+[ $? -eq 2 ] || fail "--cold with --engine-temp-c: not exit 2"
+"$BIN" run seed-series --cycle udds --engine-temp-c -300 > /dev/null 2>&1
+[ $? -eq 2 ] || fail "--engine-temp-c below absolute zero: not exit 2"
+"$BIN" run seed-series --cycle udds --cold --out "$TMP/c.csv" > "$TMP/c.txt" || fail "cold --out exit $?"
+head -1 "$TMP/c.csv" | grep -q ',store_temp_c,' || fail "CSV has no store_temp_c: $(head -1 "$TMP/c.csv")"
+head -1 "$TMP/c.csv" | grep -q ',engine_temp_c,' || fail "CSV has no engine_temp_c"
+grep -q "store temperature" "$TMP/c.txt" && grep -q "engine coolant .*cold" "$TMP/c.txt" \
+    || fail "summary lacks temperatures: $(cat "$TMP/c.txt")"
 
 # 3. a bad vehicle file: exit 2, file:line:col: key message, no --out file left
 cat > "$TMP/bad.yaml" <<'Y'

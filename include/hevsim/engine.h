@@ -175,6 +175,14 @@ unsigned hev_engine_emission_rates(const hev_engine_def *def, double torque_nm, 
 unsigned hev_engine_emission_rates_lam(const hev_engine_def *def, double torque_nm, double w,
                                        const double lam[HEV_SPECIES_COUNT],
                                        double g_s[HEV_SPECIES_COUNT]);
+/* Lumped coolant warm-up model over dt (s) from temp (K) with fuel power
+** fuel_power (W, the fuel actually burnt) and ambient_temp (K):
+** C dT/dt = f_cool * P_fuel - UA (T - T_amb), integrated exactly for constant
+** P_fuel; a rise is capped at t_thermostat (the thermostat opens) and a
+** coolant already above it does not rise further. Returns T(dt), K. Used by
+** hev_engine_step and by the vehicle simulation's cold start (sim.h). */
+double hev_engine_coolant_step(const hev_engine_def *def, double temp, double fuel_power,
+                               double ambient_temp, double dt);
 /* Brake thermal efficiency tau*w / (m_fuel_hot * LHV) in [0, 1); 0 when
 ** infeasible, at zero fuel or non-positive brake power. */
 double hev_engine_brake_efficiency(const hev_engine_def *def, double torque_nm, double w);

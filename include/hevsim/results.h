@@ -87,6 +87,19 @@ typedef struct hev_results {
     double map_extrapolated_s;/* time the fuel map was extrapolated above its top row, s */
     double infeasible_s;      /* time the powertrain could not meet the demand, s */
 
+    /* store electrical and thermal ranges over the recorded samples (0 without a store) */
+    double store_current_min_a, store_current_max_a; /* A, > 0 charges (step values) */
+    double store_voltage_min_v, store_voltage_max_v; /* V, step-average terminal voltage */
+    double store_temp_initial;   /* K */
+    double store_temp_max;       /* K */
+    double store_temp_final;     /* K */
+
+    /* engine coolant (0 without an engine) */
+    bool cold_start;             /* started below the hot temperature (sim.h engine_start_temp) */
+    double engine_temp_initial;  /* coolant at the start, K */
+    double engine_temp_final;    /* coolant at the end, K */
+    double cold_fuel_extra_kg;   /* fuel burnt above the hot maps' figure (cold penalty), kg */
+
     bool trace_miss;          /* some sample outside the EPA band (+-2 mph, +-1 s) */
     int trace_miss_samples;   /* samples outside */
     double longest_miss_s;    /* s */

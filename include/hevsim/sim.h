@@ -40,9 +40,19 @@ typedef struct hev_sim_options {
     bool record;         /* keep the time series (hev_sim_series); the series is always
                             recorded at present (the trace check needs it; it is cheap) */
     bool check_audit;    /* fail with HEV_ERR_AUDIT when the audit does not close (default true) */
+    double engine_start_temp; /* engine coolant temperature at the start, K;
+                            <= 0 (default, HEV_SIM_ENGINE_HOT): hot = the engine's
+                            t_thermostat. Below hot the run is a cold start: the
+                            coolant follows hev_engine_coolant_step and the fuel and
+                            emission rates are multiplied by lambda_x(T)/lambda_x(T_hot)
+                            (Eqs. 3.15-3.19); the energy management still decides on
+                            the hot maps (docs/simulation.md). No effect without engine. */
 } hev_sim_options;
 
-/* Defaults: backward, dt = 1 s, vehicle's EMS and SOC, record on, audit on. */
+/* engine_start_temp value meaning "the engine's hot (thermostat) temperature". */
+#define HEV_SIM_ENGINE_HOT 0.0
+
+/* Defaults: backward, dt = 1 s, vehicle's EMS and SOC, record on, audit on, hot engine. */
 hev_sim_options hev_sim_options_default(void);
 
 typedef struct hev_sim hev_sim;
@@ -71,6 +81,11 @@ typedef struct hev_sim_series {
     const double *fuel_g_s;   /* g/s */
     const double *fuel_cum_l; /* cumulative fuel, L */
     const double *brake_force;/* friction brake force, N */
+    const double *store_temp; /* store (lumped pack) temperature, K (0 without a store) */
+    const double *store_heat; /* store heat generated over the step ending here (irreversible
+                                 ohmic + RC + leakage, plus reversible heat Eq. 3.48), W:
+                                 M*c*dT/dt = store_heat - h*(T - T_coolant) (Eqs. 3.44-3.49) */
+    const double *eng_temp;   /* engine coolant temperature, K (0 without an engine) */
     const int *gear;          /* - */
     const int *mode;          /* hev_mode */
 } hev_sim_series;

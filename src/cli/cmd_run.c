@@ -1,5 +1,6 @@
 /* cmd_run.c - `hevsim run VEHICLE --cycle CYCLE [--forward] [--ems NAME]
-** [--dt S] [--soc S] [--out results.csv] [--plot FIG.svg] [--json]`. */
+** [--dt S] [--soc S] [--cold | --engine-temp-c T] [--out results.csv]
+** [--plot FIG.svg] [--json]`. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -70,6 +71,22 @@ cJSON *cli_results_json(const hev_vehicle *veh, const char *cycle, const char *e
     cli_json_num(o, "engine_power_min_w", r->engine_power_min_w);
     cli_json_num(o, "engine_power_max_w", r->engine_power_max_w);
     cli_json_num(o, "map_extrapolated_s", r->map_extrapolated_s);
+    cJSON_AddBoolToObject(o, "cold_start", r->cold_start);
+    if (veh->has_engine) {
+        cli_json_num(o, "engine_temp_initial_c", r->engine_temp_initial - HEV_CELSIUS_K);
+        cli_json_num(o, "engine_temp_final_c", r->engine_temp_final - HEV_CELSIUS_K);
+        cli_json_num(o, "cold_fuel_extra_l",
+                     r->cold_fuel_extra_kg / veh->engine.fuel.density_kg_per_l);
+    }
+    if (veh->has_store) {
+        cli_json_num(o, "store_current_min_a", r->store_current_min_a);
+        cli_json_num(o, "store_current_max_a", r->store_current_max_a);
+        cli_json_num(o, "store_voltage_min_v", r->store_voltage_min_v);
+        cli_json_num(o, "store_voltage_max_v", r->store_voltage_max_v);
+        cli_json_num(o, "store_temp_initial_c", r->store_temp_initial - HEV_CELSIUS_K);
+        cli_json_num(o, "store_temp_max_c", r->store_temp_max - HEV_CELSIUS_K);
+        cli_json_num(o, "store_temp_final_c", r->store_temp_final - HEV_CELSIUS_K);
+    }
     cJSON *m = cJSON_AddObjectToObject(o, "time_in_mode_s");
     for (int i = 0; i < HEV_MODE_COUNT; ++i)
         cli_json_num(m, hev_mode_name((hev_mode)i), r->time_in_mode_s[i]);
@@ -99,6 +116,13 @@ void cli_results_print(const hev_vehicle *veh, const char *cycle, const char *em
                r->emis_g_per_km[HEV_SPECIES_CO], r->emis_g_per_km[HEV_SPECIES_HC],
                r->emis_g_per_km[HEV_SPECIES_NOX], r->emis_g_per_km[HEV_SPECIES_PM]);
         printf("  engine on           %10.1f s, %d starts\n", r->engine_on_s, r->engine_starts);
+        printf("  engine coolant      %10.1f -> %.1f degC (%s start",
+               r->engine_temp_initial - HEV_CELSIUS_K, r->engine_temp_final - HEV_CELSIUS_K,
+               r->cold_start ? "cold" : "hot");
+        if (r->cold_start)
+            printf(", cold penalty %.4f L",
+                   r->cold_fuel_extra_kg / veh->engine.fuel.density_kg_per_l);
+        printf(")\n");
         if (r->map_extrapolated_s > 0.0)
             printf("  fuel map            extrapolated above its top power row for %.1f s\n",
                    r->map_extrapolated_s);
@@ -107,6 +131,13 @@ void cli_results_print(const hev_vehicle *veh, const char *cycle, const char *em
         printf("  SOC                 %10.4f -> %.4f (min %.4f, max %.4f)\n", r->soc_initial,
                r->soc_final, r->soc_min, r->soc_max);
         printf("  store energy out    %10.1f Wh/km\n", r->elec_wh_per_km);
+        printf("  store current       %10.1f ... %.1f A (> 0 charges)\n", r->store_current_min_a,
+               r->store_current_max_a);
+        printf("  store voltage       %10.1f ... %.1f V\n", r->store_voltage_min_v,
+               r->store_voltage_max_v);
+        printf("  store temperature   %10.2f -> %.2f degC (max %.2f)\n",
+               r->store_temp_initial - HEV_CELSIUS_K, r->store_temp_final - HEV_CELSIUS_K,
+               r->store_temp_max - HEV_CELSIUS_K);
     }
     printf("  shaft demand range  %10.1f ... %.1f kW\n", r->engine_power_min_w / 1e3,
            r->engine_power_max_w / 1e3);
@@ -164,6 +195,16 @@ int cli_run_parse(int argc, char **argv, cli_run_args *a, const char *cmd)
             if (*end || !(a->soc >= 0.0 && a->soc <= 1.0))
                 return cli_usage_error("%s: --soc needs a fraction in [0, 1], got '%s'", cmd,
                                        argv[i]);
+        } else if (!strcmp(argv[i], "--cold")) {
+            a->cold = true;
+        } else if (!strcmp(argv[i], "--engine-temp-c") && i + 1 < argc) {
+            char *end;
+            a->engine_temp_c = strtod(argv[++i], &end);
+            if (*end || !isfinite(a->engine_temp_c) || a->engine_temp_c <= -HEV_CELSIUS_K ||
+                a->engine_temp_c > 500.0)
+                return cli_usage_error("%s: --engine-temp-c needs a temperature in degC above "
+                                       "absolute zero and <= 500, got '%s'", cmd, argv[i]);
+            a->has_engine_temp = true;
         } else if (!strcmp(argv[i], "--runs") && i + 1 < argc) {
             a->runs = atoi(argv[++i]);
             if (a->runs < 1)
@@ -180,6 +221,8 @@ int cli_run_parse(int argc, char **argv, cli_run_args *a, const char *cmd)
     }
     if (!a->vehicle)
         return cli_usage_error("%s: give a vehicle (name or file; see 'hevsim list')", cmd);
+    if (a->cold && a->has_engine_temp)
+        return cli_usage_error("%s: give --cold or --engine-temp-c, not both", cmd);
     if (!a->cycle)
         a->cycle = "udds";
     return -1;
@@ -202,6 +245,10 @@ int cli_run_setup(const cli_run_args *a, hev_vehicle **veh, hev_cycle *cyc,
     opt->dt = a->dt > 0.0 ? a->dt : (a->forward ? 0.1 : 1.0);
     opt->ems = a->ems;
     opt->soc_initial = a->soc;
+    if (a->cold)
+        opt->engine_start_temp = (*veh)->temperature; /* the vehicle's ambient_temp_c */
+    else if (a->has_engine_temp)
+        opt->engine_start_temp = a->engine_temp_c + HEV_CELSIUS_K;
     return -1;
 }
 

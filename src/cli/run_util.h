@@ -20,6 +20,9 @@ typedef struct cli_run_args {
     double soc;          /* < 0: the vehicle's */
     int runs;            /* bench: repetitions (0: default) */
     const char *plot;    /* run: --plot FIG.svg|FIG.png (plot.h), or NULL */
+    bool cold;           /* --cold: engine coolant starts at the vehicle's ambient */
+    bool has_engine_temp;/* --engine-temp-c given */
+    double engine_temp_c;/* --engine-temp-c T: coolant start temperature, degC */
 } cli_run_args;
 
 /* Returns -1 when parsed, else the exit code (usage error printed). */
