@@ -116,16 +116,20 @@ static double elec(hev_elec_power_fn fn, const void *ctx, double eta, double tau
 hev_status hev_ecvt_solve(const hev_ecvt_def *d, const hev_ecvt_machines *mach,
                           const hev_ecvt_input *in, hev_ecvt_result *r)
 {
-    memset(r, 0, sizeof *r);
+    /* (the success path sets every field of r; the error paths zero it) */
     if (!isfinite(in->w_eng) || !isfinite(in->tau_eng) || !isfinite(in->w_wheel) ||
-        !isfinite(in->tau_wheel) || in->w_eng < 0.0)
+        !isfinite(in->tau_wheel) || in->w_eng < 0.0) {
+        memset(r, 0, sizeof *r);
         return HEV_ERR_ARG;
-    hev_ecvt_machines lossless = {NULL, NULL, NULL, NULL, 1.0, 1.0};
+    }
+    static const hev_ecvt_machines lossless = {NULL, NULL, NULL, NULL, 1.0, 1.0};
     if (!mach)
         mach = &lossless;
     if ((!mach->mg1_elec && !(mach->mg1_eta > 0.0 && mach->mg1_eta <= 1.0)) ||
-        (!mach->mg2_elec && !(mach->mg2_eta > 0.0 && mach->mg2_eta <= 1.0)))
+        (!mach->mg2_elec && !(mach->mg2_eta > 0.0 && mach->mg2_eta <= 1.0))) {
+        memset(r, 0, sizeof *r);
         return HEV_ERR_ARG;
+    }
 
     const double ns = d->n_sun, nr = d->n_ring, nt = ns + nr;
     r->w_eng = in->w_eng;
@@ -160,8 +164,10 @@ hev_status hev_ecvt_solve(const hev_ecvt_def *d, const hev_ecvt_machines *mach,
     r->p_mg1_elec = elec(mach->mg1_elec, mach->mg1_ctx, mach->mg1_eta, r->tau_mg1, r->w_mg1);
     r->p_mg2_elec = elec(mach->mg2_elec, mach->mg2_ctx, mach->mg2_eta, r->tau_mg2, r->w_mg2);
     r->p_batt = -(r->p_mg1_elec + r->p_mg2_elec);
-    if (!isfinite(r->p_mg1_elec) || !isfinite(r->p_mg2_elec))
+    if (!isfinite(r->p_mg1_elec) || !isfinite(r->p_mg2_elec)) {
+        r->mode = HEV_ECVT_ELECTRIC; /* (0, as the zeroed result had it) */
         return HEV_ERR_NUMERIC;
+    }
 
     bool engine_on = !(in->w_eng == 0.0 && in->tau_eng == 0.0);
     if (!engine_on)

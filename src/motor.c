@@ -318,17 +318,24 @@ hev_status hev_motor_def_prepare(hev_motor_def *def, hev_error *err)
 
 /* --- envelope, efficiency, power ------------------------------------------ */
 
+/* fmax(0.0, t) without the libm call: the same value for every t (also
+** -0.0, which fmax returns as given, and NaN, for which it returns 0.0). */
+static inline double max0(double t)
+{
+    return t >= 0.0 ? t : 0.0;
+}
+
 double hev_motor_max_torque(const hev_motor_def *def, double w)
 {
     double a = fabs(w);
     if (a > def->max_speed)
         return 0.0;
-    return fmax(0.0, hev_table1d_eval(&def->max_torque, a));
+    return max0(hev_table1d_eval(&def->max_torque, a));
 }
 
 double hev_motor_max_regen_torque(const hev_motor_def *def, double w)
 {
-    return fmax(0.0, hev_table1d_eval(&def->max_regen_torque, fabs(w)));
+    return max0(hev_table1d_eval(&def->max_regen_torque, fabs(w)));
 }
 
 static bool in_box(const hev_table2d *m, double t, double w)
@@ -359,7 +366,14 @@ static double out_loss(const hev_table2d *m, const hev_motor_loss_fit *f, bool r
     /* the nearest box point lies on an edge: the map there without locating
     ** the clamped axis (table.h: the same value as map_eta, bit for bit) */
     double eta;
-    if (tb == m->y[0])
+    const int jc = tb == m->y[0] ? 0 : (tb == m->y[m->ny - 1] ? m->ny - 1 : -1);
+    const int ic = wb == m->x[0] ? 0 : (wb == m->x[m->nx - 1] ? m->nx - 1 : -1);
+    if (jc >= 0 && ic >= 0)
+        /* a corner: the row look-up at wb = x[0] has weight 1 - 0 on x[0]
+        ** (at x[nx-1]: weight 1 on it, t = a/a = 1), so its sum is
+        ** 0.0 + 1.0*z = z exactly (z > 0, no infeasible cells: validated) */
+        eta = m->z[ic][jc];
+    else if (tb == m->y[0])
         (void)hev_table2d_lookup_row(m, wb, 0, &eta);
     else if (tb == m->y[m->ny - 1])
         (void)hev_table2d_lookup_row(m, wb, m->ny - 1, &eta);

@@ -124,10 +124,10 @@ void hev_demand_from_speeds(const hev_vehicle *veh, double t, double dt, double 
 
 /* ---- helpers ------------------------------------------------------------- */
 
-void hev_pt_eval_clear(hev_eval *ev)
+void hev_pt_memo_clear(hev_pt_memo *m)
 {
-    memset(ev, 0, sizeof *ev);
-    ev->feasible = true;
+    if (m)
+        memset(m, 0, sizeof *m);
 }
 
 double hev_pt_op_speed(const hev_vehicle *veh, double p)

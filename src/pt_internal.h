@@ -10,6 +10,8 @@
 #ifndef HEVSIM_PT_INTERNAL_H
 #define HEVSIM_PT_INTERNAL_H
 
+#include <string.h>
+
 #include "hevsim/powertrain.h"
 #include "hevsim/vehicle.h"
 
@@ -36,8 +38,45 @@ const hev_pt_ops *hev_pt_ops_for(hev_arch arch);
 
 /* ---- shared helpers (powertrain.c) ------------------------------------- */
 
-/* Clears ev (feasible = true, everything 0, engine off). */
-void hev_pt_eval_clear(hev_eval *ev);
+/* Clears ev (feasible = true, everything 0, engine off). Inline: the
+** memset of a known size becomes a few stores instead of a call. */
+static inline void hev_pt_eval_clear(hev_eval *ev)
+{
+    memset(ev, 0, sizeof *ev);
+    ev->feasible = true;
+}
+
+/*
+** The motor's envelope at speed w (hev_motor_max_torque, regen: _regen_),
+** through the memo m (NULL: just the look-up): held values for the same
+** motor and the same speed bits are returned, anything else is looked up
+** and held (a new motor or speed replaces the entry).
+*/
+static inline double hev_pt_memo_envelope(hev_pt_memo *m, const hev_motor_def *mot, double w,
+                                          bool regen)
+{
+    if (!m)
+        return regen ? hev_motor_max_regen_torque(mot, w) : hev_motor_max_torque(mot, w);
+    unsigned long long bits;
+    memcpy(&bits, &w, sizeof bits);
+    if (m->motor != mot || m->w != bits) {
+        m->motor = mot;
+        m->w = bits;
+        m->have = 0;
+    }
+    if (regen) {
+        if (!(m->have & 2u)) {
+            m->t_regen = hev_motor_max_regen_torque(mot, w);
+            m->have |= 2u;
+        }
+        return m->t_regen;
+    }
+    if (!(m->have & 1u)) {
+        m->t_max = hev_motor_max_torque(mot, w);
+        m->have |= 1u;
+    }
+    return m->t_max;
+}
 
 /*
 ** Runs the engine at speed w (rad/s) delivering load torque tau_load (N*m)

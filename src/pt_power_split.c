@@ -220,11 +220,15 @@ static hev_status ps_fill(const hev_vehicle *veh, const hev_demand *d, const ps_
 
 /*
 ** MG2 torque for the demand with the engine at e; t2reg_cap / t2drv_cap cap
-** MG2's regen / traction torque magnitudes (N*m) below its envelope.
+** MG2's regen / traction torque magnitudes (N*m) below its envelope. MG2's
+** envelope at the step's speed goes through the state's memo (the same
+** values for every evaluation of the step).
 */
 static double ps_mg2_torque(const hev_vehicle *veh, const hev_demand *d, const ps_engine *e,
-                            double t2reg_cap, double t2drv_cap, unsigned *flags)
+                            double t2reg_cap, double t2drv_cap, hev_pt_memo *memo,
+                            unsigned *flags)
 {
+    const hev_motor_def *mg2 = &veh->motor;
     const hev_driveline_def *dl = &veh->driveline;
     const hev_ecvt_def *x = &veh->ecvt;
     const double k2 = x->mg2_ratio;
@@ -233,8 +237,12 @@ static double ps_mg2_torque(const hev_vehicle *veh, const hev_demand *d, const p
     /* MG2's envelope: the side the point needs (the other stays open) */
     double tau_pg = x->n_ring / (x->n_sun + x->n_ring) * e->tau;
     bool need_regen = d->wheel_force < 0.0 || tau_pg > 0.0;
-    double t2max = d->wheel_force >= 0.0 ? hev_motor_max_torque(&veh->motor, w2) : 1e30;
-    double t2reg = need_regen ? hev_motor_max_regen_torque(&veh->motor, w2) : 1e30;
+    double t2max = d->wheel_force >= 0.0
+                       ? hev_pt_memo_envelope(memo, mg2, w2, false)
+                       : 1e30;
+    double t2reg = need_regen
+                       ? hev_pt_memo_envelope(memo, mg2, w2, true)
+                       : 1e30;
     if (t2drv_cap < t2max)
         t2max = t2drv_cap;
     if (t2reg_cap < t2reg)
@@ -268,7 +276,8 @@ static double ps_mg2_torque(const hev_vehicle *veh, const hev_demand *d, const p
 
 /* Point at request p (< 0: off) with MG2 caps; fills ev. */
 static hev_status ps_point(const hev_vehicle *veh, const hev_demand *d, double p, double t2reg_cap,
-                           double t2drv_cap, bool fuel, ps_engine *e, hev_eval *ev)
+                           double t2drv_cap, bool fuel, hev_pt_memo *memo, ps_engine *e,
+                           hev_eval *ev)
 {
     unsigned flags = 0;
     double w_r = veh->driveline.ratio * d->wheel_speed;
@@ -276,7 +285,7 @@ static hev_status ps_point(const hev_vehicle *veh, const hev_demand *d, double p
         ps_engine_on(veh, w_r, p, e, &flags);
     else
         ps_engine_off(veh, w_r, e);
-    double t2 = ps_mg2_torque(veh, d, e, t2reg_cap, t2drv_cap, &flags);
+    double t2 = ps_mg2_torque(veh, d, e, t2reg_cap, t2drv_cap, memo, &flags);
     ev->flags = flags;
     return ps_fill(veh, d, e, t2, fuel, ev);
 }
@@ -287,7 +296,7 @@ static hev_status ps_eval_x(const hev_vehicle *veh, const hev_pt_state *st, cons
     const double big = 1e30;
     const double pc = st->p_store_charge_max, pd = st->p_store_discharge_max;
     ps_engine e;
-    hev_status s = ps_point(veh, d, p_engine, big, big, fuel, &e, ev);
+    hev_status s = ps_point(veh, d, p_engine, big, big, fuel, st->memo, &e, ev);
     if (s != HEV_OK)
         return s;
     unsigned lim = ev->flags & (HEV_PT_ENGINE_LIMIT | HEV_PT_GEN_LIMIT);
@@ -298,19 +307,19 @@ static hev_status ps_eval_x(const hev_vehicle *veh, const hev_pt_state *st, cons
         if (e.fuelled && e.tau > 0.0) {
             extra |= HEV_PT_BUS_IMBALANCE;
             double lo = 0.0, hi = e.tau * e.w;
-            if ((s = ps_point(veh, d, 0.0, big, big, fuel, &e, ev)) != HEV_OK)
+            if ((s = ps_point(veh, d, 0.0, big, big, fuel, st->memo, &e, ev)) != HEV_OK)
                 return s;
             if (ev->p_batt <= pc) {
                 for (int i = 0; i < 40; ++i) {
                     double mid = 0.5 * (lo + hi);
-                    if ((s = ps_point(veh, d, mid, big, big, fuel, &e, ev)) != HEV_OK)
+                    if ((s = ps_point(veh, d, mid, big, big, fuel, st->memo, &e, ev)) != HEV_OK)
                         return s;
                     if (ev->p_batt <= pc)
                         lo = mid;
                     else
                         hi = mid;
                 }
-                s = ps_point(veh, d, lo, big, big, fuel, &e, ev);
+                s = ps_point(veh, d, lo, big, big, fuel, st->memo, &e, ev);
             } else {
                 p_engine = 0.0;
             }
@@ -321,14 +330,14 @@ static hev_status ps_eval_x(const hev_vehicle *veh, const hev_pt_state *st, cons
             double p_now = e.fuelled ? e.tau * e.w : -1.0;
             for (int i = 0; i < 50; ++i) {
                 double mid = 0.5 * (lo + hi);
-                if ((s = ps_point(veh, d, p_now, mid, big, fuel, &e, ev)) != HEV_OK)
+                if ((s = ps_point(veh, d, p_now, mid, big, fuel, st->memo, &e, ev)) != HEV_OK)
                     return s;
                 if (ev->p_batt <= pc)
                     lo = mid;
                 else
                     hi = mid;
             }
-            s = ps_point(veh, d, p_now, lo, big, fuel, &e, ev);
+            s = ps_point(veh, d, p_now, lo, big, fuel, st->memo, &e, ev);
         }
         if (s != HEV_OK)
             return s;
@@ -340,14 +349,14 @@ static hev_status ps_eval_x(const hev_vehicle *veh, const hev_pt_state *st, cons
         double p_now = p_engine >= 0.0 ? p_engine : -1.0;
         for (int i = 0; i < 50; ++i) {
             double mid = 0.5 * (lo + hi);
-            if ((s = ps_point(veh, d, p_now, big, mid, fuel, &e, ev)) != HEV_OK)
+            if ((s = ps_point(veh, d, p_now, big, mid, fuel, st->memo, &e, ev)) != HEV_OK)
                 return s;
             if (ev->p_batt >= -pd)
                 lo = mid;
             else
                 hi = mid;
         }
-        if ((s = ps_point(veh, d, p_now, big, lo, fuel, &e, ev)) != HEV_OK)
+        if ((s = ps_point(veh, d, p_now, big, lo, fuel, st->memo, &e, ev)) != HEV_OK)
             return s;
         ev->flags |= HEV_PT_STORE_LIMIT | lim;
         ev->feasible = false;

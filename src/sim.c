@@ -407,6 +407,9 @@ hev_status hev_sim_run(hev_sim *sim, hev_results *res, hev_error *err)
     drv_def.kff = 0.0;
     hev_pt_state ps;
     memset(&ps, 0, sizeof ps);
+    hev_pt_memo memo; /* envelope look-ups shared by a step's evaluations (powertrain.h) */
+    hev_pt_memo_clear(&memo);
+    ps.memo = &memo;
     hev_store_prep prep; /* the store's limits for the step ahead, reused by its step */
     pt_state_from_store(veh, &sim->store, dt, &ps, &prep);
     ps.v_bus = veh->has_store ? hev_store_voltage(&sim->store) : 0.0;
@@ -641,10 +644,14 @@ hev_status hev_sim_run(hev_sim *sim, hev_results *res, hev_error *err)
         if (veh->has_store) {
             if (so.temperature > st_max)
                 st_max = so.temperature;
-            i_min = fmin(i_min, so.current);
-            i_max = fmax(i_max, so.current);
-            u_min = fmin(u_min, so.v_terminal);
-            u_max = fmax(u_max, so.v_terminal);
+            /* fmin / fmax without the libm calls: the same result for a
+            ** non-NaN first argument (never NaN: starts at +-INFINITY),
+            ** including signed zeros (the second argument on a tie) and a
+            ** NaN second argument (ignored) */
+            i_min = !(so.current <= i_min) ? i_min : so.current;
+            i_max = !(so.current >= i_max) ? i_max : so.current;
+            u_min = !(so.v_terminal <= u_min) ? u_min : so.v_terminal;
+            u_max = !(so.v_terminal >= u_max) ? u_max : so.v_terminal;
         }
         sim->gear[j] = ev.gear;
         sim->mode[j] = (int)ev.mode;

@@ -10,7 +10,12 @@
 **     including a stale prep (another state) and an over-limit request;
 **   - hev_store_prepare / hev_store_step_power_prepared for a battery store;
 **   - the motor's zero-torque shortcut (+0 W) is the limit of the full model;
-**   - hev_engine_emission_rates_lam = hev_engine_emission_rates.
+**   - hev_engine_emission_rates_lam = hev_engine_emission_rates;
+**   - a row look-up on the first / last speed breakpoint is the map's corner
+**     value itself (the motor's out-of-map loss reads corners directly);
+**   - a powertrain evaluation with the envelope memo (hev_pt_state.memo,
+**     shared by many evaluations at varying speeds and engine powers) equals
+**     the one without.
 ** "Exactly" is bit for bit: the shortcuts are meant to change nothing.
 */
 #include "hev_test.h"
@@ -18,10 +23,13 @@
 #include <string.h>
 
 #include "hevsim/battery.h"
+#include "hevsim/cycle.h"
 #include "hevsim/engine.h"
 #include "hevsim/motor.h"
+#include "hevsim/powertrain.h"
 #include "hevsim/store.h"
 #include "hevsim/table.h"
+#include "hevsim/vehicle.h"
 
 /* bitwise equality of two doubles (NaN payloads aside, which never occur here) */
 #define assert_same(a, b)                                                              \
@@ -309,6 +317,102 @@ static void store_prepared_step_equals_plain(void **state)
     assert_true(fabs(hev_store_soc(&s1) - 0.55) > 1e-6); /* it really moved */
 }
 
+/* Row look-ups exactly on the first / last x breakpoint return the corner
+** cells (weight 1 on them): what out_loss reads directly at a corner. */
+static void table2d_row_on_edge_is_corner(void **state)
+{
+    (void)state;
+    hev_motor_def m = hev_motor_def_default();
+    const hev_table2d *t = &m.eff_motor;
+    for (int j = 0; j < t->ny; ++j) {
+        double z;
+        (void)hev_table2d_lookup_row(t, t->x[0], j, &z);
+        assert_same(z, t->z[0][j]);
+        (void)hev_table2d_lookup_row(t, t->x[t->nx - 1], j, &z);
+        assert_same(z, t->z[t->nx - 1][j]);
+    }
+    /* and the motor's out-of-map power at the corners' clamped points is
+    ** continuous with the map there (the fit times the map/fit ratio) */
+    const double w0 = t->x[0], t0 = t->y[0];
+    double p_in = hev_motor_elec_power(&m, t0, w0);
+    double p_out = hev_motor_elec_power(&m, t0 * (1.0 - 1e-12), w0 * (1.0 - 1e-12));
+    assert_true(fabs(p_out - p_in) <= 1e-6 * p_in);
+}
+
+static void assert_same_eval(const hev_eval *a, const hev_eval *b)
+{
+    assert_int_equal(a->feasible, b->feasible);
+    assert_int_equal(a->flags, b->flags);
+    assert_int_equal(a->mode, b->mode);
+    assert_int_equal(a->engine_on, b->engine_on);
+    assert_same(a->fuel_kg_s, b->fuel_kg_s);
+    assert_same(a->p_batt, b->p_batt);
+    assert_same(a->eng_speed, b->eng_speed);
+    assert_same(a->eng_torque, b->eng_torque);
+    assert_same(a->gen_speed, b->gen_speed);
+    assert_same(a->gen_torque, b->gen_torque);
+    assert_same(a->p_gen_elec, b->p_gen_elec);
+    assert_same(a->mot_speed, b->mot_speed);
+    assert_same(a->mot_torque, b->mot_torque);
+    assert_same(a->p_mot_elec, b->p_mot_elec);
+    assert_same(a->wheel_force, b->wheel_force);
+    assert_same(a->brake_force, b->brake_force);
+    assert_same(a->loss.motor, b->loss.motor);
+    assert_same(a->loss.generator, b->loss.generator);
+}
+
+/* Power split on the UDDS demands: every evaluation (engine off, the
+** rule's zero-store estimate, several engine powers, tight store limits)
+** with one memo carried through all of them = the same without a memo. */
+static void pt_memo_changes_nothing(void **state)
+{
+    (void)state;
+    hev_vehicle *veh = NULL;
+    hev_error err;
+    assert_int_equal(hev_vehicle_load_by_name("power-split", &veh, &err), HEV_OK);
+    hev_cycle cyc;
+    memset(&cyc, 0, sizeof cyc);
+    assert_int_equal(hev_cycle_load("udds", &cyc, &err), HEV_OK);
+    hev_pt_memo memo;
+    hev_pt_memo_clear(&memo);
+    hev_pt_state plain;
+    memset(&plain, 0, sizeof plain);
+    plain.soc = 0.6;
+    plain.v_bus = 200.0;
+    plain.gear = 1;
+    const double pe[5] = {-1.0, 0.0, 8e3, 25e3, 80e3};
+    int hits = 0;
+    for (int q = 0; q < 3 * (cyc.n - 1); ++q) {
+        /* the trace's step, and a hard acceleration / braking from its
+        ** speed (MG2's envelope binds: a memo hit at another speed would
+        ** show) */
+        const int k = q / 3;
+        const double v0 = cyc.v[k];
+        const double v1 = q % 3 == 0 ? cyc.v[k + 1] : (q % 3 == 1 ? v0 + 4.0 : v0 - 4.0);
+        hev_demand d;
+        hev_demand_from_speeds(veh, cyc.t[k], 1.0, v0, v1 > 0.0 ? v1 : 0.0, 0.0, &d);
+        for (int lim = 0; lim < 2; ++lim) {
+            plain.p_store_charge_max = plain.p_store_discharge_max = lim ? 3e3 : 30e3;
+            hev_pt_state memod = plain;
+            memod.memo = &memo;
+            assert_same(hev_pt_engine_power_for_zero_store(veh, &plain, &d),
+                        hev_pt_engine_power_for_zero_store(veh, &memod, &d));
+            for (int i = 0; i < 5; ++i) {
+                hev_eval a, b;
+                hev_status sa = hev_pt_eval(veh, &plain, &d, pe[i], &a);
+                hev_status sb = hev_pt_eval(veh, &memod, &d, pe[i], &b);
+                assert_int_equal(sa, sb);
+                if (sa == HEV_OK)
+                    assert_same_eval(&a, &b);
+                hits += memo.have != 0;
+            }
+        }
+    }
+    assert_true(hits > 0); /* the memo was in use */
+    hev_cycle_free(&cyc);
+    hev_vehicle_free(veh);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -319,6 +423,8 @@ int main(void)
         cmocka_unit_test(engine_rates_with_factors_equal_plain),
         cmocka_unit_test(battery_prepared_step_equals_plain),
         cmocka_unit_test(store_prepared_step_equals_plain),
+        cmocka_unit_test(table2d_row_on_edge_is_corner),
+        cmocka_unit_test(pt_memo_changes_nothing),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

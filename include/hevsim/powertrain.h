@@ -71,6 +71,26 @@ typedef struct hev_demand {
 } hev_demand;
 
 /*
+** Optional memo of a motor's torque envelope at one speed, shared by the
+** several evaluations of one step (an energy management's estimates and the
+** executed point ask for the traction motor's envelope at the same speed).
+** Keyed by the motor and the exact speed (bit pattern), so a hit returns the
+** value the look-up would compute: results are the same with or without a
+** memo. The vehicle must not change while the memo holds its entries
+** (hev_pt_memo_clear after a change). Zeroed (memset, hev_pt_memo_clear) =
+** empty.
+*/
+typedef struct hev_pt_memo {
+    const void *motor;        /* the motor (hev_motor_def) held, NULL: none */
+    unsigned long long w;     /* bit pattern of its speed query, rad/s */
+    unsigned have;            /* bit 0: t_max held, bit 1: t_regen held */
+    double t_max;             /* hev_motor_max_torque there, N*m */
+    double t_regen;           /* hev_motor_max_regen_torque there, N*m */
+} hev_pt_memo;
+
+void hev_pt_memo_clear(hev_pt_memo *m);
+
+/*
 ** The simulation state the powertrain needs but never changes. The
 ** simulation fills it before each step from the store and the controllers.
 */
@@ -83,6 +103,8 @@ typedef struct hev_pt_state {
     double gear_time;             /* time spent in that gear, s */
     bool engine_on;               /* engine was on in the previous step */
     double engine_speed;          /* engine speed in the previous step, rad/s */
+    hev_pt_memo *memo;            /* look-up memo the evaluations may use (NULL: none; the
+                                     caller owns it; a const state still fills it) */
 } hev_pt_state;
 
 /* Reasons a point is infeasible or limited (hev_eval.flags, bitwise OR). */
