@@ -319,9 +319,30 @@ static void params_at_s(const hev_battery_def *d, double soc, double temp, bool 
     const hev_table2d *t1 = charge ? &d->r_dyn_chg : &d->r_dyn_dis;
     const hev_table2d *tc = charge ? &d->c_dyn_chg : &d->c_dyn_dis;
     const double v = value(tv, soc, temp, sp);
-    const double r0 = value(t0, soc, temp, sp);
-    const double r1 = value(t1, soc, temp, sp);
-    const double c1 = value(tc, soc, temp, sp);
+    double r0, r1, c1;
+    const axis_memo *m = &sp->mx;
+    if (tv->ny == 1 && tv->nx > 1) {
+        /* value() left tv's SOC location (n, rule, lo, x[lo], x[lo+1], weight
+        ** at q = soc) in the memo; a table with the same n, rule and the
+        ** same two breakpoints there gets the same interval and weight
+        ** (find_memo's rule), so its value is the same interpolation:
+        ** read the memo once instead of per table */
+        const int n = m->n, lo = m->lo;
+        const hev_oor rule = m->rule;
+        const double xlo = m->xlo, xhi = m->xhi, u = m->t;
+#define SAME_AT(t) ((t)->ny == 1 && (t)->nx == n && (t)->x_rule == rule && (t)->x[lo] == xlo && \
+                    (t)->x[lo + 1] == xhi)
+#define AT(t) ((1.0 - u) * (t)->z[lo][0] + u * (t)->z[lo + 1][0])
+        r0 = SAME_AT(t0) ? AT(t0) : value(t0, soc, temp, sp);
+        r1 = SAME_AT(t1) ? AT(t1) : value(t1, soc, temp, sp);
+        c1 = SAME_AT(tc) ? AT(tc) : value(tc, soc, temp, sp);
+#undef SAME_AT
+#undef AT
+    } else {
+        r0 = value(t0, soc, temp, sp);
+        r1 = value(t1, soc, temp, sp);
+        c1 = value(tc, soc, temp, sp);
+    }
     if (charge)
         eta = value(&d->eta_chg, soc, temp, sp);
     p->v_oc = v * ns;
@@ -613,7 +634,7 @@ hev_status hev_battery_prepare(const hev_battery_def *d, const hev_battery_state
         return HEV_ERR_ARG;
     dir_limit c, k;
     stencil sp; /* one location of (SOC, T) for both sets */
-    memset(&sp, 0, sizeof sp);
+    sp.mx.n = sp.my.n = 0; /* empty memos: every use checks n first (find_memo, value) */
     direction_limit_s(d, st, dt, true, &c, &sp);
     direction_limit_s(d, st, dt, false, &k, &sp);
     prep->p_chg_max = direction_power(&c, true);  /* (both as hev_battery_power_limits) */
