@@ -144,7 +144,10 @@ static void ps_engine_off(const hev_vehicle *veh, double w_r, ps_engine *e)
 /*
 ** Fills ev for engine point e, MG2 torque t2 (N*m) and friction brake force
 ** fb (N): kinematics and torque split from hev_ecvt_solve (final drive = the
-** vehicle's driveline, so the set is solved at the ring).
+** vehicle's driveline, so the set is solved at the ring). fuel = false is
+** the balance only (the zero-store estimate, ps_zero_store, reads p_batt;
+** ps_eval_x's store-limit branches also mot_torque and the flags ps_point
+** set): only those are written, with the full fill's numbers.
 */
 static hev_status ps_fill(const hev_vehicle *veh, const hev_demand *d, const ps_engine *e,
                           double t2, bool fuel, hev_eval *ev)
@@ -164,18 +167,18 @@ static hev_status ps_fill(const hev_vehicle *veh, const hev_demand *d, const ps_
     hev_status s = hev_ecvt_solve(set, &mach, &in, &r);
     if (s != HEV_OK)
         return s;
-    unsigned keep = ev->flags;
     double acc = veh->accessory_power;
+    if (!fuel) {
+        /* balance only: the bus balance below, as p_gen_elec + p_mot_elec + acc */
+        ev->mot_torque = r.tau_mg2;
+        ev->p_batt = -(r.p_mg1_elec + r.p_mg2_elec + acc);
+        return HEV_OK;
+    }
+    unsigned keep = ev->flags;
     hev_pt_eval_clear(ev);
     ev->flags = keep;
     ev->loss.accessory = acc;
-    if (e->fuelled && !fuel) {
-        /* balance only (zero-store estimate): no fuel/emission look-up */
-        ev->engine_on = true;
-        ev->eng_speed = e->w;
-        ev->eng_torque = e->tau;
-        ev->p_engine = e->tau * e->w;
-    } else if (e->fuelled) {
+    if (e->fuelled) {
         unsigned f = hev_pt_engine_run(veh, e->w, e->tau, ev);
         if (f & HEV_LOOKUP_INFEASIBLE)
             return HEV_ERR_INFEASIBLE; /* callers choose feasible torques */
