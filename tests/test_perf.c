@@ -15,7 +15,10 @@
 **     value itself (the motor's out-of-map loss reads corners directly);
 **   - a powertrain evaluation with the envelope memo (hev_pt_state.memo,
 **     shared by many evaluations at varying speeds and engine powers) equals
-**     the one without.
+**     the one without;
+**   - the power-split zero-store estimate (which fills only the bus balance)
+**     is its definition, p0 - p_batt(p0)/0.93 clamped to [0, P_max], with
+**     p_batt from the full evaluation at p0 with the store limits open.
 ** "Exactly" is bit for bit: the shortcuts are meant to change nothing.
 */
 #include "hev_test.h"
@@ -413,6 +416,48 @@ static void pt_memo_changes_nothing(void **state)
     hev_vehicle_free(veh);
 }
 
+/* ps_zero_store's definition (pt_power_split.c): p0 = the ring power (if
+** > 0) + accessories, capped at the engine maximum; one evaluation at p0
+** with open store limits; p0 - p_batt/0.93 in [0, P_max]. */
+static void ps_zero_store_is_its_definition(void **state)
+{
+    (void)state;
+    hev_vehicle *veh = NULL;
+    hev_error err;
+    assert_int_equal(hev_vehicle_load_by_name("power-split", &veh, &err), HEV_OK);
+    hev_cycle cyc;
+    memset(&cyc, 0, sizeof cyc);
+    assert_int_equal(hev_cycle_load("us06", &cyc, &err), HEV_OK);
+    hev_pt_state st;
+    memset(&st, 0, sizeof st);
+    st.soc = 0.6;
+    st.v_bus = 200.0;
+    st.gear = 1;
+    st.p_store_charge_max = st.p_store_discharge_max = 1e30;
+    int n_eval = 0;
+    for (int k = 0; k + 1 < cyc.n; ++k) {
+        hev_demand d;
+        hev_demand_from_speeds(veh, cyc.t[k], 1.0, cyc.v[k], cyc.v[k + 1], 0.0, &d);
+        const double w_r = veh->driveline.ratio * d.wheel_speed;
+        const double tw = hev_driveline_torque_from_force(&veh->driveline, d.wheel_force);
+        const double p_ring = hev_driveline_shaft_torque(&veh->driveline, tw) * w_r;
+        double p0 = (p_ring > 0.0 ? p_ring : 0.0) + veh->accessory_power;
+        if (p0 > veh->p_engine_max)
+            p0 = veh->p_engine_max;
+        hev_eval ev;
+        double want = p0;
+        if (hev_pt_eval(veh, &st, &d, p0, &ev) == HEV_OK) {
+            want = p0 - ev.p_batt / 0.93;
+            want = want < 0.0 ? 0.0 : (want > veh->p_engine_max ? veh->p_engine_max : want);
+            ++n_eval;
+        }
+        assert_same(hev_pt_engine_power_for_zero_store(veh, &st, &d), want);
+    }
+    assert_true(n_eval > cyc.n / 2);
+    hev_cycle_free(&cyc);
+    hev_vehicle_free(veh);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -425,6 +470,7 @@ int main(void)
         cmocka_unit_test(store_prepared_step_equals_plain),
         cmocka_unit_test(table2d_row_on_edge_is_corner),
         cmocka_unit_test(pt_memo_changes_nothing),
+        cmocka_unit_test(ps_zero_store_is_its_definition),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
