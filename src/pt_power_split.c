@@ -206,8 +206,8 @@ static hev_status ps_fill(const hev_vehicle *veh, const hev_demand *d, const ps_
     ** torque MG2 cannot absorb); a deficit is a shortfall */
     double excess = ev->wheel_force - d->wheel_force;
     double tol = 1e-9 * (fabs(d->wheel_force) + 1.0);
-    double fb_max = hev_driveline_force_from_torque(dl, veh->brakes.max_torque);
     if (excess > 0.0) { /* (at rest the brakes hold the ring: no power) */
+        const double fb_max = hev_driveline_force_from_torque(dl, veh->brakes.max_torque);
         ev->brake_force = excess < fb_max ? excess : fb_max;
         ev->loss.friction_brake = ev->brake_force * d->v;
         excess -= ev->brake_force;
