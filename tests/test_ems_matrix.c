@@ -3,7 +3,7 @@
 ** no error, no NaN, the energy audit closes (1e-6), the store stays inside
 ** its SOC window. (test_sim covers each vehicle's default strategy in both
 ** directions; this covers the strategies a user selects with --ems.) */
-#include "hev_test.h"
+#include "hev_sim_test.h"
 
 #include <string.h>
 
@@ -34,17 +34,11 @@ static void all_strategies_run(void **state)
     (void)state;
     int runs = 0;
     for (size_t iv = 0; iv < sizeof vehicles / sizeof vehicles[0]; ++iv) {
-        hev_vehicle *v = NULL;
+        hev_vehicle *v = hev_test_vehicle(vehicles[iv]);
         hev_error err;
-        if (hev_vehicle_load_by_name(vehicles[iv], &v, &err) != HEV_OK)
-            fail_msg("%s: %s", vehicles[iv], err.message);
         for (size_t ic = 0; ic < sizeof cycles / sizeof cycles[0]; ++ic) {
-            char path[1024];
             hev_cycle c;
-            memset(&c, 0, sizeof c);
-            snprintf(path, sizeof path, "%s/cycles/%s.csv", hev_shared_dir(), cycles[ic]);
-            if (hev_cycle_load(path, &c, &err) != HEV_OK)
-                fail_msg("cannot load %s: %s", path, err.message);
+            hev_test_cycle(cycles[ic], &c);
             for (int k = 0; hev_ems_at(k); ++k) {
                 const hev_ems_strategy *s = hev_ems_at(k);
                 if (!(s->archs & (1u << v->arch)))

@@ -5,7 +5,7 @@
 ** lossless limit, converter slip/lock-up from its own curves, no gear
 ** hunting, audits over cycles, no NaN on any cycle.
 */
-#include "hev_test.h"
+#include "hev_sim_test.h"
 
 #include <dirent.h>
 #include <string.h>
@@ -15,15 +15,6 @@
 #include "hevsim/sim.h"
 #include "hevsim/units.h"
 #include "hevsim/vehicle.h"
-
-static hev_vehicle *load(const char *name)
-{
-    hev_vehicle *veh = NULL;
-    hev_error err;
-    if (hev_vehicle_load_by_name(name, &veh, &err) != HEV_OK)
-        fail_msg("cannot load %s: %s", name, err.message);
-    return veh;
-}
 
 /* Store limits wide open. */
 static hev_pt_state open_state(void)
@@ -63,7 +54,7 @@ static void check_chain(const hev_demand *d, const hev_eval *ev)
 static void ps_engine_speed_held(void **state)
 {
     (void)state;
-    hev_vehicle *veh = load("power-split");
+    hev_vehicle *veh = hev_test_vehicle("power-split");
     hev_pt_state ps = open_state();
     const double ns = veh->ecvt.n_sun, nr = veh->ecvt.n_ring, nt = ns + nr;
     const double p = 15e3;
@@ -113,7 +104,7 @@ static void ps_engine_speed_held(void **state)
 static void ps_balances_sweep(void **state)
 {
     (void)state;
-    hev_vehicle *veh = load("power-split");
+    hev_vehicle *veh = hev_test_vehicle("power-split");
     hev_pt_state ps = open_state();
     const double pe[] = {-1.0, 0.0, 3e3, 12e3, 30e3, 60e3};
     const double acc[] = {-2.0, -0.5, 0.0, 0.3, 1.2};
@@ -151,7 +142,7 @@ static void ps_balances_sweep(void **state)
 static void ps_mg1_overspeed(void **state)
 {
     (void)state;
-    hev_vehicle *veh = load("power-split");
+    hev_vehicle *veh = hev_test_vehicle("power-split");
     hev_pt_state ps = open_state();
     const double ns = veh->ecvt.n_sun, nr = veh->ecvt.n_ring, nt = ns + nr;
     const double w1 = veh->generator.max_speed;
@@ -201,7 +192,7 @@ static void lossless_motor(hev_motor_def *m)
 static void ps_lossless_limit(void **state)
 {
     (void)state;
-    hev_vehicle *veh = load("power-split");
+    hev_vehicle *veh = hev_test_vehicle("power-split");
     lossless_motor(&veh->generator);
     lossless_motor(&veh->motor);
     veh->driveline.eff_drive = veh->driveline.eff_coast = 1.0;
@@ -230,7 +221,7 @@ static void ps_lossless_limit(void **state)
 static void ps_zero_store(void **state)
 {
     (void)state;
-    hev_vehicle *veh = load("power-split");
+    hev_vehicle *veh = hev_test_vehicle("power-split");
     hev_pt_state ps = open_state();
     for (double v = 5.0; v <= 30.0; v += 5.0) {
         hev_demand d;
@@ -291,7 +282,7 @@ static double turbine_speed(const hev_vehicle *veh, const hev_eval *ev, const he
 static void par_mode_011(void **state)
 {
     (void)state;
-    hev_vehicle *veh = load("seed-parallel");
+    hev_vehicle *veh = hev_test_vehicle("seed-parallel");
     par_geo g = geo(veh);
     hev_pt_state ps = open_state();
     ps.gear = 4;
@@ -325,7 +316,7 @@ static void par_mode_011(void **state)
 static void par_mode_111_101(void **state)
 {
     (void)state;
-    hev_vehicle *veh = load("seed-parallel");
+    hev_vehicle *veh = hev_test_vehicle("seed-parallel");
     par_geo g = geo(veh);
     hev_pt_state ps = open_state();
     ps.gear = 4;
@@ -372,7 +363,7 @@ static void par_mode_111_101(void **state)
 static void par_mode_110(void **state)
 {
     (void)state;
-    hev_vehicle *veh = load("seed-parallel");
+    hev_vehicle *veh = hev_test_vehicle("seed-parallel");
     par_geo g = geo(veh);
     hev_pt_state ps = open_state();
     hev_demand d;
@@ -394,7 +385,7 @@ static void par_mode_110(void **state)
 static void par_converter(void **state)
 {
     (void)state;
-    hev_vehicle *veh = load("seed-parallel");
+    hev_vehicle *veh = hev_test_vehicle("seed-parallel");
     par_geo g = geo(veh);
     const hev_tc_def *tc = &veh->torque_converter;
     hev_pt_state ps = open_state();
@@ -430,21 +421,14 @@ static void par_converter(void **state)
 
 /* ---- over cycles (sim.h) -------------------------------------------------------- */
 
-static void load_cycle(const char *name, hev_cycle *c)
-{
-    hev_error err;
-    if (hev_cycle_load(name, c, &err) != HEV_OK)
-        fail_msg("cycle %s: %s", name, err.message);
-}
-
 /* Gears over UDDS never reverse within the minimum time in gear; a
 ** sensible number of shifts. */
 static void par_no_hunting(void **state)
 {
     (void)state;
-    hev_vehicle *veh = load("seed-parallel");
+    hev_vehicle *veh = hev_test_vehicle("seed-parallel");
     hev_cycle cyc;
-    load_cycle("udds", &cyc);
+    hev_test_cycle("udds", &cyc);
     hev_sim_options opt = hev_sim_options_default();
     hev_sim *sim = NULL;
     hev_error err;
@@ -474,9 +458,9 @@ static void par_no_hunting(void **state)
 
 static void run_audit(const char *vehicle, const char *cycle, hev_sim_mode mode)
 {
-    hev_vehicle *veh = load(vehicle);
+    hev_vehicle *veh = hev_test_vehicle(vehicle);
     hev_cycle cyc;
-    load_cycle(cycle, &cyc);
+    hev_test_cycle(cycle, &cyc);
     hev_sim_options opt = hev_sim_options_default();
     opt.mode = mode;
     if (mode == HEV_SIM_FORWARD)
@@ -516,17 +500,17 @@ static void no_nan_all_cycles(void **state)
     DIR *dd = opendir(dir);
     assert_non_null(dd);
     const char *vehs[] = {"power-split", "seed-parallel"};
-    hev_vehicle *veh[2] = {load(vehs[0]), load(vehs[1])};
+    hev_vehicle *veh[2] = {hev_test_vehicle(vehs[0]), hev_test_vehicle(vehs[1])};
     struct dirent *de;
     int n = 0;
     while ((de = readdir(dd)) != NULL) {
         size_t len = strlen(de->d_name);
         if (len < 5 || strcmp(de->d_name + len - 4, ".csv") != 0)
             continue;
-        char path[1400];
-        snprintf(path, sizeof path, "%s/%s", dir, de->d_name);
+        char name[256];
+        snprintf(name, sizeof name, "%.*s", (int)(len - 4), de->d_name);
         hev_cycle cyc;
-        load_cycle(path, &cyc);
+        hev_test_cycle(name, &cyc);
         for (int k = 0; k < 2; ++k) {
             hev_sim_options opt = hev_sim_options_default();
             hev_sim *sim = NULL;

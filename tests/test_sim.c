@@ -1,7 +1,7 @@
 /* test_sim.c - drive-cycle simulation: the energy audit on every shipped
 ** vehicle x every shared cycle, backward vs forward, dt convergence, the
 ** seed's Examples 3.3 and 3.4, the BEV against a hand road-load integral. */
-#include "hev_test.h"
+#include "hev_sim_test.h"
 
 #include <string.h>
 
@@ -11,28 +11,6 @@
 #include "hevsim/sim.h"
 #include "hevsim/units.h"
 #include "hevsim/vehicle.h"
-
-static hev_vehicle *load(const char *name)
-{
-    hev_error err;
-    hev_vehicle *v = NULL;
-    if (hev_vehicle_load_by_name(name, &v, &err) != HEV_OK) {
-        char buf[1600];
-        hev_error_format(&err, buf, sizeof buf);
-        fail_msg("%s: %s", name, buf);
-    }
-    return v;
-}
-
-static void load_cycle(const char *name, hev_cycle *c)
-{
-    char path[1024];
-    hev_error err;
-    memset(c, 0, sizeof *c);
-    snprintf(path, sizeof path, "%s/cycles/%s.csv", hev_shared_dir(), name);
-    if (hev_cycle_load(path, c, &err) != HEV_OK)
-        fail_msg("cannot load %s: %s", path, err.message);
-}
 
 static hev_results run(const hev_vehicle *v, const hev_cycle *c, hev_sim_mode mode, double dt,
                        const char *ems)
@@ -95,10 +73,10 @@ static void audit_closes_everywhere(void **state)
     const char *cycles[] = {"udds", "ftp75", "hwfet", "us06", "sc03", "la92", "nycc",
                             "wltc_class3b", "wltc_class3a", "nedc", "idc", "wmtc", "ftpmc1b"};
     for (int i = 0; i < veh.n; ++i) {
-        hev_vehicle *v = load(veh.name[i]);
+        hev_vehicle *v = hev_test_vehicle(veh.name[i]);
         for (size_t j = 0; j < sizeof cycles / sizeof cycles[0]; ++j) {
             hev_cycle c;
-            load_cycle(cycles[j], &c);
+            hev_test_cycle(cycles[j], &c);
             hev_results b = run(v, &c, HEV_SIM_BACKWARD, 1.0, NULL);
             assert_true(b.audit.residual_rel <= HEV_AUDIT_TOL);
             check_finite(&b);
@@ -121,10 +99,10 @@ static void backward_forward_agree(void **state)
     const char *vs[] = {"seed-series", "conventional", "bev"};
     const char *cs[] = {"udds", "hwfet"};
     for (int i = 0; i < 3; ++i) {
-        hev_vehicle *v = load(vs[i]);
+        hev_vehicle *v = hev_test_vehicle(vs[i]);
         for (int j = 0; j < 2; ++j) {
             hev_cycle c;
-            load_cycle(cs[j], &c);
+            hev_test_cycle(cs[j], &c);
             hev_results b = run(v, &c, HEV_SIM_BACKWARD, 1.0, NULL);
             hev_results f = run(v, &c, HEV_SIM_FORWARD, 0.1, NULL);
             assert_false(b.trace_miss);
@@ -149,9 +127,9 @@ static void converges_with_dt(void **state)
     (void)state;
     const char *vs[] = {"seed-series", "conventional", "bev"};
     hev_cycle c;
-    load_cycle("udds", &c);
+    hev_test_cycle("udds", &c);
     for (int i = 0; i < 3; ++i) {
-        hev_vehicle *v = load(vs[i]);
+        hev_vehicle *v = hev_test_vehicle(vs[i]);
         for (int m = 0; m < 2; ++m) {
             hev_sim_mode mode = m ? HEV_SIM_FORWARD : HEV_SIM_BACKWARD;
             double dts[3] = {m ? 0.2 : 0.5, m ? 0.1 : 0.25, m ? 0.05 : 0.125};
@@ -176,9 +154,9 @@ static void converges_with_dt(void **state)
 static void example_3_3(void **state)
 {
     (void)state;
-    hev_vehicle *v = load("seed-series");
+    hev_vehicle *v = hev_test_vehicle("seed-series");
     hev_cycle c;
-    load_cycle("udds", &c);
+    hev_test_cycle("udds", &c);
     hev_results r = run(v, &c, HEV_SIM_BACKWARD, 1.0, NULL);
     assert_close(r.fuel_l_per_100km, 8.85, 0.15 * 8.85);
     assert_close(r.fuel_l_per_100km_soc_corrected, 8.85, 0.15 * 8.85);
@@ -208,9 +186,9 @@ static void example_3_3(void **state)
 static void example_3_4(void **state)
 {
     (void)state;
-    hev_vehicle *v = load("seed-series");
+    hev_vehicle *v = hev_test_vehicle("seed-series");
     hev_cycle raw, c;
-    load_cycle("us06", &raw);
+    hev_test_cycle("us06", &raw);
     memset(&c, 0, sizeof c);
     assert_int_equal(hev_cycle_resample(&raw, 1.0, &c), HEV_OK);
     int n = c.n - 1;
@@ -246,9 +224,9 @@ static void example_3_4(void **state)
 static void bev_wh_per_km_band(void **state)
 {
     (void)state;
-    hev_vehicle *v = load("bev");
+    hev_vehicle *v = hev_test_vehicle("bev");
     hev_cycle c;
-    load_cycle("udds", &c);
+    hev_test_cycle("udds", &c);
     hev_results r = run(v, &c, HEV_SIM_BACKWARD, 1.0, NULL);
     /* numbers of data/vehicles/bev.yaml */
     const double m = 1660.0, crr = 0.008, cd = 0.29, A = 2.27, rho = 1.2, rw = 0.315;
@@ -284,9 +262,9 @@ static void bev_wh_per_km_band(void **state)
 static void trace_miss_reported(void **state)
 {
     (void)state;
-    hev_vehicle *v = load("seed-series");
+    hev_vehicle *v = hev_test_vehicle("seed-series");
     hev_cycle c;
-    load_cycle("us06", &c);
+    hev_test_cycle("us06", &c);
     hev_results r = run(v, &c, HEV_SIM_BACKWARD, 1.0, NULL);
     assert_true(r.trace_miss);
     assert_true(r.max_speed_shortfall_mps > 0.5);
@@ -318,7 +296,7 @@ static void trace_miss_reported(void **state)
 static void performance(void **state)
 {
     (void)state;
-    hev_vehicle *v = load("bev");
+    hev_vehicle *v = hev_test_vehicle("bev");
     hev_perf p;
     hev_error err;
     assert_int_equal(hev_perf_run(v, 0.05, 50.0 * HEV_KMH_TO_MPS, &p, &err), HEV_OK);
@@ -339,7 +317,7 @@ static void performance(void **state)
 static void road_loads_closed_form(void **state)
 {
     (void)state;
-    hev_vehicle *v = load("bev");
+    hev_vehicle *v = hev_test_vehicle("bev");
     double t[3] = {0, 100, 200}, sp[3] = {20, 20, 20};
     double th = atan(0.05), g[3] = {th, th, th};
     hev_cycle c;

@@ -3,7 +3,7 @@
 ** the engine cold start (warm-up model, lambda_x(T) of Eqs. 3.15-3.19): hot
 ** default unchanged, cold FTP-75 penalties in bag 1, coolant bounds and
 ** balance, audits of cold runs on every shipped vehicle, backward and forward. */
-#include "hev_test.h"
+#include "hev_sim_test.h"
 
 #include <string.h>
 
@@ -12,28 +12,6 @@
 #include "hevsim/sim.h"
 #include "hevsim/units.h"
 #include "hevsim/vehicle.h"
-
-static hev_vehicle *load(const char *name)
-{
-    hev_error err;
-    hev_vehicle *v = NULL;
-    if (hev_vehicle_load_by_name(name, &v, &err) != HEV_OK) {
-        char buf[1600];
-        hev_error_format(&err, buf, sizeof buf);
-        fail_msg("%s: %s", name, buf);
-    }
-    return v;
-}
-
-static void load_cycle(const char *name, hev_cycle *c)
-{
-    char path[1024];
-    hev_error err;
-    memset(c, 0, sizeof *c);
-    snprintf(path, sizeof path, "%s/cycles/%s.csv", hev_shared_dir(), name);
-    if (hev_cycle_load(path, c, &err) != HEV_OK)
-        fail_msg("cannot load %s: %s", path, err.message);
-}
 
 /* Creates and runs a sim (caller frees); engine_start_temp as given. */
 static hev_sim *run_sim(const hev_vehicle *v, const hev_cycle *c, hev_sim_mode mode, double dt,
@@ -72,9 +50,9 @@ static hev_sim *run_sim(const hev_vehicle *v, const hev_cycle *c, hev_sim_mode m
 */
 static void store_balance(const char *vname, const char *cname, hev_sim_mode mode, double dt)
 {
-    hev_vehicle *v = load(vname);
+    hev_vehicle *v = hev_test_vehicle(vname);
     hev_cycle c;
-    load_cycle(cname, &c);
+    hev_test_cycle(cname, &c);
     assert_true(v->has_store);
     hev_results r;
     hev_sim *sim = run_sim(v, &c, mode, dt, HEV_SIM_ENGINE_HOT, &r);
@@ -157,9 +135,9 @@ static void hot_default_unchanged(void **state)
     (void)state;
     const char *vs[] = {"seed-series", "power-split", "conventional"};
     hev_cycle c;
-    load_cycle("ftp75", &c);
+    hev_test_cycle("ftp75", &c);
     for (int i = 0; i < 3; ++i) {
-        hev_vehicle *v = load(vs[i]);
+        hev_vehicle *v = hev_test_vehicle(vs[i]);
         for (int m = 0; m < 2; ++m) {
             hev_sim_mode mode = m ? HEV_SIM_FORWARD : HEV_SIM_BACKWARD;
             double dt = m ? 0.1 : 1.0;
@@ -202,9 +180,9 @@ static void hot_default_unchanged(void **state)
 */
 static void cold_ftp75_vehicle(const char *vname)
 {
-    hev_vehicle *v = load(vname);
+    hev_vehicle *v = hev_test_vehicle(vname);
     hev_cycle c;
-    load_cycle("ftp75", &c);
+    hev_test_cycle("ftp75", &c);
     const hev_engine_def *e = &v->engine;
     const double t_amb = v->temperature, t_hot = e->t_thermostat;
     hev_results rh, rc;
@@ -284,9 +262,9 @@ static void cold_audit_every_vehicle(void **state)
     (void)state;
     const char *vs[] = {"seed-series", "seed-parallel", "power-split", "conventional", "bev"};
     hev_cycle c;
-    load_cycle("ftp75", &c);
+    hev_test_cycle("ftp75", &c);
     for (int i = 0; i < 5; ++i) {
-        hev_vehicle *v = load(vs[i]);
+        hev_vehicle *v = hev_test_vehicle(vs[i]);
         for (int m = 0; m < 2; ++m) {
             hev_sim_mode mode = m ? HEV_SIM_FORWARD : HEV_SIM_BACKWARD;
             double dt = m ? 0.1 : 1.0;
@@ -313,9 +291,9 @@ static void cold_audit_every_vehicle(void **state)
 static void bad_start_temp(void **state)
 {
     (void)state;
-    hev_vehicle *v = load("conventional");
+    hev_vehicle *v = hev_test_vehicle("conventional");
     hev_cycle c;
-    load_cycle("udds", &c);
+    hev_test_cycle("udds", &c);
     hev_sim_options o = hev_sim_options_default();
     o.engine_start_temp = NAN;
     hev_sim *sim = NULL;

@@ -1,5 +1,5 @@
 /* test_vehicle.c - vehicle files, powertrain evaluation and the EMS table. */
-#include "hev_test.h"
+#include "hev_sim_test.h"
 
 #include <string.h>
 
@@ -8,18 +8,6 @@
 #include "hevsim/powertrain.h"
 #include "hevsim/units.h"
 #include "hevsim/vehicle.h"
-
-static hev_vehicle *load(const char *name)
-{
-    hev_error err;
-    hev_vehicle *v = NULL;
-    if (hev_vehicle_load_by_name(name, &v, &err) != HEV_OK) {
-        char buf[1600];
-        hev_error_format(&err, buf, sizeof buf);
-        fail_msg("%s: %s", name, buf);
-    }
-    return v;
-}
 
 static void count_fn(const char *name, const char *path, void *ctx)
 {
@@ -45,7 +33,7 @@ static void shipped_vehicles_load(void **state)
     int listed = hev_vehicle_list(count_fn, &n);
     assert_int_equal(listed, n);
     assert_true(n >= 3);
-    hev_vehicle *v = load("seed-series");
+    hev_vehicle *v = hev_test_vehicle("seed-series");
     assert_int_equal(v->arch, HEV_ARCH_SERIES);
     /* the Table 3.3 cells re-arranged 104s2p: pack V_oc at the initial 60 %
     ** SOC = 148.6 V (Table 3.3, 40 cells) / 40 * 104 */
@@ -143,7 +131,7 @@ static hev_pt_state state_of(const hev_vehicle *v, double soc)
 static void series_eval_physics(void **state)
 {
     (void)state;
-    hev_vehicle *v = load("seed-series");
+    hev_vehicle *v = hev_test_vehicle("seed-series");
     hev_pt_state ps = state_of(v, 0.6);
     hev_demand d;
     /* moderate acceleration at 30 km/h, engine at 20 kW */
@@ -197,7 +185,7 @@ static void series_eval_physics(void **state)
 static void conventional_eval_physics(void **state)
 {
     (void)state;
-    hev_vehicle *v = load("conventional");
+    hev_vehicle *v = hev_test_vehicle("conventional");
     hev_pt_state ps = state_of(v, 0.0);
     hev_demand d;
     hev_eval a;
@@ -224,7 +212,7 @@ static void conventional_eval_physics(void **state)
 static void bev_eval_and_ems(void **state)
 {
     (void)state;
-    hev_vehicle *v = load("bev");
+    hev_vehicle *v = hev_test_vehicle("bev");
     hev_pt_state ps = state_of(v, 0.9);
     hev_demand d;
     hev_eval a;
@@ -256,7 +244,7 @@ static void ems_thermostat_and_follower(void **state)
     assert_non_null(hev_ems_find("power_follower"));
     assert_non_null(hev_ems_find("rule"));
     assert_null(hev_ems_find("no_such_strategy"));
-    hev_vehicle *v = load("seed-series");
+    hev_vehicle *v = hev_test_vehicle("seed-series");
     hev_ems_params p = v->ems;
     p.soc_low = 0.5;
     p.soc_high = 0.7;
