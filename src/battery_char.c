@@ -1,6 +1,6 @@
 /*
 ** battery_char.c - characterization of a battery pack by simulation
-** (MODELS.md section 1 terms): peak pulse power, round-trip efficiency,
+** (the terms of the seed's Section 2.3.1, MODELS.md section 1): peak pulse power, round-trip efficiency,
 ** nominal energy, P/E ratio, specific energy/power, densities.
 */
 #include <math.h>

@@ -138,9 +138,10 @@ double hev_pt_op_speed(const hev_vehicle *veh, double p)
 unsigned hev_pt_engine_run(const hev_vehicle *veh, double w, double tau_load, hev_eval *ev)
 {
     const hev_engine_def *eng = &veh->engine;
-    double tau_acc = hev_engine_access_torque(eng, w);
+    double tau_acc = hev_engine_access_torque(eng, w); /* Eq. 3.10 */
     double tau_map = tau_load + tau_acc;
     double g[HEV_SPECIES_COUNT];
+    /* Eqs. 3.15-3.19 with the hot factors lambda_x (cold starts: sim.c) */
     unsigned f = hev_engine_emission_rates_lam(eng, tau_map, w, veh->lambda_hot, g);
     if (f & HEV_LOOKUP_INFEASIBLE)
         return f;

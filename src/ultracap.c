@@ -1,4 +1,5 @@
-/* ultracap.c - ultracapacitor pack: ESR + C || R_leak, exact step (ultracap.h). */
+/* ultracap.c - ultracapacitor pack of the seed's Section 2.3.3: ESR + C || R_leak,
+** V = Q/C, E = CV^2/2, usable energy C(Vmax^2 - Vmin^2)/2; exact step (ultracap.h). */
 #include "hevsim/ultracap.h"
 
 #include <math.h>
