@@ -13,7 +13,6 @@
 #include <string.h>
 
 #include "hevsim/battery.h"
-#include "hevsim/io.h"
 #include "hevsim/units.h"
 #include "loaders.h"
 

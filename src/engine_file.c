@@ -5,7 +5,6 @@
 #include <string.h>
 
 #include "hevsim/engine.h"
-#include "hevsim/io.h"
 #include "hevsim/units.h"
 #include "loaders.h"
 

@@ -5,7 +5,6 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "hevsim/io.h"
 #include "hevsim/numerics.h"
 #include "hevsim/units.h"
 #include "loaders.h"

@@ -193,7 +193,8 @@ static void motor_set(const hev_vehicle *veh, const hev_demand *d, double tau, d
     }
 }
 
-/* Electrical power (W) a motor braking with torque magnitude t feeds the bus. */
+/* Electrical power (W) a motor braking with torque magnitude t feeds the bus
+** (Eqs. 3.30, 3.36). */
 static double regen_out(const hev_motor_def *m, double wm, double t)
 {
     return -hev_motor_elec_power(m, -t, wm);

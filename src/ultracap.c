@@ -7,7 +7,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "hevsim/io.h"
 #include "hevsim/units.h"
 #include "loaders.h"
 #include "store_math.h"
