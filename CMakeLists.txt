@@ -37,8 +37,13 @@ add_compile_definitions(
   HEV_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   HEV_SHARED_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../shared")
 
-# ---- library: every src/*.c is one concept --------------------------------
-file(GLOB HEV_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.c)
+# ---- library: one folder per layer (docs/architecture.md), one .c per concept
+set(HEV_LAYERS numerics components driveline powertrains control sim io)
+set(HEV_LIB_SOURCES "")
+foreach(layer ${HEV_LAYERS})
+  file(GLOB layer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${layer}/*.c)
+  list(APPEND HEV_LIB_SOURCES ${layer_sources})
+endforeach()
 add_library(hevsim_obj OBJECT ${HEV_LIB_SOURCES})
 target_include_directories(hevsim_obj PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                       PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -6,7 +6,7 @@
 #include "hevsim/brakes.h"
 #include "hevsim/driveline.h"
 #include "hevsim/driver.h"
-#include "loaders.h"
+#include "io/loaders.h"
 
 static const double g0 = 9.80665;
 

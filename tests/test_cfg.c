@@ -3,7 +3,7 @@
 
 #include <string.h>
 
-#include "cfg.h"
+#include "io/cfg.h"
 #include "hevsim/units.h"
 
 static void reads_values_and_tables(void **state)

@@ -22,7 +22,7 @@
 
 #include <string.h>
 
-#include "../src/ems_model.h"
+#include "control/ems_model.h"
 #include "hevsim/cycle.h"
 #include "hevsim/ems_opt.h"
 #include "hevsim/sim.h"

@@ -6,7 +6,7 @@
 #include <string.h>
 
 #include "hevsim/io.h"
-#include "loaders.h"
+#include "io/loaders.h"
 
 void hev_store_init_battery(hev_store *s, const hev_battery_def *def, double soc,
                             double temperature)

@@ -5,7 +5,7 @@
 #include <string.h>
 
 #include "hevsim/units.h"
-#include "loaders.h"
+#include "io/loaders.h"
 
 hev_shift_def hev_shift_def_default(void)
 {

@@ -4,7 +4,7 @@
 #include <math.h>
 #include <stddef.h>
 
-#include "loaders.h"
+#include "io/loaders.h"
 
 hev_planetary_def hev_planetary_def_default(void)
 {

@@ -6,7 +6,7 @@
 #include <string.h>
 
 #include "hevsim/numerics.h"
-#include "pt_internal.h"
+#include "powertrains/pt_internal.h"
 
 /* One line per architecture; NULL = not implemented (yet). */
 static const hev_pt_ops *const pt_table[HEV_ARCH_COUNT] = {

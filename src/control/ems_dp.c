@@ -9,7 +9,7 @@
 #include <string.h>
 #include <time.h>
 
-#include "ems_model.h"
+#include "control/ems_model.h"
 #include "hevsim/cycle.h"
 #include "hevsim/dp.h"
 #include "hevsim/ems_opt.h"

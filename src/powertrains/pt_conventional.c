@@ -25,7 +25,7 @@
 #include <math.h>
 
 #include "hevsim/numerics.h"
-#include "pt_internal.h"
+#include "powertrains/pt_internal.h"
 
 typedef struct gear_pt {
     double w_in, tau_in; /* gearbox input, rad/s, N*m */

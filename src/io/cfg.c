@@ -1,5 +1,5 @@
 /* cfg.c - YAML reading with located errors (see cfg.h). */
-#include "cfg.h"
+#include "io/cfg.h"
 
 #include <errno.h>
 #include <libfyaml.h>

@@ -7,7 +7,7 @@
 
 #include "hevsim/io.h"
 #include "hevsim/units.h"
-#include "loaders.h"
+#include "io/loaders.h"
 
 const char *const hev_chemistry_names[] = {"lead_acid", "nimh", "lco", "nmc", "nca",
                                            "lmo", "lmn", "lfp", NULL};

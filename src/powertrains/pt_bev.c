@@ -5,7 +5,7 @@
 ** drawn): p_mot_elec + P_acc + p_batt = 0. p_engine is ignored (no engine;
 ** a request >= 0 is flagged HEV_PT_NO_ENGINE).
 */
-#include "pt_internal.h"
+#include "powertrains/pt_internal.h"
 
 static hev_status bev_eval(const hev_vehicle *veh, const hev_pt_state *st, const hev_demand *d,
                            double p_engine, hev_eval *ev)

@@ -44,7 +44,7 @@
 #include <stdbool.h>
 
 #include "hevsim/numerics.h"
-#include "pt_internal.h"
+#include "powertrains/pt_internal.h"
 
 /* Gear-side operating point (gearbox input = converter turbine). */
 typedef struct par_tx {

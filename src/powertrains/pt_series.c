@@ -13,7 +13,7 @@
 #include <math.h>
 
 #include "hevsim/numerics.h"
-#include "pt_internal.h"
+#include "powertrains/pt_internal.h"
 
 /* Generator electrical power (W, < 0 generating) for engine load power p;
 ** fills ev's engine/generator fields when ev != NULL. Returns false when

@@ -4,7 +4,7 @@
 */
 #include <math.h>
 
-#include "ems_model.h"
+#include "control/ems_model.h"
 #include "hevsim/ems_opt.h"
 #include "hevsim/vehicle.h"
 

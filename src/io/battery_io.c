@@ -14,7 +14,7 @@
 
 #include "hevsim/battery.h"
 #include "hevsim/units.h"
-#include "loaders.h"
+#include "io/loaders.h"
 
 /* Reads table `key` (rows per temperature) into t with the given axes. */
 static hev_status read_param(hev_cfg *c, hev_node *m, const char *key, const double *soc,

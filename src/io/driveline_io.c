@@ -8,7 +8,7 @@
 #include "hevsim/driveline.h"
 #include "hevsim/driver.h"
 #include "hevsim/units.h"
-#include "loaders.h"
+#include "io/loaders.h"
 
 /* Runs a def validator; on failure relocates its message at the mapping. */
 static hev_status located(hev_cfg *c, hev_node *map, hev_status s, hev_error *tmp)

@@ -11,11 +11,11 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "cfg.h"
+#include "io/cfg.h"
 #include "hevsim/io.h"
 #include "hevsim/units.h"
-#include "loaders.h"
-#include "pt_internal.h"
+#include "io/loaders.h"
+#include "powertrains/pt_internal.h"
 
 /* ---- defaults ------------------------------------------------------------- */
 

@@ -6,7 +6,7 @@
 
 #include "hevsim/numerics.h"
 #include "hevsim/units.h"
-#include "loaders.h"
+#include "io/loaders.h"
 
 /*
 ** The built-in preset equals data/transmissions/tc_generic.yaml: the classic

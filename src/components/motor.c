@@ -7,7 +7,7 @@
 
 #include "hevsim/numerics.h"
 #include "hevsim/units.h"
-#include "loaders.h"
+#include "io/loaders.h"
 
 #define DEFAULT_ETA_FLOOR 0.05
 /* Geometric step of the constant-power envelope breakpoints: the chord of

@@ -8,8 +8,8 @@
 #include <string.h>
 
 #include "hevsim/units.h"
-#include "loaders.h"
-#include "store_math.h"
+#include "io/loaders.h"
+#include "components/store_math.h"
 
 /*
 ** Default: Maxwell BCAP3000 P270 K04 cells (3000 F, 2.7 V, ESR 0.29 mOhm,

@@ -1,5 +1,5 @@
 /* loaders.c - loading a definition file of one kind (see loaders.h). */
-#include "loaders.h"
+#include "io/loaders.h"
 
 #include <stdio.h>
 #include <stdlib.h>

@@ -4,7 +4,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "loaders.h"
+#include "io/loaders.h"
 
 /* Same numbers as data/transmissions/at6.yaml (ZF 6HP26 ratios; assumed
 ** efficiencies and inertia, see the file's source: note). */

@@ -10,7 +10,7 @@
 #ifndef HEVSIM_LOADERS_H
 #define HEVSIM_LOADERS_H
 
-#include "cfg.h"
+#include "io/cfg.h"
 
 /* Reader that validates a whole file of one kind (used by `hevsim check`). */
 typedef hev_status (*hev_kind_check_fn)(hev_cfg *c, hev_node *root);

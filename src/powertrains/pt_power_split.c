@@ -43,7 +43,7 @@
 #include <stdbool.h>
 
 #include "hevsim/numerics.h"
-#include "pt_internal.h"
+#include "powertrains/pt_internal.h"
 
 /* Engine operating point chosen for a request. */
 typedef struct ps_engine {

@@ -4,7 +4,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "loaders.h"
+#include "io/loaders.h"
 
 /* Same numbers as data/ecvt/prius_like.yaml (sources there and in docs/ecvt.md). */
 hev_ecvt_def hev_ecvt_def_default(void)

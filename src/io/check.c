@@ -4,7 +4,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "loaders.h"
+#include "io/loaders.h"
 
 /* Each component module registers its file checker here. */
 const hev_kind hev_kinds[] = {

@@ -6,7 +6,7 @@
 
 #include "hevsim/numerics.h"
 #include "hevsim/units.h"
-#include "store_math.h"
+#include "components/store_math.h"
 
 /* Table 3.3 (seed p. 57): 4.4 A*h pack of 40 series cells, 25 degC, BOL. */
 static const double t33_soc[11] = {0, .1, .2, .3, .4, .5, .6, .7, .8, .9, 1};

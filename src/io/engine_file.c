@@ -6,7 +6,7 @@
 
 #include "hevsim/engine.h"
 #include "hevsim/units.h"
-#include "loaders.h"
+#include "io/loaders.h"
 
 /* Node of a dotted key path ("a.b[2]") under root, or NULL. */
 static hev_node *node_by_key(hev_node *root, const char *key)

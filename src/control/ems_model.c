@@ -1,5 +1,5 @@
 /* ems_model.c - reduced (R-int) store model for ECMS and DP (ems_model.h). */
-#include "ems_model.h"
+#include "control/ems_model.h"
 
 #include <math.h>
 
