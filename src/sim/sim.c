@@ -1,9 +1,9 @@
 /*
 ** sim.c - fixed-step drive-cycle simulation (see sim.h, docs/simulation.md).
 **
-** One step, in this order (the phases are marked in hev_sim_run):
-**   cycle -> driver -> energy management -> powertrain -> store ->
-**   vehicle dynamics -> integration -> recording.
+** One step, in this order (hev_sim_run calls one function per phase):
+**   cycle -> driver -> energy management -> powertrain -> engine coolant ->
+**   store -> vehicle dynamics -> integration -> recording.
 ** Both modes share the step mechanics: a target end speed v1 (backward: the
 ** trace; forward: from the driver's force request through the body
 ** dynamics) gives the wheel demand at the step's midpoint speed; if the
@@ -15,11 +15,11 @@
 #include "hevsim/sim.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "hevsim/cycle.h"
-#include "hevsim/io.h"
 #include "hevsim/numerics.h"
 #include "hevsim/units.h"
 #include "hevsim/vehicle.h"
@@ -371,20 +371,62 @@ static hev_status eval_step(const hev_vehicle *veh, const hev_pt_state *ps, doub
     return HEV_OK;
 }
 
-hev_status hev_sim_run(hev_sim *sim, hev_results *res, hev_error *err)
+/*
+** What a run carries from one step to the next: the powertrain's view of the
+** state, the store's limits for the step ahead, the driver, the engine
+** coolant and the running totals the results and the audit are made of.
+*/
+typedef struct run_state {
+    hev_pt_state ps;
+    hev_pt_memo memo;       /* envelope look-ups shared by a step's evaluations (powertrain.h) */
+    hev_store_prep prep;    /* the store's limits for the step ahead, reused by its step */
+    hev_driver_state drv;
+    hev_driver_def drv_def; /* the vehicle's driver without its own feed-forward */
+    double f_brake_max;     /* N, friction brakes at the tyres */
+    double v;               /* m/s, vehicle speed at the step's start */
+    double t_hot, t_cool;   /* K, engine thermostat and coolant temperatures */
+    double cold_extra_kg;   /* kg, fuel burnt above the hot maps' rate */
+    bool was_on;            /* engine on in the previous step */
+    /* accumulators (J, kg, g, s, m) */
+    hev_audit A;
+    double fuel_kg, co2, emis[HEV_SPECIES_COUNT], dist;
+    double e_term, regen, soc_init, soc_min, soc_max;
+    double e_eng_shaft, e_gen_in, e_gen_out, e_chg_term, e_chg_stored;
+    double pdem_min, pdem_max;
+    int starts;
+    double st_max, i_min, i_max, u_min, u_max;
+} run_state;
+
+/* One step's working values, handed from phase to phase. */
+typedef struct step_vals {
+    int k;
+    double t;                /* s, the step's start: t0 + k*dt */
+    double vr0, vr1, grade;  /* trace speeds at both ends (m/s), mean grade (rad) */
+    double v1;               /* m/s, the end speed the step aims at, then reaches */
+    const pre_step *pre;     /* the trace's precomputed step while on the trace, else NULL */
+    hev_demand d;
+    double p_eng;            /* W, the energy manager's engine power (< 0: its own choice) */
+    hev_eval ev;
+    hev_store_out so;
+} step_vals;
+
+/* ---- the run's start --------------------------------------------------------- */
+
+/*
+** Initial state: the store at the run's initial SOC (its definition was
+** copied at create: the vehicle does not change while the sim exists,
+** sim.h), the strategy, the driver, the powertrain state, the engine coolant
+** and sample 0 of the series.
+*/
+static hev_status run_begin(hev_sim *sim, run_state *rs, hev_results *res, hev_error *err)
 {
-    hev_error_clear(err);
     const hev_vehicle *veh = sim->veh;
-    const hev_body_def *body = &veh->body;
     const double dt = sim->opt.dt;
-    const bool fwd = sim->opt.mode == HEV_SIM_FORWARD;
     const hev_cycle *cyc = &sim->cyc;
     memset(res, 0, sizeof *res);
+    memset(rs, 0, sizeof *rs);
     res->dt = dt;
     res->steps = sim->steps;
-
-    /* initial state (the store's definition was copied at create: the
-    ** vehicle does not change while the sim exists, sim.h) */
     sim->store.state = veh->store.state;
     if (veh->has_store) {
         if (sim->store.kind == HEV_STORE_BATTERY)
@@ -394,367 +436,441 @@ hev_status hev_sim_run(hev_sim *sim, hev_results *res, hev_error *err)
                 hev_ultracap_state_at_soc(&sim->store.def.ultracap, sim->soc0, veh->temperature);
     }
     hev_ems_release(&sim->ems);
-    hev_ems_context ctx = {cyc, dt, sim->soc0, fwd};
+    hev_ems_context ctx = {cyc, dt, sim->soc0, sim->opt.mode == HEV_SIM_FORWARD};
     hev_status s = hev_ems_init(sim->strategy, veh, &veh->ems, &ctx, &sim->ems, err);
     if (s != HEV_OK)
         return s;
-    hev_driver_state drv;
-    hev_driver_reset(&drv);
+    hev_driver_reset(&rs->drv);
     /* the driver gets a model-based feed-forward (road load + inertia of the
-    ** trace over the powertrain's maximum force, below), which already holds
-    ** the trace acceleration: its own kff term would count it twice */
-    hev_driver_def drv_def = veh->driver;
-    drv_def.kff = 0.0;
-    hev_pt_state ps;
-    memset(&ps, 0, sizeof ps);
-    hev_pt_memo memo; /* envelope look-ups shared by a step's evaluations (powertrain.h) */
-    hev_pt_memo_clear(&memo);
-    ps.memo = &memo;
-    hev_store_prep prep; /* the store's limits for the step ahead, reused by its step */
-    pt_state_from_store(veh, &sim->store, dt, &ps, &prep);
-    ps.v_bus = veh->has_store ? hev_store_voltage(&sim->store) : 0.0;
-    ps.gear = 1;
-    const double soc_init = veh->has_store ? hev_store_soc(&sim->store) : 0.0;
-    double v = cyc->v[0];
-
+    ** trace over the powertrain's maximum force, phase_driver), which already
+    ** holds the trace acceleration: its own kff term would count it twice */
+    rs->drv_def = veh->driver;
+    rs->drv_def.kff = 0.0;
+    hev_pt_memo_clear(&rs->memo);
+    rs->ps.memo = &rs->memo;
+    pt_state_from_store(veh, &sim->store, dt, &rs->ps, &rs->prep);
+    rs->ps.v_bus = veh->has_store ? hev_store_voltage(&sim->store) : 0.0;
+    rs->ps.gear = 1;
+    rs->soc_init = veh->has_store ? hev_store_soc(&sim->store) : 0.0;
+    rs->v = cyc->v[0];
     /* engine coolant (cold start, docs/simulation.md): below the hot
     ** temperature the coolant follows the engine's warm-up model and the fuel
     ** and emission rates of the (hot-map) evaluation are multiplied by
     ** lambda_x(T)/lambda_x(T_hot), Eqs. 3.15-3.19. A coolant at or above T_hot
     ** is warm and held there for the rest of the run. */
-    const double t_hot = veh->has_engine ? veh->engine.t_thermostat : 0.0;
-    double t_cool = 0.0;
+    rs->t_hot = veh->has_engine ? veh->engine.t_thermostat : 0.0;
     if (veh->has_engine)
-        t_cool = sim->opt.engine_start_temp > 0.0 ? sim->opt.engine_start_temp : t_hot;
-    res->cold_start = veh->has_engine && t_cool < t_hot;
-    res->engine_temp_initial = t_cool;
-    double cold_extra_kg = 0.0;
-    double f_brake_max = veh->brakes.max_torque / veh->driveline.wheel_radius;
-
-    /* accumulators (J, kg, g, s) */
-    hev_audit A;
-    memset(&A, 0, sizeof A);
-    double fuel_kg = 0.0, co2 = 0.0, emis[HEV_SPECIES_COUNT] = {0}, dist = 0.0;
-    double e_term = 0.0, regen = 0.0, soc_min = soc_init, soc_max = soc_init;
-    double e_eng_shaft = 0.0, e_gen_in = 0.0, e_gen_out = 0.0, e_chg_term = 0.0, e_chg_stored = 0.0;
-    double pdem_min = INFINITY, pdem_max = -INFINITY;
-    int starts = 0;
-    bool was_on = false;
+        rs->t_cool = sim->opt.engine_start_temp > 0.0 ? sim->opt.engine_start_temp : rs->t_hot;
+    res->cold_start = veh->has_engine && rs->t_cool < rs->t_hot;
+    res->engine_temp_initial = rs->t_cool;
+    rs->f_brake_max = veh->brakes.max_torque / veh->driveline.wheel_radius;
+    rs->soc_min = rs->soc_max = rs->soc_init;
+    rs->pdem_min = INFINITY;
+    rs->pdem_max = -INFINITY;
     double **R = sim->real;
     R[S_T][0] = cyc->t[0];
     R[S_VTRACE][0] = cyc->v[0];
-    R[S_V][0] = v;
-    R[S_SOC][0] = soc_init;
-    R[S_VBATT][0] = ps.v_bus;
+    R[S_V][0] = rs->v;
+    R[S_SOC][0] = rs->soc_init;
+    R[S_VBATT][0] = rs->ps.v_bus;
     R[S_TSTORE][0] = veh->has_store ? hev_store_temperature(&sim->store) : 0.0;
-    R[S_TCOOL][0] = t_cool;
+    R[S_TCOOL][0] = rs->t_cool;
     res->store_temp_initial = R[S_TSTORE][0];
-    double st_max = R[S_TSTORE][0];
-    double i_min = INFINITY, i_max = -INFINITY, u_min = INFINITY, u_max = -INFINITY;
+    rs->st_max = R[S_TSTORE][0];
+    rs->i_min = rs->u_min = INFINITY;
+    rs->i_max = rs->u_max = -INFINITY;
     sim->gear[0] = 1;
+    return HEV_OK;
+}
 
-    for (int k = 0; k < sim->steps; ++k) {
-        /* -- cycle: trace at both ends of the step; time from the counter */
-        const double t = cyc->t[0] + k * dt;
-        const double vr0 = cyc->v[k], vr1 = cyc->v[k + 1];
-        const double grade = 0.5 * (cyc->grade[k] + cyc->grade[k + 1]);
+/* ---- the step's phases, in their order ------------------------------------------ */
 
-        /* -- driver: the end speed the step aims at */
-        double v1;
-        if (!fwd) {
-            v1 = vr1; /* backward: the trace itself */
-        } else {
-            const hev_demand *dref = &sim->pre[k].d; /* the trace's own step */
-            double fm = fmax_lookup(sim, v);
-            double uff = dref->wheel_force >= 0.0 ? (fm > 0.0 ? dref->wheel_force / fm : 0.0)
-                                                  : dref->wheel_force / f_brake_max;
-            hev_driver_in din = {vr0, vr1, v, uff};
-            hev_driver_out dout;
-            hev_driver_step(&drv_def, &drv, &din, dt, &dout);
-            double f = dout.accel > 0.0 ? dout.accel * fm : -dout.brake * f_brake_max;
-            v1 = end_speed_for_force(veh, v, f, grade, dt);
-            if (v1 < 0.0)
-                v1 = 0.0;
-            if (v <= 0.0 && f <= 0.0)
-                v1 = 0.0;
-        }
+/* cycle: the trace at both ends of the step; time from the counter. */
+static void phase_cycle(const hev_sim *sim, int k, step_vals *st)
+{
+    const hev_cycle *cyc = &sim->cyc;
+    st->k = k;
+    st->t = cyc->t[0] + k * sim->opt.dt;
+    st->vr0 = cyc->v[k];
+    st->vr1 = cyc->v[k + 1];
+    st->grade = 0.5 * (cyc->grade[k] + cyc->grade[k + 1]);
+}
 
-        /* -- energy management: decide on the demand of the target */
-        hev_demand d;
-        /* backward and on the trace: the demand precomputed from it */
-        const pre_step *pre = !fwd && v == vr0 ? &sim->pre[k] : NULL;
-        if (pre)
-            d = pre->d;
-        else
-            hev_demand_from_speeds(veh, t, dt, v, v1, grade, &d);
-        double p_eng = -1.0;
-        if ((s = hev_ems_decide(veh, &veh->ems, &sim->ems, &ps, &d, &p_eng)) != HEV_OK)
-            return hev_error_set(err, s, NULL, 0, 0, "ems", "energy management failed at t = %g s",
-                                 t);
-
-        /* -- powertrain: what can be delivered (v1 lowered on a shortfall) */
-        hev_eval ev;
-        if ((s = eval_step(veh, &ps, t, dt, v, &v1, grade, p_eng, &d, &sim->ems, &ev)) != HEV_OK)
-            return hev_error_set(err, s, NULL, 0, 0, "powertrain",
-                                 "powertrain evaluation failed at t = %g s", t);
-
-        /* -- engine coolant: cold-start factors at the step's start temperature,
-        ** the extra fuel energy booked as engine loss (the audit stays closed),
-        ** then the warm-up model from the fuel power actually burnt */
-        if (veh->has_engine) {
-            if (t_cool != t_hot && ev.p_fuel > 0.0) {
-                const hev_engine_def *eng = &veh->engine;
-                double r[HEV_SPECIES_COUNT];
-                for (int i = 0; i < HEV_SPECIES_COUNT; ++i) {
-                    double lh = veh->lambda_hot[i];
-                    /* a species with a zero hot factor has no hot rate to scale */
-                    r[i] = lh > 0.0 ? hev_engine_temp_factor(eng, (hev_species)i, t_cool) / lh
-                                    : 1.0;
-                }
-                const double rf = r[HEV_SPECIES_FUEL];
-                const double p_hot = ev.p_fuel, m_hot = ev.fuel_kg_s;
-                ev.fuel_kg_s *= rf;
-                ev.p_fuel *= rf;
-                ev.co2_g_s *= rf; /* CO2 from the fuel's carbon */
-                for (int i = 0; i < HEV_SPECIES_COUNT; ++i)
-                    ev.emis_g_s[i] *= r[i];
-                ev.loss.engine += ev.p_fuel - p_hot;
-                cold_extra_kg += (ev.fuel_kg_s - m_hot) * dt;
-            }
-            if (t_cool < t_hot)
-                t_cool = hev_engine_coolant_step(&veh->engine, t_cool, ev.p_fuel,
-                                                 veh->temperature, dt);
-        }
-
-        /* -- store: the terminal power the bus needs */
-        hev_store_out so;
-        memset(&so, 0, sizeof so);
-        if (veh->has_store) {
-            s = hev_store_step_power_prepared(&sim->store, &prep, ev.p_batt, dt, &so);
-            if (s != HEV_OK)
-                return hev_error_set(err, s == HEV_ERR_LIMIT ? HEV_ERR_LIMIT : s, NULL, 0, 0,
-                                     "store",
-                                     "store cannot deliver %.1f W at t = %g s (SOC %.4f, limit "
-                                     "%.1f W)", ev.p_batt, t, hev_store_soc(&sim->store),
-                                     so.p_limit);
-        }
-
-        /* -- vehicle dynamics: road loads and kinetic energy over the step */
-        const double vm = d.v;
-        {
-            double ea, er, eg;
-            if (pre && v1 == vr1) { /* the step stayed on the trace */
-                ea = pre->aero;
-                er = pre->rolling;
-                eg = pre->grade;
-            } else {
-                road_energies(body, vm, grade, dt, &ea, &er, &eg);
-            }
-            A.aero_j += ea;
-            A.rolling_j += er;
-            A.grade_j += eg;
-        }
-        A.kinetic_j += 0.5 * veh->m_eff * (v1 * v1 - v * v);
-
-        /* -- integration: energies, fuel, distance; next state */
-        A.fuel_j += ev.p_fuel * dt;
-        A.store_j += -so.e_stored;
-        A.loss_store_j += so.e_ohmic + so.e_rc_heat + so.e_rc_cap + so.e_coulombic + so.e_leak;
-        A.loss_engine_j += ev.loss.engine * dt;
-        A.loss_generator_j += ev.loss.generator * dt;
-        A.loss_motor_j += ev.loss.motor * dt;
-        A.loss_transmission_j += ev.loss.transmission * dt;
-        A.loss_final_drive_j += ev.loss.final_drive * dt;
-        A.loss_brake_j += ev.loss.friction_brake * dt;
-        A.accessory_j += ev.loss.accessory * dt;
-        fuel_kg += ev.fuel_kg_s * dt;
-        co2 += ev.co2_g_s * dt;
-        for (int i = 0; i < HEV_SPECIES_COUNT; ++i)
-            emis[i] += ev.emis_g_s[i] * dt;
-        dist += vm * dt;
-        e_term += so.e_terminal;
-        if (so.e_terminal > 0.0) {
-            e_chg_term += so.e_terminal;
-            e_chg_stored += so.e_stored;
-            if (d.wheel_force < 0.0)
-                regen += so.e_terminal;
-        }
-        if (ev.engine_on) {
-            e_eng_shaft += ev.p_engine * dt;
-            if (ev.p_gen_elec < 0.0) {
-                e_gen_in += ev.p_engine * dt;
-                e_gen_out += -ev.p_gen_elec * dt;
-            }
-            res->engine_on_s += dt;
-            if (!was_on)
-                ++starts;
-        }
-        was_on = ev.engine_on;
-        double pdem = veh->has_motor ? ev.p_mot_elec + veh->accessory_power : ev.p_engine;
-        if (pdem < pdem_min)
-            pdem_min = pdem;
-        if (pdem > pdem_max)
-            pdem_max = pdem;
-        res->time_in_mode_s[ev.mode] += dt;
-        if (ev.flags & HEV_PT_MAP_EXTRAPOLATED)
-            res->map_extrapolated_s += dt;
-        if (ev.flags & HEV_PT_SHORTFALL)
-            res->infeasible_s += dt;
-        if (ev.gear == ps.gear)
-            ps.gear_time += dt;
-        else
-            ps.gear_time = 0.0;
-        ps.gear = ev.gear > 0 ? ev.gear : ps.gear;
-        ps.engine_on = ev.engine_on;
-        ps.engine_speed = ev.eng_speed;
-        pt_state_from_store(veh, &sim->store, dt, &ps, &prep);
-        ps.v_bus = so.v_end; /* terminal voltage at the step's end */
-        v = v1;
-        if (veh->has_store) {
-            double sc = ps.soc;
-            if (sc < soc_min)
-                soc_min = sc;
-            if (sc > soc_max)
-                soc_max = sc;
-        }
-
-        /* -- recording (sample k+1 = end of the step) */
-        int j = k + 1;
-        R[S_T][j] = cyc->t[0] + j * dt;
-        R[S_VTRACE][j] = vr1;
-        R[S_V][j] = v;
-        R[S_FW][j] = d.wheel_force;
-        R[S_PENG][j] = ev.p_engine;
-        R[S_WENG][j] = ev.eng_speed;
-        R[S_TENG][j] = ev.eng_torque;
-        R[S_WMOT][j] = ev.mot_speed;
-        R[S_TMOT][j] = ev.mot_torque;
-        R[S_WGEN][j] = ev.gen_speed;
-        R[S_TGEN][j] = ev.gen_torque;
-        R[S_PBATT][j] = ev.p_batt;
-        R[S_IBATT][j] = so.current;
-        R[S_VBATT][j] = so.v_terminal;
-        R[S_SOC][j] = ps.soc;
-        R[S_FUEL][j] = ev.fuel_kg_s * 1e3;
-        R[S_FUELCUM][j] = veh->has_engine ? fuel_kg / veh->engine.fuel.density_kg_per_l : 0.0;
-        R[S_BRAKE][j] = ev.brake_force;
-        R[S_TSTORE][j] = so.temperature;
-        R[S_HSTORE][j] = (so.e_ohmic + so.e_rc_heat + so.e_leak + so.e_reversible) / dt;
-        R[S_TCOOL][j] = t_cool;
-        if (veh->has_store) {
-            if (so.temperature > st_max)
-                st_max = so.temperature;
-            /* fmin / fmax without the libm calls: the same result for a
-            ** non-NaN first argument (never NaN: starts at +-INFINITY),
-            ** including signed zeros (the second argument on a tie) and a
-            ** NaN second argument (ignored) */
-            i_min = !(so.current <= i_min) ? i_min : so.current;
-            i_max = !(so.current >= i_max) ? i_max : so.current;
-            u_min = !(so.v_terminal <= u_min) ? u_min : so.v_terminal;
-            u_max = !(so.v_terminal >= u_max) ? u_max : so.v_terminal;
-        }
-        sim->gear[j] = ev.gear;
-        sim->mode[j] = (int)ev.mode;
+/*
+** driver: the end speed the step aims at. Backward: the trace itself.
+** Forward: the PI driver's accelerator / brake (with a feed-forward from the
+** trace's own demand over the largest force at this speed) as a force, and
+** the body dynamics under that force.
+*/
+static void phase_driver(const hev_sim *sim, run_state *rs, step_vals *st)
+{
+    if (sim->opt.mode != HEV_SIM_FORWARD) {
+        st->v1 = st->vr1;
+        return;
     }
-    sim->ran = true;
+    const double dt = sim->opt.dt;
+    const hev_demand *dref = &sim->pre[st->k].d; /* the trace's own step */
+    double fm = fmax_lookup(sim, rs->v);
+    double uff = dref->wheel_force >= 0.0 ? (fm > 0.0 ? dref->wheel_force / fm : 0.0)
+                                          : dref->wheel_force / rs->f_brake_max;
+    hev_driver_in din = {st->vr0, st->vr1, rs->v, uff};
+    hev_driver_out dout;
+    hev_driver_step(&rs->drv_def, &rs->drv, &din, dt, &dout);
+    double f = dout.accel > 0.0 ? dout.accel * fm : -dout.brake * rs->f_brake_max;
+    st->v1 = end_speed_for_force(sim->veh, rs->v, f, st->grade, dt);
+    if (st->v1 < 0.0)
+        st->v1 = 0.0;
+    if (rs->v <= 0.0 && f <= 0.0)
+        st->v1 = 0.0;
+}
 
-    /* ---- results ------------------------------------------------------------ */
-    res->duration_s = sim->steps * dt;
+/* energy management: the demand of the target (precomputed while backward
+** and on the trace), and the strategy's decision on it. */
+static hev_status phase_ems(hev_sim *sim, run_state *rs, step_vals *st, hev_error *err)
+{
+    const hev_vehicle *veh = sim->veh;
+    const bool fwd = sim->opt.mode == HEV_SIM_FORWARD;
+    st->pre = !fwd && rs->v == st->vr0 ? &sim->pre[st->k] : NULL;
+    if (st->pre)
+        st->d = st->pre->d;
+    else
+        hev_demand_from_speeds(veh, st->t, sim->opt.dt, rs->v, st->v1, st->grade, &st->d);
+    st->p_eng = -1.0;
+    hev_status s = hev_ems_decide(veh, &veh->ems, &sim->ems, &rs->ps, &st->d, &st->p_eng);
+    if (s != HEV_OK)
+        return hev_error_set(err, s, NULL, 0, 0, "ems", "energy management failed at t = %g s",
+                             st->t);
+    return HEV_OK;
+}
+
+/* powertrain: what can be delivered (v1 lowered on a shortfall, eval_step). */
+static hev_status phase_powertrain(hev_sim *sim, run_state *rs, step_vals *st, hev_error *err)
+{
+    hev_status s = eval_step(sim->veh, &rs->ps, st->t, sim->opt.dt, rs->v, &st->v1, st->grade,
+                             st->p_eng, &st->d, &sim->ems, &st->ev);
+    if (s != HEV_OK)
+        return hev_error_set(err, s, NULL, 0, 0, "powertrain",
+                             "powertrain evaluation failed at t = %g s", st->t);
+    return HEV_OK;
+}
+
+/*
+** engine coolant: cold-start factors at the step's start temperature, the
+** extra fuel energy booked as engine loss (the audit stays closed), then the
+** warm-up model from the fuel power actually burnt (Eqs. 3.15-3.19).
+*/
+static void phase_engine_coolant(const hev_sim *sim, run_state *rs, step_vals *st)
+{
+    const hev_vehicle *veh = sim->veh;
+    hev_eval *ev = &st->ev;
+    if (!veh->has_engine)
+        return;
+    if (rs->t_cool != rs->t_hot && ev->p_fuel > 0.0) {
+        const hev_engine_def *eng = &veh->engine;
+        double r[HEV_SPECIES_COUNT];
+        for (int i = 0; i < HEV_SPECIES_COUNT; ++i) {
+            double lh = veh->lambda_hot[i];
+            /* a species with a zero hot factor has no hot rate to scale */
+            r[i] = lh > 0.0 ? hev_engine_temp_factor(eng, (hev_species)i, rs->t_cool) / lh : 1.0;
+        }
+        const double rf = r[HEV_SPECIES_FUEL];
+        const double p_hot = ev->p_fuel, m_hot = ev->fuel_kg_s;
+        ev->fuel_kg_s *= rf;
+        ev->p_fuel *= rf;
+        ev->co2_g_s *= rf; /* CO2 from the fuel's carbon */
+        for (int i = 0; i < HEV_SPECIES_COUNT; ++i)
+            ev->emis_g_s[i] *= r[i];
+        ev->loss.engine += ev->p_fuel - p_hot;
+        rs->cold_extra_kg += (ev->fuel_kg_s - m_hot) * sim->opt.dt;
+    }
+    if (rs->t_cool < rs->t_hot)
+        rs->t_cool = hev_engine_coolant_step(&veh->engine, rs->t_cool, ev->p_fuel,
+                                             veh->temperature, sim->opt.dt);
+}
+
+/* store: the terminal power the bus needs, with the limits prepared for
+** this step. */
+static hev_status phase_store(hev_sim *sim, run_state *rs, step_vals *st, hev_error *err)
+{
+    memset(&st->so, 0, sizeof st->so);
+    if (!sim->veh->has_store)
+        return HEV_OK;
+    hev_status s =
+        hev_store_step_power_prepared(&sim->store, &rs->prep, st->ev.p_batt, sim->opt.dt, &st->so);
+    if (s != HEV_OK)
+        return hev_error_set(err, s == HEV_ERR_LIMIT ? HEV_ERR_LIMIT : s, NULL, 0, 0, "store",
+                             "store cannot deliver %.1f W at t = %g s (SOC %.4f, limit %.1f W)",
+                             st->ev.p_batt, st->t, hev_store_soc(&sim->store), st->so.p_limit);
+    return HEV_OK;
+}
+
+/* vehicle dynamics: road loads and kinetic energy over the step. */
+static void phase_dynamics(const hev_sim *sim, run_state *rs, const step_vals *st)
+{
+    const hev_vehicle *veh = sim->veh;
+    double ea, er, eg;
+    if (st->pre && st->v1 == st->vr1) { /* the step stayed on the trace */
+        ea = st->pre->aero;
+        er = st->pre->rolling;
+        eg = st->pre->grade;
+    } else {
+        road_energies(&veh->body, st->d.v, st->grade, sim->opt.dt, &ea, &er, &eg);
+    }
+    rs->A.aero_j += ea;
+    rs->A.rolling_j += er;
+    rs->A.grade_j += eg;
+    rs->A.kinetic_j += 0.5 * veh->m_eff * (st->v1 * st->v1 - rs->v * rs->v);
+}
+
+/* integration, 1/2: the step's energies, fuel, emissions and distance, and
+** the counters of the engine, the modes and the shortfalls. */
+static void integrate_totals(const hev_sim *sim, run_state *rs, const step_vals *st,
+                             hev_results *res)
+{
+    const hev_vehicle *veh = sim->veh;
+    const double dt = sim->opt.dt;
+    const hev_eval *ev = &st->ev;
+    const hev_store_out *so = &st->so;
+    hev_audit *A = &rs->A;
+    A->fuel_j += ev->p_fuel * dt;
+    A->store_j += -so->e_stored;
+    A->loss_store_j += so->e_ohmic + so->e_rc_heat + so->e_rc_cap + so->e_coulombic + so->e_leak;
+    A->loss_engine_j += ev->loss.engine * dt;
+    A->loss_generator_j += ev->loss.generator * dt;
+    A->loss_motor_j += ev->loss.motor * dt;
+    A->loss_transmission_j += ev->loss.transmission * dt;
+    A->loss_final_drive_j += ev->loss.final_drive * dt;
+    A->loss_brake_j += ev->loss.friction_brake * dt;
+    A->accessory_j += ev->loss.accessory * dt;
+    rs->fuel_kg += ev->fuel_kg_s * dt;
+    rs->co2 += ev->co2_g_s * dt;
+    for (int i = 0; i < HEV_SPECIES_COUNT; ++i)
+        rs->emis[i] += ev->emis_g_s[i] * dt;
+    rs->dist += st->d.v * dt;
+    rs->e_term += so->e_terminal;
+    if (so->e_terminal > 0.0) {
+        rs->e_chg_term += so->e_terminal;
+        rs->e_chg_stored += so->e_stored;
+        if (st->d.wheel_force < 0.0)
+            rs->regen += so->e_terminal;
+    }
+    if (ev->engine_on) {
+        rs->e_eng_shaft += ev->p_engine * dt;
+        if (ev->p_gen_elec < 0.0) {
+            rs->e_gen_in += ev->p_engine * dt;
+            rs->e_gen_out += -ev->p_gen_elec * dt;
+        }
+        res->engine_on_s += dt;
+        if (!rs->was_on)
+            ++rs->starts;
+    }
+    rs->was_on = ev->engine_on;
+    double pdem = veh->has_motor ? ev->p_mot_elec + veh->accessory_power : ev->p_engine;
+    if (pdem < rs->pdem_min)
+        rs->pdem_min = pdem;
+    if (pdem > rs->pdem_max)
+        rs->pdem_max = pdem;
+    res->time_in_mode_s[ev->mode] += dt;
+    if (ev->flags & HEV_PT_MAP_EXTRAPOLATED)
+        res->map_extrapolated_s += dt;
+    if (ev->flags & HEV_PT_SHORTFALL)
+        res->infeasible_s += dt;
+}
+
+/* integration, 2/2: the next step's state (gear, engine, store limits,
+** bus voltage, speed) and the SOC range. */
+static void integrate_state(const hev_sim *sim, run_state *rs, const step_vals *st)
+{
+    const hev_vehicle *veh = sim->veh;
+    const hev_eval *ev = &st->ev;
+    hev_pt_state *ps = &rs->ps;
+    if (ev->gear == ps->gear)
+        ps->gear_time += sim->opt.dt;
+    else
+        ps->gear_time = 0.0;
+    ps->gear = ev->gear > 0 ? ev->gear : ps->gear;
+    ps->engine_on = ev->engine_on;
+    ps->engine_speed = ev->eng_speed;
+    pt_state_from_store(veh, &sim->store, sim->opt.dt, ps, &rs->prep);
+    ps->v_bus = st->so.v_end; /* terminal voltage at the step's end */
+    rs->v = st->v1;
+    if (veh->has_store) {
+        double sc = ps->soc;
+        if (sc < rs->soc_min)
+            rs->soc_min = sc;
+        if (sc > rs->soc_max)
+            rs->soc_max = sc;
+    }
+}
+
+/* recording: sample k+1 (the step's end) of the series, and the store's
+** temperature, current and voltage ranges. */
+static void phase_record(hev_sim *sim, run_state *rs, const step_vals *st)
+{
+    const hev_vehicle *veh = sim->veh;
+    const hev_eval *ev = &st->ev;
+    const hev_store_out *so = &st->so;
+    double **R = sim->real;
+    const int j = st->k + 1;
+    R[S_T][j] = sim->cyc.t[0] + j * sim->opt.dt;
+    R[S_VTRACE][j] = st->vr1;
+    R[S_V][j] = rs->v;
+    R[S_FW][j] = st->d.wheel_force;
+    R[S_PENG][j] = ev->p_engine;
+    R[S_WENG][j] = ev->eng_speed;
+    R[S_TENG][j] = ev->eng_torque;
+    R[S_WMOT][j] = ev->mot_speed;
+    R[S_TMOT][j] = ev->mot_torque;
+    R[S_WGEN][j] = ev->gen_speed;
+    R[S_TGEN][j] = ev->gen_torque;
+    R[S_PBATT][j] = ev->p_batt;
+    R[S_IBATT][j] = so->current;
+    R[S_VBATT][j] = so->v_terminal;
+    R[S_SOC][j] = rs->ps.soc;
+    R[S_FUEL][j] = ev->fuel_kg_s * 1e3;
+    R[S_FUELCUM][j] = veh->has_engine ? rs->fuel_kg / veh->engine.fuel.density_kg_per_l : 0.0;
+    R[S_BRAKE][j] = ev->brake_force;
+    R[S_TSTORE][j] = so->temperature;
+    R[S_HSTORE][j] = (so->e_ohmic + so->e_rc_heat + so->e_leak + so->e_reversible) / sim->opt.dt;
+    R[S_TCOOL][j] = rs->t_cool;
+    if (veh->has_store) {
+        if (so->temperature > rs->st_max)
+            rs->st_max = so->temperature;
+        /* fmin / fmax without the libm calls: the same result for a
+        ** non-NaN first argument (never NaN: starts at +-INFINITY),
+        ** including signed zeros (the second argument on a tie) and a
+        ** NaN second argument (ignored) */
+        rs->i_min = !(so->current <= rs->i_min) ? rs->i_min : so->current;
+        rs->i_max = !(so->current >= rs->i_max) ? rs->i_max : so->current;
+        rs->u_min = !(so->v_terminal <= rs->u_min) ? rs->u_min : so->v_terminal;
+        rs->u_max = !(so->v_terminal >= rs->u_max) ? rs->u_max : so->v_terminal;
+    }
+    sim->gear[j] = ev->gear;
+    sim->mode[j] = (int)ev->mode;
+}
+
+/* ---- results ------------------------------------------------------------------ */
+
+/* Totals per distance: fuel, CO2 and emissions, electricity, SOC, engine,
+** store ranges and the engine coolant. */
+static void results_totals(const hev_sim *sim, const run_state *rs, hev_results *res)
+{
+    const hev_vehicle *veh = sim->veh;
+    const double dist = rs->dist;
+    res->duration_s = sim->steps * sim->opt.dt;
     res->distance_m = dist;
     res->distance_trace_m = sim->dist_trace;
     const double km = dist / 1000.0;
-    res->fuel_kg = fuel_kg;
-    res->fuel_l = veh->has_engine ? fuel_kg / veh->engine.fuel.density_kg_per_l : 0.0;
+    res->fuel_kg = rs->fuel_kg;
+    res->fuel_l = veh->has_engine ? rs->fuel_kg / veh->engine.fuel.density_kg_per_l : 0.0;
     res->fuel_l_per_100km = km > 0.0 ? res->fuel_l / km * 100.0 : 0.0;
     res->mpg_us = res->fuel_l > 0.0 ? (dist / HEV_MILE_M) / (res->fuel_l / HEV_GALLON_US_L) : 0.0;
-    res->co2_g = co2;
-    res->co2_g_per_km = km > 0.0 ? co2 / km : 0.0;
+    res->co2_g = rs->co2;
+    res->co2_g_per_km = km > 0.0 ? rs->co2 / km : 0.0;
     for (int i = 0; i < HEV_SPECIES_COUNT; ++i) {
-        res->emis_g[i] = emis[i];
-        res->emis_g_per_km[i] = km > 0.0 ? emis[i] / km : 0.0;
+        res->emis_g[i] = rs->emis[i];
+        res->emis_g_per_km[i] = km > 0.0 ? rs->emis[i] / km : 0.0;
     }
-    res->store_terminal_out_j = -e_term;
-    res->elec_wh_per_km = km > 0.0 ? -e_term / HEV_WH_J / km : 0.0;
-    res->regen_j = regen;
-    res->soc_initial = soc_init;
+    res->store_terminal_out_j = -rs->e_term;
+    res->elec_wh_per_km = km > 0.0 ? -rs->e_term / HEV_WH_J / km : 0.0;
+    res->regen_j = rs->regen;
+    res->soc_initial = rs->soc_init;
     res->soc_final = veh->has_store ? hev_store_soc(&sim->store) : 0.0;
-    res->soc_min = soc_min;
-    res->soc_max = soc_max;
-    res->engine_starts = starts;
-    res->engine_power_min_w = isfinite(pdem_min) ? pdem_min : 0.0;
-    res->engine_power_max_w = isfinite(pdem_max) ? pdem_max : 0.0;
+    res->soc_min = rs->soc_min;
+    res->soc_max = rs->soc_max;
+    res->engine_starts = rs->starts;
+    res->engine_power_min_w = isfinite(rs->pdem_min) ? rs->pdem_min : 0.0;
+    res->engine_power_max_w = isfinite(rs->pdem_max) ? rs->pdem_max : 0.0;
     if (veh->has_store && sim->steps > 0) {
-        res->store_current_min_a = i_min;
-        res->store_current_max_a = i_max;
-        res->store_voltage_min_v = u_min;
-        res->store_voltage_max_v = u_max;
-        res->store_temp_max = st_max;
+        res->store_current_min_a = rs->i_min;
+        res->store_current_max_a = rs->i_max;
+        res->store_voltage_min_v = rs->u_min;
+        res->store_voltage_max_v = rs->u_max;
+        res->store_temp_max = rs->st_max;
         res->store_temp_final = hev_store_temperature(&sim->store);
     } else {
         res->store_temp_max = res->store_temp_final = res->store_temp_initial;
     }
-    res->engine_temp_final = t_cool;
-    res->cold_fuel_extra_kg = cold_extra_kg;
+    res->engine_temp_final = rs->t_cool;
+    res->cold_fuel_extra_kg = rs->cold_extra_kg;
+}
 
-    /* SOC correction (SAE J1711-style, linear): the net chemical energy the
-    ** store gave (A.store_j) is charged back at the run's own engine-to-store
-    ** efficiency: engine brake efficiency x generator efficiency x store
-    ** charge efficiency, all averaged over this run. */
+/*
+** SOC correction (SAE J1711-style, linear): the net chemical energy the
+** store gave (A.store_j) is charged back at the run's own engine-to-store
+** efficiency: engine brake efficiency x generator efficiency x store charge
+** efficiency, all averaged over this run. The iterated balance is
+** soc_correct.c's.
+*/
+static void results_soc_correction(const hev_vehicle *veh, const run_state *rs,
+                                   hev_results *res)
+{
     if (!veh->has_engine) {
         res->soc_correction = HEV_SOCCOR_NOT_APPLICABLE;
         res->fuel_l_per_100km_soc_corrected = 0.0;
-    } else if (!veh->has_store) {
+        return;
+    }
+    if (!veh->has_store) {
         res->soc_correction = HEV_SOCCOR_NONE;
         res->fuel_l_per_100km_soc_corrected = res->fuel_l_per_100km;
-    } else {
-        double eta_e = A.fuel_j > 0.0 ? e_eng_shaft / A.fuel_j : veh->eta_engine_best;
-        if (!(eta_e > 0.05))
-            eta_e = veh->eta_engine_best > 0.05 ? veh->eta_engine_best : 0.3;
-        double eta_g = e_gen_in > 0.0 ? e_gen_out / e_gen_in : 0.9;
-        double eta_s = e_chg_term > 0.0 ? e_chg_stored / e_chg_term : 0.95;
-        double eta = eta_e * eta_g * eta_s;
-        res->soc_correction_eff = eta;
-        double fuel_corr = fuel_kg + A.store_j / (eta * veh->engine.fuel.lhv);
-        if (fuel_corr < 0.0)
-            fuel_corr = 0.0;
-        double l = fuel_corr / veh->engine.fuel.density_kg_per_l;
-        res->fuel_l_per_100km_soc_corrected = km > 0.0 ? l / km * 100.0 : 0.0;
-        res->soc_correction = HEV_SOCCOR_LINEAR;
+        return;
     }
+    const double km = rs->dist / 1000.0;
+    double eta_e = rs->A.fuel_j > 0.0 ? rs->e_eng_shaft / rs->A.fuel_j : veh->eta_engine_best;
+    if (!(eta_e > 0.05))
+        eta_e = veh->eta_engine_best > 0.05 ? veh->eta_engine_best : 0.3;
+    double eta_g = rs->e_gen_in > 0.0 ? rs->e_gen_out / rs->e_gen_in : 0.9;
+    double eta_s = rs->e_chg_term > 0.0 ? rs->e_chg_stored / rs->e_chg_term : 0.95;
+    double eta = eta_e * eta_g * eta_s;
+    res->soc_correction_eff = eta;
+    double fuel_corr = rs->fuel_kg + rs->A.store_j / (eta * veh->engine.fuel.lhv);
+    if (fuel_corr < 0.0)
+        fuel_corr = 0.0;
+    double l = fuel_corr / veh->engine.fuel.density_kg_per_l;
+    res->fuel_l_per_100km_soc_corrected = km > 0.0 ? l / km * 100.0 : 0.0;
+    res->soc_correction = HEV_SOCCOR_LINEAR;
+}
 
-    /* trace miss: the definitions of hev_cycle_trace_check (cycle.h) with the
-    ** band precomputed at create; every sample counts */
-    {
-        int misses = 0;
-        bool in_run = false;
-        double run_start = 0.0, longest = 0.0, shortfall = 0.0;
-        for (int j = 0; j < cyc->n; ++j) {
-            double vj = R[S_V][j], tj = R[S_T][j];
-            double lo = sim->band_lo[j], hi = sim->band_hi[j];
-            if (vj < lo || vj > hi) {
-                ++misses;
-                if (!in_run) {
-                    in_run = true;
-                    run_start = tj;
-                }
-                if (tj - run_start + dt > longest)
-                    longest = tj - run_start + dt;
-            } else {
-                in_run = false;
+/* Trace miss: the definitions of hev_cycle_trace_check (cycle.h) with the
+** band precomputed at create; every sample counts. */
+static void results_trace_miss(const hev_sim *sim, hev_results *res)
+{
+    const double *v = sim->real[S_V], *t = sim->real[S_T];
+    const double dt = sim->opt.dt;
+    int misses = 0;
+    bool in_run = false;
+    double run_start = 0.0, longest = 0.0, shortfall = 0.0;
+    for (int j = 0; j < sim->cyc.n; ++j) {
+        double lo = sim->band_lo[j], hi = sim->band_hi[j];
+        if (v[j] < lo || v[j] > hi) {
+            ++misses;
+            if (!in_run) {
+                in_run = true;
+                run_start = t[j];
             }
-            if (lo - vj > shortfall)
-                shortfall = lo - vj;
+            if (t[j] - run_start + dt > longest)
+                longest = t[j] - run_start + dt;
+        } else {
+            in_run = false;
         }
-        res->trace_miss = misses > 0;
-        res->trace_miss_samples = misses;
-        res->longest_miss_s = longest;
-        res->max_speed_shortfall_mps = shortfall;
-        res->distance_error_m = dist - res->distance_trace_m;
-        res->distance_error_rel =
-            res->distance_trace_m > 0.0 ? res->distance_error_m / res->distance_trace_m : 0.0;
+        if (lo - v[j] > shortfall)
+            shortfall = lo - v[j];
     }
+    res->trace_miss = misses > 0;
+    res->trace_miss_samples = misses;
+    res->longest_miss_s = longest;
+    res->max_speed_shortfall_mps = shortfall;
+    res->distance_error_m = res->distance_m - res->distance_trace_m;
+    res->distance_error_rel =
+        res->distance_trace_m > 0.0 ? res->distance_error_m / res->distance_trace_m : 0.0;
+}
 
-    /* energy audit */
+/* Energy audit: what went in (fuel, store) against where it went (road
+** loads, kinetic energy, every loss); HEV_ERR_AUDIT when it does not close. */
+static hev_status results_audit(const hev_sim *sim, const run_state *rs, hev_results *res,
+                                hev_error *err)
+{
+    hev_audit A = rs->A;
     A.left_j = A.fuel_j + A.store_j;
     A.right_j = A.aero_j + A.rolling_j + A.grade_j + A.kinetic_j + A.loss_engine_j +
                 A.loss_generator_j + A.loss_motor_j + A.loss_transmission_j +
@@ -770,6 +886,42 @@ hev_status hev_sim_run(hev_sim *sim, hev_results *res, hev_error *err)
     return HEV_OK;
 }
 
+/* ---- the run ------------------------------------------------------------------ */
+
+/*
+** The run: its start, then each step as its phases in order (cycle ->
+** driver -> energy management -> powertrain -> engine coolant -> store ->
+** vehicle dynamics -> integration -> recording), then the results.
+*/
+hev_status hev_sim_run(hev_sim *sim, hev_results *res, hev_error *err)
+{
+    hev_error_clear(err);
+    run_state rs;
+    hev_status s = run_begin(sim, &rs, res, err);
+    if (s != HEV_OK)
+        return s;
+    for (int k = 0; k < sim->steps; ++k) {
+        step_vals st;
+        phase_cycle(sim, k, &st);
+        phase_driver(sim, &rs, &st);
+        if ((s = phase_ems(sim, &rs, &st, err)) != HEV_OK ||
+            (s = phase_powertrain(sim, &rs, &st, err)) != HEV_OK)
+            return s;
+        phase_engine_coolant(sim, &rs, &st);
+        if ((s = phase_store(sim, &rs, &st, err)) != HEV_OK)
+            return s;
+        phase_dynamics(sim, &rs, &st);
+        integrate_totals(sim, &rs, &st, res);
+        integrate_state(sim, &rs, &st);
+        phase_record(sim, &rs, &st);
+    }
+    sim->ran = true;
+    results_totals(sim, &rs, res);
+    results_soc_correction(sim->veh, &rs, res);
+    results_trace_miss(sim, res);
+    return results_audit(sim, &rs, res, err);
+}
+
 hev_status hev_simulate(const hev_vehicle *veh, const hev_cycle *cycle,
                         const hev_sim_options *opt, hev_results *res, hev_error *err)
 {
@@ -780,34 +932,6 @@ hev_status hev_simulate(const hev_vehicle *veh, const hev_cycle *cycle,
     s = hev_sim_run(sim, res, err);
     hev_sim_free(sim);
     return s;
-}
-
-hev_status hev_sim_write_csv(const hev_sim *sim, const char *path, hev_error *err)
-{
-    if (!sim || !sim->ran)
-        return hev_error_set(err, HEV_ERR_ARG, path, 0, 0, NULL, "no run to write");
-    hev_outfile o;
-    hev_status s = hev_outfile_open(&o, path, err);
-    if (s != HEV_OK)
-        return s;
-    fprintf(o.f, "time_s,speed_trace_mps,speed_mps,wheel_force_n,engine_power_w,"
-                 "engine_speed_rpm,engine_torque_nm,motor_speed_rpm,motor_torque_nm,"
-                 "generator_speed_rpm,generator_torque_nm,store_power_w,store_current_a,"
-                 "store_voltage_v,soc,store_temp_c,store_heat_w,fuel_rate_g_per_s,fuel_cum_l,"
-                 "engine_temp_c,brake_force_n,gear,mode\n");
-    double *const *R = sim->real;
-    for (int j = 0; j < sim->cyc.n; ++j)
-        fprintf(o.f, "%.3f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,"
-                     "%.6f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%d,%s\n",
-                R[S_T][j], R[S_VTRACE][j], R[S_V][j], R[S_FW][j], R[S_PENG][j],
-                R[S_WENG][j] * HEV_RADS_TO_RPM, R[S_TENG][j], R[S_WMOT][j] * HEV_RADS_TO_RPM,
-                R[S_TMOT][j], R[S_WGEN][j] * HEV_RADS_TO_RPM, R[S_TGEN][j], R[S_PBATT][j],
-                R[S_IBATT][j], R[S_VBATT][j], R[S_SOC][j],
-                R[S_TSTORE][j] > 0.0 ? R[S_TSTORE][j] - HEV_CELSIUS_K : 0.0, R[S_HSTORE][j],
-                R[S_FUEL][j], R[S_FUELCUM][j],
-                R[S_TCOOL][j] > 0.0 ? R[S_TCOOL][j] - HEV_CELSIUS_K : 0.0, R[S_BRAKE][j],
-                sim->gear[j], hev_mode_name((hev_mode)sim->mode[j]));
-    return hev_outfile_commit(&o, err);
 }
 
 /* ---- performance tests ------------------------------------------------------------ */
