@@ -89,97 +89,131 @@ static int select_gear(const hev_vehicle *veh, const hev_pt_state *st, double w_
     return g;
 }
 
+/* Idle with the clutch open: the friction brakes take any braking demand,
+** the engine runs the alternator at w_idle. */
+static hev_status conv_idle(const hev_vehicle *veh, const hev_pt_state *st, const hev_demand *d,
+                            double w_fd, hev_eval *ev)
+{
+    const hev_engine_def *eng = &veh->engine;
+    gear_pt unused;
+    bool have_unused;
+    int g = d->v <= 0.0 ? 1 : select_gear(veh, st, w_fd, 0.0, &unused, &have_unused);
+    ev->gear = g;
+    double w = eng->w_idle;
+    double ta = alt_torque(veh, w);
+    if (hev_pt_engine_run(veh, w, ta, ev) & HEV_LOOKUP_INFEASIBLE) {
+        ev->feasible = false;
+        ev->flags |= HEV_PT_ENGINE_LIMIT;
+    }
+    ev->loss.accessory += ta * w; /* alternator shaft power: accessories + its loss */
+    ev->wheel_force = 0.0;
+    ev->brake_force = d->wheel_force < 0.0 ? -d->wheel_force : 0.0;
+    ev->loss.friction_brake = ev->brake_force * d->v;
+    return HEV_OK;
+}
+
+/* No gear can deliver: the gear with the most power at the wheels' speed,
+** at full load there (never more than the demand). */
+static int full_load_gear(const hev_vehicle *veh, double w_fd, double tau_fd, gear_pt *gp)
+{
+    const hev_engine_def *eng = &veh->engine;
+    int best = 1;
+    double best_p = -1.0;
+    for (int k = 1; k <= veh->gearbox.n_gears; ++k) {
+        gear_pt q;
+        gear_point(veh, k, w_fd, tau_fd, &q);
+        if (q.w_in > eng->w_max)
+            continue;
+        double tmax = hev_engine_max_torque(eng, q.w_e) - hev_engine_access_torque(eng, q.w_e);
+        double pw = (tmax - alt_torque(veh, q.w_e)) * q.w_in;
+        if (pw > best_p) {
+            best_p = pw;
+            best = k;
+        }
+    }
+    gear_point(veh, best, w_fd, tau_fd, gp);
+    double tmax = hev_engine_max_torque(eng, gp->w_e) - hev_engine_access_torque(eng, gp->w_e);
+    double t_full = tmax - alt_torque(veh, gp->w_e);
+    if (t_full < gp->tau_in) /* never more than the demand (gp.ok may fail on speed) */
+        gp->tau_in = t_full;
+    if (gp->tau_in < 0.0)
+        gp->tau_in = 0.0;
+    gp->tau_e = gp->tau_in + alt_torque(veh, gp->w_e);
+    return best;
+}
+
+/* The gear that drives this step and its operating point: the shift
+** logic's choice, then a kick-down, a higher gear against over-speed, or
+** full load in the best gear (flagged as an engine limit). */
+static int drive_gear(const hev_vehicle *veh, const hev_pt_state *st, double w_fd, double tau_fd,
+                      gear_pt *gp, hev_eval *ev)
+{
+    const int n = veh->gearbox.n_gears;
+    bool have;
+    int g = select_gear(veh, st, w_fd, tau_fd, gp, &have);
+    if (!have)
+        gear_point(veh, g, w_fd, tau_fd, gp);
+    for (int k = g - 1; !gp->ok && k >= 1; --k) { /* kick-down */
+        gear_point(veh, k, w_fd, tau_fd, gp);
+        g = k;
+    }
+    for (int k = g + 1; !gp->ok && k <= n; ++k) { /* over-speed: a higher gear */
+        gear_point(veh, k, w_fd, tau_fd, gp);
+        g = k;
+    }
+    if (!gp->ok) { /* the best gear cannot deliver: full load in that gear */
+        g = full_load_gear(veh, w_fd, tau_fd, gp);
+        ev->flags |= HEV_PT_ENGINE_LIMIT;
+    }
+    return g;
+}
+
+/* The map has no fuel at the operating point (e.g. an unreachable Table 3.1
+** cell): the nearest feasible gearbox input torque below (bisection). */
+static double feasible_torque_below(const hev_vehicle *veh, const gear_pt *gp)
+{
+    double lo = 0.0, hi = gp->tau_in;
+    for (int i = 0; i < 50; ++i) {
+        double mid = 0.5 * (lo + hi);
+        hev_eval tmp;
+        hev_pt_eval_clear(&tmp);
+        if (hev_pt_engine_run(veh, gp->w_e, mid + alt_torque(veh, gp->w_e), &tmp) &
+            HEV_LOOKUP_INFEASIBLE)
+            hi = mid;
+        else
+            lo = mid;
+    }
+    return lo;
+}
+
+/*
+** The conventional car's evaluation: idle below a positive demand, else the
+** engine drives the wheels through the chosen gear (launch clutch slip and
+** gearbox loss as transmission loss); a delivered force below the demand is
+** a shortfall.
+*/
 static hev_status conv_eval(const hev_vehicle *veh, const hev_pt_state *st, const hev_demand *d,
                             double p_engine, hev_eval *ev)
 {
     (void)p_engine; /* the engine follows the demand; it is always on */
     hev_pt_eval_clear(ev);
     const hev_driveline_def *dl = &veh->driveline;
-    const hev_engine_def *eng = &veh->engine;
     double w_fd = hev_driveline_shaft_speed(dl, d->v);
     double tw = hev_driveline_torque_from_force(dl, d->wheel_force);
-    int n = veh->gearbox.n_gears;
-
-    if (d->wheel_force <= 0.0) {
-        /* idle, clutch open; friction brakes take any braking demand */
-        gear_pt unused;
-        bool have_unused;
-        int g = d->v <= 0.0 ? 1 : select_gear(veh, st, w_fd, 0.0, &unused, &have_unused);
-        ev->gear = g;
-        double w = eng->w_idle;
-        double ta = alt_torque(veh, w);
-        if (hev_pt_engine_run(veh, w, ta, ev) & HEV_LOOKUP_INFEASIBLE) {
-            ev->feasible = false;
-            ev->flags |= HEV_PT_ENGINE_LIMIT;
-        }
-        ev->loss.accessory += ta * w; /* alternator shaft power: accessories + its loss */
-        ev->wheel_force = 0.0;
-        ev->brake_force = d->wheel_force < 0.0 ? -d->wheel_force : 0.0;
-        ev->loss.friction_brake = ev->brake_force * d->v;
-        return HEV_OK;
-    }
+    if (d->wheel_force <= 0.0)
+        return conv_idle(veh, st, d, w_fd, ev);
 
     double tau_fd = hev_driveline_shaft_torque(dl, tw);
     gear_pt gp;
-    bool have;
-    int g = select_gear(veh, st, w_fd, tau_fd, &gp, &have);
-    if (!have)
-        gear_point(veh, g, w_fd, tau_fd, &gp);
-    for (int k = g - 1; !gp.ok && k >= 1; --k) { /* kick-down */
-        gear_point(veh, k, w_fd, tau_fd, &gp);
-        g = k;
-    }
-    for (int k = g + 1; !gp.ok && k <= n; ++k) { /* over-speed: a higher gear */
-        gear_point(veh, k, w_fd, tau_fd, &gp);
-        g = k;
-    }
-    if (!gp.ok) { /* the best gear cannot deliver: full load in that gear */
-        int best = 1;
-        double best_p = -1.0;
-        for (int k = 1; k <= n; ++k) {
-            gear_pt q;
-            gear_point(veh, k, w_fd, tau_fd, &q);
-            if (q.w_in > eng->w_max)
-                continue;
-            double tmax = hev_engine_max_torque(eng, q.w_e) - hev_engine_access_torque(eng, q.w_e);
-            double pw = (tmax - alt_torque(veh, q.w_e)) * q.w_in;
-            if (pw > best_p) {
-                best_p = pw;
-                best = k;
-            }
-        }
-        g = best;
-        gear_point(veh, g, w_fd, tau_fd, &gp);
-        double tmax = hev_engine_max_torque(eng, gp.w_e) - hev_engine_access_torque(eng, gp.w_e);
-        double t_full = tmax - alt_torque(veh, gp.w_e);
-        if (t_full < gp.tau_in) /* never more than the demand (gp.ok may fail on speed) */
-            gp.tau_in = t_full;
-        if (gp.tau_in < 0.0)
-            gp.tau_in = 0.0;
-        gp.tau_e = gp.tau_in + alt_torque(veh, gp.w_e);
-        ev->flags |= HEV_PT_ENGINE_LIMIT;
-    }
+    int g = drive_gear(veh, st, w_fd, tau_fd, &gp, ev);
     ev->gear = g;
     hev_gearbox_output go;
     if (hev_gearbox_forward(&veh->gearbox, g, gp.w_in, gp.tau_in, 0.0, &go) != HEV_OK)
         return HEV_ERR_NUMERIC;
     unsigned f = hev_pt_engine_run(veh, gp.w_e, gp.tau_e, ev);
     if (f & HEV_LOOKUP_INFEASIBLE) {
-        /* the map has no fuel here (e.g. an unreachable Table 3.1 cell):
-        ** run at the nearest feasible torque below (bisection) */
-        double lo = 0.0, hi = gp.tau_in;
-        for (int i = 0; i < 50; ++i) {
-            double mid = 0.5 * (lo + hi);
-            hev_eval tmp;
-            hev_pt_eval_clear(&tmp);
-            if (hev_pt_engine_run(veh, gp.w_e, mid + alt_torque(veh, gp.w_e), &tmp) &
-                HEV_LOOKUP_INFEASIBLE)
-                hi = mid;
-            else
-                lo = mid;
-        }
-        gp.tau_in = lo;
-        gp.tau_e = lo + alt_torque(veh, gp.w_e);
+        gp.tau_in = feasible_torque_below(veh, &gp);
+        gp.tau_e = gp.tau_in + alt_torque(veh, gp.w_e);
         hev_gearbox_forward(&veh->gearbox, g, gp.w_in, gp.tau_in, 0.0, &go);
         hev_pt_engine_run(veh, gp.w_e, gp.tau_e, ev);
         ev->flags |= HEV_PT_ENGINE_LIMIT;
