@@ -597,14 +597,19 @@ static unsigned step_fuel(const hev_engine_def *d, double tb, double w, double *
     return f;
 }
 
-/* One step no longer than the governor's sample time. */
-static void step_one(const hev_engine_def *d, hev_engine_state *st, const hev_engine_inputs *in,
-                     double dt, hev_engine_outputs *out)
+/* The governor restarts (unprimed, empty sum, a sample due) on entering idle. */
+static void governor_restart(const hev_engine_def *d, hev_engine_state *st)
 {
-    memset(out, 0, sizeof *out);
-    const double temp = st->coolant_temp, w0 = st->speed;
+    st->gov_primed = false;
+    st->gov_sum = 0.0;
+    st->gov_clock = d->gov_ts;
+}
 
-    /* Transitions driven by the inputs. */
+/* Transitions driven by the inputs: run/stop, and on <-> idle by the clutch
+** and the torque demand. */
+static hev_engine_mode mode_from_inputs(const hev_engine_def *d, hev_engine_state *st,
+                                        const hev_engine_inputs *in)
+{
     hev_engine_mode mode = st->mode;
     if (!in->run)
         mode = HEV_ENGINE_OFF;
@@ -614,79 +619,71 @@ static void step_one(const hev_engine_def *d, hev_engine_state *st, const hev_en
         mode = HEV_ENGINE_ON;
     else if (mode == HEV_ENGINE_ON && !in->clutched && !(in->torque_demand > 0.0))
         mode = HEV_ENGINE_IDLE;
-    if (mode != HEV_ENGINE_IDLE) { /* the governor restarts on entering idle */
-        st->gov_primed = false;
-        st->gov_sum = 0.0;
-        st->gov_clock = d->gov_ts;
-    }
+    if (mode != HEV_ENGINE_IDLE)
+        governor_restart(d, st);
+    return mode;
+}
 
-    double w1 = w0, tau_gen = 0.0, tb_out = 0.0, shortfall = 0.0, w_eval = w0;
-    bool limited = false;
+/* The shaft over one step: end speed, generated and brake torques, the speed
+** the maps are read at, the shortfall against the demand, the limit flag. */
+typedef struct shaft_step {
+    double w1, tau_gen, tb_out, shortfall, w_eval;
+    bool limited;
+} shaft_step;
+
+/* Eq. 3.1 (cranking) / Eq. 3.7 (off): no combustion. Clutched, the speed is
+** imposed and the driveline supplies the torque. */
+static void shaft_unfired(const hev_engine_def *d, hev_engine_mode mode,
+                          const hev_engine_inputs *in, double w0, double temp, double dt,
+                          shaft_step *sh)
+{
     const double h = d->inertia / dt;
-    switch (mode) {
-    case HEV_ENGINE_OFF:
-    case HEV_ENGINE_CRANKING: {
-        /* Eq. 3.1 (cranking) / Eq. 3.7 (off): no combustion. */
-        const double starter = mode == HEV_ENGINE_CRANKING ? fmax(in->starter_torque, 0.0) : 0.0;
-        if (in->clutched) { /* speed imposed; the driveline supplies the torque */
-            w1 = in->shaft_speed;
-            w_eval = w1;
-            tb_out = -(hev_engine_access_torque(d, w1) + hev_engine_cct(d, w1, temp)) -
-                     h * (w1 - w0);
-            if (w1 <= 0.0)
-                tb_out = 0.0;
-        } else {
-            w1 = shaft_free(d, temp, w0, starter, 0.0, dt);
-        }
-        break;
+    const double starter = mode == HEV_ENGINE_CRANKING ? fmax(in->starter_torque, 0.0) : 0.0;
+    if (in->clutched) {
+        sh->w1 = in->shaft_speed;
+        sh->w_eval = sh->w1;
+        sh->tb_out = -(hev_engine_access_torque(d, sh->w1) + hev_engine_cct(d, sh->w1, temp)) -
+                     h * (sh->w1 - w0);
+        if (sh->w1 <= 0.0)
+            sh->tb_out = 0.0;
+    } else {
+        sh->w1 = shaft_free(d, temp, w0, starter, 0.0, dt);
     }
-    case HEV_ENGINE_IDLE: {
-        /* Eqs. 3.8-3.9 / 3.21: governor holds the idle speed, clutch open. */
-        tau_gen = governor(d, st, w0, temp, dt);
-        limited = tau_gen >= hev_engine_max_torque(d, w0) * (1.0 - 1e-12);
-        w1 = shaft_free(d, temp, w0, tau_gen, 0.0, dt);
-        break;
-    }
-    case HEV_ENGINE_ON: {
-        /* Eqs. 3.10-3.14. */
-        if (in->clutched) {
-            w1 = in->shaft_speed;
-            w_eval = w1;
-            const double ta = h * (w1 - w0); /* Eq. 3.12 */
-            const double acc = hev_engine_access_torque(d, w1), cct = hev_engine_cct(d, w1, temp);
-            const double req = in->torque_demand + acc + cct + ta; /* Eq. 3.13 */
-            const double tmax = hev_engine_max_torque(d, w1);
-            tau_gen = hev_clamp(req, 0.0, tmax); /* Eq. 3.14 */
-            limited = req > tmax;
-            tb_out = tau_gen - acc - cct - ta;
-            shortfall = fmax(0.0, in->torque_demand - tb_out);
-        } else { /* load on a free shaft (e.g. a generator) */
-            const double acc = hev_engine_access_torque(d, w0), cct = hev_engine_cct(d, w0, temp);
-            const double req = in->torque_demand + acc + cct;
-            const double tmax = hev_engine_max_torque(d, w0);
-            tau_gen = hev_clamp(req, 0.0, tmax);
-            limited = req > tmax;
-            tb_out = in->torque_demand;
-            shortfall = fmax(0.0, req - tau_gen);
-            w1 = shaft_free(d, temp, w0, tau_gen, in->torque_demand, dt);
-        }
-        break;
-    }
-    }
+}
 
-    /* State transitions driven by the speed. */
-    if (mode == HEV_ENGINE_CRANKING && w1 >= d->w_fire) {
-        out->fired = true; /* the engine fires: governor (or load) from now on */
-        mode = (in->clutched || in->torque_demand > 0.0) ? HEV_ENGINE_ON : HEV_ENGINE_IDLE;
-        st->gov_primed = false;
-        st->gov_sum = 0.0;
-        st->gov_clock = d->gov_ts;
-    } else if ((mode == HEV_ENGINE_IDLE || mode == HEV_ENGINE_ON) && w1 < d->w_stall) {
-        out->stalled = true;
-        mode = HEV_ENGINE_OFF;
+/* Eqs. 3.10-3.14: fired and loaded, clutched (speed imposed) or on a free
+** shaft (e.g. a generator). */
+static void shaft_on(const hev_engine_def *d, const hev_engine_inputs *in, double w0, double temp,
+                     double dt, shaft_step *sh)
+{
+    if (in->clutched) {
+        sh->w1 = in->shaft_speed;
+        sh->w_eval = sh->w1;
+        const double ta = d->inertia / dt * (sh->w1 - w0); /* Eq. 3.12 */
+        const double acc = hev_engine_access_torque(d, sh->w1);
+        const double cct = hev_engine_cct(d, sh->w1, temp);
+        const double req = in->torque_demand + acc + cct + ta; /* Eq. 3.13 */
+        const double tmax = hev_engine_max_torque(d, sh->w1);
+        sh->tau_gen = hev_clamp(req, 0.0, tmax); /* Eq. 3.14 */
+        sh->limited = req > tmax;
+        sh->tb_out = sh->tau_gen - acc - cct - ta;
+        sh->shortfall = fmax(0.0, in->torque_demand - sh->tb_out);
+    } else {
+        const double acc = hev_engine_access_torque(d, w0), cct = hev_engine_cct(d, w0, temp);
+        const double req = in->torque_demand + acc + cct;
+        const double tmax = hev_engine_max_torque(d, w0);
+        sh->tau_gen = hev_clamp(req, 0.0, tmax);
+        sh->limited = req > tmax;
+        sh->tb_out = in->torque_demand;
+        sh->shortfall = fmax(0.0, req - sh->tau_gen);
+        sh->w1 = shaft_free(d, temp, w0, sh->tau_gen, in->torque_demand, dt);
     }
+}
 
-    /* Fuel, emissions (Eqs. 3.15-3.19) at the brake torque tau_gen - tau_cct. */
+/* Fuel and emissions (Eqs. 3.15-3.19) at the brake torque tau_gen - tau_cct. */
+static void step_emissions(const hev_engine_def *d, double tau_gen, double w_eval, double temp,
+                           hev_engine_outputs *out)
+{
     double hot = 0.0;
     unsigned flags = 0;
     if (tau_gen > 0.0) {
@@ -702,21 +699,55 @@ static void step_one(const hev_engine_def *d, hev_engine_state *st, const hev_en
     out->fuel_rate = fuel;
     out->fuel_power = fuel * d->fuel.lhv;
     out->lookup_flags = flags;
+}
 
+/*
+** One step no longer than the governor's sample time: the inputs' mode
+** transitions, the shaft in that mode, the speed-driven transitions (fires
+** at w_fire, stalls below w_stall), fuel and emissions, the coolant.
+*/
+static void step_one(const hev_engine_def *d, hev_engine_state *st, const hev_engine_inputs *in,
+                     double dt, hev_engine_outputs *out)
+{
+    memset(out, 0, sizeof *out);
+    const double temp = st->coolant_temp, w0 = st->speed;
+    hev_engine_mode mode = mode_from_inputs(d, st, in);
+    shaft_step sh = {w0, 0.0, 0.0, 0.0, w0, false};
+    switch (mode) {
+    case HEV_ENGINE_OFF:
+    case HEV_ENGINE_CRANKING:
+        shaft_unfired(d, mode, in, w0, temp, dt, &sh);
+        break;
+    case HEV_ENGINE_IDLE: /* Eqs. 3.8-3.9 / 3.21: governor holds the idle speed, clutch open */
+        sh.tau_gen = governor(d, st, w0, temp, dt);
+        sh.limited = sh.tau_gen >= hev_engine_max_torque(d, w0) * (1.0 - 1e-12);
+        sh.w1 = shaft_free(d, temp, w0, sh.tau_gen, 0.0, dt);
+        break;
+    case HEV_ENGINE_ON:
+        shaft_on(d, in, w0, temp, dt, &sh);
+        break;
+    }
+    if (mode == HEV_ENGINE_CRANKING && sh.w1 >= d->w_fire) {
+        out->fired = true; /* the engine fires: governor (or load) from now on */
+        mode = (in->clutched || in->torque_demand > 0.0) ? HEV_ENGINE_ON : HEV_ENGINE_IDLE;
+        governor_restart(d, st);
+    } else if ((mode == HEV_ENGINE_IDLE || mode == HEV_ENGINE_ON) && sh.w1 < d->w_stall) {
+        out->stalled = true;
+        mode = HEV_ENGINE_OFF;
+    }
+    step_emissions(d, sh.tau_gen, sh.w_eval, temp, out);
     const double t1 = hev_engine_coolant_step(d, temp, out->fuel_power, in->ambient_temp, dt);
-
     st->mode = mode;
-    st->speed = w1;
+    st->speed = sh.w1;
     st->coolant_temp = t1;
-
     out->mode = mode;
-    out->speed = w1;
-    out->torque_gen = tau_gen;
-    out->torque_brake = tb_out;
-    out->shortfall = shortfall;
-    out->limited = limited;
-    out->torque_cct = hev_engine_cct(d, w_eval, temp);
-    out->torque_access = w_eval > 0.0 ? hev_engine_access_torque(d, w_eval) : 0.0;
+    out->speed = sh.w1;
+    out->torque_gen = sh.tau_gen;
+    out->torque_brake = sh.tb_out;
+    out->shortfall = sh.shortfall;
+    out->limited = sh.limited;
+    out->torque_cct = hev_engine_cct(d, sh.w_eval, temp);
+    out->torque_access = sh.w_eval > 0.0 ? hev_engine_access_torque(d, sh.w_eval) : 0.0;
     out->coolant_temp = t1;
 }
 
