@@ -108,7 +108,7 @@ hev_status hev_driveline_def_read(hev_cfg *c, hev_node *map, struct hev_drivelin
 hev_status hev_brake_def_read(hev_cfg *c, hev_node *map, struct hev_brake_def *def);
 hev_status hev_driver_def_read(hev_cfg *c, hev_node *map, struct hev_driver_def *def);
 
-/* vehicle (vehicle.c): the `kind: vehicle` checker. */
+/* vehicle (vehicle_io.c): the `kind: vehicle` checker. */
 hev_status hev_vehicle_check(hev_cfg *c, hev_node *root);
 
 #endif /* HEVSIM_LOADERS_H */
