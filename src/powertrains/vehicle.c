@@ -15,6 +15,8 @@
 
 /* ---- defaults ------------------------------------------------------------- */
 
+/* Every component at its default and the architecture's components and
+** default strategy switched on (see vehicle.h). */
 hev_vehicle *hev_vehicle_new(hev_arch arch)
 {
     hev_vehicle *v = calloc(1, sizeof *v);
@@ -79,15 +81,14 @@ void hev_vehicle_free(hev_vehicle *veh)
 
 /* ---- precomputation ------------------------------------------------------------ */
 
-hev_status hev_vehicle_prepare(hev_vehicle *veh, hev_error *err)
+/*
+** Validates every component the vehicle has; a complaint is named by the
+** component ("motor: ...") and keeps the component's key when it gives one.
+*/
+static hev_status validate_components(const hev_vehicle *veh, hev_error *err)
 {
     hev_error e;
     hev_error_clear(&e);
-    const hev_pt_ops *ops = hev_pt_ops_for(veh->arch);
-    if (!ops)
-        return hev_error_set(err, HEV_ERR_MODE, veh->path, 0, 0, "architecture",
-                             "architecture '%s' is not implemented yet",
-                             hev_arch_name(veh->arch));
 #define VALIDATE(call, what)                                                             \
     do {                                                                                 \
         if ((call) != HEV_OK)                                                            \
@@ -110,6 +111,13 @@ hev_status hev_vehicle_prepare(hev_vehicle *veh, hev_error *err)
     if (veh->has_gearbox)
         VALIDATE(hev_gearbox_def_validate(&veh->gearbox, &e), "gearbox");
 #undef VALIDATE
+    return HEV_OK;
+}
+
+/* Checks the vehicle's own numbers: the SOC window, the initial SOC and
+** the accessory load. */
+static hev_status validate_vehicle_numbers(const hev_vehicle *veh, hev_error *err)
+{
     if (!(veh->soc_min >= 0.0 && veh->soc_min < veh->soc_max && veh->soc_max <= 1.0))
         return hev_error_set(err, HEV_ERR_VALUE, veh->path, 0, 0, "soc_min",
                              "need 0 <= soc_min < soc_max <= 1");
@@ -119,96 +127,160 @@ hev_status hev_vehicle_prepare(hev_vehicle *veh, hev_error *err)
     if (!(veh->accessory_power >= 0.0 && isfinite(veh->accessory_power)))
         return hev_error_set(err, HEV_ERR_VALUE, veh->path, 0, 0, "accessory_power_w",
                              "must be >= 0");
+    return HEV_OK;
+}
 
-    /* rotating inertia at the wheels: wheels + final drive + (series, BEV)
-    ** the traction motor reflected through its reduction; the conventional
-    ** engine/gearbox inertia is gear dependent and lumped into
-    ** body.rotating_mass_factor if wanted (docs/vehicles.md) */
+/*
+** Rotating inertia at the wheels: wheels + final drive + (series, BEV)
+** the traction motor reflected through its reduction; the conventional
+** engine/gearbox inertia is gear dependent and lumped into
+** body.rotating_mass_factor if wanted (docs/vehicles.md). Then the
+** equivalent translational mass.
+*/
+static void prepare_inertia(hev_vehicle *veh)
+{
     double j_up = 0.0;
     if (veh->has_motor && (veh->arch == HEV_ARCH_SERIES || veh->arch == HEV_ARCH_BEV))
         j_up = veh->motor.inertia * veh->motor_ratio * veh->motor_ratio;
     veh->j_wheels = hev_driveline_inertia_at_wheels(&veh->driveline, j_up);
     veh->m_eff = hev_body_equiv_mass(&veh->body, veh->j_wheels, veh->driveline.wheel_radius);
+}
 
-    if (veh->has_engine) {
-        hev_table1d best;
-        hev_status s = hev_engine_operating_line(&veh->engine, &best);
-        if (s != HEV_OK)
-            return hev_error_set(err, s, veh->path, 0, 0, "engine",
-                                 "cannot derive the engine's operating line");
-        double p_top = best.x[best.n - 1];
-        if (!veh->op_line_given) {
-            veh->op_line = best;
-            veh->p_engine_max = p_top;
-        } else {
-            /* a given line: every point up to the engine's reach must be
-            ** feasible; the top power is where the line meets full load */
-            veh->p_engine_max = 0.0;
-            for (int i = 0; i <= 1000; ++i) {
-                double p = p_top * i / 1000.0;
-                double w = hev_table1d_eval(&veh->op_line, p);
-                double tau = w > 0.0 ? p / w : 0.0;
-                double tmax = hev_engine_max_torque(&veh->engine, w) -
-                              hev_engine_access_torque(&veh->engine, w);
-                if (tau > tmax)
-                    break;
-                double kg;
-                unsigned f = hev_engine_fuel_rate(&veh->engine,
-                                                  tau + hev_engine_access_torque(&veh->engine, w),
-                                                  w, &kg);
-                if (f & HEV_LOOKUP_INFEASIBLE)
-                    return hev_error_set(err, HEV_ERR_INFEASIBLE, veh->path, 0, 0,
-                                         "operating_line",
-                                         "the line passes an infeasible engine point at %.2f kW, "
-                                         "%.0f rpm", p / 1e3, w * HEV_RADS_TO_RPM);
-                veh->p_engine_max = p;
-            }
+/*
+** A line given in the file: every point up to the engine's reach (p_top,
+** the top of the derived best line) must be feasible; the top power is
+** where the line meets full load.
+*/
+static hev_status check_given_line(hev_vehicle *veh, double p_top, hev_error *err)
+{
+    veh->p_engine_max = 0.0;
+    for (int i = 0; i <= 1000; ++i) {
+        double p = p_top * i / 1000.0;
+        double w = hev_table1d_eval(&veh->op_line, p);
+        double tau = w > 0.0 ? p / w : 0.0;
+        double tmax = hev_engine_max_torque(&veh->engine, w) -
+                      hev_engine_access_torque(&veh->engine, w);
+        if (tau > tmax)
+            break;
+        double kg;
+        unsigned f = hev_engine_fuel_rate(&veh->engine,
+                                          tau + hev_engine_access_torque(&veh->engine, w),
+                                          w, &kg);
+        if (f & HEV_LOOKUP_INFEASIBLE)
+            return hev_error_set(err, HEV_ERR_INFEASIBLE, veh->path, 0, 0,
+                                 "operating_line",
+                                 "the line passes an infeasible engine point at %.2f kW, "
+                                 "%.0f rpm", p / 1e3, w * HEV_RADS_TO_RPM);
+        veh->p_engine_max = p;
+    }
+    return HEV_OK;
+}
+
+/* The engine's operating line (derived, or the file's checked) and the
+** largest brake power on it. */
+static hev_status prepare_engine_line(hev_vehicle *veh, hev_error *err)
+{
+    hev_table1d best;
+    hev_status s = hev_engine_operating_line(&veh->engine, &best);
+    if (s != HEV_OK)
+        return hev_error_set(err, s, veh->path, 0, 0, "engine",
+                             "cannot derive the engine's operating line");
+    double p_top = best.x[best.n - 1];
+    if (veh->op_line_given)
+        return check_given_line(veh, p_top, err);
+    veh->op_line = best;
+    veh->p_engine_max = p_top;
+    return HEV_OK;
+}
+
+/* The point of best brake efficiency on the operating line (400 steps up
+** to its largest power). */
+static void prepare_engine_best(hev_vehicle *veh)
+{
+    veh->p_engine_best = 0.0;
+    veh->eta_engine_best = 0.0;
+    for (int i = 0; i < 400; ++i) {
+        double p = veh->p_engine_max * (i + 1) / 400.0;
+        double w = hev_table1d_eval(&veh->op_line, p);
+        double eta = hev_engine_brake_efficiency(&veh->engine, p / w, w);
+        if (eta > veh->eta_engine_best) {
+            veh->eta_engine_best = eta;
+            veh->p_engine_best = p;
         }
-        veh->p_engine_best = 0.0;
-        veh->eta_engine_best = 0.0;
-        for (int i = 0; i < 400; ++i) {
-            double p = veh->p_engine_max * (i + 1) / 400.0;
-            double w = hev_table1d_eval(&veh->op_line, p);
-            double eta = hev_engine_brake_efficiency(&veh->engine, p / w, w);
-            if (eta > veh->eta_engine_best) {
-                veh->eta_engine_best = eta;
-                veh->p_engine_best = p;
-            }
-        }
-        veh->fuel_top_power = veh->engine.fuel_model == HEV_FUEL_MODEL_TABLE &&
-                                      veh->engine.fuel_axis == HEV_FUEL_AXIS_POWER
-                                  ? veh->engine.fuel_map.x[veh->engine.fuel_map.nx - 1]
-                                  : 0.0;
-        veh->co2_per_kg_fuel = hev_fuel_co2_per_kg(&veh->engine.fuel);
-        for (int k = 0; k < HEV_SPECIES_COUNT; ++k)
-            veh->lambda_hot[k] =
-                hev_engine_temp_factor(&veh->engine, (hev_species)k, veh->engine.t_thermostat);
-    } else {
+    }
+}
+
+/* Everything the engine's evaluations read: operating line, best point,
+** fuel map top, CO2 per kg of fuel and the hot temperature factors (zero
+** powers without an engine). */
+static hev_status prepare_engine(hev_vehicle *veh, hev_error *err)
+{
+    if (!veh->has_engine) {
         veh->p_engine_max = 0.0;
         veh->p_engine_best = 0.0;
         veh->eta_engine_best = 0.0;
         veh->co2_per_kg_fuel = 0.0;
+        return HEV_OK;
     }
-    if (veh->has_store) {
-        /* the vehicle's SOC window narrows the battery's own: the store's
-        ** power limits then keep every step inside it */
-        if (veh->store.kind == HEV_STORE_BATTERY) {
-            hev_battery_def *bd = &veh->store.def.battery;
-            if (veh->soc_min > bd->soc_min)
-                bd->soc_min = veh->soc_min;
-            if (veh->soc_max < bd->soc_max)
-                bd->soc_max = veh->soc_max;
-        }
-        if (veh->soc_initial < veh->soc_min || veh->soc_initial > veh->soc_max)
-            return hev_error_set(err, HEV_ERR_VALUE, veh->path, 0, 0, "soc_initial",
-                                 "%.3f is outside the SOC window [%.3f, %.3f]", veh->soc_initial,
-                                 veh->soc_min, veh->soc_max);
-        if (veh->store.kind == HEV_STORE_BATTERY)
-            veh->store.state.battery = hev_battery_state_init(veh->soc_initial, veh->temperature);
-        else
-            veh->store.state.ultracap =
-                hev_ultracap_state_at_soc(&veh->store.def.ultracap, veh->soc_initial,
-                                          veh->temperature);
+    hev_status s = prepare_engine_line(veh, err);
+    if (s != HEV_OK)
+        return s;
+    prepare_engine_best(veh);
+    veh->fuel_top_power = veh->engine.fuel_model == HEV_FUEL_MODEL_TABLE &&
+                                  veh->engine.fuel_axis == HEV_FUEL_AXIS_POWER
+                              ? veh->engine.fuel_map.x[veh->engine.fuel_map.nx - 1]
+                              : 0.0;
+    veh->co2_per_kg_fuel = hev_fuel_co2_per_kg(&veh->engine.fuel);
+    for (int k = 0; k < HEV_SPECIES_COUNT; ++k)
+        veh->lambda_hot[k] =
+            hev_engine_temp_factor(&veh->engine, (hev_species)k, veh->engine.t_thermostat);
+    return HEV_OK;
+}
+
+/*
+** The store's window and initial state: the vehicle's SOC window narrows
+** the battery's own (the store's power limits then keep every step inside
+** it), and the initial SOC must lie in it.
+*/
+static hev_status prepare_store(hev_vehicle *veh, hev_error *err)
+{
+    if (!veh->has_store)
+        return HEV_OK;
+    if (veh->store.kind == HEV_STORE_BATTERY) {
+        hev_battery_def *bd = &veh->store.def.battery;
+        if (veh->soc_min > bd->soc_min)
+            bd->soc_min = veh->soc_min;
+        if (veh->soc_max < bd->soc_max)
+            bd->soc_max = veh->soc_max;
     }
+    if (veh->soc_initial < veh->soc_min || veh->soc_initial > veh->soc_max)
+        return hev_error_set(err, HEV_ERR_VALUE, veh->path, 0, 0, "soc_initial",
+                             "%.3f is outside the SOC window [%.3f, %.3f]", veh->soc_initial,
+                             veh->soc_min, veh->soc_max);
+    if (veh->store.kind == HEV_STORE_BATTERY)
+        veh->store.state.battery = hev_battery_state_init(veh->soc_initial, veh->temperature);
+    else
+        veh->store.state.ultracap =
+            hev_ultracap_state_at_soc(&veh->store.def.ultracap, veh->soc_initial,
+                                      veh->temperature);
+    return HEV_OK;
+}
+
+/* Validates, then precomputes in order: inertia, engine, store, and last
+** the architecture's own preparation. */
+hev_status hev_vehicle_prepare(hev_vehicle *veh, hev_error *err)
+{
+    const hev_pt_ops *ops = hev_pt_ops_for(veh->arch);
+    if (!ops)
+        return hev_error_set(err, HEV_ERR_MODE, veh->path, 0, 0, "architecture",
+                             "architecture '%s' is not implemented yet",
+                             hev_arch_name(veh->arch));
+    hev_status s;
+    if ((s = validate_components(veh, err)) != HEV_OK ||
+        (s = validate_vehicle_numbers(veh, err)) != HEV_OK)
+        return s;
+    prepare_inertia(veh);
+    if ((s = prepare_engine(veh, err)) != HEV_OK || (s = prepare_store(veh, err)) != HEV_OK)
+        return s;
     return ops->prepare ? ops->prepare(veh, err) : HEV_OK;
 }
