@@ -20,12 +20,11 @@
 
 
 /* The body, driveline, brakes and driver mappings are read by their modules'
-** readers (driveline_io.c). A section may be left out (defaults), but one
+** readers (driveline_io.c), through hev_def_read_fn adapters like the
+** components below. A section may be left out (defaults), but one
 ** that is given must state its main numbers rather than inherit defaults. */
-typedef hev_status (*section_read_fn)(hev_cfg *c, hev_node *map, void *def);
-
 static hev_status read_section(hev_cfg *c, hev_node *root, const char *key,
-                               const char *const *required, section_read_fn read, void *def)
+                               const char *const *required, hev_def_read_fn read, void *def)
 {
     hev_node *m = hev_cfg_map(c, root, key, false); /* a section may be left out */
     if (!m)
@@ -114,8 +113,6 @@ static hev_status read_ems(hev_cfg *c, hev_node *root, hev_ems_params *p)
     return HEV_OK;
 }
 
-typedef hev_status (*comp_read_fn)(hev_cfg *c, hev_node *map, void *def);
-
 static hev_status rd_engine(hev_cfg *c, hev_node *m, void *d) { return hev_engine_def_read(c, m, d); }
 static hev_status rd_motor(hev_cfg *c, hev_node *m, void *d)
 {
@@ -136,45 +133,44 @@ static hev_status rd_tc(hev_cfg *c, hev_node *m, void *d) { return hev_tc_def_re
 static hev_status rd_planetary(hev_cfg *c, hev_node *m, void *d) { return hev_planetary_def_read(c, m, d); }
 static hev_status rd_ecvt(hev_cfg *c, hev_node *m, void *d) { return hev_ecvt_def_read(c, m, d); }
 
-/*
-** A component given as a file name (relative to the vehicle file, then via
-** hev_find_data) or as an inline mapping. *present tells whether the key
-** was there. Errors inside a component file are located in that file.
-*/
-static hev_status read_component(hev_cfg *c, hev_node *root, const char *key, const char *dir,
-                                 const char *const *kinds, comp_read_fn rd, void *def,
-                                 bool *present)
+/* The root of a document just opened with status `opened` (a file or text
+** read into c); when it has none the document is closed and the error that
+** c->err holds is returned. */
+static hev_status document_root(hev_cfg *c, hev_status opened, hev_node **root)
 {
-    hev_node *n = hev_cfg_get(c, root, key);
-    *present = n != NULL;
-    if (!n)
+    if (opened != HEV_OK)
+        return opened;
+    *root = hev_cfg_root(c);
+    if (*root)
         return HEV_OK;
-    if (hev_cfg_is_map(n))
-        return rd(c, n, def);
-    char name[512];
-    if (hev_cfg_str(c, root, key, name, sizeof name, true) != HEV_OK)
-        return hev_cfg_error_at(c, n, HEV_ERR_VALUE, "expected a file name or a mapping");
-    char path[1100] = "";
+    hev_cfg_close(c);
+    return c->err->status;
+}
+
+/* Finds a component file: beside the vehicle file (dir) unless the name is
+** absolute, then through hev_find_data. */
+static bool find_component_file(const char *name, const char *dir, char *path, size_t size)
+{
     bool found = false;
     if (name[0] != '/' && dir && dir[0]) {
-        snprintf(path, sizeof path, "%s/%s", dir, name);
+        snprintf(path, size, "%s/%s", dir, name);
         found = access(path, R_OK) == 0;
     }
     if (!found)
-        found = hev_find_data(name, path, sizeof path) == HEV_OK;
-    if (!found)
-        return hev_cfg_error_at(c, n, HEV_ERR_NOT_FOUND,
-                                "cannot find component file '%s' (looked beside the vehicle "
-                                "file, in HEVSIM_DATA_PATH and in data/)", name);
+        found = hev_find_data(name, path, size) == HEV_OK;
+    return found;
+}
+
+/* Reads the component file at path with rd, after checking its `kind:` is
+** one of kinds (errors are located in that file; c->err receives them). */
+static hev_status read_component_file(hev_cfg *c, const char *key, const char *path,
+                                      const char *const *kinds, hev_def_read_fn rd, void *def)
+{
     hev_cfg sub;
-    hev_status s = hev_cfg_open(&sub, path, c->err);
+    hev_node *r = NULL;
+    hev_status s = document_root(&sub, hev_cfg_open(&sub, path, c->err), &r);
     if (s != HEV_OK)
         return s;
-    hev_node *r = hev_cfg_root(&sub);
-    if (!r) {
-        hev_cfg_close(&sub);
-        return c->err->status;
-    }
     char kind[64] = "";
     s = hev_cfg_str(&sub, r, "kind", kind, sizeof kind, true);
     if (s == HEV_OK) {
@@ -192,16 +188,72 @@ static hev_status read_component(hev_cfg *c, hev_node *root, const char *key, co
     return s;
 }
 
-static hev_status read_vehicle(hev_cfg *c, hev_node *root, const char *dir, hev_vehicle **out)
+/*
+** A component given as a file name (relative to the vehicle file, then via
+** hev_find_data) or as an inline mapping. *present tells whether the key
+** was there. Errors inside a component file are located in that file.
+*/
+static hev_status read_component(hev_cfg *c, hev_node *root, const char *key, const char *dir,
+                                 const char *const *kinds, hev_def_read_fn rd, void *def,
+                                 bool *present)
+{
+    hev_node *n = hev_cfg_get(c, root, key);
+    *present = n != NULL;
+    if (!n)
+        return HEV_OK;
+    if (hev_cfg_is_map(n))
+        return rd(c, n, def);
+    char name[512];
+    if (hev_cfg_str(c, root, key, name, sizeof name, true) != HEV_OK)
+        return hev_cfg_error_at(c, n, HEV_ERR_VALUE, "expected a file name or a mapping");
+    char path[1100] = "";
+    if (!find_component_file(name, dir, path, sizeof path))
+        return hev_cfg_error_at(c, n, HEV_ERR_NOT_FOUND,
+                                "cannot find component file '%s' (looked beside the vehicle "
+                                "file, in HEVSIM_DATA_PATH and in data/)", name);
+    return read_component_file(c, key, path, kinds, rd, def);
+}
+
+static const char *const archs[] = {"conventional", "series", "parallel", "power_split", "bev",
+                                    NULL};
+
+/* Checks `kind: vehicle` and the file's keys and reads its architecture. */
+static hev_status read_architecture(hev_cfg *c, hev_node *root, int *arch)
 {
     static const char *const keys[] = {
         "kind", "name", "source", "note", "architecture", "body", "driveline", "brakes",
         "driver", "engine", "generator", "generator_ratio", "motor", "motor_ratio", "store",
         "gearbox", "shift", "torque_converter", "planetary", "ecvt", "accessory_power_w",
-        "alternator_efficiency", "store_cells", "operating_line", "soc_initial", "soc_min", "soc_max", "ambient_temp_c", "ems",
-        NULL};
-    static const char *const archs[] = {"conventional", "series", "parallel", "power_split",
-                                        "bev", NULL};
+        "alternator_efficiency", "store_cells", "operating_line", "soc_initial", "soc_min",
+        "soc_max", "ambient_temp_c", "ems", NULL};
+    hev_status s = hev_cfg_expect_kind(c, root, "vehicle");
+    if (s != HEV_OK || (s = hev_cfg_check_keys(c, root, keys)) != HEV_OK)
+        return s;
+    return hev_cfg_enum(c, root, "architecture", archs, true, arch);
+}
+
+/* The name, the body / driveline / brakes / driver sections and the
+** strategy's parameters. */
+static hev_status read_sections(hev_cfg *c, hev_node *root, hev_vehicle *v)
+{
+    hev_status s;
+    if ((s = hev_cfg_str(c, root, "name", v->name, sizeof v->name, false)) ||
+        (s = read_body(c, root, &v->body)) || (s = read_driveline(c, root, &v->driveline)) ||
+        (s = read_brakes(c, root, &v->brakes)) || (s = read_driver(c, root, &v->driver)) ||
+        (s = read_ems(c, root, &v->ems)))
+        return s;
+    return HEV_OK;
+}
+
+/* Which of the components an architecture may need the file names. */
+typedef struct comp_present {
+    bool engine, generator, motor, store, gearbox;
+} comp_present;
+
+/* Every component key of the file, in the file's documented order. */
+static hev_status read_components(hev_cfg *c, hev_node *root, const char *dir, hev_vehicle *v,
+                                  comp_present *p)
+{
     static const char *const k_engine[] = {"engine", NULL};
     static const char *const k_motor[] = {"motor", NULL};
     static const char *const k_store[] = {"battery", "ultracap", NULL};
@@ -210,34 +262,33 @@ static hev_status read_vehicle(hev_cfg *c, hev_node *root, const char *dir, hev_
     static const char *const k_tc[] = {"torque_converter", NULL};
     static const char *const k_pg[] = {"planetary", NULL};
     static const char *const k_ecvt[] = {"ecvt", NULL};
-    hev_status s = hev_cfg_expect_kind(c, root, "vehicle");
-    if (s != HEV_OK || (s = hev_cfg_check_keys(c, root, keys)) != HEV_OK)
-        return s;
-    int arch = 0;
-    if ((s = hev_cfg_enum(c, root, "architecture", archs, true, &arch)) != HEV_OK)
-        return s;
-    hev_vehicle *v = hev_vehicle_new((hev_arch)arch);
-    if (!v)
-        return hev_error_set(c->err, HEV_ERR_NOMEM, c->path, 0, 0, NULL, "out of memory");
-    snprintf(v->path, sizeof v->path, "%s", c->path);
-    double temp_c = v->temperature - HEV_CELSIUS_K;
-    bool p_engine = false, p_gen = false, p_motor = false, p_store = false, p_gb = false;
-    bool p_shift = false, p_tc = false, p_pg = false, p_ecvt = false;
-    if ((s = hev_cfg_str(c, root, "name", v->name, sizeof v->name, false)) ||
-        (s = read_body(c, root, &v->body)) || (s = read_driveline(c, root, &v->driveline)) ||
-        (s = read_brakes(c, root, &v->brakes)) || (s = read_driver(c, root, &v->driver)) ||
-        (s = read_ems(c, root, &v->ems)) ||
-        (s = read_component(c, root, "engine", dir, k_engine, rd_engine, &v->engine, &p_engine)) ||
-        (s = read_component(c, root, "generator", dir, k_motor, rd_motor, &v->generator, &p_gen)) ||
-        (s = read_component(c, root, "motor", dir, k_motor, rd_motor, &v->motor, &p_motor)) ||
-        (s = read_component(c, root, "store", dir, k_store, rd_store, &v->store, &p_store)) ||
-        (s = read_component(c, root, "gearbox", dir, k_gearbox, rd_gearbox, &v->gearbox, &p_gb)) ||
-        (s = read_component(c, root, "shift", dir, k_shift, rd_shift, &v->shift, &p_shift)) ||
+    bool opt; /* an optional component: its presence is not checked */
+    hev_status s;
+    if ((s = read_component(c, root, "engine", dir, k_engine, rd_engine, &v->engine,
+                            &p->engine)) ||
+        (s = read_component(c, root, "generator", dir, k_motor, rd_motor, &v->generator,
+                            &p->generator)) ||
+        (s = read_component(c, root, "motor", dir, k_motor, rd_motor, &v->motor, &p->motor)) ||
+        (s = read_component(c, root, "store", dir, k_store, rd_store, &v->store, &p->store)) ||
+        (s = read_component(c, root, "gearbox", dir, k_gearbox, rd_gearbox, &v->gearbox,
+                            &p->gearbox)) ||
+        (s = read_component(c, root, "shift", dir, k_shift, rd_shift, &v->shift, &opt)) ||
         (s = read_component(c, root, "torque_converter", dir, k_tc, rd_tc, &v->torque_converter,
-                            &p_tc)) ||
-        (s = read_component(c, root, "planetary", dir, k_pg, rd_planetary, &v->planetary, &p_pg)) ||
-        (s = read_component(c, root, "ecvt", dir, k_ecvt, rd_ecvt, &v->ecvt, &p_ecvt)) ||
-        (s = hev_cfg_num(c, root, "generator_ratio", 1.0, 1e-3, 1e3, false, &v->gen_ratio)) ||
+                            &opt)) ||
+        (s = read_component(c, root, "planetary", dir, k_pg, rd_planetary, &v->planetary,
+                            &opt)) ||
+        (s = read_component(c, root, "ecvt", dir, k_ecvt, rd_ecvt, &v->ecvt, &opt)))
+        return s;
+    return HEV_OK;
+}
+
+/* The vehicle's own numbers (ratios, accessory load, SOC window, ambient
+** temperature) and its operating line when the file gives one. */
+static hev_status read_numbers(hev_cfg *c, hev_node *root, hev_vehicle *v)
+{
+    double temp_c = v->temperature - HEV_CELSIUS_K;
+    hev_status s;
+    if ((s = hev_cfg_num(c, root, "generator_ratio", 1.0, 1e-3, 1e3, false, &v->gen_ratio)) ||
         (s = hev_cfg_num(c, root, "motor_ratio", 1.0, 1e-3, 1e3, false, &v->motor_ratio)) ||
         (s = hev_cfg_num(c, root, "accessory_power_w", 1.0, 0.0, 1e6, false,
                          &v->accessory_power)) ||
@@ -248,70 +299,94 @@ static hev_status read_vehicle(hev_cfg *c, hev_node *root, const char *dir, hev_
         (s = hev_cfg_num(c, root, "soc_max", 1.0, 0.0, 1.0, false, &v->soc_max)) ||
         (s = hev_cfg_num(c, root, "ambient_temp_c", 1.0, -60.0, 80.0, false, &temp_c)) ||
         (s = hev_cfg_table1d(c, root, "operating_line", "power_kw", HEV_KW, "speed_rpm",
-                             HEV_RPM_TO_RADS, false, &v->op_line))) {
-        hev_vehicle_free(v);
+                             HEV_RPM_TO_RADS, false, &v->op_line)))
         return s;
-    }
     v->temperature = temp_c + HEV_CELSIUS_K;
     v->op_line_given = hev_cfg_get(c, root, "operating_line") != NULL;
-    /* store_cells: {n_series, n_parallel} re-arranges the named pack's cells
-    ** (a documented scaling of e.g. the Table 3.3 pack) */
+    return HEV_OK;
+}
+
+/* store_cells: {n_series, n_parallel} re-arranges the named pack's cells
+** (a documented scaling of e.g. the Table 3.3 pack). */
+static hev_status read_store_cells(hev_cfg *c, hev_node *root, hev_vehicle *v)
+{
     hev_node *sc = hev_cfg_map(c, root, "store_cells", false);
-    if (sc) {
-        static const char *const sckeys[] = {"n_series", "n_parallel", "note", NULL};
-        int ns = 0, np = 0;
-        if (v->store.kind != HEV_STORE_BATTERY)
-            s = hev_cfg_error_at(c, sc, HEV_ERR_KEY, "store_cells needs a battery store");
-        else if (!(s = hev_cfg_check_keys(c, sc, sckeys))) {
-            ns = v->store.def.battery.n_series;
-            np = v->store.def.battery.n_parallel;
-            if (!(s = hev_cfg_int(c, sc, "n_series", 1, 100000, false, &ns)) &&
-                !(s = hev_cfg_int(c, sc, "n_parallel", 1, 100000, false, &np))) {
-                v->store.def.battery.n_series = ns;
-                v->store.def.battery.n_parallel = np;
-            }
+    if (!sc)
+        return c->err->status;
+    static const char *const sckeys[] = {"n_series", "n_parallel", "note", NULL};
+    int ns = 0, np = 0;
+    hev_status s;
+    if (v->store.kind != HEV_STORE_BATTERY)
+        s = hev_cfg_error_at(c, sc, HEV_ERR_KEY, "store_cells needs a battery store");
+    else if (!(s = hev_cfg_check_keys(c, sc, sckeys))) {
+        ns = v->store.def.battery.n_series;
+        np = v->store.def.battery.n_parallel;
+        if (!(s = hev_cfg_int(c, sc, "n_series", 1, 100000, false, &ns)) &&
+            !(s = hev_cfg_int(c, sc, "n_parallel", 1, 100000, false, &np))) {
+            v->store.def.battery.n_series = ns;
+            v->store.def.battery.n_parallel = np;
         }
-        if (s != HEV_OK) {
-            hev_vehicle_free(v);
-            return s;
-        }
-    } else if (c->err->status != HEV_OK) {
-        s = c->err->status;
-        hev_vehicle_free(v);
-        return s;
     }
-    /* what the architecture needs must be named in the file */
+    return s;
+}
+
+/* What the architecture needs must be named in the file. */
+static hev_status check_required(hev_cfg *c, hev_node *root, const hev_vehicle *v, int arch,
+                                 const comp_present *p)
+{
     struct {
         bool need, present;
         const char *key;
     } req[] = {
-        {v->has_engine, p_engine, "engine"},   {v->has_generator, p_gen, "generator"},
-        {v->has_motor, p_motor, "motor"},      {v->has_store, p_store, "store"},
-        {v->has_gearbox, p_gb, "gearbox"},
+        {v->has_engine, p->engine, "engine"},   {v->has_generator, p->generator, "generator"},
+        {v->has_motor, p->motor, "motor"},      {v->has_store, p->store, "store"},
+        {v->has_gearbox, p->gearbox, "gearbox"},
     };
     for (size_t i = 0; i < sizeof req / sizeof req[0]; ++i)
-        if (req[i].need && !req[i].present) {
-            s = hev_cfg_error_at(c, hev_cfg_get(c, root, "architecture"), HEV_ERR_KEY,
-                                 "a %s vehicle needs '%s'", archs[arch], req[i].key);
-            hev_vehicle_free(v);
-            return s;
-        }
-    (void)p_shift;
-    (void)p_tc;
-    (void)p_pg;
-    (void)p_ecvt;
+        if (req[i].need && !req[i].present)
+            return hev_cfg_error_at(c, hev_cfg_get(c, root, "architecture"), HEV_ERR_KEY,
+                                    "a %s vehicle needs '%s'", archs[arch], req[i].key);
+    return HEV_OK;
+}
+
+/* Prepares the vehicle; locates a complaint at the key it names, when the
+** file has it. */
+static hev_status prepare_located(hev_cfg *c, hev_node *root, hev_vehicle *v)
+{
     hev_error e;
     hev_error_clear(&e);
-    if ((s = hev_vehicle_prepare(v, &e)) != HEV_OK) {
-        /* locate the complaint at the key it names, when the file has it */
-        char top[256];
-        snprintf(top, sizeof top, "%.255s", e.key);
-        char *dot = strchr(top, '.');
-        if (dot)
-            *dot = '\0';
-        hev_node *at = top[0] ? hev_cfg_get(c, root, top) : NULL;
-        s = hev_cfg_error_at(c, at ? at : root, s, "%s%s%s", at ? "" : e.key,
-                             at ? "" : ": ", e.message);
+    hev_status s = hev_vehicle_prepare(v, &e);
+    if (s == HEV_OK)
+        return HEV_OK;
+    char top[256];
+    snprintf(top, sizeof top, "%.255s", e.key);
+    char *dot = strchr(top, '.');
+    if (dot)
+        *dot = '\0';
+    hev_node *at = top[0] ? hev_cfg_get(c, root, top) : NULL;
+    return hev_cfg_error_at(c, at ? at : root, s, "%s%s%s", at ? "" : e.key, at ? "" : ": ",
+                            e.message);
+}
+
+/*
+** A whole vehicle file: architecture, then the architecture's defaults
+** overridden by the sections, components and numbers the file gives (in
+** that order: the first error wins), then prepared. *out only on success.
+*/
+static hev_status read_vehicle(hev_cfg *c, hev_node *root, const char *dir, hev_vehicle **out)
+{
+    int arch = 0;
+    hev_status s = read_architecture(c, root, &arch);
+    if (s != HEV_OK)
+        return s;
+    hev_vehicle *v = hev_vehicle_new((hev_arch)arch);
+    if (!v)
+        return hev_error_set(c->err, HEV_ERR_NOMEM, c->path, 0, 0, NULL, "out of memory");
+    snprintf(v->path, sizeof v->path, "%s", c->path);
+    comp_present p = {false, false, false, false, false};
+    if ((s = read_sections(c, root, v)) || (s = read_components(c, root, dir, v, &p)) ||
+        (s = read_numbers(c, root, v)) || (s = read_store_cells(c, root, v)) ||
+        (s = check_required(c, root, v, arch, &p)) || (s = prepare_located(c, root, v))) {
         hev_vehicle_free(v);
         return s;
     }
@@ -319,6 +394,7 @@ static hev_status read_vehicle(hev_cfg *c, hev_node *root, const char *dir, hev_
     return HEV_OK;
 }
 
+/* The directory part of path ("." when it has none). */
 static void dir_of(const char *path, char *dir, size_t n)
 {
     snprintf(dir, n, "%s", path);
@@ -334,14 +410,10 @@ static hev_status load_file(const char *full, const hev_override *ov, int n_ov,
                             hev_vehicle **out, hev_error *err)
 {
     hev_cfg c;
-    hev_status s = hev_cfg_open(&c, full, err);
+    hev_node *root = NULL;
+    hev_status s = document_root(&c, hev_cfg_open(&c, full, err), &root);
     if (s != HEV_OK)
         return s;
-    hev_node *root = hev_cfg_root(&c);
-    if (!root) {
-        hev_cfg_close(&c);
-        return err->status;
-    }
     for (int i = 0; i < n_ov && s == HEV_OK; ++i)
         s = hev_cfg_set(&c, ov[i].key, ov[i].value);
     char dir[1024];
@@ -365,6 +437,7 @@ static hev_status load_file(const char *full, const hev_override *ov, int n_ov,
     return s;
 }
 
+/* A vehicle file by path or through hev_find_data, without overrides. */
 hev_status hev_vehicle_load(const char *path, hev_vehicle **out, hev_error *err)
 {
     char full[1024];
@@ -377,25 +450,51 @@ hev_status hev_vehicle_load(const char *path, hev_vehicle **out, hev_error *err)
     return load_file(full, NULL, 0, out, err);
 }
 
+/* A vehicle from YAML text; component files are found relative to dir. */
 hev_status hev_vehicle_load_string(const char *name, const char *text, const char *dir,
                                    hev_vehicle **out, hev_error *err)
 {
     hev_error_clear(err);
     *out = NULL;
     hev_cfg c;
-    hev_status s = hev_cfg_open_string(&c, name, text, err);
+    hev_node *root = NULL;
+    hev_status s = document_root(&c, hev_cfg_open_string(&c, name, text, err), &root);
     if (s != HEV_OK)
         return s;
-    hev_node *root = hev_cfg_root(&c);
-    if (!root) {
-        hev_cfg_close(&c);
-        return err->status;
-    }
     s = read_vehicle(&c, root, dir ? dir : ".", out);
     hev_cfg_close(&c);
     return s;
 }
 
+/* Length of a file name's stem when it ends in ".yaml" (and has one), else 0. */
+static size_t yaml_stem_len(const char *file)
+{
+    size_t len = strlen(file);
+    return len > 5 && strcmp(file + len - 5, ".yaml") == 0 ? len - 5 : 0;
+}
+
+/* The shipped vehicles' names, comma separated, in directory order (for a
+** message; names that would not fit are left out). */
+static void shipped_list(char *list, size_t size)
+{
+    size_t n = 0;
+    list[0] = '\0';
+    DIR *d = opendir(HEV_DATA_DIR "/vehicles");
+    struct dirent *de;
+    while (d && (de = readdir(d)) != NULL) {
+        size_t len = yaml_stem_len(de->d_name);
+        if (len > 0 && n < size - 80) {
+            int w = snprintf(list + n, size - n, "%s%.*s", n ? ", " : "", (int)len, de->d_name);
+            if (w > 0)
+                n += (size_t)w;
+        }
+    }
+    if (d)
+        closedir(d);
+}
+
+/* A vehicle by path, else data/vehicles/<name>.yaml, with overrides (see
+** vehicle.h); an unknown name lists the shipped vehicles. */
 hev_status hev_vehicle_load_with(const char *name, const hev_override *ov, int n_ov,
                                  hev_vehicle **out, hev_error *err)
 {
@@ -408,21 +507,8 @@ hev_status hev_vehicle_load_with(const char *name, const hev_override *ov, int n
     char rel[600], full[1024];
     snprintf(rel, sizeof rel, "vehicles/%s.yaml", name);
     if (hev_find_data(rel, full, sizeof full) != HEV_OK) {
-        char list[1024] = "";
-        size_t n = 0;
-        DIR *d = opendir(HEV_DATA_DIR "/vehicles");
-        struct dirent *de;
-        while (d && (de = readdir(d)) != NULL) {
-            size_t len = strlen(de->d_name);
-            if (len > 5 && strcmp(de->d_name + len - 5, ".yaml") == 0 && n < sizeof list - 80) {
-                int w = snprintf(list + n, sizeof list - n, "%s%.*s", n ? ", " : "",
-                                 (int)(len - 5), de->d_name);
-                if (w > 0)
-                    n += (size_t)w;
-            }
-        }
-        if (d)
-            closedir(d);
+        char list[1024];
+        shipped_list(list, sizeof list);
         return hev_error_set(err, HEV_ERR_NOT_FOUND, name, 0, 0, NULL,
                              "no such vehicle file or shipped vehicle (shipped: %s)", list);
     }
@@ -439,6 +525,7 @@ static int cmp_str(const void *a, const void *b)
     return strcmp(*(const char *const *)a, *(const char *const *)b);
 }
 
+/* The shipped vehicles in name order (at most 256), each with its path. */
 int hev_vehicle_list(hev_vehicle_list_fn fn, void *ctx)
 {
     DIR *d = opendir(HEV_DATA_DIR "/vehicles");
@@ -448,9 +535,9 @@ int hev_vehicle_list(hev_vehicle_list_fn fn, void *ctx)
     int n = 0;
     struct dirent *de;
     while ((de = readdir(d)) != NULL && n < 256) {
-        size_t len = strlen(de->d_name);
-        if (len > 5 && strcmp(de->d_name + len - 5, ".yaml") == 0) {
-            names[n] = strndup(de->d_name, len - 5);
+        size_t len = yaml_stem_len(de->d_name);
+        if (len > 0) {
+            names[n] = strndup(de->d_name, len);
             if (names[n])
                 ++n;
         }
