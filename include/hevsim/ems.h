@@ -10,57 +10,18 @@
 ** dynamic programming live in their own files (src/ems_ecms.c, src/dp.c) and
 ** add their entries to the table in src/ems.c.
 **
-** Parameters (hev_ems_params) come from the vehicle file's `ems:` mapping;
-** state (hev_ems_state) is owned by the simulation, one per run.
+** Parameters (hev_ems_params, ems_params.h) come from the vehicle file's
+** `ems:` mapping; state (hev_ems_state) is owned by the simulation, one per
+** run.
 */
 #ifndef HEVSIM_EMS_H
 #define HEVSIM_EMS_H
 
 #include <stdbool.h>
 
+#include "hevsim/ems_params.h"
 #include "hevsim/powertrain.h"
 #include "hevsim/status.h"
-
-typedef enum hev_ems_kind {
-    HEV_EMS_THERMOSTAT = 0,     /* series: on at soc_low, off at soc_high, fixed power */
-    HEV_EMS_POWER_FOLLOWER = 1, /* series: follows demand + SOC feedback in [p_min, p_max] */
-    HEV_EMS_RULE = 2,           /* parallel / power split (and series): rule-based */
-    HEV_EMS_ENGINE = 3,         /* conventional: engine always on, follows the demand */
-    HEV_EMS_ELECTRIC = 4,       /* BEV: engine never on */
-    HEV_EMS_ECMS = 5,           /* equivalent consumption minimisation (control engineer) */
-    HEV_EMS_DP = 6,             /* dynamic programming over the cycle (control engineer) */
-    HEV_EMS_KIND_COUNT
-} hev_ems_kind;
-
-/*
-** Parameters of every strategy (each uses the fields it needs). Powers W,
-** SOC as a fraction 0..1, times s, speeds m/s.
-*/
-typedef struct hev_ems_params {
-    hev_ems_kind kind;   /* default strategy of the vehicle */
-    double soc_target;   /* charge-sustaining target, - */
-    double soc_low;      /* thermostat: engine on at or below, - */
-    double soc_high;     /* thermostat: engine off at or above, - */
-    double p_on;         /* thermostat: engine power when on, W (<= 0: best-efficiency
-                            power of the operating line, found at load) */
-    double p_min;        /* power follower / rule: smallest on power, W */
-    double p_max;        /* power follower / rule: largest power asked, W (<= 0: engine max) */
-    double k_soc;        /* SOC feedback gain, W per unit SOC error (0.01 SOC -> k_soc/100 W) */
-    double p_on_threshold;  /* power follower / rule: demand that turns the engine on, W */
-    double p_off_threshold; /* ... below which it may turn off (after t_min_on), W */
-    double v_engine_on;  /* rule: above this speed the engine stays on, m/s */
-    double soc_ev_min;   /* rule: electric driving allowed only above this SOC, - */
-    double t_min_on;     /* minimum engine on time before it may stop, s */
-    double t_min_off;    /* minimum engine off time before it may restart, s */
-    /* ECMS (control engineer): equivalence factor s = s0 + kp*(soc_target-soc) + ki*integral */
-    double ecms_s0;      /* -, ~2.5 */
-    double ecms_kp;      /* 1/unit SOC */
-    double ecms_ki;      /* 1/(unit SOC * s) */
-    /* DP (control engineer) */
-    int dp_soc_points;   /* SOC grid size */
-    double dp_soc_min;   /* SOC window of the grid, - */
-    double dp_soc_max;
-} hev_ems_params;
 
 /* Per-run state of a strategy. Zeroed by hev_ems_init(). */
 typedef struct hev_ems_state {
@@ -110,11 +71,6 @@ typedef struct hev_ems_strategy {
     /* Frees st->plan. May be NULL. */
     void (*release)(hev_ems_state *st);
 } hev_ems_strategy;
-
-/* Default parameters (documented values in docs/simulation.md). */
-hev_ems_params hev_ems_params_default(void);
-/* Checks ranges (soc_low < soc_high, powers finite, ...); names the field. */
-hev_status hev_ems_params_validate(const hev_ems_params *p, hev_error *err);
 
 /* Strategy by name, or NULL. */
 const hev_ems_strategy *hev_ems_find(const char *name);

@@ -33,6 +33,7 @@
 #include "hevsim/hppc.h"
 /* powertrains, control, simulation */
 #include "hevsim/powertrain.h"
+#include "hevsim/ems_params.h" /* the strategy's parameters a vehicle file holds */
 #include "hevsim/vehicle.h"
 #include "hevsim/ems.h"
 #include "hevsim/results.h"

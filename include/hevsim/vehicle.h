@@ -28,7 +28,7 @@
 #include "hevsim/driveline.h"
 #include "hevsim/driver.h"
 #include "hevsim/ecvt.h"
-#include "hevsim/ems.h"
+#include "hevsim/ems_params.h"
 #include "hevsim/engine.h"
 #include "hevsim/gearbox.h"
 #include "hevsim/motor.h"
