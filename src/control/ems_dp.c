@@ -143,6 +143,166 @@ static void plan_free(dp_plan *pl)
     free(pl);
 }
 
+/*
+** The DP's grid: the vehicle's SOC window (the constraint every strategy
+** has), narrowed by dp_soc_min/max when those lie inside it; the target is
+** the initial SOC; the soft terminal constraint and window are priced from a
+** pessimistic fuel value of SOC (ems_opt.h).
+*/
+static hev_dp_def plan_dp_def(const hev_vehicle *veh, const hev_ems_params *p,
+                              const hev_ems_context *ctx, int n_steps)
+{
+    hev_dp_def def = hev_dp_def_default();
+    def.n_steps = n_steps;
+    def.n_controls = DP_U;
+    def.n_soc = p->dp_soc_points >= 2 ? p->dp_soc_points : 101;
+    hev_ems_soc_window(veh, &def.soc_min, &def.soc_max);
+    if (p->dp_soc_max > p->dp_soc_min) {
+        if (p->dp_soc_min > def.soc_min && p->dp_soc_min < def.soc_max)
+            def.soc_min = p->dp_soc_min;
+        if (p->dp_soc_max < def.soc_max && p->dp_soc_max > def.soc_min)
+            def.soc_max = p->dp_soc_max;
+    }
+    def.soc_target = hev_clamp(ctx->soc_initial, def.soc_min, def.soc_max);
+    def.soc_tol = 0.0;
+    double v_soc = hev_store_energy_capacity(&veh->store) /
+                   (veh->engine.fuel.lhv * HEV_DP_PENALTY_ETA);
+    if (!(v_soc > 0.0) || !isfinite(v_soc))
+        v_soc = 1.0;
+    def.terminal_penalty = HEV_DP_TERMINAL_FACTOR * v_soc;
+    def.window_penalty = HEV_DP_WINDOW_FACTOR * v_soc;
+    return def;
+}
+
+/* Creates the DP and allocates the candidate table and the grid's store
+** models. */
+static hev_status plan_create(dp_plan *pl, const hev_dp_def *def, hev_error *err)
+{
+    hev_status s = hev_dp_create(def, &pl->dp, err);
+    if (s != HEV_OK)
+        return s;
+    pl->cand = malloc((size_t)pl->n_steps * DP_U * sizeof *pl->cand);
+    pl->grid = malloc((size_t)def->n_soc * sizeof *pl->grid);
+    if (!pl->cand || !pl->grid)
+        return hev_error_set(err, HEV_ERR_NOMEM, NULL, 0, 0, "ems", "out of memory");
+    return HEV_OK;
+}
+
+/*
+** Store model on the grid; the powertrain sees the largest limits of the
+** window (the SOC-dependent limits are applied in the transition): the
+** state the precomputation starts from, at the target SOC.
+*/
+static void plan_store_grid(dp_plan *pl, const hev_dp_def *def, hev_pt_state *pst)
+{
+    const hev_vehicle *veh = pl->veh;
+    double pc_max = 0.0, pd_max = 0.0;
+    for (int i = 0; i < def->n_soc; ++i) {
+        hev_store_pt_at(&veh->store, hev_dp_grid_soc(pl->dp, i), pl->dt, 0.0, &pl->grid[i]);
+        if (pl->grid[i].p_chg_max > pc_max)
+            pc_max = pl->grid[i].p_chg_max;
+        if (pl->grid[i].p_dis_max > pd_max)
+            pd_max = pl->grid[i].p_dis_max;
+    }
+    hev_store_pt sp0;
+    hev_store_pt_at(&veh->store, def->soc_target, pl->dt, 0.0, &sp0);
+    memset(pst, 0, sizeof *pst);
+    pst->soc = def->soc_target;
+    pst->p_store_charge_max = pc_max;
+    pst->p_store_discharge_max = pd_max;
+    pst->v_bus = sp0.v_oc_d;
+    pst->gear = 1; /* as the simulation starts */
+    pst->engine_on = false;
+}
+
+/* The gear / engine state the next step sees: the charge-neutral point of
+** this step's demand. */
+static void plan_advance_state(const hev_vehicle *veh, const hev_demand *d, double dt,
+                               hev_pt_state *pst)
+{
+    hev_eval ev0;
+    double pz = hev_pt_engine_power_for_zero_store(veh, pst, d);
+    if (hev_pt_eval(veh, pst, d, pz, &ev0) == HEV_OK) {
+        if (ev0.gear != pst->gear)
+            pst->gear_time = 0.0;
+        else
+            pst->gear_time += dt;
+        pst->gear = ev0.gear > 0 ? ev0.gear : pst->gear; /* as the simulation keeps it */
+        pst->engine_on = ev0.engine_on;
+        pst->engine_speed = ev0.eng_speed;
+    }
+}
+
+/* Precompute: demands of the trace (as the backward sim forms them) and
+** every candidate's fuel and terminal power. */
+static void plan_candidates(dp_plan *pl, const struct hev_cycle *cy, hev_pt_state *pst)
+{
+    const hev_vehicle *veh = pl->veh;
+    const double dt = pl->dt;
+    hev_eval ev[DP_U];
+    double pe[DP_U];
+    int adm[DP_U];
+    for (int k = 0; k < pl->n_steps; ++k) {
+        hev_demand d;
+        hev_demand_from_speeds(veh, cy->t[0] + (double)k * dt, dt, cy->v[k], cy->v[k + 1],
+                               0.5 * (cy->grade[k] + cy->grade[k + 1]), &d);
+        eval_candidates(veh, pst, &d, pe, ev, adm);
+        dp_cand *row = pl->cand + (size_t)k * DP_U;
+        for (int u = 0; u < DP_U; ++u) {
+            row[u].p_engine = (float)pe[u];
+            row[u].feasible = adm[u];
+            row[u].p_batt = adm[u] ? (float)ev[u].p_batt : 0.0f;
+            row[u].fuel_kg = adm[u] ? (float)(ev[u].fuel_kg_s * dt) : 0.0f;
+        }
+        plan_advance_state(veh, &d, dt, pst);
+    }
+}
+
+/* Backward pass, then a forward pass from soc_initial for the plan's fuel
+** and final model SOC (info.soc_final_model). */
+static hev_status plan_solve(dp_plan *pl, const hev_dp_def *def, double soc_initial,
+                             double *fuel, hev_error *err)
+{
+    hev_status bs = hev_dp_backward(pl->dp, plan_stage, pl);
+    double phi = INFINITY;
+    *fuel = INFINITY;
+    double *socs = malloc((size_t)(pl->n_steps + 1) * sizeof *socs);
+    if (!socs)
+        return hev_error_set(err, HEV_ERR_NOMEM, NULL, 0, 0, "ems", "out of memory");
+    hev_status fs = bs == HEV_OK ? hev_dp_forward(pl->dp, soc_initial, plan_stage, pl, NULL,
+                                                  socs, fuel, &phi)
+                                 : bs;
+    pl->info.soc_final_model = fs == HEV_OK ? socs[pl->n_steps] : NAN;
+    free(socs);
+    if (fs != HEV_OK)
+        return hev_error_set(err, HEV_ERR_INFEASIBLE, NULL, 0, 0, "ems",
+                             "dp: no feasible control sequence keeps the SOC in "
+                             "[%g, %g] and returns it to %g",
+                             def->soc_min, def->soc_max, def->soc_target);
+    return HEV_OK;
+}
+
+/* What hev_ems_dp_info reports about the solved plan. */
+static void plan_fill_info(dp_plan *pl, const hev_dp_def *def, double fuel, double t0)
+{
+    pl->info.steps = pl->n_steps;
+    pl->info.soc_points = def->n_soc;
+    pl->info.controls = DP_U;
+    pl->info.soc_min = def->soc_min;
+    pl->info.soc_max = def->soc_max;
+    pl->info.soc_target = def->soc_target;
+    pl->info.terminal_penalty = def->terminal_penalty;
+    pl->info.window_penalty = def->window_penalty;
+    pl->info.fuel_kg = fuel;
+    pl->info.memory_bytes = hev_dp_memory_bytes(pl->dp) +
+                            (size_t)pl->n_steps * DP_U * sizeof *pl->cand +
+                            (size_t)def->n_soc * sizeof *pl->grid + sizeof *pl;
+    pl->info.fallback_steps = 0;
+    pl->info.solve_s = now_s() - t0;
+}
+
+/* Solves the DP over the resampled trace at init (the plan st->plan the
+** run then follows closed loop). */
 static hev_status dp_init(const hev_vehicle *veh, const hev_ems_params *p,
                           const hev_ems_context *ctx, hev_ems_state *st, hev_error *err)
 {
@@ -153,134 +313,26 @@ static hev_status dp_init(const hev_vehicle *veh, const hev_ems_params *p,
         return hev_error_set(err, HEV_ERR_ARG, NULL, 0, 0, "ems",
                              "dp needs the resampled cycle at init");
     const double t0 = now_s();
-    const struct hev_cycle *cy = ctx->cycle;
     dp_plan *pl = calloc(1, sizeof *pl);
     if (!pl)
         return hev_error_set(err, HEV_ERR_NOMEM, NULL, 0, 0, "ems", "out of memory");
     pl->veh = veh;
-    pl->n_steps = cy->n - 1;
+    pl->n_steps = ctx->cycle->n - 1;
     pl->dt = ctx->dt;
-
-    hev_dp_def def = hev_dp_def_default();
-    def.n_steps = pl->n_steps;
-    def.n_controls = DP_U;
-    def.n_soc = p->dp_soc_points >= 2 ? p->dp_soc_points : 101;
-    /* grid: the vehicle's SOC window (the constraint every strategy has),
-    ** narrowed by dp_soc_min/max when those lie inside it */
-    hev_ems_soc_window(veh, &def.soc_min, &def.soc_max);
-    if (p->dp_soc_max > p->dp_soc_min) {
-        if (p->dp_soc_min > def.soc_min && p->dp_soc_min < def.soc_max)
-            def.soc_min = p->dp_soc_min;
-        if (p->dp_soc_max < def.soc_max && p->dp_soc_max > def.soc_min)
-            def.soc_max = p->dp_soc_max;
+    hev_dp_def def = plan_dp_def(veh, p, ctx, pl->n_steps);
+    hev_pt_state pst;
+    double fuel = INFINITY;
+    hev_status s = plan_create(pl, &def, err);
+    if (s == HEV_OK) {
+        plan_store_grid(pl, &def, &pst);
+        plan_candidates(pl, ctx->cycle, &pst);
+        s = plan_solve(pl, &def, ctx->soc_initial, &fuel, err);
     }
-    def.soc_target = hev_clamp(ctx->soc_initial, def.soc_min, def.soc_max);
-    def.soc_tol = 0.0;
-    /* soft terminal constraint and window, priced from a pessimistic fuel
-    ** value of SOC (ems_opt.h) */
-    double v_soc = hev_store_energy_capacity(&veh->store) /
-                   (veh->engine.fuel.lhv * HEV_DP_PENALTY_ETA);
-    if (!(v_soc > 0.0) || !isfinite(v_soc))
-        v_soc = 1.0;
-    def.terminal_penalty = HEV_DP_TERMINAL_FACTOR * v_soc;
-    def.window_penalty = HEV_DP_WINDOW_FACTOR * v_soc;
-    hev_status s = hev_dp_create(&def, &pl->dp, err);
     if (s != HEV_OK) {
         plan_free(pl);
         return s;
     }
-    pl->cand = malloc((size_t)pl->n_steps * DP_U * sizeof *pl->cand);
-    pl->grid = malloc((size_t)def.n_soc * sizeof *pl->grid);
-    if (!pl->cand || !pl->grid) {
-        plan_free(pl);
-        return hev_error_set(err, HEV_ERR_NOMEM, NULL, 0, 0, "ems", "out of memory");
-    }
-
-    /* store model on the grid; the powertrain sees the largest limits of the
-    ** window, the SOC-dependent limits are applied in the transition */
-    double pc_max = 0.0, pd_max = 0.0;
-    for (int i = 0; i < def.n_soc; ++i) {
-        hev_store_pt_at(&veh->store, hev_dp_grid_soc(pl->dp, i), ctx->dt, 0.0, &pl->grid[i]);
-        if (pl->grid[i].p_chg_max > pc_max)
-            pc_max = pl->grid[i].p_chg_max;
-        if (pl->grid[i].p_dis_max > pd_max)
-            pd_max = pl->grid[i].p_dis_max;
-    }
-    hev_store_pt sp0;
-    hev_store_pt_at(&veh->store, def.soc_target, ctx->dt, 0.0, &sp0);
-    hev_pt_state pst;
-    memset(&pst, 0, sizeof pst);
-    pst.soc = def.soc_target;
-    pst.p_store_charge_max = pc_max;
-    pst.p_store_discharge_max = pd_max;
-    pst.v_bus = sp0.v_oc_d;
-    pst.gear = 1; /* as the simulation starts */
-    pst.engine_on = false;
-
-    hev_eval ev[DP_U];
-    double pe[DP_U];
-    int adm[DP_U];
-    /* precompute: demands of the trace (as the backward sim forms them) and
-    ** every candidate's fuel and terminal power */
-    for (int k = 0; k < pl->n_steps; ++k) {
-        hev_demand d;
-        hev_demand_from_speeds(veh, cy->t[0] + (double)k * ctx->dt, ctx->dt, cy->v[k],
-                               cy->v[k + 1], 0.5 * (cy->grade[k] + cy->grade[k + 1]), &d);
-        eval_candidates(veh, &pst, &d, pe, ev, adm);
-        dp_cand *row = pl->cand + (size_t)k * DP_U;
-        for (int u = 0; u < DP_U; ++u) {
-            row[u].p_engine = (float)pe[u];
-            row[u].feasible = adm[u];
-            row[u].p_batt = adm[u] ? (float)ev[u].p_batt : 0.0f;
-            row[u].fuel_kg = adm[u] ? (float)(ev[u].fuel_kg_s * ctx->dt) : 0.0f;
-        }
-        /* the gear / engine state the next step sees: the charge-neutral point */
-        hev_eval ev0;
-        double pz = hev_pt_engine_power_for_zero_store(veh, &pst, &d);
-        if (hev_pt_eval(veh, &pst, &d, pz, &ev0) == HEV_OK) {
-            if (ev0.gear != pst.gear)
-                pst.gear_time = 0.0;
-            else
-                pst.gear_time += ctx->dt;
-            pst.gear = ev0.gear > 0 ? ev0.gear : pst.gear; /* as the simulation keeps it */
-            pst.engine_on = ev0.engine_on;
-            pst.engine_speed = ev0.eng_speed;
-        }
-    }
-
-    hev_status bs = hev_dp_backward(pl->dp, plan_stage, pl);
-    double fuel = INFINITY, phi = INFINITY;
-    double *socs = malloc((size_t)(pl->n_steps + 1) * sizeof *socs);
-    if (!socs) {
-        plan_free(pl);
-        return hev_error_set(err, HEV_ERR_NOMEM, NULL, 0, 0, "ems", "out of memory");
-    }
-    hev_status fs = bs == HEV_OK ? hev_dp_forward(pl->dp, ctx->soc_initial, plan_stage, pl,
-                                                  NULL, socs, &fuel, &phi)
-                                 : bs;
-    pl->info.soc_final_model = fs == HEV_OK ? socs[pl->n_steps] : NAN;
-    free(socs);
-    if (fs != HEV_OK) {
-        plan_free(pl);
-        return hev_error_set(err, HEV_ERR_INFEASIBLE, NULL, 0, 0, "ems",
-                             "dp: no feasible control sequence keeps the SOC in "
-                             "[%g, %g] and returns it to %g",
-                             def.soc_min, def.soc_max, def.soc_target);
-    }
-    pl->info.steps = pl->n_steps;
-    pl->info.soc_points = def.n_soc;
-    pl->info.controls = DP_U;
-    pl->info.soc_min = def.soc_min;
-    pl->info.soc_max = def.soc_max;
-    pl->info.soc_target = def.soc_target;
-    pl->info.terminal_penalty = def.terminal_penalty;
-    pl->info.window_penalty = def.window_penalty;
-    pl->info.fuel_kg = fuel;
-    pl->info.memory_bytes = hev_dp_memory_bytes(pl->dp) +
-                            (size_t)pl->n_steps * DP_U * sizeof *pl->cand +
-                            (size_t)def.n_soc * sizeof *pl->grid + sizeof *pl;
-    pl->info.fallback_steps = 0;
-    pl->info.solve_s = now_s() - t0;
+    plan_fill_info(pl, &def, fuel, t0);
     st->plan = pl;
     return HEV_OK;
 }
