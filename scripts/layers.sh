@@ -20,7 +20,7 @@ cd "$(dirname "$0")/.."
 LAYERS="numerics components driveline powertrains control sim io cli"
 # public headers without a .c of the same name: the layer that owns them
 declare -A OWNER=(
-  [units]=numerics [store_out]=components [ems_params]=powertrains [ems_opt]=control
+  [units]=numerics [store_out]=components [ems_opt]=control
   [results]=sim [hevsim]=cli)
 
 rank() { # layer -> position in the stack (numerics 1 ... io 7, cli 8)
@@ -81,12 +81,16 @@ check_symbols() {
   local build=$1 objdir="$1/CMakeFiles/hevsim_obj.dir/src" bad=0
   [ -d "$objdir" ] || { echo "layers: no objects under $objdir (build first)"; return 1; }
   local defs; defs=$(mktemp)
-  local o layer
-  for o in "$objdir"/*/*.o; do
+  local o layer objs=()
+  for o in "$objdir"/*/*.o; do # objects of today's sources only (a moved file leaves its old one)
+    [ -e "src/${o#"$objdir"/}" ] || [ -e "src/$(basename "$(dirname "$o")")/$(basename "$o" .o)" ] \
+      && objs+=("$o")
+  done
+  for o in "${objs[@]}"; do
     layer=${o#"$objdir"/}; layer=${layer%%/*}
     nm --defined-only -g "$o" | awk -v l="$layer" -v f="${o#"$objdir"/}" '$3 ~ /^hev_/ {print $3, l, f}'
   done | sort > "$defs"
-  for o in "$objdir"/*/*.o; do
+  for o in "${objs[@]}"; do
     layer=${o#"$objdir"/}; layer=${layer%%/*}
     while read -r sym; do
       read -r _ to where < <(grep -m1 "^$sym " "$defs" || echo "- ? -")

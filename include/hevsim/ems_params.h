@@ -7,7 +7,7 @@
 ** vehicle definition (vehicle.h), which sits below control in the layers,
 ** can hold the parameters without including the control layer's header.
 ** ems.h includes this header. hev_ems_params_default and
-** hev_ems_params_validate are defined in src/control/ems.c.
+** hev_ems_params_validate are defined in src/powertrains/ems_params.c.
 */
 #ifndef HEVSIM_EMS_PARAMS_H
 #define HEVSIM_EMS_PARAMS_H
