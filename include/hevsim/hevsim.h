@@ -10,6 +10,7 @@
 #include "hevsim/numerics.h"
 #include "hevsim/table.h"
 #include "hevsim/io.h"
+#include "hevsim/csv.h"
 #include "hevsim/check.h"
 /* components (each module adds its header here) */
 #include "hevsim/motor.h"
