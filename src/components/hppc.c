@@ -291,10 +291,38 @@ static int cmp_point(const void *pa, const void *pb)
     return (a->soc > b->soc) - (a->soc < b->soc);
 }
 
-static hev_status identify_direct(const hev_hppc_record *r, const hev_hppc_ident_opts *o,
-                                  hev_hppc_result *res, hev_error *err)
+/* Work arrays of one identification (n rows each) and the V_oc(SOC) table. */
+typedef struct ident_work {
+    double *soc;     /* SOC at each row (Eq. 3.43) */
+    seg *segs;       /* runs of rows 1..n-1 of one class */
+    int ns;          /* number of runs */
+    int *lvl;        /* SOC point (index into res->p) each row belongs to */
+    double *sv, *yv; /* one pulse's fit samples: time from its start, V - V_oc */
+    hev_table1d ocv; /* V_oc(SOC) from the points, clamped outside */
+} ident_work;
+
+static void work_free(ident_work *w)
 {
-    memset(res, 0, sizeof *res);
+    free(w->soc);
+    free(w->segs);
+    free(w->sv);
+    free(w->yv);
+    free(w->lvl);
+}
+
+static bool work_alloc(ident_work *w, int n)
+{
+    w->soc = malloc((size_t)n * sizeof *w->soc);
+    w->segs = malloc((size_t)n * sizeof *w->segs);
+    w->sv = malloc((size_t)n * sizeof *w->sv);
+    w->yv = malloc((size_t)n * sizeof *w->yv);
+    w->lvl = malloc((size_t)n * sizeof *w->lvl);
+    return w->soc && w->segs && w->sv && w->yv && w->lvl;
+}
+
+static hev_status check_ident_args(const hev_hppc_record *r, const hev_hppc_ident_opts *o,
+                                   hev_error *err)
+{
     if (!(o->capacity_ah > 0))
         return hev_error_set(err, HEV_ERR_VALUE, NULL, 0, 0, "capacity_ah", "must be > 0");
     if (!(o->coulombic_eff > 0 && o->coulombic_eff <= 1))
@@ -302,144 +330,200 @@ static hev_status identify_direct(const hev_hppc_record *r, const hev_hppc_ident
                              "must be in (0, 1]");
     if (r->n < 2)
         return hev_error_set(err, HEV_ERR_VALUE, NULL, 0, 0, NULL, "record has < 2 rows");
-    res->capacity_ah = o->capacity_ah;
-    const int n = r->n;
-    double *soc = malloc((size_t)n * sizeof *soc);
-    seg *segs = malloc((size_t)n * sizeof *segs);
-    double *sv = malloc((size_t)n * sizeof *sv);
-    double *yv = malloc((size_t)n * sizeof *yv);
-    int *lvl = malloc((size_t)n * sizeof *lvl);
-    hev_status st = HEV_OK;
-    if (!soc || !segs || !sv || !yv || !lvl) {
-        st = hev_error_set(err, HEV_ERR_NOMEM, NULL, 0, 0, NULL, "out of memory");
-        goto done;
-    }
-    /* Eq. 3.43: coulomb counting; row k's current flowed over (t[k-1], t[k]]. */
+    return HEV_OK;
+}
+
+/* Eq. 3.43: coulomb counting; row k's current flowed over (t[k-1], t[k]]. */
+static void count_soc(const hev_hppc_record *r, const hev_hppc_ident_opts *o, double *soc)
+{
     soc[0] = o->soc_start;
-    for (int k = 1; k < n; ++k) {
+    for (int k = 1; k < r->n; ++k) {
         double i = r->current[k];
         double eta = i > 0 ? o->coulombic_eff : 1.0;
         soc[k] = soc[k - 1] + eta * i * (r->t[k] - r->t[k - 1]) / (3600.0 * o->capacity_ah);
     }
-    /* Segments of rows 1..n-1 by class; row 0 belongs to the first rest. */
+}
+
+/* Segments of rows 1..n-1 by class (rest, charge, discharge); row 0 belongs
+** to the first rest. Returns their number. */
+static int find_segments(const hev_hppc_record *r, const hev_hppc_ident_opts *o, seg *segs)
+{
     int ns = 0;
-    for (int k = 1; k < n; ++k) {
+    for (int k = 1; k < r->n; ++k) {
         int c = cls_of(r->current[k], o->rest_current);
         if (ns > 0 && segs[ns - 1].cls == c)
             segs[ns - 1].last = k;
         else
             segs[ns++] = (seg){k, k, c};
     }
-    /* OCV points: end of the initial rest (the record starts rested) and of
-    ** every rest at least min_long_rest long. */
+    return ns;
+}
+
+/*
+** OCV points: end of the initial rest (the record starts rested) and of
+** every rest at least min_long_rest long, each with its SOC and voltage;
+** marks every row with the point of the rest it follows (w->lvl).
+*/
+static hev_status find_ocv_points(const hev_hppc_record *r, const hev_hppc_ident_opts *o,
+                                  ident_work *w, hev_hppc_result *res, hev_error *err)
+{
+    const seg *segs = w->segs;
+    const int ns = w->ns;
     int np = 0;
     int ocv_row_first = 0;
     if (ns > 0 && segs[0].cls == 0)
         ocv_row_first = segs[0].last;
-    res->p[np].soc = soc[ocv_row_first];
+    res->p[np].soc = w->soc[ocv_row_first];
     res->p[np].v_oc = r->voltage[ocv_row_first];
     for (int k = 0; k <= ocv_row_first; ++k)
-        lvl[k] = 0;
+        w->lvl[k] = 0;
     ++np;
     int cur_level = 0;
     for (int i = 0; i < ns; ++i) {
         const seg *g = &segs[i];
         for (int k = g->first; k <= g->last; ++k)
-            lvl[k] = cur_level;
+            w->lvl[k] = cur_level;
         if (g->last <= ocv_row_first)
             continue;
         double dur = r->t[g->last] - r->t[g->first - 1];
         if (g->cls == 0 && dur >= o->min_long_rest) {
-            if (np >= HEV_HPPC_MAX_POINTS) {
-                st = hev_error_set(err, HEV_ERR_VALUE, NULL, 0, 0, NULL,
-                                   "more than %d OCV rests", HEV_HPPC_MAX_POINTS);
-                goto done;
-            }
-            res->p[np].soc = soc[g->last];
+            if (np >= HEV_HPPC_MAX_POINTS)
+                return hev_error_set(err, HEV_ERR_VALUE, NULL, 0, 0, NULL,
+                                     "more than %d OCV rests", HEV_HPPC_MAX_POINTS);
+            res->p[np].soc = w->soc[g->last];
             res->p[np].v_oc = r->voltage[g->last];
             cur_level = np++;
             for (int k = g->first; k <= g->last; ++k)
-                lvl[k] = cur_level;
+                w->lvl[k] = cur_level;
         }
     }
     res->n = np;
-    /* V_oc(SOC) table from the points (sorted copy; clamped outside). */
-    hev_table1d ocv;
-    {
-        hev_hppc_point tmp[HEV_HPPC_MAX_POINTS];
-        memcpy(tmp, res->p, (size_t)np * sizeof tmp[0]);
-        qsort(tmp, (size_t)np, sizeof tmp[0], cmp_point);
-        ocv.n = 0;
-        ocv.rule = HEV_OOR_CLAMP;
-        for (int i = 0; i < np; ++i) {
-            if (ocv.n > 0 && !(tmp[i].soc > ocv.x[ocv.n - 1] + 1e-9)) {
-                st = hev_error_set(err, HEV_ERR_VALUE, NULL, 0, 0, NULL,
-                                   "two OCV rests at the same SOC %.4f", tmp[i].soc);
-                goto done;
-            }
-            ocv.x[ocv.n] = tmp[i].soc;
-            ocv.y[ocv.n] = tmp[i].v_oc;
-            ++ocv.n;
-        }
+    return HEV_OK;
+}
+
+/* V_oc(SOC) table from the points (sorted copy; clamped outside). */
+static hev_status build_ocv_table(const hev_hppc_result *res, hev_table1d *ocv,
+                                  hev_error *err)
+{
+    const int np = res->n;
+    hev_hppc_point tmp[HEV_HPPC_MAX_POINTS];
+    memcpy(tmp, res->p, (size_t)np * sizeof tmp[0]);
+    qsort(tmp, (size_t)np, sizeof tmp[0], cmp_point);
+    ocv->n = 0;
+    ocv->rule = HEV_OOR_CLAMP;
+    for (int i = 0; i < np; ++i) {
+        if (ocv->n > 0 && !(tmp[i].soc > ocv->x[ocv->n - 1] + 1e-9))
+            return hev_error_set(err, HEV_ERR_VALUE, NULL, 0, 0, NULL,
+                                 "two OCV rests at the same SOC %.4f", tmp[i].soc);
+        ocv->x[ocv->n] = tmp[i].soc;
+        ocv->y[ocv->n] = tmp[i].v_oc;
+        ++ocv->n;
     }
-    /* Pulses: short constant-sign segments right after a rest. */
-    for (int i = 1; i < ns; ++i) {
-        const seg *g = &segs[i];
-        if (g->cls == 0 || segs[i - 1].cls != 0)
+    return HEV_OK;
+}
+
+/* Stores one pulse's parameters on the point's charge or discharge side. */
+static void set_pulse(hev_hppc_point *pt, int cls, double r_ohm, double r_dyn, double c_dyn,
+                      double tau, double rms)
+{
+    if (cls > 0) {
+        pt->r_ohm_chg = r_ohm;
+        pt->r_dyn_chg = r_dyn;
+        pt->c_dyn_chg = c_dyn;
+        pt->tau_chg = tau;
+        pt->rms_chg = rms;
+        pt->has_chg = true;
+    } else {
+        pt->r_ohm_dis = r_ohm;
+        pt->r_dyn_dis = r_dyn;
+        pt->c_dyn_dis = c_dyn;
+        pt->tau_dis = tau;
+        pt->rms_dis = rms;
+        pt->has_dis = true;
+    }
+}
+
+/*
+** Fits the pulse g (rows g->first..g->last, after the rest ending at row
+** k0): its mean current, V - V_oc(SOC) against the time from t[k0] fitted
+** as a + b*exp(-s/tau), then R_ohm, R_dyn, C_dyn into pt.
+*/
+static hev_status fit_pulse(const hev_hppc_record *r, ident_work *w, const seg *g, int k0,
+                            hev_hppc_point *pt, hev_error *err)
+{
+    const double *soc = w->soc;
+    int m = 0;
+    double isum = 0;
+    for (int k = g->first; k <= g->last; ++k)
+        isum += r->current[k];
+    const double cur = isum / (g->last - g->first + 1);
+    for (int k = g->first; k <= g->last; ++k, ++m) {
+        w->sv[m] = r->t[k] - r->t[k0];
+        w->yv[m] = r->voltage[k] - hev_table1d_eval(&w->ocv, soc[k]);
+    }
+    double a, b, tau, rms;
+    hev_status fs = hev_hppc_fit_exp(w->sv, w->yv, m, 0.05 * w->sv[0], 1000.0 * w->sv[m - 1],
+                                     &a, &b, &tau, &rms);
+    if (fs != HEV_OK)
+        return hev_error_set(err, HEV_ERR_NUMERIC, NULL, 0, 0, NULL,
+                             "%s pulse at t = %g s: no exponential relaxation found "
+                             "(%d samples)", g->cls > 0 ? "charge" : "discharge", r->t[k0], m);
+    const double vdyn0 = r->voltage[k0] - hev_table1d_eval(&w->ocv, soc[k0]);
+    const double r_ohm = (a + b - vdyn0) / cur; /* Eq. 3.39: jump at t0 */
+    const double r_dyn = a / cur - r_ohm;       /* Eq. 3.41 steady state */
+    const double c_dyn = tau / r_dyn;
+    set_pulse(pt, g->cls, r_ohm, r_dyn, c_dyn, tau, rms);
+    return HEV_OK;
+}
+
+/* Pulses: short constant-sign segments right after a rest; the first pulse
+** of each sign per point is fitted. */
+static hev_status fit_pulses(const hev_hppc_record *r, const hev_hppc_ident_opts *o,
+                             ident_work *w, hev_hppc_result *res, hev_error *err)
+{
+    for (int i = 1; i < w->ns; ++i) {
+        const seg *g = &w->segs[i];
+        if (g->cls == 0 || w->segs[i - 1].cls != 0)
             continue;
         const int k0 = g->first - 1; /* last rest row: the pulse starts at t[k0] */
         double dur = r->t[g->last] - r->t[k0];
         if (dur > o->max_pulse)
             continue;
-        hev_hppc_point *pt = &res->p[lvl[k0]];
+        hev_hppc_point *pt = &res->p[w->lvl[k0]];
         if ((g->cls > 0 && pt->has_chg) || (g->cls < 0 && pt->has_dis))
             continue; /* first pulse of each sign per level */
-        int m = 0;
-        double isum = 0;
-        for (int k = g->first; k <= g->last; ++k)
-            isum += r->current[k];
-        const double cur = isum / (g->last - g->first + 1);
-        for (int k = g->first; k <= g->last; ++k, ++m) {
-            sv[m] = r->t[k] - r->t[k0];
-            yv[m] = r->voltage[k] - hev_table1d_eval(&ocv, soc[k]);
-        }
-        double a, b, tau, rms;
-        hev_status fs = hev_hppc_fit_exp(sv, yv, m, 0.05 * sv[0], 1000.0 * sv[m - 1], &a, &b,
-                                         &tau, &rms);
-        if (fs != HEV_OK) {
-            st = hev_error_set(err, HEV_ERR_NUMERIC, NULL, 0, 0, NULL,
-                               "%s pulse at t = %g s: no exponential relaxation found "
-                               "(%d samples)", g->cls > 0 ? "charge" : "discharge",
-                               r->t[k0], m);
-            goto done;
-        }
-        const double vdyn0 = r->voltage[k0] - hev_table1d_eval(&ocv, soc[k0]);
-        const double r_ohm = (a + b - vdyn0) / cur; /* Eq. 3.39: jump at t0 */
-        const double r_dyn = a / cur - r_ohm;       /* Eq. 3.41 steady state */
-        const double c_dyn = tau / r_dyn;
-        if (g->cls > 0) {
-            pt->r_ohm_chg = r_ohm;
-            pt->r_dyn_chg = r_dyn;
-            pt->c_dyn_chg = c_dyn;
-            pt->tau_chg = tau;
-            pt->rms_chg = rms;
-            pt->has_chg = true;
-        } else {
-            pt->r_ohm_dis = r_ohm;
-            pt->r_dyn_dis = r_dyn;
-            pt->c_dyn_dis = c_dyn;
-            pt->tau_dis = tau;
-            pt->rms_dis = rms;
-            pt->has_dis = true;
-        }
+        hev_status st = fit_pulse(r, w, g, k0, pt, err);
+        if (st != HEV_OK)
+            return st;
     }
-    qsort(res->p, (size_t)np, sizeof res->p[0], cmp_point);
+    return HEV_OK;
+}
+
+/* The direct fits (hppc.h): SOC, segments, OCV points and table, pulses. */
+static hev_status identify_direct(const hev_hppc_record *r, const hev_hppc_ident_opts *o,
+                                  hev_hppc_result *res, hev_error *err)
+{
+    memset(res, 0, sizeof *res);
+    hev_status st = check_ident_args(r, o, err);
+    if (st != HEV_OK)
+        return st;
+    res->capacity_ah = o->capacity_ah;
+    ident_work w = {0};
+    if (!work_alloc(&w, r->n)) {
+        st = hev_error_set(err, HEV_ERR_NOMEM, NULL, 0, 0, NULL, "out of memory");
+        goto done;
+    }
+    count_soc(r, o, w.soc);
+    w.ns = find_segments(r, o, w.segs);
+    if ((st = find_ocv_points(r, o, &w, res, err)) != HEV_OK)
+        goto done;
+    if ((st = build_ocv_table(res, &w.ocv, err)) != HEV_OK)
+        goto done;
+    if ((st = fit_pulses(r, o, &w, res, err)) != HEV_OK)
+        goto done;
+    qsort(res->p, (size_t)res->n, sizeof res->p[0], cmp_point);
 done:
-    free(soc);
-    free(segs);
-    free(sv);
-    free(yv);
-    free(lvl);
+    work_free(&w);
     return st;
 }
 
