@@ -13,24 +13,17 @@
 
 #include <stdbool.h>
 
+#include "hevsim/csv.h"
 #include "hevsim/sim.h"
 #include "hevsim/status.h"
 
-/* ---- the CSV table (plot_csv.c) ------------------------------------------ */
-typedef struct plot_column {
-    char *name;    /* header name, e.g. "engine_power_w" */
-    int header_col; /* 1-based character column of the name in the header */
-    bool numeric;  /* false: text column (its values are not kept) */
-    int first_line, first_col; /* where its first value is (1-based) */
-    double *v;     /* nrow values in the file's units when numeric, else NULL */
-} plot_column;
-
-typedef struct plot_table {
-    char file[512];
-    int ncol;
-    int nrow;
-    plot_column *col;
-} plot_table;
+/* ---- the CSV table (plot_csv.c, on the shared reader hev_csv_table) ----- */
+/* A column: name, header_col, numeric (false: a text column, values not
+** kept), first_line/first_col of its first value, v (nrow values in the
+** file's units when numeric, else NULL). */
+typedef hev_csv_column plot_column;
+/* The table: file, ncol, nrow, col. */
+typedef hev_csv_table plot_table;
 
 /*
 ** Reads a CSV: header line, then rows with as many fields as the header.
