@@ -1,6 +1,6 @@
 /* cycle_io.c - drive-cycle files: the CSV and EPA text readers on the shared
 ** CSV reader (csv.h), and the cycle search path (see cycle.h,
-** docs/cycles.md). The trace's own logic is in sim/cycle.c. */
+** docs/cycles.md). The trace's own logic is in numerics/cycle.c. */
 #define _POSIX_C_SOURCE 200809L
 #include "hevsim/cycle.h"
 

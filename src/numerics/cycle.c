@@ -1,6 +1,10 @@
 /* cycle.c - drive-cycle traces: building from arrays, resampling,
 ** interpolation, statistics, EPA speed tolerance (see cycle.h,
-** docs/cycles.md). The files are read in io/cycle_io.c. */
+** docs/cycles.md). The files are read in io/cycle_io.c.
+**
+** A trace is a sampled function of time and knows no vehicle, so it sits in
+** numerics: every layer above may hold one (the strategies plan over it,
+** the simulation follows it). */
 #include "hevsim/cycle.h"
 
 #include <math.h>
