@@ -1,13 +1,6 @@
 /* store.c - one energy-store interface over battery and ultracap (store.h). */
 #include "hevsim/store.h"
 
-#include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
-
-#include "hevsim/io.h"
-#include "io/loaders.h"
-
 void hev_store_init_battery(hev_store *s, const hev_battery_def *def, double soc,
                             double temperature)
 {
@@ -28,68 +21,6 @@ hev_status hev_store_validate(const hev_store *s, hev_error *err)
 {
     return s->kind == HEV_STORE_BATTERY ? hev_battery_def_validate(&s->def.battery, err)
                                         : hev_ultracap_def_validate(&s->def.ultracap, err);
-}
-
-/* Reads a battery or ultracap mapping; the state starts at SOC 0.5 and the
-** coolant temperature (the vehicle sets its own initial state). */
-hev_status hev_store_read(hev_cfg *c, hev_node *map, hev_store *s)
-{
-    char kind[64] = "";
-    hev_status st = hev_cfg_str(c, map, "kind", kind, sizeof kind, true);
-    if (st != HEV_OK)
-        return st;
-    if (!strcmp(kind, "battery")) {
-        hev_battery_def d = hev_battery_def_default();
-        if ((st = hev_battery_def_read(c, map, &d)))
-            return st;
-        hev_store_init_battery(s, &d, 0.5, d.t_coolant);
-    } else if (!strcmp(kind, "ultracap")) {
-        hev_ultracap_def d = hev_ultracap_def_default();
-        if ((st = hev_ultracap_def_read(c, map, &d)))
-            return st;
-        hev_store_init_ultracap(s, &d, 0.5, d.t_coolant);
-    } else {
-        return hev_cfg_error_at(c, hev_cfg_get(c, map, "kind"), HEV_ERR_VALUE,
-                                "expected kind 'battery' or 'ultracap', found '%s'", kind);
-    }
-    st = hev_store_validate(s, c->err);
-    if (st != HEV_OK && !c->err->file[0])
-        snprintf(c->err->file, sizeof c->err->file, "%.500s", c->path);
-    return st;
-}
-
-hev_status hev_store_load(const char *path, hev_store *s, double soc, double temperature,
-                          hev_error *err)
-{
-    hev_cfg c;
-    hev_error_clear(err);
-    char full[1024];
-    if (hev_find_data(path, full, sizeof full) != HEV_OK)
-        snprintf(full, sizeof full, "%s", path);
-    hev_status st = hev_cfg_open(&c, full, err);
-    if (st != HEV_OK)
-        return st;
-    hev_node *root = hev_cfg_root(&c);
-    if (!root) {
-        hev_cfg_close(&c);
-        return err->status;
-    }
-    hev_store *tmp = malloc(sizeof *tmp);
-    if (!tmp) {
-        hev_cfg_close(&c);
-        return HEV_ERR_NOMEM;
-    }
-    st = hev_store_read(&c, root, tmp);
-    if (st == HEV_OK) {
-        if (tmp->kind == HEV_STORE_BATTERY)
-            tmp->state.battery = hev_battery_state_init(soc, temperature);
-        else
-            tmp->state.ultracap = hev_ultracap_state_at_soc(&tmp->def.ultracap, soc, temperature);
-        *s = *tmp;
-    }
-    free(tmp);
-    hev_cfg_close(&c);
-    return st;
 }
 
 hev_status hev_store_step_current(hev_store *s, double current, double dt, hev_store_out *out)

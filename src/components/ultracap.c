@@ -3,12 +3,10 @@
 #include "hevsim/ultracap.h"
 
 #include <math.h>
-#include <stdio.h>
-#include <stdlib.h>
+#include <stdbool.h>
 #include <string.h>
 
 #include "hevsim/units.h"
-#include "io/loaders.h"
 #include "components/store_math.h"
 
 /*
@@ -315,95 +313,4 @@ hev_status hev_ultracap_step_voltage(const hev_ultracap_def *d, hev_ultracap_sta
     step_core(d, st, i, dt, out);
     out->limit_flags = 0;
     return HEV_OK;
-}
-
-/* ---- files ---------------------------------------------------------------- */
-
-hev_status hev_ultracap_def_read(hev_cfg *c, hev_node *map, hev_ultracap_def *d)
-{
-    static const char *const keys[] = {"kind", "name", "source", "note", "cell", "pack",
-                                       "thermal", NULL};
-    hev_status s;
-    if ((s = hev_cfg_check_keys(c, map, keys)))
-        return s;
-    hev_cfg_str(c, map, "name", d->name, sizeof d->name, false);
-    hev_node *cell = hev_cfg_map(c, map, "cell", true);
-    if (!cell)
-        return c->err->status;
-    static const char *const ckeys[] = {"capacitance_f", "esr_mohm", "leakage_current_ma",
-                                        "leakage_resistance_ohm", "v_rated_v", "v_min_v",
-                                        "i_max_a", "mass_kg", "volume_l", "note", NULL};
-    if ((s = hev_cfg_check_keys(c, cell, ckeys)) ||
-        (s = hev_cfg_num(c, cell, "capacitance_f", 1.0, 1e-12, 1e9, true, &d->capacitance)) ||
-        (s = hev_cfg_num(c, cell, "esr_mohm", 1e-3, 1e-9, 1e9, true, &d->esr)) ||
-        (s = hev_cfg_num(c, cell, "v_rated_v", 1.0, 1e-6, 1e4, true, &d->v_cell_max)) ||
-        (s = hev_cfg_num(c, cell, "v_min_v", 1.0, 0.0, 1e4, false, &d->v_cell_min)) ||
-        (s = hev_cfg_num(c, cell, "i_max_a", 1.0, 1e-9, 1e9, true, &d->i_cell_max)) ||
-        (s = hev_cfg_num(c, cell, "mass_kg", 1.0, 1e-9, 1e6, true, &d->cell_mass)) ||
-        (s = hev_cfg_num(c, cell, "volume_l", 1e-3, 0.0, 1e6, false, &d->cell_volume)))
-        return s;
-    hev_node *lr = hev_cfg_get(c, cell, "leakage_resistance_ohm");
-    hev_node *lc = hev_cfg_get(c, cell, "leakage_current_ma");
-    if (lr && lc)
-        return hev_cfg_error_at(c, lr, HEV_ERR_KEY,
-                                "give leakage_resistance_ohm or leakage_current_ma, not both");
-    if (lr) {
-        if ((s = hev_cfg_num(c, cell, "leakage_resistance_ohm", 1.0, 1e-9, 1e15, true, &d->r_leak)))
-            return s;
-    } else if (lc) {
-        double ma = 0;
-        if ((s = hev_cfg_num(c, cell, "leakage_current_ma", 1e-3, 1e-12, 1e9, true, &ma)))
-            return s;
-        d->r_leak = d->v_cell_max / ma; /* leakage current quoted at the rated voltage */
-    }
-    if (!(d->v_cell_max > d->v_cell_min))
-        return hev_cfg_error_at(c, hev_cfg_get(c, cell, "v_min_v") ? hev_cfg_get(c, cell, "v_min_v") : cell,
-                                HEV_ERR_VALUE, "v_min_v must be below v_rated_v");
-    hev_node *pk = hev_cfg_map(c, map, "pack", true);
-    if (!pk)
-        return c->err->status;
-    static const char *const pkeys[] = {"n_series", "n_parallel", "extra_mass_kg", "note", NULL};
-    if ((s = hev_cfg_check_keys(c, pk, pkeys)) ||
-        (s = hev_cfg_int(c, pk, "n_series", 1, 100000, true, &d->n_series)) ||
-        (s = hev_cfg_int(c, pk, "n_parallel", 1, 100000, true, &d->n_parallel)) ||
-        (s = hev_cfg_num(c, pk, "extra_mass_kg", 1.0, 0.0, 1e6, false, &d->extra_mass)))
-        return s;
-    hev_node *th = hev_cfg_map(c, map, "thermal", false);
-    if (c->err->status)
-        return c->err->status;
-    if (th) {
-        static const char *const hkeys[] = {"specific_heat_j_kgk", "h_w_k", "coolant_temp_c",
-                                            "note", NULL};
-        double tc = d->t_coolant - HEV_CELSIUS_K;
-        if ((s = hev_cfg_check_keys(c, th, hkeys)) ||
-            (s = hev_cfg_num(c, th, "specific_heat_j_kgk", 1.0, 1e-6, 1e6, false, &d->specific_heat)) ||
-            (s = hev_cfg_num(c, th, "h_w_k", 1.0, 0.0, 1e9, false, &d->h_cool)) ||
-            (s = hev_cfg_num(c, th, "coolant_temp_c", 1.0, -273.0, 1000.0, false, &tc)))
-            return s;
-        d->t_coolant = tc + HEV_CELSIUS_K;
-    }
-    return HEV_OK;
-}
-
-static void init_def(void *def)
-{
-    *(hev_ultracap_def *)def = hev_ultracap_def_default();
-}
-
-/* Reads and validates (validate() names the field; loaders add the file). */
-static hev_status read_valid(hev_cfg *c, hev_node *map, void *def)
-{
-    hev_status s = hev_ultracap_def_read(c, map, def);
-    return s == HEV_OK ? hev_ultracap_def_validate(def, c->err) : s;
-}
-
-/* `hevsim check` entry for kind: ultracap. */
-hev_status hev_ultracap_check(hev_cfg *c, hev_node *root)
-{
-    return hev_def_check(c, root, "ultracap", init_def, read_valid, sizeof(hev_ultracap_def));
-}
-
-hev_status hev_ultracap_def_load(const char *path, hev_ultracap_def *def, hev_error *err)
-{
-    return hev_def_load_file(path, "ultracap", init_def, read_valid, def, sizeof *def, err);
 }

@@ -4,7 +4,6 @@
 #include <math.h>
 #include <string.h>
 
-#include "io/loaders.h"
 
 /* Same numbers as data/ecvt/prius_like.yaml (sources there and in docs/ecvt.md). */
 hev_ecvt_def hev_ecvt_def_default(void)
@@ -41,50 +40,6 @@ hev_status hev_ecvt_def_validate(const hev_ecvt_def *d, hev_error *err)
         return hev_error_set(err, HEV_ERR_VALUE, NULL, 0, 0, "standstill_rad_s",
                              "must be > 0");
     return HEV_OK;
-}
-
-hev_status hev_ecvt_def_read(hev_cfg *c, hev_node *map, hev_ecvt_def *d)
-{
-    static const char *const keys[] = {"kind", "name", "source", "note", "n_sun", "n_ring",
-                                       "final_drive_ratio", "final_drive_efficiency",
-                                       "mg2_ratio", "wheel_radius_m", "standstill_rad_s",
-                                       NULL};
-    hev_status s;
-    if ((s = hev_cfg_check_keys(c, map, keys)) ||
-        (s = hev_cfg_num(c, map, "n_sun", 1.0, 1.0, 1e4, true, &d->n_sun)) ||
-        (s = hev_cfg_num(c, map, "n_ring", 1.0, 1.0, 1e4, true, &d->n_ring)) ||
-        (s = hev_cfg_num(c, map, "final_drive_ratio", 1.0, 0.01, 100.0, true, &d->fd_ratio)) ||
-        (s = hev_cfg_num(c, map, "final_drive_efficiency", 1.0, 0.01, 1.0, false,
-                         &d->fd_eta)) ||
-        (s = hev_cfg_num(c, map, "mg2_ratio", 1.0, 0.01, 100.0, false, &d->mg2_ratio)) ||
-        (s = hev_cfg_num(c, map, "wheel_radius_m", 1.0, 0.05, 5.0, false, &d->wheel_radius)) ||
-        (s = hev_cfg_num(c, map, "standstill_rad_s", 1.0, 1e-9, 10.0, false, &d->w_still)))
-        return s;
-    hev_error e;
-    hev_error_clear(&e);
-    if (hev_ecvt_def_validate(d, &e) != HEV_OK)
-        return hev_cfg_error_from(c, map, &e);
-    return HEV_OK;
-}
-
-static void init_def(void *def)
-{
-    *(hev_ecvt_def *)def = hev_ecvt_def_default();
-}
-
-static hev_status read_any(hev_cfg *c, hev_node *map, void *def)
-{
-    return hev_ecvt_def_read(c, map, def);
-}
-
-hev_status hev_ecvt_check(hev_cfg *c, hev_node *root)
-{
-    return hev_def_check(c, root, "ecvt", init_def, read_any, sizeof(hev_ecvt_def));
-}
-
-hev_status hev_ecvt_def_load(const char *path, hev_ecvt_def *def, hev_error *err)
-{
-    return hev_def_load_file(path, "ecvt", init_def, read_any, def, sizeof *def, err);
 }
 
 const char *hev_ecvt_mode_name(hev_ecvt_mode m)

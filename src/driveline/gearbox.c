@@ -2,9 +2,9 @@
 #include "hevsim/gearbox.h"
 
 #include <math.h>
+#include <stdbool.h>
 #include <string.h>
 
-#include "io/loaders.h"
 
 /* Same numbers as data/transmissions/at6.yaml (ZF 6HP26 ratios; assumed
 ** efficiencies and inertia, see the file's source: note). */
@@ -51,66 +51,6 @@ hev_status hev_gearbox_def_validate(const hev_gearbox_def *d, hev_error *err)
     if (!(d->j_gear >= 0.0 && isfinite(d->j_gear)))
         return hev_error_set(err, HEV_ERR_VALUE, NULL, 0, 0, "inertia_kgm2", "must be >= 0");
     return HEV_OK;
-}
-
-hev_status hev_gearbox_def_read(hev_cfg *c, hev_node *map, hev_gearbox_def *d)
-{
-    static const char *const keys[] = {"kind", "name", "source", "note", "ratios",
-                                       "efficiencies", "reverse_ratio", "reverse_efficiency",
-                                       "inertia_kgm2", NULL};
-    hev_status s;
-    int n = 0, ne = 0;
-    double r[HEV_GEARBOX_MAX_GEARS], e[HEV_GEARBOX_MAX_GEARS];
-    if ((s = hev_cfg_check_keys(c, map, keys)) ||
-        (s = hev_cfg_num_array(c, map, "ratios", 1.0, HEV_GEARBOX_MAX_GEARS, true, r, &n)))
-        return s;
-    hev_node *en = hev_cfg_get(c, map, "efficiencies");
-    if (en) {
-        if ((s = hev_cfg_num_array(c, map, "efficiencies", 1.0, HEV_GEARBOX_MAX_GEARS, true, e,
-                                   &ne)))
-            return s;
-        if (ne != n)
-            return hev_cfg_error_at(c, en, HEV_ERR_VALUE, "%d efficiencies for %d gears", ne,
-                                    n);
-    } else {
-        for (int i = 0; i < n; ++i)
-            e[i] = 1.0;
-    }
-    d->n_gears = n;
-    for (int i = 0; i < n; ++i) {
-        d->ratio[i] = r[i];
-        d->eta[i] = e[i];
-    }
-    if ((s = hev_cfg_num(c, map, "reverse_ratio", 1.0, 0.0, 100.0, false, &d->reverse_ratio)) ||
-        (s = hev_cfg_num(c, map, "reverse_efficiency", 1.0, 0.01, 1.0, false,
-                         &d->reverse_eta)) ||
-        (s = hev_cfg_num(c, map, "inertia_kgm2", 1.0, 0.0, 1e3, false, &d->j_gear)))
-        return s;
-    hev_error err;
-    hev_error_clear(&err);
-    if (hev_gearbox_def_validate(d, &err) != HEV_OK)
-        return hev_cfg_error_from(c, map, &err);
-    return HEV_OK;
-}
-
-static void init_def(void *def)
-{
-    *(hev_gearbox_def *)def = hev_gearbox_def_default();
-}
-
-static hev_status read_any(hev_cfg *c, hev_node *map, void *def)
-{
-    return hev_gearbox_def_read(c, map, def);
-}
-
-hev_status hev_gearbox_check(hev_cfg *c, hev_node *root)
-{
-    return hev_def_check(c, root, "gearbox", init_def, read_any, sizeof(hev_gearbox_def));
-}
-
-hev_status hev_gearbox_def_load(const char *path, hev_gearbox_def *def, hev_error *err)
-{
-    return hev_def_load_file(path, "gearbox", init_def, read_any, def, sizeof *def, err);
 }
 
 double hev_gearbox_ratio(const hev_gearbox_def *d, int gear)

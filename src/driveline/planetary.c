@@ -4,7 +4,6 @@
 #include <math.h>
 #include <stddef.h>
 
-#include "io/loaders.h"
 
 hev_planetary_def hev_planetary_def_default(void)
 {
@@ -39,48 +38,6 @@ hev_status hev_planetary_def_validate(const hev_planetary_def *d, hev_error *err
     if (!(d->v_still > 0.0 && isfinite(d->v_still)))
         return hev_error_set(err, HEV_ERR_VALUE, NULL, 0, 0, "v_still_mps", "must be > 0");
     return HEV_OK;
-}
-
-hev_status hev_planetary_def_read(hev_cfg *c, hev_node *map, hev_planetary_def *d)
-{
-    static const char *const keys[] = {"kind", "name", "source", "note", "n_sun", "n_ring",
-                                       "mesh_efficiency", "j_sun_kgm2", "j_carrier_kgm2",
-                                       "j_ring_kgm2", "v_still_mps", NULL};
-    hev_status s;
-    if ((s = hev_cfg_check_keys(c, map, keys)) ||
-        (s = hev_cfg_num(c, map, "n_sun", 1.0, 1.0, 1e4, true, &d->n_sun)) ||
-        (s = hev_cfg_num(c, map, "n_ring", 1.0, 1.0, 1e4, true, &d->n_ring)) ||
-        (s = hev_cfg_num(c, map, "mesh_efficiency", 1.0, 0.01, 1.0, false, &d->mesh_eff)) ||
-        (s = hev_cfg_num(c, map, "j_sun_kgm2", 1.0, 0.0, 1e3, false, &d->j_sun)) ||
-        (s = hev_cfg_num(c, map, "j_carrier_kgm2", 1.0, 0.0, 1e3, false, &d->j_carrier)) ||
-        (s = hev_cfg_num(c, map, "j_ring_kgm2", 1.0, 0.0, 1e3, false, &d->j_ring)) ||
-        (s = hev_cfg_num(c, map, "v_still_mps", 1.0, 1e-6, 10.0, false, &d->v_still)))
-        return s;
-    hev_error e;
-    hev_error_clear(&e);
-    if (hev_planetary_def_validate(d, &e) != HEV_OK)
-        return hev_cfg_error_from(c, map, &e);
-    return HEV_OK;
-}
-
-static void init_def(void *def)
-{
-    *(hev_planetary_def *)def = hev_planetary_def_default();
-}
-
-static hev_status read_any(hev_cfg *c, hev_node *map, void *def)
-{
-    return hev_planetary_def_read(c, map, def);
-}
-
-hev_status hev_planetary_check(hev_cfg *c, hev_node *root)
-{
-    return hev_def_check(c, root, "planetary", init_def, read_any, sizeof(hev_planetary_def));
-}
-
-hev_status hev_planetary_def_load(const char *path, hev_planetary_def *def, hev_error *err)
-{
-    return hev_def_load_file(path, "planetary", init_def, read_any, def, sizeof *def, err);
 }
 
 /* ---- kinematics and statics (Eqs. 3.50-3.51) ---------------------------- */

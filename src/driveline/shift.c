@@ -5,7 +5,6 @@
 #include <string.h>
 
 #include "hevsim/units.h"
-#include "io/loaders.h"
 
 hev_shift_def hev_shift_def_default(void)
 {
@@ -81,82 +80,6 @@ hev_status hev_shift_def_validate(const hev_shift_def *d, hev_error *err)
         return hev_error_set(err, HEV_ERR_VALUE, NULL, 0, 0, "lockup_min_speed_rpm",
                              "must be >= 0");
     return HEV_OK;
-}
-
-hev_status hev_shift_def_read(hev_cfg *c, hev_node *map, hev_shift_def *d)
-{
-    static const char *const keys[] = {"kind", "name", "source", "note", "gearbox",
-                                       "upshift_load_fraction", "downshift_load_fraction",
-                                       "shift_time_s", "min_time_in_gear_s",
-                                       "upshift_min_speed_rpm", "downshift_speed_rpm",
-                                       "max_input_speed_rpm", "standstill_speed_rpm",
-                                       "lockup_max_accel_rad_s2", "lockup_min_speed_rpm", NULL};
-    hev_status s;
-    if ((s = hev_cfg_check_keys(c, map, keys)))
-        return s;
-    hev_node *g = hev_cfg_get(c, map, "gearbox");
-    if (g) {
-        hev_gearbox_def gb = hev_gearbox_def_default();
-        if (hev_cfg_is_map(g)) {
-            if ((s = hev_gearbox_def_read(c, g, &gb)))
-                return s;
-        } else {
-            char name[512];
-            hev_error e;
-            if ((s = hev_cfg_str(c, map, "gearbox", name, sizeof name, true)))
-                return s;
-            if (hev_gearbox_def_load(name, &gb, &e) != HEV_OK) {
-                char msg[1600];
-                hev_error_format(&e, msg, sizeof msg);
-                return hev_cfg_error_at(c, g, e.status, "%s", msg);
-            }
-        }
-        hev_shift_def_set_gearbox(d, &gb);
-    }
-    if ((s = hev_cfg_num(c, map, "upshift_load_fraction", 1.0, 0.0, 1.0, false, &d->l_up_f)) ||
-        (s = hev_cfg_num(c, map, "downshift_load_fraction", 1.0, 0.0, 1.0, false,
-                         &d->l_dn_f)) ||
-        (s = hev_cfg_num(c, map, "shift_time_s", 1.0, 0.0, 10.0, false, &d->t_gsh)) ||
-        (s = hev_cfg_num(c, map, "min_time_in_gear_s", 1.0, 0.0, 100.0, false,
-                         &d->t_min_gear)) ||
-        (s = hev_cfg_num(c, map, "upshift_min_speed_rpm", HEV_RPM_TO_RADS, 1.0, 1e5, false,
-                         &d->w_up_min)) ||
-        (s = hev_cfg_num(c, map, "downshift_speed_rpm", HEV_RPM_TO_RADS, 1.0, 1e5, false,
-                         &d->w_dn_min)) ||
-        (s = hev_cfg_num(c, map, "max_input_speed_rpm", HEV_RPM_TO_RADS, 1.0, 1e5, false,
-                         &d->w_in_max)) ||
-        (s = hev_cfg_num(c, map, "standstill_speed_rpm", HEV_RPM_TO_RADS, 0.0, 1e4, false,
-                         &d->w_out_still)) ||
-        (s = hev_cfg_num(c, map, "lockup_max_accel_rad_s2", 1.0, 0.0, 1e6, false,
-                         &d->a_lock_max)) ||
-        (s = hev_cfg_num(c, map, "lockup_min_speed_rpm", HEV_RPM_TO_RADS, 0.0, 1e5, false,
-                         &d->w_lock_min)))
-        return s;
-    hev_error e;
-    hev_error_clear(&e);
-    if (hev_shift_def_validate(d, &e) != HEV_OK)
-        return hev_cfg_error_from(c, map, &e);
-    return HEV_OK;
-}
-
-static void init_def(void *def)
-{
-    *(hev_shift_def *)def = hev_shift_def_default();
-}
-
-static hev_status read_any(hev_cfg *c, hev_node *map, void *def)
-{
-    return hev_shift_def_read(c, map, def);
-}
-
-hev_status hev_shift_check(hev_cfg *c, hev_node *root)
-{
-    return hev_def_check(c, root, "shift", init_def, read_any, sizeof(hev_shift_def));
-}
-
-hev_status hev_shift_def_load(const char *path, hev_shift_def *def, hev_error *err)
-{
-    return hev_def_load_file(path, "shift", init_def, read_any, def, sizeof *def, err);
 }
 
 /* ---- controller --------------------------------------------------------------- */

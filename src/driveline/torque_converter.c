@@ -6,7 +6,6 @@
 
 #include "hevsim/numerics.h"
 #include "hevsim/units.h"
-#include "io/loaders.h"
 
 /*
 ** The built-in preset equals data/transmissions/tc_generic.yaml: the classic
@@ -86,53 +85,6 @@ hev_status hev_tc_def_validate(const hev_tc_def *d, hev_error *err)
         return hev_error_set(err, HEV_ERR_VALUE, NULL, 0, 0, "locked_efficiency",
                              "must be in (0, 1]");
     return HEV_OK;
-}
-
-hev_status hev_tc_def_read(hev_cfg *c, hev_node *map, hev_tc_def *d)
-{
-    static const char *const keys[] = {"kind", "name", "source", "note", "torque_ratio",
-                                       "k_factor", "efficiency", "slip_rate_limit_rad_s2",
-                                       "coasting_speed_rpm", "inertia_kgm2",
-                                       "locked_efficiency", NULL};
-    hev_status s;
-    if ((s = hev_cfg_check_keys(c, map, keys)) ||
-        (s = hev_cfg_table1d(c, map, "torque_ratio", "speed_ratio", 1.0, "ratio", 1.0, true,
-                             &d->torque_ratio)) ||
-        (s = hev_cfg_table1d(c, map, "k_factor", "speed_ratio", 1.0, "rpm_per_sqrt_nm",
-                             HEV_RPM_TO_RADS, true, &d->k_factor)) ||
-        (s = hev_cfg_table1d(c, map, "efficiency", "speed_ratio", 1.0, "factor", 1.0, false,
-                             &d->eta)) ||
-        (s = hev_cfg_num(c, map, "slip_rate_limit_rad_s2", 1.0, 1e-6, 1e6, false, &d->k_w)) ||
-        (s = hev_cfg_num(c, map, "coasting_speed_rpm", HEV_RPM_TO_RADS, 0.0, 1e5, false,
-                         &d->w_coast)) ||
-        (s = hev_cfg_num(c, map, "inertia_kgm2", 1.0, 0.0, 1e3, false, &d->j_tc)) ||
-        (s = hev_cfg_num(c, map, "locked_efficiency", 1.0, 0.01, 1.0, false, &d->eta_locked)))
-        return s;
-    hev_error e;
-    hev_error_clear(&e);
-    if (hev_tc_def_validate(d, &e) != HEV_OK)
-        return hev_cfg_error_from(c, map, &e);
-    return HEV_OK;
-}
-
-static void init_def(void *def)
-{
-    *(hev_tc_def *)def = hev_tc_def_default();
-}
-
-static hev_status read_any(hev_cfg *c, hev_node *map, void *def)
-{
-    return hev_tc_def_read(c, map, def);
-}
-
-hev_status hev_tc_check(hev_cfg *c, hev_node *root)
-{
-    return hev_def_check(c, root, "torque_converter", init_def, read_any, sizeof(hev_tc_def));
-}
-
-hev_status hev_tc_def_load(const char *path, hev_tc_def *def, hev_error *err)
-{
-    return hev_def_load_file(path, "torque_converter", init_def, read_any, def, sizeof *def, err);
 }
 
 /* ---- curves ---------------------------------------------------------------- */

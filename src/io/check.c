@@ -6,7 +6,7 @@
 
 #include "io/loaders.h"
 
-/* Each component module registers its file checker here. */
+/* Each kind's reader (src/io/<what>_io.c) registers its file checker here. */
 const hev_kind hev_kinds[] = {
     {"motor", hev_motor_check},
     {"battery", hev_battery_check},

@@ -47,12 +47,12 @@ hev_status hev_def_check(hev_cfg *c, hev_node *root, const char *kind, hev_def_i
 ** first key named by e->key inside map when present, else at map. */
 hev_status hev_cfg_error_from(hev_cfg *c, hev_node *map, const hev_error *e);
 
-/* motor.c: reader of a motor mapping (file root or inline) and `kind: motor` checker. */
+/* motor_io.c: reader of a motor mapping (file root or inline) and `kind: motor` checker. */
 struct hev_motor_def;
 hev_status hev_motor_def_read(hev_cfg *c, hev_node *map, struct hev_motor_def *def);
 hev_status hev_motor_check(hev_cfg *c, hev_node *root);
 
-/* energy storage (battery_io.c, ultracap.c, store.c) */
+/* energy storage (battery_io.c, store_io.c) */
 struct hev_battery_def;
 struct hev_ultracap_def;
 struct hev_store;
@@ -62,8 +62,17 @@ hev_status hev_ultracap_def_read(hev_cfg *c, hev_node *map, struct hev_ultracap_
 hev_status hev_ultracap_check(hev_cfg *c, hev_node *root);
 /* A mapping with `kind: battery|ultracap` (inline in a vehicle file). */
 hev_status hev_store_read(hev_cfg *c, hev_node *map, struct hev_store *s);
+/* Shared by the battery and ultracap readers (store_io.c). The optional
+** `thermal:` mapping of map: specific_heat_j_kgk, h_w_k, coolant_temp_c (into
+** *t_coolant in K; absent keys keep the values given) and, when d_entropy is
+** not NULL (battery), d_entropy_j_molk. */
+hev_status hev_store_thermal_read(hev_cfg *c, hev_node *map, double *specific_heat, double *h,
+                                  double *t_coolant, double *d_entropy);
+/* A value error `what` located at map.key when present, else at map (for
+** "a must exceed b" checks of values that may be absent). */
+hev_status hev_store_order_error(hev_cfg *c, hev_node *map, const char *key, const char *what);
 
-/* transmission (planetary.c, torque_converter.c, gearbox.c, shift.c, ecvt.c):
+/* transmission (transmission_io.c: planetary, torque converter, gearbox, shift, ecvt):
 ** readers of a mapping (file root or inline) and the `kind:` checkers. */
 struct hev_planetary_def;
 struct hev_tc_def;
@@ -81,7 +90,7 @@ hev_status hev_shift_check(hev_cfg *c, hev_node *root);
 hev_status hev_ecvt_def_read(hev_cfg *c, hev_node *map, struct hev_ecvt_def *def);
 hev_status hev_ecvt_check(hev_cfg *c, hev_node *root);
 
-/* chemistry (chemistry.c): reader of a `kind: chemistry` root and its checker. */
+/* chemistry (chemistry_io.c): reader of a `kind: chemistry` root and its checker. */
 struct hev_chemistry;
 hev_status hev_chemistry_read(hev_cfg *c, hev_node *root, struct hev_chemistry *chem);
 hev_status hev_chemistry_check_file(hev_cfg *c, hev_node *root);
