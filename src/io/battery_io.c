@@ -8,8 +8,6 @@
 ** Table 3.3 does); they are converted to cell values with n_series/n_parallel.
 */
 #include <math.h>
-#include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 
 #include "hevsim/battery.h"
@@ -190,11 +188,10 @@ hev_status hev_battery_def_read(hev_cfg *c, hev_node *map, hev_battery_def *d)
             (s = hev_cfg_num(c, l, "soc_max_pct", 0.01, 0.0, 100.0, false, &d->soc_max)))
             return s;
         if (!(d->v_cell_max > d->v_cell_min))
-            return hev_cfg_error_at(c, hev_cfg_get(c, l, "v_cell_max_v") ? hev_cfg_get(c, l, "v_cell_max_v") : l,
-                                    HEV_ERR_VALUE, "v_cell_max_v must exceed v_cell_min_v");
+            return hev_store_order_error(c, l, "v_cell_max_v",
+                                         "v_cell_max_v must exceed v_cell_min_v");
         if (!(d->soc_max > d->soc_min))
-            return hev_cfg_error_at(c, hev_cfg_get(c, l, "soc_max_pct") ? hev_cfg_get(c, l, "soc_max_pct") : l,
-                                    HEV_ERR_VALUE, "soc_max_pct must exceed soc_min_pct");
+            return hev_store_order_error(c, l, "soc_max_pct", "soc_max_pct must exceed soc_min_pct");
     }
 
     hev_node *m = hev_cfg_map(c, map, "mass", false);
@@ -210,22 +207,8 @@ hev_status hev_battery_def_read(hev_cfg *c, hev_node *map, hev_battery_def *d)
             return s;
     }
 
-    hev_node *th = hev_cfg_map(c, map, "thermal", false);
-    if (c->err->status)
-        return c->err->status;
-    if (th) {
-        static const char *const hkeys[] = {"specific_heat_j_kgk", "h_w_k", "coolant_temp_c",
-                                            "d_entropy_j_molk", "note", NULL};
-        double tc = d->t_coolant - HEV_CELSIUS_K;
-        if ((s = hev_cfg_check_keys(c, th, hkeys)) ||
-            (s = hev_cfg_num(c, th, "specific_heat_j_kgk", 1.0, 1e-6, 1e6, false, &d->specific_heat)) ||
-            (s = hev_cfg_num(c, th, "h_w_k", 1.0, 0.0, 1e9, false, &d->h_bat)) ||
-            (s = hev_cfg_num(c, th, "coolant_temp_c", 1.0, -273.0, 1000.0, false, &tc)) ||
-            (s = hev_cfg_num(c, th, "d_entropy_j_molk", 1.0, -1e4, 1e4, false, &d->d_entropy)))
-            return s;
-        d->t_coolant = tc + HEV_CELSIUS_K;
-    }
-    return HEV_OK;
+    return hev_store_thermal_read(c, map, &d->specific_heat, &d->h_bat, &d->t_coolant,
+                                  &d->d_entropy);
 }
 
 static void init_def(void *def)
