@@ -6,6 +6,7 @@
 
 #include "hevsim/numerics.h"
 #include "hevsim/units.h"
+#include "components/store_common.h"
 #include "components/store_math.h"
 
 /* Table 3.3 (seed p. 57): 4.4 A*h pack of 40 series cells, 25 degC, BOL. */
@@ -77,11 +78,6 @@ hev_battery_state hev_battery_state_init(double soc, double temperature)
     return s;
 }
 
-static hev_status bad(hev_error *err, const char *key, const char *what)
-{
-    return hev_error_set(err, HEV_ERR_VALUE, NULL, 0, 0, key, "%s", what);
-}
-
 static hev_status check_cells(const hev_table2d *t, const char *key, double lo, double hi,
                               bool lo_open, hev_error *err)
 {
@@ -116,33 +112,33 @@ hev_status hev_battery_def_validate(const hev_battery_def *d, hev_error *err)
         (s = check_cells(&d->eta_chg, "eta_chg", 0.0, 1.0, true, err)))
         return s;
     if (!(d->capacity_ah > 0.0) || !isfinite(d->capacity_ah))
-        return bad(err, "capacity_ah", "must be > 0");
+        return hev_store_bad(err, "capacity_ah", "must be > 0");
     if (d->n_series < 1)
-        return bad(err, "n_series", "must be >= 1");
+        return hev_store_bad(err, "n_series", "must be >= 1");
     if (d->n_parallel < 1)
-        return bad(err, "n_parallel", "must be >= 1");
+        return hev_store_bad(err, "n_parallel", "must be >= 1");
     if (!(d->v_cell_min >= 0.0) || !(d->v_cell_max > d->v_cell_min) || !isfinite(d->v_cell_max))
-        return bad(err, "v_cell_max", "need 0 <= v_cell_min < v_cell_max");
+        return hev_store_bad(err, "v_cell_max", "need 0 <= v_cell_min < v_cell_max");
     if (!(d->i_cell_max_chg > 0.0) || !isfinite(d->i_cell_max_chg))
-        return bad(err, "i_cell_max_chg", "must be > 0");
+        return hev_store_bad(err, "i_cell_max_chg", "must be > 0");
     if (!(d->i_cell_max_dis > 0.0) || !isfinite(d->i_cell_max_dis))
-        return bad(err, "i_cell_max_dis", "must be > 0");
+        return hev_store_bad(err, "i_cell_max_dis", "must be > 0");
     if (!(d->soc_min >= 0.0) || !(d->soc_max > d->soc_min) || !(d->soc_max <= 1.0))
-        return bad(err, "soc_max", "need 0 <= soc_min < soc_max <= 1");
+        return hev_store_bad(err, "soc_max", "need 0 <= soc_min < soc_max <= 1");
     if (!(d->cell_mass > 0.0) || !isfinite(d->cell_mass))
-        return bad(err, "cell_mass", "must be > 0");
+        return hev_store_bad(err, "cell_mass", "must be > 0");
     if (!(d->extra_mass >= 0.0) || !isfinite(d->extra_mass))
-        return bad(err, "extra_mass", "must be >= 0");
+        return hev_store_bad(err, "extra_mass", "must be >= 0");
     if (!(d->cell_volume >= 0.0) || !isfinite(d->cell_volume))
-        return bad(err, "cell_volume", "must be >= 0 (0 = unknown)");
+        return hev_store_bad(err, "cell_volume", "must be >= 0 (0 = unknown)");
     if (!(d->specific_heat > 0.0) || !isfinite(d->specific_heat))
-        return bad(err, "specific_heat", "must be > 0");
+        return hev_store_bad(err, "specific_heat", "must be > 0");
     if (!(d->h_bat >= 0.0) || !isfinite(d->h_bat))
-        return bad(err, "h_bat", "must be >= 0");
+        return hev_store_bad(err, "h_bat", "must be >= 0");
     if (!(d->t_coolant > 0.0) || !isfinite(d->t_coolant))
-        return bad(err, "t_coolant", "must be > 0 K");
+        return hev_store_bad(err, "t_coolant", "must be > 0 K");
     if (!isfinite(d->d_entropy))
-        return bad(err, "d_entropy", "must be finite");
+        return hev_store_bad(err, "d_entropy", "must be finite");
     return HEV_OK;
 }
 
@@ -153,18 +149,17 @@ double hev_battery_capacity_ah(const hev_battery_def *d)
 
 double hev_battery_mass(const hev_battery_def *d)
 {
-    return d->cell_mass * d->n_series * d->n_parallel + d->extra_mass;
+    return hev_pack_mass(d->cell_mass, d->n_series, d->n_parallel, d->extra_mass);
 }
 
 double hev_battery_volume(const hev_battery_def *d)
 {
-    return d->cell_volume * d->n_series * d->n_parallel;
+    return hev_pack_volume(d->cell_volume, d->n_series, d->n_parallel);
 }
 
 void hev_battery_voltage_limits(const hev_battery_def *d, double *v_min, double *v_max)
 {
-    *v_min = d->v_cell_min * d->n_series;
-    *v_max = d->v_cell_max * d->n_series;
+    hev_pack_voltage_window(d->v_cell_min, d->v_cell_max, d->n_series, v_min, v_max);
 }
 
 void hev_battery_current_max(const hev_battery_def *d, double *i_chg, double *i_dis)
@@ -372,20 +367,12 @@ static unsigned step_flags(const hev_battery_def *d, const hev_battery_state *st
                            const hev_battery_params *p, double i, double v_start,
                            double v_end, double soc1)
 {
-    unsigned f = 0;
     double vmin, vmax, ic, id;
     hev_battery_voltage_limits(d, &vmin, &vmax);
     hev_battery_current_max(d, &ic, &id);
-    const double tol = 1e-12;
+    const double tol = HEV_STORE_TOL;
     (void)p;
-    if (v_start > vmax * (1 + tol) || v_end > vmax * (1 + tol))
-        f |= HEV_STORE_LIM_V_MAX;
-    if (v_start < vmin * (1 - tol) || v_end < vmin * (1 - tol))
-        f |= HEV_STORE_LIM_V_MIN;
-    if (i > ic * (1 + tol))
-        f |= HEV_STORE_LIM_I_CHG;
-    if (-i > id * (1 + tol))
-        f |= HEV_STORE_LIM_I_DIS;
+    unsigned f = hev_store_vi_flags(v_start, v_end, vmin, vmax, i, ic, id);
     if (i > 0.0 && soc1 > d->soc_max + tol && soc1 > st->soc)
         f |= HEV_STORE_LIM_SOC_MAX;
     if (i < 0.0 && soc1 < d->soc_min - tol)
@@ -445,15 +432,10 @@ static void step_core(const hev_battery_def *d, hev_battery_state *st,
     o->temperature = t1;
 }
 
-static bool bad_input(double v, double dt)
-{
-    return !isfinite(v) || !(dt > 0.0) || !isfinite(dt);
-}
-
 hev_status hev_battery_step_current(const hev_battery_def *d, hev_battery_state *st,
                                     double current, double dt, hev_store_out *out)
 {
-    if (bad_input(current, dt))
+    if (hev_store_bad_input(current, dt))
         return HEV_ERR_ARG;
     hev_battery_params p;
     hev_battery_params_at(d, st->soc, st->temperature, use_charge_set(current, st->v_dyn), &p);
@@ -524,18 +506,6 @@ static double quad_power(const dir_limit *L, double i)
     return L->reff * i * i + L->b * i;
 }
 
-/* Current giving power P on one branch (closest to zero), or NAN if none. */
-static double solve_current(const dir_limit *L, double P)
-{
-    double disc = L->b * L->b + 4.0 * L->reff * P;
-    if (disc < 0.0)
-        return NAN;
-    double sq = sqrt(disc);
-    if (L->b > 0.0)
-        return 2.0 * P / (L->b + sq); /* stable form of (-b + sq)/(2*reff) */
-    return (-L->b + sq) / (2.0 * L->reff);
-}
-
 /* Power limit magnitude of a direction, with the maximum-power point cap. */
 static double direction_power(dir_limit *L, bool charge)
 {
@@ -557,7 +527,7 @@ static double direction_power(dir_limit *L, bool charge)
 hev_status hev_battery_current_limits(const hev_battery_def *d, const hev_battery_state *st,
                                       double dt, double *i_chg_max, double *i_dis_max)
 {
-    if (bad_input(st->soc, dt))
+    if (hev_store_bad_input(st->soc, dt))
         return HEV_ERR_ARG;
     dir_limit c, k;
     direction_limit(d, st, dt, true, &c);
@@ -572,7 +542,7 @@ hev_status hev_battery_current_limits(const hev_battery_def *d, const hev_batter
 hev_status hev_battery_power_limits(const hev_battery_def *d, const hev_battery_state *st,
                                     double dt, double *p_chg_max, double *p_dis_max)
 {
-    if (bad_input(st->soc, dt))
+    if (hev_store_bad_input(st->soc, dt))
         return HEV_ERR_ARG;
     dir_limit c, k;
     direction_limit(d, st, dt, true, &c);
@@ -584,35 +554,45 @@ hev_status hev_battery_power_limits(const hev_battery_def *d, const hev_battery_
     return HEV_OK;
 }
 
+/*
+** The step at power (!= 0) in the direction of limit L whose power limit is
+** pmax (direction_power): refused beyond pmax, else at the current that
+** gives it. Shared by hev_battery_step_power and its prepared form.
+*/
+static hev_status step_within(const hev_battery_def *d, hev_battery_state *st,
+                              const dir_limit *L, double pmax, double power, double dt,
+                              hev_store_out *out)
+{
+    const bool charge = power > 0.0;
+    if (hev_store_beyond(power, pmax)) {
+        hev_store_out_refused(out, L->flag, st->soc, st->temperature);
+        out->p_limit = charge ? pmax : -pmax;
+        return HEV_ERR_LIMIT;
+    }
+    double i;
+    /* No root, or not finite: only at the maximum-power point itself (round-off). */
+    if (!hev_store_current_for_power(L->reff, L->b, power, &i) || !isfinite(i))
+        i = L->i_lim;
+    /* Within the round-off tolerance above: never beyond the current bound. */
+    if (charge ? i > L->i_lim : i < L->i_lim)
+        i = L->i_lim;
+    step_core(d, st, &L->p, &L->rc, i, dt, out);
+    out->p_limit = charge ? pmax : -pmax;
+    return HEV_OK;
+}
+
 hev_status hev_battery_step_power(const hev_battery_def *d, hev_battery_state *st,
                                   double power, double dt, hev_store_out *out)
 {
-    if (bad_input(power, dt))
+    if (hev_store_bad_input(power, dt))
         return HEV_ERR_ARG;
     if (power == 0.0)
         return hev_battery_step_current(d, st, 0.0, dt, out);
     const bool charge = power > 0.0;
     dir_limit L;
     direction_limit(d, st, dt, charge, &L);
-    const double pmax = direction_power(&L, charge);
-    const double mag = fabs(power);
-    if (mag > pmax * (1.0 + 1e-12) + 1e-12) {
-        memset(out, 0, sizeof *out);
-        out->p_limit = charge ? pmax : -pmax;
-        out->limit_flags = L.flag;
-        out->soc = st->soc;
-        out->temperature = st->temperature;
-        return HEV_ERR_LIMIT;
-    }
-    double i = solve_current(&L, power);
-    if (!isfinite(i)) /* only at the maximum-power point itself (round-off) */
-        i = L.i_lim;
-    /* Within the round-off tolerance above: never beyond the current bound. */
-    if (charge ? i > L.i_lim : i < L.i_lim)
-        i = L.i_lim;
-    step_core(d, st, &L.p, &L.rc, i, dt, out);
-    out->p_limit = charge ? pmax : -pmax;
-    return HEV_OK;
+    const double pmax = direction_power(&L, charge); /* (may cap L at the MPP) */
+    return step_within(d, st, &L, pmax, power, dt, out);
 }
 
 /* ---- prepared limits (see battery.h) -------------------------------------- */
@@ -630,7 +610,7 @@ hev_status hev_battery_prepare(const hev_battery_def *d, const hev_battery_state
 {
     prep->valid = false;
     prep->p_chg_max = prep->p_dis_max = 0.0;
-    if (bad_input(st->soc, dt))
+    if (hev_store_bad_input(st->soc, dt))
         return HEV_ERR_ARG;
     dir_limit c, k;
     stencil sp; /* one location of (SOC, T) for both sets */
@@ -655,7 +635,7 @@ hev_status hev_battery_step_power_prepared(const hev_battery_def *d, hev_battery
 {
     if (!prep || !prep->valid || prep->dt != dt || !same_state(&prep->st, st))
         return hev_battery_step_power(d, st, power, dt, out);
-    if (bad_input(power, dt))
+    if (hev_store_bad_input(power, dt))
         return HEV_ERR_ARG;
     dir_limit L;
     if (power == 0.0) {
@@ -667,30 +647,13 @@ hev_status hev_battery_step_power_prepared(const hev_battery_def *d, hev_battery
     }
     const bool charge = power > 0.0;
     memcpy(&L, prep->priv[charge ? 0 : 1], sizeof L);
-    const double pmax = charge ? prep->p_chg_max : prep->p_dis_max;
-    const double mag = fabs(power);
-    if (mag > pmax * (1.0 + 1e-12) + 1e-12) {
-        memset(out, 0, sizeof *out);
-        out->p_limit = charge ? pmax : -pmax;
-        out->limit_flags = L.flag;
-        out->soc = st->soc;
-        out->temperature = st->temperature;
-        return HEV_ERR_LIMIT;
-    }
-    double i = solve_current(&L, power);
-    if (!isfinite(i))
-        i = L.i_lim;
-    if (charge ? i > L.i_lim : i < L.i_lim)
-        i = L.i_lim;
-    step_core(d, st, &L.p, &L.rc, i, dt, out);
-    out->p_limit = charge ? pmax : -pmax;
-    return HEV_OK;
+    return step_within(d, st, &L, charge ? prep->p_chg_max : prep->p_dis_max, power, dt, out);
 }
 
 hev_status hev_battery_step_voltage(const hev_battery_def *d, hev_battery_state *st,
                                     double voltage, double dt, hev_store_out *out)
 {
-    if (bad_input(voltage, dt))
+    if (hev_store_bad_input(voltage, dt))
         return HEV_ERR_ARG;
     hev_battery_params p;
     hev_rc_step rc;
@@ -712,26 +675,15 @@ hev_status hev_battery_step_voltage(const hev_battery_def *d, hev_battery_state 
     double vmin, vmax, ic, id;
     hev_battery_voltage_limits(d, &vmin, &vmax);
     hev_battery_current_max(d, &ic, &id);
-    unsigned f = 0;
-    if (voltage > vmax * (1 + 1e-12))
-        f |= HEV_STORE_LIM_V_MAX;
-    if (voltage < vmin * (1 - 1e-12))
-        f |= HEV_STORE_LIM_V_MIN;
-    if (i > ic * (1 + 1e-12))
-        f |= HEV_STORE_LIM_I_CHG;
-    if (-i > id * (1 + 1e-12))
-        f |= HEV_STORE_LIM_I_DIS;
+    unsigned f = hev_store_vi_flags(voltage, voltage, vmin, vmax, i, ic, id);
     const double soc1 = st->soc + (i > 0.0 ? p.eta : 1.0) * i * dt / p.cap_c;
-    if (i > 0.0 && soc1 > d->soc_max + 1e-12)
+    if (i > 0.0 && soc1 > d->soc_max + HEV_STORE_TOL)
         f |= HEV_STORE_LIM_SOC_MAX;
-    if (i < 0.0 && soc1 < d->soc_min - 1e-12)
+    if (i < 0.0 && soc1 < d->soc_min - HEV_STORE_TOL)
         f |= HEV_STORE_LIM_SOC_MIN;
     if (f) {
-        memset(out, 0, sizeof *out);
+        hev_store_out_refused(out, f, st->soc, st->temperature);
         out->current = i;
-        out->limit_flags = f;
-        out->soc = st->soc;
-        out->temperature = st->temperature;
         return HEV_ERR_LIMIT;
     }
     step_core(d, st, &p, &rc, i, dt, out);

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "hevsim/units.h"
+#include "components/store_common.h"
 #include "components/store_math.h"
 
 /*
@@ -37,11 +38,6 @@ hev_ultracap_def hev_ultracap_def_default(void)
     return d;
 }
 
-static hev_status bad(hev_error *err, const char *key, const char *what)
-{
-    return hev_error_set(err, HEV_ERR_VALUE, NULL, 0, 0, key, "%s", what);
-}
-
 static bool pos(double v)
 {
     return v > 0.0 && isfinite(v);
@@ -49,20 +45,20 @@ static bool pos(double v)
 
 hev_status hev_ultracap_def_validate(const hev_ultracap_def *d, hev_error *err)
 {
-    if (!pos(d->capacitance)) return bad(err, "capacitance", "must be > 0");
-    if (!pos(d->esr)) return bad(err, "esr", "must be > 0");
-    if (!pos(d->r_leak)) return bad(err, "r_leak", "must be > 0");
+    if (!pos(d->capacitance)) return hev_store_bad(err, "capacitance", "must be > 0");
+    if (!pos(d->esr)) return hev_store_bad(err, "esr", "must be > 0");
+    if (!pos(d->r_leak)) return hev_store_bad(err, "r_leak", "must be > 0");
     if (!(d->v_cell_min >= 0.0) || !(d->v_cell_max > d->v_cell_min) || !isfinite(d->v_cell_max))
-        return bad(err, "v_cell_max", "need 0 <= v_cell_min < v_cell_max");
-    if (!pos(d->i_cell_max)) return bad(err, "i_cell_max", "must be > 0");
-    if (d->n_series < 1) return bad(err, "n_series", "must be >= 1");
-    if (d->n_parallel < 1) return bad(err, "n_parallel", "must be >= 1");
-    if (!pos(d->cell_mass)) return bad(err, "cell_mass", "must be > 0");
-    if (!(d->extra_mass >= 0.0) || !isfinite(d->extra_mass)) return bad(err, "extra_mass", "must be >= 0");
-    if (!(d->cell_volume >= 0.0) || !isfinite(d->cell_volume)) return bad(err, "cell_volume", "must be >= 0");
-    if (!pos(d->specific_heat)) return bad(err, "specific_heat", "must be > 0");
-    if (!(d->h_cool >= 0.0) || !isfinite(d->h_cool)) return bad(err, "h_cool", "must be >= 0");
-    if (!pos(d->t_coolant)) return bad(err, "t_coolant", "must be > 0 K");
+        return hev_store_bad(err, "v_cell_max", "need 0 <= v_cell_min < v_cell_max");
+    if (!pos(d->i_cell_max)) return hev_store_bad(err, "i_cell_max", "must be > 0");
+    if (d->n_series < 1) return hev_store_bad(err, "n_series", "must be >= 1");
+    if (d->n_parallel < 1) return hev_store_bad(err, "n_parallel", "must be >= 1");
+    if (!pos(d->cell_mass)) return hev_store_bad(err, "cell_mass", "must be > 0");
+    if (!(d->extra_mass >= 0.0) || !isfinite(d->extra_mass)) return hev_store_bad(err, "extra_mass", "must be >= 0");
+    if (!(d->cell_volume >= 0.0) || !isfinite(d->cell_volume)) return hev_store_bad(err, "cell_volume", "must be >= 0");
+    if (!pos(d->specific_heat)) return hev_store_bad(err, "specific_heat", "must be > 0");
+    if (!(d->h_cool >= 0.0) || !isfinite(d->h_cool)) return hev_store_bad(err, "h_cool", "must be >= 0");
+    if (!pos(d->t_coolant)) return hev_store_bad(err, "t_coolant", "must be > 0 K");
     return HEV_OK;
 }
 
@@ -80,8 +76,7 @@ double hev_ultracap_r_leak(const hev_ultracap_def *d)
 }
 void hev_ultracap_voltage_limits(const hev_ultracap_def *d, double *v_min, double *v_max)
 {
-    *v_min = d->v_cell_min * d->n_series;
-    *v_max = d->v_cell_max * d->n_series;
+    hev_pack_voltage_window(d->v_cell_min, d->v_cell_max, d->n_series, v_min, v_max);
 }
 double hev_ultracap_current_max(const hev_ultracap_def *d)
 {
@@ -89,11 +84,11 @@ double hev_ultracap_current_max(const hev_ultracap_def *d)
 }
 double hev_ultracap_mass(const hev_ultracap_def *d)
 {
-    return d->cell_mass * d->n_series * d->n_parallel + d->extra_mass;
+    return hev_pack_mass(d->cell_mass, d->n_series, d->n_parallel, d->extra_mass);
 }
 double hev_ultracap_volume(const hev_ultracap_def *d)
 {
-    return d->cell_volume * d->n_series * d->n_parallel;
+    return hev_pack_volume(d->cell_volume, d->n_series, d->n_parallel);
 }
 double hev_ultracap_usable_energy(const hev_ultracap_def *d)
 {
@@ -125,11 +120,6 @@ double hev_ultracap_voltage(const hev_ultracap_def *d, const hev_ultracap_state 
     return st->v_cap + current * hev_ultracap_esr(d);
 }
 
-static bool bad_input(double v, double dt)
-{
-    return !isfinite(v) || !(dt > 0.0) || !isfinite(dt);
-}
-
 /* Exact step with constant current i; fills every energy, advances the state. */
 static void step_core(const hev_ultracap_def *d, hev_ultracap_state *st, double i, double dt,
                       hev_store_out *o)
@@ -152,13 +142,7 @@ static void step_core(const hev_ultracap_def *d, hev_ultracap_state *st, double 
     o->power = o->e_terminal / dt;
     o->e_stored = rc.e_cap; /* 1/2*C*(V1^2 - V0^2) */
     o->e_leak = rc.heat;    /* integral of V_c^2/R_leak */
-    const double tol = 1e-12;
-    unsigned f = 0;
-    if (o->v_start > vmax * (1 + tol) || o->v_end > vmax * (1 + tol)) f |= HEV_STORE_LIM_V_MAX;
-    if (o->v_start < vmin * (1 - tol) || o->v_end < vmin * (1 - tol)) f |= HEV_STORE_LIM_V_MIN;
-    if (i > imax * (1 + tol)) f |= HEV_STORE_LIM_I_CHG;
-    if (-i > imax * (1 + tol)) f |= HEV_STORE_LIM_I_DIS;
-    o->limit_flags = f;
+    o->limit_flags = hev_store_vi_flags(o->v_start, o->v_end, vmin, vmax, i, imax, imax);
     const double mc = hev_ultracap_mass(d) * d->specific_heat;
     const double q = (o->e_ohmic + o->e_leak) / dt;
     double t1, int_t;
@@ -174,7 +158,7 @@ static void step_core(const hev_ultracap_def *d, hev_ultracap_state *st, double 
 hev_status hev_ultracap_step_current(const hev_ultracap_def *d, hev_ultracap_state *st,
                                      double current, double dt, hev_store_out *out)
 {
-    if (bad_input(current, dt))
+    if (hev_store_bad_input(current, dt))
         return HEV_ERR_ARG;
     step_core(d, st, current, dt, out);
     return HEV_OK;
@@ -231,7 +215,7 @@ static double dir_power(const uc_limit *L)
 hev_status hev_ultracap_current_limits(const hev_ultracap_def *d, const hev_ultracap_state *st,
                                        double dt, double *i_chg_max, double *i_dis_max)
 {
-    if (bad_input(st->v_cap, dt))
+    if (hev_store_bad_input(st->v_cap, dt))
         return HEV_ERR_ARG;
     uc_limit c, k;
     direction_limit(d, st, dt, true, &c);
@@ -244,7 +228,7 @@ hev_status hev_ultracap_current_limits(const hev_ultracap_def *d, const hev_ultr
 hev_status hev_ultracap_power_limits(const hev_ultracap_def *d, const hev_ultracap_state *st,
                                      double dt, double *p_chg_max, double *p_dis_max)
 {
-    if (bad_input(st->v_cap, dt))
+    if (hev_store_bad_input(st->v_cap, dt))
         return HEV_ERR_ARG;
     uc_limit c, k;
     direction_limit(d, st, dt, true, &c);
@@ -257,7 +241,7 @@ hev_status hev_ultracap_power_limits(const hev_ultracap_def *d, const hev_ultrac
 hev_status hev_ultracap_step_power(const hev_ultracap_def *d, hev_ultracap_state *st,
                                    double power, double dt, hev_store_out *out)
 {
-    if (bad_input(power, dt))
+    if (hev_store_bad_input(power, dt))
         return HEV_ERR_ARG;
     if (power == 0.0)
         return hev_ultracap_step_current(d, st, 0.0, dt, out);
@@ -265,18 +249,14 @@ hev_status hev_ultracap_step_power(const hev_ultracap_def *d, hev_ultracap_state
     uc_limit L;
     direction_limit(d, st, dt, charge, &L);
     const double pmax = dir_power(&L);
-    if (fabs(power) > pmax * (1.0 + 1e-12) + 1e-12) {
-        memset(out, 0, sizeof *out);
+    if (hev_store_beyond(power, pmax)) {
+        hev_store_out_refused(out, L.flag, hev_ultracap_soc(d, st), st->temperature);
         out->p_limit = charge ? pmax : -pmax;
-        out->limit_flags = L.flag;
-        out->soc = hev_ultracap_soc(d, st);
-        out->temperature = st->temperature;
         return HEV_ERR_LIMIT;
     }
-    double disc = L.b * L.b + 4.0 * L.reff * power;
-    double i = disc < 0.0 ? L.i_lim
-               : (L.b > 0.0 ? 2.0 * power / (L.b + sqrt(disc))
-                            : (-L.b + sqrt(disc)) / (2.0 * L.reff));
+    double i;
+    if (!hev_store_current_for_power(L.reff, L.b, power, &i))
+        i = L.i_lim;
     if (charge ? i > L.i_lim : i < L.i_lim)
         i = L.i_lim;
     step_core(d, st, i, dt, out);
@@ -287,7 +267,7 @@ hev_status hev_ultracap_step_power(const hev_ultracap_def *d, hev_ultracap_state
 hev_status hev_ultracap_step_voltage(const hev_ultracap_def *d, hev_ultracap_state *st,
                                      double voltage, double dt, hev_store_out *out)
 {
-    if (bad_input(voltage, dt))
+    if (hev_store_bad_input(voltage, dt))
         return HEV_ERR_ARG;
     const double c = hev_ultracap_capacitance(d), esr = hev_ultracap_esr(d);
     const double rl = hev_ultracap_r_leak(d);
@@ -297,17 +277,10 @@ hev_status hev_ultracap_step_voltage(const hev_ultracap_def *d, hev_ultracap_sta
     hev_rc_coeffs(rl, c, dt, &rc);
     /* V_end = V_c1 + I*ESR = I*(ESR + R_leak*om) + V_c0*a = voltage. */
     double i = (voltage - st->v_cap * rc.a) / (esr + rl * rc.om);
-    unsigned f = 0;
-    if (voltage > vmax * (1 + 1e-12)) f |= HEV_STORE_LIM_V_MAX;
-    if (voltage < vmin * (1 - 1e-12)) f |= HEV_STORE_LIM_V_MIN;
-    if (i > imax * (1 + 1e-12)) f |= HEV_STORE_LIM_I_CHG;
-    if (-i > imax * (1 + 1e-12)) f |= HEV_STORE_LIM_I_DIS;
+    unsigned f = hev_store_vi_flags(voltage, voltage, vmin, vmax, i, imax, imax);
     if (f) {
-        memset(out, 0, sizeof *out);
+        hev_store_out_refused(out, f, hev_ultracap_soc(d, st), st->temperature);
         out->current = i;
-        out->limit_flags = f;
-        out->soc = hev_ultracap_soc(d, st);
-        out->temperature = st->temperature;
         return HEV_ERR_LIMIT;
     }
     step_core(d, st, i, dt, out);
