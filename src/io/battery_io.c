@@ -108,21 +108,13 @@ static hev_status read_pair(hev_cfg *c, hev_node *m, const char *both, const cha
 static const char *const level_names[] = {"cell", "pack", NULL};
 static const char *const oor_names[] = {"clamp", "extrapolate", NULL};
 
-hev_status hev_battery_def_read(hev_cfg *c, hev_node *map, hev_battery_def *d)
+/*
+** The `tables:` mapping: one SOC axis and one temperature axis, the
+** parameter tables on them (pairs charge/discharge or one for both;
+** `level: pack` converts to cell values) and the coulombic efficiency.
+*/
+static hev_status read_tables(hev_cfg *c, hev_node *map, hev_battery_def *d)
 {
-    static const char *const keys[] = {
-        "kind", "name", "source", "note", "n_series", "n_parallel", "capacity_ah",
-        "tables", "limits", "mass", "thermal", NULL};
-    hev_status s;
-    if ((s = hev_cfg_check_keys(c, map, keys)))
-        return s;
-    hev_cfg_str(c, map, "name", d->name, sizeof d->name, false);
-    if ((s = hev_cfg_int(c, map, "n_series", 1, 100000, true, &d->n_series)) ||
-        (s = hev_cfg_int(c, map, "n_parallel", 1, 100000, true, &d->n_parallel)) ||
-        (s = hev_cfg_num(c, map, "capacity_ah", 1.0, 1e-9, 1e6, true, &d->capacity_ah)))
-        return s;
-
-    /* Parameter tables. */
     hev_node *t = hev_cfg_map(c, map, "tables", true);
     if (!t)
         return c->err->status;
@@ -130,6 +122,7 @@ hev_status hev_battery_def_read(hev_cfg *c, hev_node *map, hev_battery_def *d)
         "level", "soc_pct", "temp_c", "out_of_range", "note", "source", "v_oc_v", "v_oc_chg_v",
         "v_oc_dis_v", "r_ohm_ohm", "r_ohm_chg_ohm", "r_ohm_dis_ohm", "r_dyn_ohm", "r_dyn_chg_ohm",
         "r_dyn_dis_ohm", "c_dyn_f", "c_dyn_chg_f", "c_dyn_dis_f", "coulombic_efficiency", NULL};
+    hev_status s;
     if ((s = hev_cfg_check_keys(c, t, tkeys)))
         return s;
     int level = 0, rule = 0, ns = 0, nt = 0;
@@ -170,43 +163,73 @@ hev_status hev_battery_def_read(hev_cfg *c, hev_node *map, hev_battery_def *d)
                                             "coulombic efficiency %g is above 1",
                                             d->eta_chg.z[i][j]);
     }
+    return HEV_OK;
+}
 
-    /* Limits, per cell. */
+/* The optional `limits:` mapping, per cell. */
+static hev_status read_limits(hev_cfg *c, hev_node *map, hev_battery_def *d)
+{
     hev_node *l = hev_cfg_map(c, map, "limits", false);
     if (c->err->status)
         return c->err->status;
-    if (l) {
-        static const char *const lkeys[] = {"v_cell_min_v", "v_cell_max_v", "i_cell_max_chg_a",
-                                            "i_cell_max_dis_a", "soc_min_pct", "soc_max_pct",
-                                            "note", NULL};
-        if ((s = hev_cfg_check_keys(c, l, lkeys)) ||
-            (s = hev_cfg_num(c, l, "v_cell_min_v", 1.0, 0.0, 1e3, false, &d->v_cell_min)) ||
-            (s = hev_cfg_num(c, l, "v_cell_max_v", 1.0, 0.0, 1e3, false, &d->v_cell_max)) ||
-            (s = hev_cfg_num(c, l, "i_cell_max_chg_a", 1.0, 1e-9, 1e6, false, &d->i_cell_max_chg)) ||
-            (s = hev_cfg_num(c, l, "i_cell_max_dis_a", 1.0, 1e-9, 1e6, false, &d->i_cell_max_dis)) ||
-            (s = hev_cfg_num(c, l, "soc_min_pct", 0.01, 0.0, 100.0, false, &d->soc_min)) ||
-            (s = hev_cfg_num(c, l, "soc_max_pct", 0.01, 0.0, 100.0, false, &d->soc_max)))
-            return s;
-        if (!(d->v_cell_max > d->v_cell_min))
-            return hev_store_order_error(c, l, "v_cell_max_v",
-                                         "v_cell_max_v must exceed v_cell_min_v");
-        if (!(d->soc_max > d->soc_min))
-            return hev_store_order_error(c, l, "soc_max_pct", "soc_max_pct must exceed soc_min_pct");
-    }
+    if (!l)
+        return HEV_OK;
+    static const char *const lkeys[] = {"v_cell_min_v", "v_cell_max_v", "i_cell_max_chg_a",
+                                        "i_cell_max_dis_a", "soc_min_pct", "soc_max_pct",
+                                        "note", NULL};
+    hev_status s;
+    if ((s = hev_cfg_check_keys(c, l, lkeys)) ||
+        (s = hev_cfg_num(c, l, "v_cell_min_v", 1.0, 0.0, 1e3, false, &d->v_cell_min)) ||
+        (s = hev_cfg_num(c, l, "v_cell_max_v", 1.0, 0.0, 1e3, false, &d->v_cell_max)) ||
+        (s = hev_cfg_num(c, l, "i_cell_max_chg_a", 1.0, 1e-9, 1e6, false, &d->i_cell_max_chg)) ||
+        (s = hev_cfg_num(c, l, "i_cell_max_dis_a", 1.0, 1e-9, 1e6, false, &d->i_cell_max_dis)) ||
+        (s = hev_cfg_num(c, l, "soc_min_pct", 0.01, 0.0, 100.0, false, &d->soc_min)) ||
+        (s = hev_cfg_num(c, l, "soc_max_pct", 0.01, 0.0, 100.0, false, &d->soc_max)))
+        return s;
+    if (!(d->v_cell_max > d->v_cell_min))
+        return hev_store_order_error(c, l, "v_cell_max_v", "v_cell_max_v must exceed v_cell_min_v");
+    if (!(d->soc_max > d->soc_min))
+        return hev_store_order_error(c, l, "soc_max_pct", "soc_max_pct must exceed soc_min_pct");
+    return HEV_OK;
+}
 
+/* The optional `mass:` mapping: cell mass and volume, the rest of the pack. */
+static hev_status read_mass(hev_cfg *c, hev_node *map, hev_battery_def *d)
+{
     hev_node *m = hev_cfg_map(c, map, "mass", false);
     if (c->err->status)
         return c->err->status;
-    if (m) {
-        static const char *const mkeys[] = {"cell_mass_kg", "extra_mass_kg", "cell_volume_l",
-                                            "note", NULL};
-        if ((s = hev_cfg_check_keys(c, m, mkeys)) ||
-            (s = hev_cfg_num(c, m, "cell_mass_kg", 1.0, 1e-9, 1e6, false, &d->cell_mass)) ||
-            (s = hev_cfg_num(c, m, "extra_mass_kg", 1.0, 0.0, 1e6, false, &d->extra_mass)) ||
-            (s = hev_cfg_num(c, m, "cell_volume_l", 1e-3, 0.0, 1e6, false, &d->cell_volume)))
-            return s;
-    }
+    if (!m)
+        return HEV_OK;
+    static const char *const mkeys[] = {"cell_mass_kg", "extra_mass_kg", "cell_volume_l",
+                                        "note", NULL};
+    hev_status s;
+    if ((s = hev_cfg_check_keys(c, m, mkeys)) ||
+        (s = hev_cfg_num(c, m, "cell_mass_kg", 1.0, 1e-9, 1e6, false, &d->cell_mass)) ||
+        (s = hev_cfg_num(c, m, "extra_mass_kg", 1.0, 0.0, 1e6, false, &d->extra_mass)) ||
+        (s = hev_cfg_num(c, m, "cell_volume_l", 1e-3, 0.0, 1e6, false, &d->cell_volume)))
+        return s;
+    return HEV_OK;
+}
 
+/* The cell counts and capacity, then the tables, limits, mass and thermal
+** mappings, in that order (the tables need the counts for `level: pack`). */
+hev_status hev_battery_def_read(hev_cfg *c, hev_node *map, hev_battery_def *d)
+{
+    static const char *const keys[] = {
+        "kind", "name", "source", "note", "n_series", "n_parallel", "capacity_ah",
+        "tables", "limits", "mass", "thermal", NULL};
+    hev_status s;
+    if ((s = hev_cfg_check_keys(c, map, keys)))
+        return s;
+    hev_cfg_str(c, map, "name", d->name, sizeof d->name, false);
+    if ((s = hev_cfg_int(c, map, "n_series", 1, 100000, true, &d->n_series)) ||
+        (s = hev_cfg_int(c, map, "n_parallel", 1, 100000, true, &d->n_parallel)) ||
+        (s = hev_cfg_num(c, map, "capacity_ah", 1.0, 1e-9, 1e6, true, &d->capacity_ah)))
+        return s;
+    if ((s = read_tables(c, map, d)) || (s = read_limits(c, map, d)) ||
+        (s = read_mass(c, map, d)))
+        return s;
     return hev_store_thermal_read(c, map, &d->specific_heat, &d->h_bat, &d->t_coolant,
                                   &d->d_entropy);
 }
