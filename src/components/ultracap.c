@@ -54,10 +54,13 @@ hev_status hev_ultracap_def_validate(const hev_ultracap_def *d, hev_error *err)
     if (d->n_series < 1) return hev_store_bad(err, "n_series", "must be >= 1");
     if (d->n_parallel < 1) return hev_store_bad(err, "n_parallel", "must be >= 1");
     if (!pos(d->cell_mass)) return hev_store_bad(err, "cell_mass", "must be > 0");
-    if (!(d->extra_mass >= 0.0) || !isfinite(d->extra_mass)) return hev_store_bad(err, "extra_mass", "must be >= 0");
-    if (!(d->cell_volume >= 0.0) || !isfinite(d->cell_volume)) return hev_store_bad(err, "cell_volume", "must be >= 0");
+    if (!(d->extra_mass >= 0.0) || !isfinite(d->extra_mass))
+        return hev_store_bad(err, "extra_mass", "must be >= 0");
+    if (!(d->cell_volume >= 0.0) || !isfinite(d->cell_volume))
+        return hev_store_bad(err, "cell_volume", "must be >= 0");
     if (!pos(d->specific_heat)) return hev_store_bad(err, "specific_heat", "must be > 0");
-    if (!(d->h_cool >= 0.0) || !isfinite(d->h_cool)) return hev_store_bad(err, "h_cool", "must be >= 0");
+    if (!(d->h_cool >= 0.0) || !isfinite(d->h_cool))
+        return hev_store_bad(err, "h_cool", "must be >= 0");
     if (!pos(d->t_coolant)) return hev_store_bad(err, "t_coolant", "must be > 0 K");
     return HEV_OK;
 }
