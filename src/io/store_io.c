@@ -17,6 +17,11 @@
 
 /* ---- shared by the battery and ultracap readers ---------------------------- */
 
+/*
+** One `thermal:` mapping for both stores (loaders.h); the coolant temperature
+** goes through degC and back (t - K + K), as both readers always did, so an
+** absent key leaves the same value they left.
+*/
 hev_status hev_store_thermal_read(hev_cfg *c, hev_node *map, double *specific_heat, double *h,
                                   double *t_coolant, double *d_entropy)
 {
