@@ -8,6 +8,8 @@ PKGS="build-essential cmake pkg-config libfyaml-dev libcjson-dev libcmocka-dev"
 # libplplot-dev: PLplot for `hevsim plot` (its svg driver writes .svg without a display);
 # plplot-driver-cairo: PLplot's pngcairo driver, for `hevsim plot --out FIG.png`
 PKGS="$PKGS libplplot-dev plplot-driver-cairo"
+# graphviz: dot draws docs/img/layers.svg (scripts/layers.sh draw)
+PKGS="$PKGS graphviz"
 missing=""
 for p in $PKGS; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"

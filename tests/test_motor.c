@@ -12,7 +12,7 @@
 #define RPM HEV_RPM_TO_RADS
 
 /* The seed's Table 3.2 (%), typed again here from the seed, independently of
-** src/motor.c and data/motors/seed_table32.yaml. */
+** src/components/motor.c and data/motors/seed_table32.yaml. */
 static const double t32_rpm[8] = {1400, 2100, 2800, 3500, 4200, 4900, 5600, 6300};
 static const double t32_nm[7] = {34, 68, 103, 137, 162, 170, 205};
 static const double t32[8][7] = {

@@ -169,7 +169,7 @@ hev_status hev_battery_step_power_prepared(const hev_battery_def *def, hev_batte
                                            const hev_battery_prep *prep, double power,
                                            double dt, hev_store_out *out);
 
-/* ---- characterization by simulation (src/battery_char.c) ------------------ */
+/* ---- characterization by simulation (src/components/battery_char.c) ------------------ */
 
 /*
 ** Peak charge and discharge power (W, magnitudes) over a pulse of pulse_s

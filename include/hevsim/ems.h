@@ -4,11 +4,11 @@
 **
 ** A strategy is a named entry of a table (hev_ems_find("thermostat")), so
 ** that `hevsim run ... --ems NAME` selects one. Strategies implemented in
-** src/ems.c: "thermostat" and "power_follower" (series), "rule" (parallel,
+** src/control/ems.c: "thermostat" and "power_follower" (series), "rule" (parallel,
 ** power split; also runs series), "engine" (conventional: the engine always
 ** follows the demand) and "electric" (BEV: engine never on). ECMS and
-** dynamic programming live in their own files (src/ems_ecms.c, src/dp.c) and
-** add their entries to the table in src/ems.c.
+** dynamic programming live in their own files (src/control/ems_ecms.c, src/numerics/dp.c) and
+** add their entries to the table in src/control/ems.c.
 **
 ** Parameters (hev_ems_params, ems_params.h) come from the vehicle file's
 ** `ems:` mapping; state (hev_ems_state) is owned by the simulation, one per

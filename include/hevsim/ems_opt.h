@@ -54,7 +54,7 @@ struct hev_cycle;
 #define HEV_DP_TERMINAL_FACTOR 2.0
 #define HEV_DP_WINDOW_FACTOR 10.0
 
-/* The strategy table entries (registered in src/ems.c). */
+/* The strategy table entries (registered in src/control/ems.c). */
 extern const hev_ems_strategy hev_ems_strategy_ecms;
 extern const hev_ems_strategy hev_ems_strategy_dp;
 

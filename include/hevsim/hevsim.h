@@ -1,46 +1,52 @@
 /*
-** hevsim.h - umbrella header of libhevsim.
-** Layers: numerics -> components -> powertrains -> control -> simulation -> io.
+** hevsim.h - umbrella header of libhevsim: every public header, grouped by
+** the layer of src/ that implements it (docs/architecture.md):
+**   numerics -> components -> driveline -> powertrains -> control -> sim,
+**   with io beside them.
 */
 #ifndef HEVSIM_HEVSIM_H
 #define HEVSIM_HEVSIM_H
 
+/* numerics: status, units, root finding, tables, the DP grid, drive cycles */
 #include "hevsim/status.h"
 #include "hevsim/units.h"
 #include "hevsim/numerics.h"
 #include "hevsim/table.h"
-#include "hevsim/io.h"
-#include "hevsim/csv.h"
-#include "hevsim/check.h"
-/* components (each module adds its header here) */
+#include "hevsim/dp.h"
+#include "hevsim/cycle.h"
+/* components */
 #include "hevsim/motor.h"
 #include "hevsim/store_out.h"
 #include "hevsim/battery.h"
 #include "hevsim/ultracap.h"
 #include "hevsim/store.h"
 #include "hevsim/engine.h"
+#include "hevsim/chemistry.h"
+#include "hevsim/hppc.h"
+/* driveline */
 #include "hevsim/planetary.h"
 #include "hevsim/torque_converter.h"
 #include "hevsim/gearbox.h"
 #include "hevsim/shift.h"
 #include "hevsim/ecvt.h"
-#include "hevsim/cycle.h"
 #include "hevsim/driveline.h"
 #include "hevsim/body.h"
 #include "hevsim/brakes.h"
 #include "hevsim/driver.h"
-
-#include "hevsim/chemistry.h"
-#include "hevsim/hppc.h"
-/* powertrains, control, simulation */
+/* powertrains: the vehicle definition, the strategy's parameters it holds */
 #include "hevsim/powertrain.h"
-#include "hevsim/ems_params.h" /* the strategy's parameters a vehicle file holds */
+#include "hevsim/ems_params.h"
 #include "hevsim/vehicle.h"
+/* control */
 #include "hevsim/ems.h"
+#include "hevsim/ems_opt.h"     /* ECMS and DP strategies */
+/* sim */
 #include "hevsim/results.h"
 #include "hevsim/sim.h"
-#include "hevsim/dp.h"          /* control: generic SOC-grid DP */
-#include "hevsim/ems_opt.h"     /* control: ECMS and DP strategies */
-#include "hevsim/soc_correct.h" /* control: SOC-corrected fuel economy */
+#include "hevsim/soc_correct.h" /* SOC-corrected fuel economy */
+/* io: data search and outputs, the CSV reader, file checks */
+#include "hevsim/io.h"
+#include "hevsim/csv.h"
+#include "hevsim/check.h"
 
 #endif /* HEVSIM_HEVSIM_H */

@@ -16,8 +16,8 @@
 **   - wheel torque > 0 propels the vehicle; friction brake torque is a
 **     magnitude (>= 0) that opposes motion.
 **
-** Architectures: one file per architecture, src/pt_<arch>.c, registered by
-** one line in the dispatch table of src/powertrain.c (see src/pt_internal.h).
+** Architectures: one file per architecture, src/powertrains/pt_<arch>.c, registered by
+** one line in the dispatch table of src/powertrains/powertrain.c (see src/powertrains/pt_internal.h).
 */
 #ifndef HEVSIM_POWERTRAIN_H
 #define HEVSIM_POWERTRAIN_H

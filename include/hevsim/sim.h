@@ -1,9 +1,9 @@
 /*
 ** sim.h - fixed-step drive-cycle simulation of a vehicle.
 **
-** One step is a named sequence of phases (src/sim.c):
-**   cycle -> driver -> energy management -> powertrain -> store ->
-**   vehicle dynamics -> integration -> recording.
+** One step is a named sequence of phases, one function each (src/sim/sim.c):
+**   cycle -> driver -> energy management -> powertrain -> engine coolant ->
+**   store -> vehicle dynamics -> integration -> recording.
 ** BACKWARD-looking: the wheel demand comes from the trace (speed at the
 ** start of the step -> trace speed at its end); FORWARD-looking: a PI
 ** driver (driver.h) turns the speed error into accelerator / brake, which
@@ -119,7 +119,8 @@ hev_status hev_simulate(const hev_vehicle *veh, const struct hev_cycle *cycle,
 
 /*
 ** Writes the time series as CSV (header names each column with its unit)
-** through hev_outfile, so that a failure leaves no file.
+** through hev_outfile, so that a failure leaves no file. Implemented with
+** the other writers in src/io/sim_csv.c, over hev_sim_get_series.
 */
 hev_status hev_sim_write_csv(const hev_sim *sim, const char *path, hev_error *err);
 

@@ -7,7 +7,7 @@
 ** `engine: ../engines/seed_diesel_1p8.yaml`) or holds it inline as a
 ** mapping with the component file's keys. Keys: docs/vehicles.md.
 **
-** The struct is public so that powertrain files (src/pt_<arch>.c) can read
+** The struct is public so that powertrain files (src/powertrains/pt_<arch>.c) can read
 ** it; treat it as read-only after hev_vehicle_load / hev_vehicle_prepare.
 ** It is large (component maps), so it lives on the heap: load returns an
 ** owned pointer, free it with hev_vehicle_free.

@@ -1,11 +1,11 @@
 /*
 ** pt_internal.h - private: the powertrain dispatch table and helpers shared
-** by the architecture files src/pt_<arch>.c.
+** by the architecture files src/powertrains/pt_<arch>.c.
 **
-** Adding an architecture: write src/pt_<arch>.c defining a `const
+** Adding an architecture: write src/powertrains/pt_<arch>.c defining a `const
 ** hev_pt_ops hev_pt_<arch>_ops` (eval is required; prepare, range and
 ** zero_store may be NULL), declare it below and add one line to the table
-** in src/powertrain.c.
+** in src/powertrains/powertrain.c.
 */
 #ifndef HEVSIM_PT_INTERNAL_H
 #define HEVSIM_PT_INTERNAL_H
