@@ -47,13 +47,11 @@ int cli_usage_error(const char *fmt, ...)
     __attribute__((format(printf, 1, 2)))
 #endif
     ;
-/* Common options: returns index of argv consumed, or -1 if not a common one. */
+/* The common options --json and --out FILE (CLI_OPT_JSON_OUT, cli_opt.h). */
 typedef struct cli_opts {
     bool json;
     const char *out; /* --out FILE (CSV) or NULL */
 } cli_opts;
-/* Parses --json / --out FILE at argv[*i]; returns true if it consumed it. */
-bool cli_common_opt(int argc, char **argv, int *i, cli_opts *o);
 /* Prints a cJSON object to stdout (one line) and deletes it. */
 void cli_print_json(cJSON *obj);
 /* Adds a number to a JSON object; non-finite values become null (never NaN). */

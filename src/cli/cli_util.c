@@ -4,7 +4,6 @@
 #include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
-#include <string.h>
 
 int cli_fail(const hev_error *err)
 {
@@ -23,19 +22,6 @@ int cli_usage_error(const char *fmt, ...)
     fputc('\n', stderr);
     va_end(ap);
     return CLI_EXIT_INPUT;
-}
-
-bool cli_common_opt(int argc, char **argv, int *i, cli_opts *o)
-{
-    if (strcmp(argv[*i], "--json") == 0) {
-        o->json = true;
-        return true;
-    }
-    if (strcmp(argv[*i], "--out") == 0 && *i + 1 < argc) {
-        o->out = argv[++*i];
-        return true;
-    }
-    return false;
 }
 
 void cli_print_json(cJSON *obj)

@@ -3,10 +3,10 @@
 ** repeated runs) and `hevsim perf VEHICLE [--grade-speed-kmh V] [--json]`. */
 #define _POSIX_C_SOURCE 200809L
 #include <stdlib.h>
-#include <string.h>
 #include <time.h>
 
 #include "cli.h"
+#include "cli_opt.h"
 #include "hevsim/units.h"
 #include "run_util.h"
 
@@ -98,24 +98,23 @@ done:
 int cmd_perf(int argc, char **argv)
 {
     cli_opts o = {0};
-    const char *name = NULL;
     double vg_kmh = 50.0;
-    for (int i = 1; i < argc; ++i) {
-        if (cli_common_opt(argc, argv, &i, &o))
-            continue;
-        if (!strcmp(argv[i], "--grade-speed-kmh") && i + 1 < argc) {
-            char *end;
-            vg_kmh = strtod(argv[++i], &end);
-            if (*end || !(vg_kmh > 0.0 && vg_kmh < 400.0))
-                return cli_usage_error("perf: --grade-speed-kmh needs a speed in (0, 400)");
-            continue;
-        }
-        if (argv[i][0] == '-' || name)
-            return cli_usage_error("perf: unexpected argument '%s'", argv[i]);
-        name = argv[i];
-    }
-    if (!name)
+    const cli_opt opts[] = {
+        CLI_OPT_JSON_OUT(&o), /* --out is taken and not used */
+        {.name = "grade-speed-kmh", .kind = CLI_OPT_DOUBLE, .d = &vg_kmh, .lo = 0.0, .hi = 400.0,
+         .flags = CLI_OPT_OPEN_LO | CLI_OPT_OPEN_HI, .bad = " needs a speed in (0, 400)",
+         .unit = "km/h", .def = "50", .help = "speed of the gradeability figure"},
+        {.name = NULL},
+    };
+    const cli_optspec spec = {.cmd = "perf", .opts = opts, .max_pos = 1,
+                              .unknown = "unexpected argument '%s'"};
+    cli_args pos;
+    int rc = cli_opt_parse(&spec, argc, argv, &pos);
+    if (rc >= 0)
+        return rc;
+    if (pos.n == 0)
         return cli_usage_error("perf: give a vehicle (name or file)");
+    const char *name = pos.v[0];
     hev_error err;
     hev_vehicle *veh = NULL;
     if (hev_vehicle_load_by_name(name, &veh, &err) != HEV_OK)

@@ -2,10 +2,9 @@
 ** load a drive cycle (by name through the search path, or by path), print
 ** its statistics, optionally write it resampled as CSV. */
 #include "cli.h"
+#include "cli_opt.h"
 
 #include <math.h>
-#include <stdlib.h>
-#include <string.h>
 
 #include "hevsim/cycle.h"
 #include "hevsim/io.h"
@@ -14,29 +13,23 @@
 int cmd_cycle(int argc, char **argv)
 {
     cli_opts o = {0};
-    const char *src = NULL;
     double dt = 0.0;
-    for (int i = 1; i < argc; ++i) {
-        if (cli_common_opt(argc, argv, &i, &o))
-            continue;
-        if (!strcmp(argv[i], "--dt")) {
-            if (i + 1 >= argc)
-                return cli_usage_error("cycle: --dt needs a value in seconds");
-            char *end = NULL;
-            dt = strtod(argv[++i], &end);
-            if (!end || *end || !(dt > 0.0) || !isfinite(dt))
-                return cli_usage_error("cycle: --dt: '%s' is not a positive number of seconds",
-                                       argv[i]);
-            continue;
-        }
-        if (argv[i][0] == '-' && argv[i][1])
-            return cli_usage_error("cycle: unknown option '%s'", argv[i]);
-        if (src)
-            return cli_usage_error("cycle: give one cycle name or file");
-        src = argv[i];
-    }
-    if (!src)
+    const cli_opt opts[] = {
+        CLI_OPT_JSON_OUT(&o),
+        {.name = "dt", .kind = CLI_OPT_DOUBLE, .d = &dt, .lo = 0.0, .hi = HUGE_VAL,
+         .flags = CLI_OPT_OPEN_LO, .bad = ": '%s' is not a positive number of seconds",
+         .unit = "s", .def = "the file's own points", .help = "resample to this step"},
+        {.name = NULL},
+    };
+    const cli_optspec spec = {.cmd = "cycle", .opts = opts, .max_pos = 1,
+                              .too_many = "give one cycle name or file", .dash_pos = true};
+    cli_args pos;
+    int rc = cli_opt_parse(&spec, argc, argv, &pos);
+    if (rc >= 0)
+        return rc;
+    if (pos.n == 0)
         return cli_usage_error("cycle: give a cycle name (e.g. udds) or a file");
+    const char *src = pos.v[0];
 
     hev_error err;
     hev_error_clear(&err);

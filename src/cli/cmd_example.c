@@ -1,6 +1,7 @@
 /* cmd_example.c - `hevsim example ID|all|list`. */
 #include <string.h>
 
+#include "cli_opt.h"
 #include "examples.h"
 
 static const example_entry examples[] = {
@@ -16,14 +17,13 @@ static const example_entry examples[] = {
 int cmd_example(int argc, char **argv)
 {
     cli_opts o = {0};
-    const char *id = NULL;
-    for (int i = 1; i < argc; ++i) {
-        if (cli_common_opt(argc, argv, &i, &o))
-            continue;
-        if (argv[i][0] == '-')
-            return cli_usage_error("example: unknown option '%s'", argv[i]);
-        id = argv[i];
-    }
+    const cli_opt opts[] = {CLI_OPT_JSON_OUT(&o), {.name = NULL}};
+    const cli_optspec spec = {.cmd = "example", .opts = opts, .max_pos = -1};
+    cli_args pos;
+    int rc = cli_opt_parse(&spec, argc, argv, &pos);
+    if (rc >= 0)
+        return rc;
+    const char *id = pos.n ? pos.v[pos.n - 1] : NULL; /* the last one named */
     if (!id || !strcmp(id, "list")) {
         for (const example_entry *e = examples; e->id; ++e)
             printf("  %-8s %s\n", e->id, e->summary);
@@ -32,7 +32,7 @@ int cmd_example(int argc, char **argv)
     if (!strcmp(id, "all")) {
         if (o.out || o.json)
             return cli_usage_error("example all: --json and --out need one example id");
-        int rc = CLI_EXIT_OK;
+        rc = CLI_EXIT_OK;
         for (const example_entry *e = examples; e->id; ++e) {
             printf("== Example %s: %s\n", e->id, e->summary);
             int r = e->run(&o);

@@ -15,71 +15,111 @@
 #include <string.h>
 
 #include "cli.h"
+#include "cli_opt.h"
 #include "hevsim/battery.h"
 #include "hevsim/hppc.h"
 #include "hevsim/io.h"
 #include "hevsim/units.h"
 
-static int num_opt(int argc, char **argv, int *i, double lo, double hi, double *out)
+/* Terminal voltage range of a record. */
+static void voltage_range(const hev_hppc_record *rec, double *vmin, double *vmax)
 {
-    if (*i + 1 >= argc)
-        return cli_usage_error("hppc: %s needs a value", argv[*i]);
-    char *end;
-    double v = strtod(argv[*i + 1], &end);
-    if (end == argv[*i + 1] || *end || !isfinite(v) || v < lo || v > hi)
-        return cli_usage_error("hppc: %s: '%s' is not a number in [%g, %g]", argv[*i],
-                               argv[*i + 1], lo, hi);
-    *out = v;
-    ++*i;
-    return CLI_EXIT_OK;
+    *vmin = HUGE_VAL;
+    *vmax = -HUGE_VAL;
+    for (int k = 0; k < rec->n; ++k) {
+        *vmin = fmin(*vmin, rec->voltage[k]);
+        *vmax = fmax(*vmax, rec->voltage[k]);
+    }
 }
 
-static int generate(int argc, char **argv)
+typedef struct gen_args {
+    cli_opts o;
+    const char *pack;
+    double dt, c_rate, pulse, rest, long_rest; /* < 0: the test's default */
+} gen_args;
+
+/* argv[0] is "generate". Returns -1 when parsed, else the exit code. */
+static int gen_parse(int argc, char **argv, gen_args *a)
 {
-    cli_opts o = {0};
-    const char *pack = NULL;
-    double dt = 0.1, c_rate = -1, pulse = -1, rest = -1, long_rest = -1;
-    for (int i = 2; i < argc; ++i) {
-        int rc = CLI_EXIT_OK;
-        if (cli_common_opt(argc, argv, &i, &o))
-            continue;
-        if (!strcmp(argv[i], "--pack") && i + 1 < argc) pack = argv[++i];
-        else if (!strcmp(argv[i], "--dt")) rc = num_opt(argc, argv, &i, 1e-4, 10.0, &dt);
-        else if (!strcmp(argv[i], "--c-rate")) rc = num_opt(argc, argv, &i, 1e-3, 100.0, &c_rate);
-        else if (!strcmp(argv[i], "--pulse-s")) rc = num_opt(argc, argv, &i, 1e-3, 1e4, &pulse);
-        else if (!strcmp(argv[i], "--rest-s")) rc = num_opt(argc, argv, &i, 1e-3, 1e5, &rest);
-        else if (!strcmp(argv[i], "--long-rest-s")) rc = num_opt(argc, argv, &i, 1e-3, 1e6, &long_rest);
-        else return cli_usage_error("hppc generate: unknown argument '%s'", argv[i]);
-        if (rc != CLI_EXIT_OK)
-            return rc;
-    }
-    if (!o.out)
+    *a = (gen_args){.dt = 0.1, .c_rate = -1, .pulse = -1, .rest = -1, .long_rest = -1};
+    const cli_opt opts[] = {
+        CLI_OPT_JSON_OUT(&a->o),
+        {.name = "pack", .kind = CLI_OPT_STRING, .s = &a->pack, .unit = "FILE",
+         .def = "default (Table 3.3)", .help = "battery pack to test"},
+        {.name = "dt", .kind = CLI_OPT_DOUBLE, .d = &a->dt, .lo = 1e-4, .hi = 10.0, .unit = "s",
+         .def = "0.1", .help = "simulation and record step"},
+        {.name = "c-rate", .kind = CLI_OPT_DOUBLE, .d = &a->c_rate, .lo = 1e-3, .hi = 100.0,
+         .unit = "C", .help = "pulse current"},
+        {.name = "pulse-s", .kind = CLI_OPT_DOUBLE, .d = &a->pulse, .lo = 1e-3, .hi = 1e4,
+         .unit = "s", .help = "pulse length"},
+        {.name = "rest-s", .kind = CLI_OPT_DOUBLE, .d = &a->rest, .lo = 1e-3, .hi = 1e5,
+         .unit = "s", .help = "rest after a pulse"},
+        {.name = "long-rest-s", .kind = CLI_OPT_DOUBLE, .d = &a->long_rest, .lo = 1e-3,
+         .hi = 1e6, .unit = "s", .help = "OCV rest at each SOC level"},
+        {.name = NULL},
+    };
+    const cli_optspec spec = {.cmd = "hppc generate", .val_cmd = "hppc", .opts = opts,
+                              .max_pos = 0,
+                              .too_many = "unknown argument '%s'",
+                              .unknown = "unknown argument '%s'"};
+    cli_args pos;
+    int rc = cli_opt_parse(&spec, argc, argv, &pos);
+    if (rc >= 0)
+        return rc;
+    if (!a->o.out)
         return cli_usage_error("hppc generate: give --out FILE.csv");
-    hev_battery_def *def = malloc(sizeof *def);
-    if (!def)
-        return CLI_EXIT_FAIL;
+    return -1;
+}
+
+/* The generated test: a JSON object or three lines of text. */
+static void gen_print(const gen_args *a, const hev_battery_def *def, const hev_hppc_def *hd,
+                      const hev_hppc_profile *prof, const hev_hppc_record *rec)
+{
+    double vmin, vmax;
+    voltage_range(rec, &vmin, &vmax);
+    const double dur = rec->t[rec->n - 1];
+    if (a->o.json) {
+        cJSON *j = cJSON_CreateObject();
+        cJSON_AddStringToObject(j, "pack", def->name);
+        cJSON_AddStringToObject(j, "out", a->o.out);
+        cli_json_num(j, "rows", rec->n);
+        cli_json_num(j, "duration_s", dur);
+        cli_json_num(j, "dt_s", a->dt);
+        cli_json_num(j, "levels", prof->n_levels);
+        cli_json_num(j, "capacity_ah", hd->capacity_ah);
+        cli_json_num(j, "pulse_current_a", hd->dis_c_rate * hd->capacity_ah);
+        cli_json_num(j, "v_min_v", vmin);
+        cli_json_num(j, "v_max_v", vmax);
+        cli_print_json(j);
+    } else {
+        printf("HPPC test (Fig. 3.20) on %s: %d SOC levels, %.0f s, %d rows at dt %g s\n",
+               def->name, prof->n_levels, dur, rec->n, a->dt);
+        printf("  pulses %g C (%g A) for %g s, rests %g s, 1C steps, %g s OCV rests\n",
+               hd->dis_c_rate, hd->dis_c_rate * hd->capacity_ah, hd->dis_duration,
+               hd->pulse_rest, hd->long_rest);
+        printf("  terminal voltage %.3f .. %.3f V; wrote %s\n", vmin, vmax, a->o.out);
+    }
+}
+
+/* Runs the test profile on def and writes the record to a->o.out. */
+static int gen_run(const gen_args *a, const hev_battery_def *def)
+{
     hev_error err;
     hev_error_clear(&err);
     int rc = CLI_EXIT_OK;
     hev_hppc_profile prof = {0};
     hev_hppc_record rec = {0};
-    if (!pack || !strcmp(pack, "default"))
-        *def = hev_battery_def_default();
-    else if (hev_battery_def_load(pack, def, &err) != HEV_OK) {
-        free(def);
-        return cli_fail(&err);
-    }
     hev_hppc_def hd = hev_hppc_def_default();
     hd.capacity_ah = hev_battery_capacity_ah(def);
-    if (c_rate > 0)
-        hd.dis_c_rate = hd.chg_c_rate = c_rate;
-    if (pulse > 0)
-        hd.dis_duration = hd.chg_duration = pulse;
-    if (rest > 0)
-        hd.pulse_rest = rest;
-    if (long_rest > 0)
-        hd.long_rest = long_rest;
-    if (hev_hppc_profile_make(&hd, dt, &prof, &err) != HEV_OK) {
+    if (a->c_rate > 0)
+        hd.dis_c_rate = hd.chg_c_rate = a->c_rate;
+    if (a->pulse > 0)
+        hd.dis_duration = hd.chg_duration = a->pulse;
+    if (a->rest > 0)
+        hd.pulse_rest = a->rest;
+    if (a->long_rest > 0)
+        hd.long_rest = a->long_rest;
+    if (hev_hppc_profile_make(&hd, a->dt, &prof, &err) != HEV_OK) {
         rc = cli_fail(&err);
         goto done;
     }
@@ -90,7 +130,7 @@ static int generate(int argc, char **argv)
         goto done;
     }
     hev_outfile of;
-    if (hev_outfile_open(&of, o.out, &err) != HEV_OK) {
+    if (hev_outfile_open(&of, a->o.out, &err) != HEV_OK) {
         rc = cli_fail(&err);
         goto done;
     }
@@ -103,36 +143,31 @@ static int generate(int argc, char **argv)
         rc = cli_fail(&err);
         goto done;
     }
-    double vmin = HUGE_VAL, vmax = -HUGE_VAL;
-    for (int k = 0; k < rec.n; ++k) {
-        vmin = fmin(vmin, rec.voltage[k]);
-        vmax = fmax(vmax, rec.voltage[k]);
-    }
-    const double dur = rec.t[rec.n - 1];
-    if (o.json) {
-        cJSON *j = cJSON_CreateObject();
-        cJSON_AddStringToObject(j, "pack", def->name);
-        cJSON_AddStringToObject(j, "out", o.out);
-        cli_json_num(j, "rows", rec.n);
-        cli_json_num(j, "duration_s", dur);
-        cli_json_num(j, "dt_s", dt);
-        cli_json_num(j, "levels", prof.n_levels);
-        cli_json_num(j, "capacity_ah", hd.capacity_ah);
-        cli_json_num(j, "pulse_current_a", hd.dis_c_rate * hd.capacity_ah);
-        cli_json_num(j, "v_min_v", vmin);
-        cli_json_num(j, "v_max_v", vmax);
-        cli_print_json(j);
-    } else {
-        printf("HPPC test (Fig. 3.20) on %s: %d SOC levels, %.0f s, %d rows at dt %g s\n",
-               def->name, prof.n_levels, dur, rec.n, dt);
-        printf("  pulses %g C (%g A) for %g s, rests %g s, 1C steps, %g s OCV rests\n",
-               hd.dis_c_rate, hd.dis_c_rate * hd.capacity_ah, hd.dis_duration, hd.pulse_rest,
-               hd.long_rest);
-        printf("  terminal voltage %.3f .. %.3f V; wrote %s\n", vmin, vmax, o.out);
-    }
+    gen_print(a, def, &hd, &prof, &rec);
 done:
     hev_hppc_profile_free(&prof);
     hev_hppc_record_free(&rec);
+    return rc;
+}
+
+static int generate(int argc, char **argv)
+{
+    gen_args a;
+    int rc = gen_parse(argc, argv, &a);
+    if (rc >= 0)
+        return rc;
+    hev_battery_def *def = malloc(sizeof *def);
+    if (!def)
+        return CLI_EXIT_FAIL;
+    hev_error err;
+    hev_error_clear(&err);
+    if (!a.pack || !strcmp(a.pack, "default"))
+        *def = hev_battery_def_default();
+    else if (hev_battery_def_load(a.pack, def, &err) != HEV_OK) {
+        free(def);
+        return cli_fail(&err);
+    }
+    rc = gen_run(&a, def);
     free(def);
     return rc;
 }
@@ -159,111 +194,132 @@ static void add_point(cJSON *arr, const hev_hppc_point *p)
     cJSON_AddItemToArray(arr, j);
 }
 
+typedef struct ident_args {
+    cli_opts o;
+    const char *file;
+    double cap, series;
+    bool no_refine;
+} ident_args;
+
+/* argv[0] is "identify". Returns -1 when parsed, else the exit code. */
+static int ident_parse(int argc, char **argv, ident_args *a)
+{
+    *a = (ident_args){.cap = 4.4, .series = 1};
+    const cli_opt opts[] = {
+        CLI_OPT_JSON_OUT(&a->o),
+        {.name = "capacity-ah", .kind = CLI_OPT_DOUBLE, .d = &a->cap, .lo = 1e-6, .hi = 1e6,
+         .unit = "A*h", .def = "4.4", .help = "cell capacity (coulomb counting)"},
+        {.name = "series", .kind = CLI_OPT_DOUBLE, .d = &a->series, .lo = 1, .hi = 100000,
+         .def = "1", .help = "cells in series in the written battery file"},
+        {.name = "no-refine", .kind = CLI_OPT_FLAG, .b = &a->no_refine,
+         .help = "no drift-correction iterations"},
+        {.name = NULL},
+    };
+    const cli_optspec spec = {.cmd = "hppc identify", .val_cmd = "hppc", .opts = opts,
+                              .max_pos = 1,
+                              .too_many = "one record file only"};
+    cli_args pos;
+    int rc = cli_opt_parse(&spec, argc, argv, &pos);
+    if (rc >= 0)
+        return rc;
+    if (pos.n == 0)
+        return cli_usage_error("hppc identify: give a CSV record (time_s,current_a,voltage_v)");
+    a->file = pos.v[0];
+    if (a->series != floor(a->series))
+        return cli_usage_error("hppc identify: --series must be a whole number");
+    return -1;
+}
+
+/* Writes the identified parameters as a battery file to a->o.out. */
+static int write_yaml(const ident_args *a, const hev_hppc_record *rec,
+                      const hev_hppc_result *res)
+{
+    hev_error err;
+    hev_error_clear(&err);
+    hev_hppc_yaml_opts yo = hev_hppc_yaml_opts_default();
+    yo.n_series = (int)a->series;
+    voltage_range(rec, &yo.v_min, &yo.v_max);
+    char src[1400];
+    snprintf(src, sizeof src,
+             "identified by 'hevsim hppc identify' from %s (capacity %g A*h, coulomb "
+             "counting from 100 %% SOC; docs/hppc.md)", a->file, a->cap);
+    yo.source = src;
+    hev_outfile of;
+    if (hev_outfile_open(&of, a->o.out, &err) != HEV_OK)
+        return cli_fail(&err);
+    if (hev_hppc_write_battery_yaml(res, &yo, of.f, &err) != HEV_OK) {
+        hev_outfile_abort(&of);
+        snprintf(err.file, sizeof err.file, "%s", a->file);
+        return cli_fail(&err);
+    }
+    if (hev_outfile_commit(&of, &err) != HEV_OK)
+        return cli_fail(&err);
+    return CLI_EXIT_OK;
+}
+
+/* The identified points: a JSON object or a table. */
+static void ident_print(const ident_args *a, const hev_hppc_record *rec,
+                        const hev_hppc_result *res)
+{
+    if (a->o.json) {
+        cJSON *j = cJSON_CreateObject();
+        cJSON_AddStringToObject(j, "record", a->file);
+        cli_json_num(j, "rows", rec->n);
+        cli_json_num(j, "capacity_ah", a->cap);
+        cli_json_num(j, "refine_iterations", res->refine_done);
+        cli_json_num(j, "refine_last_change", res->refine_change);
+        cJSON *arr = cJSON_AddArrayToObject(j, "points");
+        for (int i = 0; i < res->n; ++i)
+            add_point(arr, &res->p[i]);
+        if (a->o.out)
+            cJSON_AddStringToObject(j, "out", a->o.out);
+        cli_print_json(j);
+        return;
+    }
+    printf("HPPC identification of %s (%d rows, capacity %g A*h, %d drift-correction "
+           "iterations)\n", a->file, rec->n, a->cap, res->refine_done);
+    printf("%7s %9s %10s %10s %10s %10s %9s %9s\n", "SOC %", "V_oc V", "Rohm_chg",
+           "Rohm_dis", "Rdyn_chg", "Rdyn_dis", "Cdyn_chg", "Cdyn_dis");
+    for (int i = 0; i < res->n; ++i) {
+        const hev_hppc_point *p = &res->p[i];
+        printf("%7.2f %9.4f", 100.0 * p->soc, p->v_oc);
+        if (p->has_chg && p->has_dis)
+            printf(" %10.5f %10.5f %10.5f %10.5f %9.2f %9.2f\n", p->r_ohm_chg, p->r_ohm_dis,
+                   p->r_dyn_chg, p->r_dyn_dis, p->c_dyn_chg, p->c_dyn_dis);
+        else
+            printf("   (no %s pulse)\n", p->has_chg ? "discharge" : "charge");
+    }
+    if (a->o.out)
+        printf("wrote %s\n", a->o.out);
+}
+
 static int identify(int argc, char **argv)
 {
-    cli_opts o = {0};
-    const char *file = NULL;
-    double cap = 4.4, series = 1;
-    bool refine = true;
-    for (int i = 2; i < argc; ++i) {
-        int rc = CLI_EXIT_OK;
-        if (cli_common_opt(argc, argv, &i, &o))
-            continue;
-        if (!strcmp(argv[i], "--capacity-ah")) rc = num_opt(argc, argv, &i, 1e-6, 1e6, &cap);
-        else if (!strcmp(argv[i], "--series")) rc = num_opt(argc, argv, &i, 1, 100000, &series);
-        else if (!strcmp(argv[i], "--no-refine")) refine = false;
-        else if (argv[i][0] == '-') return cli_usage_error("hppc identify: unknown option '%s'", argv[i]);
-        else if (!file) file = argv[i];
-        else return cli_usage_error("hppc identify: one record file only");
-        if (rc != CLI_EXIT_OK)
-            return rc;
-    }
-    if (!file)
-        return cli_usage_error("hppc identify: give a CSV record (time_s,current_a,voltage_v)");
-    if (series != floor(series))
-        return cli_usage_error("hppc identify: --series must be a whole number");
+    ident_args a;
+    int rc = ident_parse(argc, argv, &a);
+    if (rc >= 0)
+        return rc;
     hev_error err;
     hev_error_clear(&err);
     hev_hppc_record rec;
-    if (hev_hppc_record_load(file, &rec, &err) != HEV_OK)
+    if (hev_hppc_record_load(a.file, &rec, &err) != HEV_OK)
         return cli_fail(&err);
-    hev_hppc_ident_opts io = hev_hppc_ident_opts_default(cap);
-    if (!refine)
+    hev_hppc_ident_opts io = hev_hppc_ident_opts_default(a.cap);
+    if (a.no_refine)
         io.refine_iter = 0;
     hev_hppc_result *res = malloc(sizeof *res);
-    int rc = CLI_EXIT_OK;
     if (!res) {
         hev_hppc_record_free(&rec);
         return CLI_EXIT_FAIL;
     }
     if (hev_hppc_identify(&rec, &io, res, &err) != HEV_OK) {
         if (!err.file[0])
-            snprintf(err.file, sizeof err.file, "%s", file);
+            snprintf(err.file, sizeof err.file, "%s", a.file);
         rc = cli_fail(&err);
-        goto done;
+    } else if (!a.o.out || (rc = write_yaml(&a, &rec, res)) == CLI_EXIT_OK) {
+        ident_print(&a, &rec, res);
+        rc = CLI_EXIT_OK;
     }
-    if (o.out) {
-        double vmin = HUGE_VAL, vmax = -HUGE_VAL;
-        for (int k = 0; k < rec.n; ++k) {
-            vmin = fmin(vmin, rec.voltage[k]);
-            vmax = fmax(vmax, rec.voltage[k]);
-        }
-        hev_hppc_yaml_opts yo = hev_hppc_yaml_opts_default();
-        yo.n_series = (int)series;
-        yo.v_min = vmin;
-        yo.v_max = vmax;
-        char src[1400];
-        snprintf(src, sizeof src,
-                 "identified by 'hevsim hppc identify' from %s (capacity %g A*h, coulomb "
-                 "counting from 100 %% SOC; docs/hppc.md)", file, cap);
-        yo.source = src;
-        hev_outfile of;
-        if (hev_outfile_open(&of, o.out, &err) != HEV_OK) {
-            rc = cli_fail(&err);
-            goto done;
-        }
-        if (hev_hppc_write_battery_yaml(res, &yo, of.f, &err) != HEV_OK) {
-            hev_outfile_abort(&of);
-            snprintf(err.file, sizeof err.file, "%s", file);
-            rc = cli_fail(&err);
-            goto done;
-        }
-        if (hev_outfile_commit(&of, &err) != HEV_OK) {
-            rc = cli_fail(&err);
-            goto done;
-        }
-    }
-    if (o.json) {
-        cJSON *j = cJSON_CreateObject();
-        cJSON_AddStringToObject(j, "record", file);
-        cli_json_num(j, "rows", rec.n);
-        cli_json_num(j, "capacity_ah", cap);
-        cli_json_num(j, "refine_iterations", res->refine_done);
-        cli_json_num(j, "refine_last_change", res->refine_change);
-        cJSON *arr = cJSON_AddArrayToObject(j, "points");
-        for (int i = 0; i < res->n; ++i)
-            add_point(arr, &res->p[i]);
-        if (o.out)
-            cJSON_AddStringToObject(j, "out", o.out);
-        cli_print_json(j);
-    } else {
-        printf("HPPC identification of %s (%d rows, capacity %g A*h, %d drift-correction "
-               "iterations)\n", file, rec.n, cap, res->refine_done);
-        printf("%7s %9s %10s %10s %10s %10s %9s %9s\n", "SOC %", "V_oc V", "Rohm_chg",
-               "Rohm_dis", "Rdyn_chg", "Rdyn_dis", "Cdyn_chg", "Cdyn_dis");
-        for (int i = 0; i < res->n; ++i) {
-            const hev_hppc_point *p = &res->p[i];
-            printf("%7.2f %9.4f", 100.0 * p->soc, p->v_oc);
-            if (p->has_chg && p->has_dis)
-                printf(" %10.5f %10.5f %10.5f %10.5f %9.2f %9.2f\n", p->r_ohm_chg, p->r_ohm_dis,
-                       p->r_dyn_chg, p->r_dyn_dis, p->c_dyn_chg, p->c_dyn_dis);
-            else
-                printf("   (no %s pulse)\n", p->has_chg ? "discharge" : "charge");
-        }
-        if (o.out)
-            printf("wrote %s\n", o.out);
-    }
-done:
     free(res);
     hev_hppc_record_free(&rec);
     return rc;
@@ -272,8 +328,8 @@ done:
 int cmd_hppc(int argc, char **argv)
 {
     if (argc >= 2 && !strcmp(argv[1], "generate"))
-        return generate(argc, argv);
+        return generate(argc - 1, argv + 1);
     if (argc >= 2 && !strcmp(argv[1], "identify"))
-        return identify(argc, argv);
+        return identify(argc - 1, argv + 1);
     return cli_usage_error("hppc: use 'hppc generate --out FILE.csv' or 'hppc identify FILE.csv'");
 }

@@ -1,8 +1,7 @@
 /* cmd_list.c - `hevsim list [--json]`: shipped vehicles and the cycles on
 ** the search path. */
-#include <string.h>
-
 #include "cli.h"
+#include "cli_opt.h"
 #include "hevsim/cycle.h"
 #include "hevsim/vehicle.h"
 
@@ -15,11 +14,15 @@ static void add_name(const char *name, const char *path, void *ctx)
 int cmd_list(int argc, char **argv)
 {
     cli_opts o = {0};
-    for (int i = 1; i < argc; ++i) {
-        if (cli_common_opt(argc, argv, &i, &o))
-            continue;
-        return cli_usage_error("list: unknown argument '%s'", argv[i]);
-    }
+    const cli_opt opts[] = {CLI_OPT_JSON_OUT(&o), /* --out is taken and not used */
+                            {.name = NULL}};
+    const cli_optspec spec = {.cmd = "list", .opts = opts, .max_pos = 0,
+                              .too_many = "unknown argument '%s'",
+                              .unknown = "unknown argument '%s'"};
+    cli_args pos;
+    int rc = cli_opt_parse(&spec, argc, argv, &pos);
+    if (rc >= 0)
+        return rc;
     cJSON *obj = cJSON_CreateObject();
     cJSON *veh = cJSON_AddArrayToObject(obj, "vehicles");
     cJSON *cyc = cJSON_AddArrayToObject(obj, "cycles");

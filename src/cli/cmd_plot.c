@@ -17,6 +17,7 @@
 #include <plplot.h>
 
 #include "cli.h"
+#include "cli_opt.h"
 #include "plot.h"
 
 #if defined(__SANITIZE_ADDRESS__)
@@ -629,25 +630,24 @@ int cli_plot_run(const hev_sim *sim, const char *csv, const char *fig, const cha
 int cmd_plot(int argc, char **argv)
 {
     plot_opts o = {0};
-    const char *csv = NULL;
-    for (int i = 1; i < argc; ++i) {
-        const char **dst = !strcmp(argv[i], "--out")     ? &o.out
-                           : !strcmp(argv[i], "--x")     ? &o.x
-                           : !strcmp(argv[i], "--y")     ? &o.y
-                           : !strcmp(argv[i], "--title") ? &o.title
-                                                         : NULL;
-        if (dst) {
-            if (i + 1 >= argc)
-                return cli_usage_error("plot: %s needs a value", argv[i]);
-            *dst = argv[++i];
-        } else if (argv[i][0] == '-' && argv[i][1])
-            return cli_usage_error("plot: unknown option '%s'", argv[i]);
-        else if (csv)
-            return cli_usage_error("plot: give one CSV file");
-        else
-            csv = argv[i];
-    }
-    if (!csv)
+    const cli_opt opts[] = {
+        {.name = "out", .kind = CLI_OPT_STRING, .s = &o.out, .unit = "FIG.svg|FIG.png",
+         .def = "the CSV's name with .svg", .help = "figure file"},
+        {.name = "x", .kind = CLI_OPT_STRING, .s = &o.x, .unit = "COLUMN",
+         .def = "the first column", .help = "x axis"},
+        {.name = "y", .kind = CLI_OPT_STRING, .s = &o.y, .unit = "COL1,COL2+COL3,...",
+         .def = "by the kind of CSV", .help = "one panel per entry, '+' overlays"},
+        {.name = "title", .kind = CLI_OPT_STRING, .s = &o.title, .unit = "TEXT",
+         .def = "hevsim: CSV", .help = "figure title"},
+        {.name = NULL},
+    };
+    const cli_optspec spec = {.cmd = "plot", .opts = opts, .max_pos = 1,
+                              .too_many = "give one CSV file", .dash_pos = true};
+    cli_args pos;
+    int rc = cli_opt_parse(&spec, argc, argv, &pos);
+    if (rc >= 0)
+        return rc;
+    if (pos.n == 0)
         return cli_usage_error("plot: give a CSV written by hevsim (run/example/cycle --out)");
-    return cli_plot_csv(csv, &o);
+    return cli_plot_csv(pos.v[0], &o);
 }

@@ -1,11 +1,13 @@
 /* cmd_run.c - `hevsim run VEHICLE --cycle CYCLE [--forward] [--ems NAME]
 ** [--dt S] [--soc S] [--cold | --engine-temp-c T] [--out results.csv]
 ** [--plot FIG.svg] [--json]`. */
+#include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "cli.h"
+#include "cli_opt.h"
 #include "hevsim/cycle.h"
 #include "hevsim/sim.h"
 #include "hevsim/soc_correct.h"
@@ -169,56 +171,62 @@ void cli_results_print(const hev_vehicle *veh, const char *cycle, const char *em
            a->loss_store_j / 1e3, a->accessory_j / 1e3);
 }
 
+cli_opt cli_run_dt_opt(double *dt)
+{
+    return (cli_opt){.name = "dt", .kind = CLI_OPT_DOUBLE, .d = dt, .lo = 0.0, .hi = 10.0,
+                     .flags = CLI_OPT_OPEN_LO, .bad = " needs a step in (0, 10] s, got '%s'",
+                     .unit = "s", .def = "1 backward, 0.1 forward", .help = "time step"};
+}
+
+/* run --plot FIG: the format is checked as the option is met. */
+static int plot_opt(const cli_opt *opt, const char *value)
+{
+    if (!cli_plot_format_ok(value))
+        return cli_usage_error("run: --plot '%s': give a .svg or .png file", value);
+    *(const char **)opt->ctx = value;
+    return CLI_EXIT_OK;
+}
+
 int cli_run_parse(int argc, char **argv, cli_run_args *a, const char *cmd)
 {
     memset(a, 0, sizeof *a);
     a->dt = -1.0;
     a->soc = -1.0;
-    for (int i = 1; i < argc; ++i) {
-        if (cli_common_opt(argc, argv, &i, &a->o))
-            continue;
-        if (!strcmp(argv[i], "--cycle") && i + 1 < argc)
-            a->cycle = argv[++i];
-        else if (!strcmp(argv[i], "--forward"))
-            a->forward = true;
-        else if (!strcmp(argv[i], "--ems") && i + 1 < argc)
-            a->ems = argv[++i];
-        else if (!strcmp(argv[i], "--dt") && i + 1 < argc) {
-            char *end;
-            a->dt = strtod(argv[++i], &end);
-            if (*end || !(a->dt > 0.0) || !isfinite(a->dt) || a->dt > 10.0)
-                return cli_usage_error("%s: --dt needs a step in (0, 10] s, got '%s'", cmd,
-                                       argv[i]);
-        } else if (!strcmp(argv[i], "--soc") && i + 1 < argc) {
-            char *end;
-            a->soc = strtod(argv[++i], &end);
-            if (*end || !(a->soc >= 0.0 && a->soc <= 1.0))
-                return cli_usage_error("%s: --soc needs a fraction in [0, 1], got '%s'", cmd,
-                                       argv[i]);
-        } else if (!strcmp(argv[i], "--cold")) {
-            a->cold = true;
-        } else if (!strcmp(argv[i], "--engine-temp-c") && i + 1 < argc) {
-            char *end;
-            a->engine_temp_c = strtod(argv[++i], &end);
-            if (*end || !isfinite(a->engine_temp_c) || a->engine_temp_c <= -HEV_CELSIUS_K ||
-                a->engine_temp_c > 500.0)
-                return cli_usage_error("%s: --engine-temp-c needs a temperature in degC above "
-                                       "absolute zero and <= 500, got '%s'", cmd, argv[i]);
-            a->has_engine_temp = true;
-        } else if (!strcmp(argv[i], "--runs") && i + 1 < argc) {
-            a->runs = atoi(argv[++i]);
-            if (a->runs < 1)
-                return cli_usage_error("%s: --runs needs a positive count", cmd);
-        } else if (!strcmp(cmd, "run") && !strcmp(argv[i], "--plot") && i + 1 < argc) {
-            if (!cli_plot_format_ok(a->plot = argv[++i]))
-                return cli_usage_error("run: --plot '%s': give a .svg or .png file", a->plot);
-        } else if (argv[i][0] == '-')
-            return cli_usage_error("%s: unknown option '%s'", cmd, argv[i]);
-        else if (!a->vehicle)
-            a->vehicle = argv[i];
-        else
-            return cli_usage_error("%s: unexpected argument '%s'", cmd, argv[i]);
-    }
+    a->engine_temp_c = NAN; /* stays NAN unless given */
+    cli_opt opts[] = {
+        CLI_OPT_JSON_OUT(&a->o),
+        {.name = "cycle", .kind = CLI_OPT_STRING, .s = &a->cycle, .unit = "NAME|FILE",
+         .def = "udds", .help = "drive cycle"},
+        {.name = "forward", .kind = CLI_OPT_FLAG, .b = &a->forward,
+         .help = "forward-looking simulation (driver model) instead of backward"},
+        {.name = "ems", .kind = CLI_OPT_STRING, .s = &a->ems, .unit = "NAME",
+         .def = "the vehicle's", .help = "energy management strategy"},
+        cli_run_dt_opt(&a->dt),
+        {.name = "soc", .kind = CLI_OPT_DOUBLE, .d = &a->soc, .lo = 0.0, .hi = 1.0,
+         .flags = CLI_OPT_LAX, .bad = " needs a fraction in [0, 1], got '%s'",
+         .unit = "fraction", .def = "the vehicle's", .help = "initial state of charge"},
+        {.name = "cold", .kind = CLI_OPT_FLAG, .b = &a->cold,
+         .help = "engine coolant starts at the vehicle's ambient temperature"},
+        {.name = "engine-temp-c", .kind = CLI_OPT_DOUBLE, .d = &a->engine_temp_c,
+         .lo = -HEV_CELSIUS_K, .hi = 500.0, .flags = CLI_OPT_OPEN_LO | CLI_OPT_LAX,
+         .bad = " needs a temperature in degC above absolute zero and <= 500, got '%s'",
+         .unit = "degC", .help = "engine coolant start temperature"},
+        {.name = "runs", .kind = CLI_OPT_INT, .i = &a->runs, .lo = 1, .hi = INT_MAX,
+         .flags = CLI_OPT_LAX, .bad = " needs a positive count", .def = "about 1 s of runs",
+         .help = "bench: repetitions"},
+        {.name = "plot", .kind = CLI_OPT_CALL, .ctx = &a->plot, .call = plot_opt,
+         .unit = "FIG.svg|FIG.png", .help = "draw the run's series"}, /* run only */
+        {.name = NULL},
+    };
+    if (strcmp(cmd, "run") != 0)
+        opts[sizeof opts / sizeof opts[0] - 2].name = NULL; /* no --plot */
+    const cli_optspec spec = {.cmd = cmd, .opts = opts, .max_pos = 1};
+    cli_args pos;
+    int rc = cli_opt_parse(&spec, argc, argv, &pos);
+    if (rc >= 0)
+        return rc;
+    a->vehicle = pos.n ? pos.v[0] : NULL;
+    a->has_engine_temp = !isnan(a->engine_temp_c);
     if (!a->vehicle)
         return cli_usage_error("%s: give a vehicle (name or file; see 'hevsim list')", cmd);
     if (a->cold && a->has_engine_temp)

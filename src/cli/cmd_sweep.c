@@ -9,7 +9,6 @@
 ** All combinations are checked (loaded) before the first is simulated, so a
 ** bad value fails at once with nothing written.
 */
-#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -34,9 +33,9 @@ typedef struct sweep_args {
     int n_ems;
     sweep_set set[SWEEP_MAX_SETS];
     int n_sets;
-    bool forward, json;
+    cli_opts o; /* --json, --out */
+    bool forward;
     double dt;
-    const char *out;
     char *buffers[2 + SWEEP_MAX_SETS]; /* strdup'd option texts split in place */
     int n_buffers;
 } sweep_args;
@@ -67,59 +66,68 @@ static void free_args(sweep_args *a)
         free(a->buffers[i]);
 }
 
+/* --cycle C1,C2 / --ems E1,E2: one comma-separated list each, given once. */
+static int list_opt(const cli_opt *opt, const char *value)
+{
+    sweep_args *a = opt->ctx;
+    const bool cyc = !strcmp(opt->name, "cycle");
+    if (cyc ? a->n_cycles : a->n_ems)
+        return cli_usage_error("sweep: give --%s once, with a comma-separated list", opt->name);
+    char *t = keep(a, value);
+    int n = t ? split_list(t, cyc ? a->cycles : a->ems, SWEEP_MAX_LIST) : -1;
+    if (n < 1)
+        return cli_usage_error("sweep: --%s: 1 to %d comma-separated names", opt->name,
+                               SWEEP_MAX_LIST);
+    *(cyc ? &a->n_cycles : &a->n_ems) = n;
+    return CLI_EXIT_OK;
+}
+
+/* --set KEY=V1,V2,...: repeated, each one a further dimension, in order. */
+static int set_opt(const cli_opt *opt, const char *kv)
+{
+    sweep_args *a = opt->ctx;
+    const char *eq = strchr(kv, '=');
+    if (a->n_sets == SWEEP_MAX_SETS)
+        return cli_usage_error("sweep: at most %d --set options", SWEEP_MAX_SETS);
+    sweep_set *s = &a->set[a->n_sets];
+    if (!eq || eq == kv || (size_t)(eq - kv) >= sizeof s->key)
+        return cli_usage_error("sweep: --set needs KEY=VALUE[,VALUE...], got '%s'", kv);
+    snprintf(s->key, sizeof s->key, "%.*s", (int)(eq - kv), kv);
+    char *t = keep(a, eq + 1);
+    s->n = t ? split_list(t, s->value, SWEEP_MAX_VALUES) : -1;
+    if (s->n < 1)
+        return cli_usage_error("sweep: --set %s: 1 to %d comma-separated values", s->key,
+                               SWEEP_MAX_VALUES);
+    ++a->n_sets;
+    return CLI_EXIT_OK;
+}
+
+/* Returns -1 when parsed, else the exit code (message printed). */
 static int parse(int argc, char **argv, sweep_args *a)
 {
     memset(a, 0, sizeof *a);
     a->dt = -1.0;
-    for (int i = 1; i < argc; ++i) {
-        if (!strcmp(argv[i], "--json")) {
-            a->json = true;
-        } else if (!strcmp(argv[i], "--forward")) {
-            a->forward = true;
-        } else if (!strcmp(argv[i], "--out") && i + 1 < argc) {
-            a->out = argv[++i];
-        } else if (!strcmp(argv[i], "--dt") && i + 1 < argc) {
-            char *end;
-            a->dt = strtod(argv[++i], &end);
-            if (*end || !(a->dt > 0.0) || !isfinite(a->dt) || a->dt > 10.0)
-                return cli_usage_error("sweep: --dt needs a step in (0, 10] s, got '%s'",
-                                       argv[i]);
-        } else if ((!strcmp(argv[i], "--cycle") || !strcmp(argv[i], "--ems")) && i + 1 < argc) {
-            bool cyc = !strcmp(argv[i], "--cycle");
-            if (cyc ? a->n_cycles : a->n_ems)
-                return cli_usage_error("sweep: give %s once, with a comma-separated list",
-                                       argv[i]);
-            char *t = keep(a, argv[++i]);
-            int n = t ? split_list(t, cyc ? a->cycles : a->ems, SWEEP_MAX_LIST) : -1;
-            if (n < 1)
-                return cli_usage_error("sweep: %s: 1 to %d comma-separated names", argv[i - 1],
-                                       SWEEP_MAX_LIST);
-            *(cyc ? &a->n_cycles : &a->n_ems) = n;
-        } else if (!strcmp(argv[i], "--set") && i + 1 < argc) {
-            const char *kv = argv[++i];
-            const char *eq = strchr(kv, '=');
-            if (a->n_sets == SWEEP_MAX_SETS)
-                return cli_usage_error("sweep: at most %d --set options", SWEEP_MAX_SETS);
-            sweep_set *s = &a->set[a->n_sets];
-            if (!eq || eq == kv || (size_t)(eq - kv) >= sizeof s->key)
-                return cli_usage_error("sweep: --set needs KEY=VALUE[,VALUE...], got '%s'", kv);
-            snprintf(s->key, sizeof s->key, "%.*s", (int)(eq - kv), kv);
-            char *t = keep(a, eq + 1);
-            s->n = t ? split_list(t, s->value, SWEEP_MAX_VALUES) : -1;
-            if (s->n < 1)
-                return cli_usage_error("sweep: --set %s: 1 to %d comma-separated values", s->key,
-                                       SWEEP_MAX_VALUES);
-            ++a->n_sets;
-        } else if (argv[i][0] == '-') {
-            return cli_usage_error("sweep: unknown option '%s'", argv[i]);
-        } else if (!a->vehicle) {
-            a->vehicle = argv[i];
-        } else {
-            return cli_usage_error("sweep: unexpected argument '%s'", argv[i]);
-        }
-    }
-    if (!a->vehicle)
+    const cli_opt opts[] = {
+        CLI_OPT_JSON_OUT(&a->o),
+        {.name = "forward", .kind = CLI_OPT_FLAG, .b = &a->forward,
+         .help = "forward-looking simulation (driver model) instead of backward"},
+        cli_run_dt_opt(&a->dt),
+        {.name = "cycle", .kind = CLI_OPT_CALL, .ctx = a, .call = list_opt, .unit = "C1,C2,...",
+         .def = "udds", .help = "drive cycles"},
+        {.name = "ems", .kind = CLI_OPT_CALL, .ctx = a, .call = list_opt, .unit = "E1,E2,...",
+         .def = "the vehicle's", .help = "energy management strategies"},
+        {.name = "set", .kind = CLI_OPT_CALL, .ctx = a, .call = set_opt,
+         .unit = "KEY=V1,V2,...", .help = "vehicle-file values to sweep (repeatable)"},
+        {.name = NULL},
+    };
+    const cli_optspec spec = {.cmd = "sweep", .opts = opts, .max_pos = 1};
+    cli_args pos;
+    int rc = cli_opt_parse(&spec, argc, argv, &pos);
+    if (rc >= 0)
+        return rc;
+    if (pos.n == 0)
         return cli_usage_error("sweep: give a vehicle (name or file; see 'hevsim list')");
+    a->vehicle = pos.v[0];
     if (!a->n_cycles) {
         a->cycles[0] = "udds";
         a->n_cycles = 1;
@@ -210,7 +218,7 @@ int cmd_sweep(int argc, char **argv)
     memset(cycles, 0, sizeof cycles);
     hev_error err;
     hev_outfile of = {0};
-    cJSON *arr = a.json ? cJSON_CreateArray() : NULL;
+    cJSON *arr = a.o.json ? cJSON_CreateArray() : NULL;
     rc = CLI_EXIT_OK;
     /* check everything that can be checked before running anything */
     for (int c = 0; c < a.n_cycles && rc == CLI_EXIT_OK; ++c)
@@ -226,12 +234,12 @@ int cmd_sweep(int argc, char **argv)
                 rc = cli_usage_error("sweep: unknown energy management '%s'", a.ems[e]);
         hev_vehicle_free(v);
     }
-    if (rc == CLI_EXIT_OK && a.out && hev_outfile_open(&of, a.out, &err) != HEV_OK)
+    if (rc == CLI_EXIT_OK && a.o.out && hev_outfile_open(&of, a.o.out, &err) != HEV_OK)
         rc = cli_fail(&err);
     if (rc == CLI_EXIT_OK) {
         if (of.f)
             csv_header(of.f, &a);
-        if (!a.json) {
+        if (!a.o.json) {
             printf("%-12s %-14s", "cycle", "ems");
             for (int i = 0; i < a.n_sets; ++i)
                 printf(" %14.14s", a.set[i].key);

@@ -5,6 +5,7 @@
 #include <stdbool.h>
 
 #include "cli.h"
+#include "cli_opt.h"
 #include "hevsim/cycle.h"
 #include "hevsim/results.h"
 #include "hevsim/sim.h"
@@ -25,8 +26,11 @@ typedef struct cli_run_args {
     double engine_temp_c;/* --engine-temp-c T: coolant start temperature, degC */
 } cli_run_args;
 
-/* Returns -1 when parsed, else the exit code (usage error printed). */
+/* Parses the options of run, balance and bench (cmd; --plot: run only).
+** Returns -1 when parsed, else the exit code (usage error printed). */
 int cli_run_parse(int argc, char **argv, cli_run_args *a, const char *cmd);
+/* The --dt S option of run and sweep: a step in (0, 10] s into *dt. */
+cli_opt cli_run_dt_opt(double *dt);
 /* Loads vehicle and cycle, fills options. Returns -1 on success, else an exit code. */
 int cli_run_setup(const cli_run_args *a, hev_vehicle **veh, hev_cycle *cyc,
                   hev_sim_options *opt);

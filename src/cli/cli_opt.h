@@ -1,0 +1,101 @@
+/*
+** cli_opt.h - the one option parser of the hevsim subcommands, on glibc's
+** getopt_long. A subcommand declares a table of its options (cli_opt: long
+** name, kind of value, where it goes, accepted range, texts for a later
+** generated --help) and a cli_optspec (message prefix, how many positional
+** arguments it takes), then calls cli_opt_parse(), which stores every value
+** and hands back the positional arguments in order.
+**
+** Only long options: "--name VALUE" or "--name=VALUE". Arguments are read
+** strictly left to right and the first error stops the parse, printed as
+** "hevsim: CMD: ..." (exit status CLI_EXIT_INPUT): an unknown option, an
+** abbreviated one, "--", a missing value ("--NAME needs a value"), a number
+** outside its range, one positional argument too many.
+*/
+#ifndef HEVSIM_CLI_OPT_H
+#define HEVSIM_CLI_OPT_H
+
+#include <stdbool.h>
+
+typedef enum cli_opt_kind {
+    CLI_OPT_FLAG,   /* no value: *b = true */
+    CLI_OPT_STRING, /* *s = the value (points into argv) */
+    CLI_OPT_DOUBLE, /* *d = the value, a finite number in lo..hi */
+    CLI_OPT_INT,    /* *i = the value, a whole number in lo..hi */
+    CLI_OPT_CALL    /* call(opt, value): values that need more than storing
+                    ** (lists, repeated options kept in order, checks made
+                    ** as the option is met) */
+} cli_opt_kind;
+
+/* cli_opt.flags */
+#define CLI_OPT_OPEN_LO 1u /* lo itself is refused: (lo, ... */
+#define CLI_OPT_OPEN_HI 2u /* hi itself is refused: ..., hi) */
+/* Kept from the hand-written checks this parser replaced (same values
+** accepted): DOUBLE, an empty value reads as 0; INT, read like atoi (the
+** leading number; the rest is ignored). */
+#define CLI_OPT_LAX 4u
+
+typedef struct cli_opt cli_opt;
+struct cli_opt {
+    const char *name; /* without "--"; NULL ends a table */
+    cli_opt_kind kind;
+    union { /* where the value goes, by kind */
+        bool *b;
+        const char **s;
+        double *d;
+        int *i;
+        void *ctx; /* CLI_OPT_CALL: for call(), as opt->ctx */
+    };
+    double lo, hi;   /* DOUBLE, INT: accepted range (closed unless flags say) */
+    unsigned flags;  /* CLI_OPT_OPEN_LO | CLI_OPT_OPEN_HI | CLI_OPT_LAX */
+    /* DOUBLE, INT: message for a refused value, after "CMD: --NAME"; a "%s"
+    ** in it is replaced by the value. NULL: ": '%s' is not a number in
+    ** [lo, hi]". */
+    const char *bad;
+    /* CLI_OPT_CALL: returns CLI_EXIT_OK, or an exit code (message printed). */
+    int (*call)(const cli_opt *opt, const char *value);
+    /* For a generated --help (not printed yet). */
+    const char *unit; /* the value's unit or form: "s", "kW", "FILE.csv" */
+    const char *def;  /* its default, as text; NULL: none */
+    const char *help; /* one line: what it does */
+};
+
+typedef struct cli_optspec {
+    const char *cmd;      /* message prefix: "battery", "hppc identify" */
+    const char *val_cmd;  /* prefix of the messages about a value (missing, bad
+                          ** number); NULL: cmd */
+    const cli_opt *opts;  /* the table, ended by an entry without name */
+    int max_pos;          /* positional arguments allowed; -1: any number */
+    const char *too_many; /* message for one more ("%s": it); NULL:
+                          ** "unexpected argument '%s'" */
+    const char *unknown;  /* message for an unknown option ("%s": it); NULL:
+                          ** "unknown option '%s'" */
+    bool dash_pos;        /* a lone "-" is a positional argument, not an unknown option */
+    /* Optional: vets the k-th (0-based) positional argument as it is met;
+    ** returns CLI_EXIT_OK, or an exit code (message printed). */
+    int (*check_pos)(int k, const char *arg);
+} cli_optspec;
+
+typedef struct cli_args {
+    int n;
+    char **v; /* the positional arguments in order */
+} cli_args;
+
+/*
+** Parses argv[1..argc-1] (argv[0]: the subcommand) against spec. Returns -1
+** when parsed (values stored, pos filled), else the exit code (message
+** printed). The positional arguments are gathered in place at argv[1..n]
+** (pos->v = argv + 1), as GNU getopt itself reorders argv. Resets getopt's
+** state first, so a process may parse several times.
+*/
+int cli_opt_parse(const cli_optspec *spec, int argc, char **argv, cli_args *pos);
+
+/* The table entries for --json and --out FILE into a cli_opts (cli.h), which
+** most subcommands take. */
+#define CLI_OPT_JSON_OUT(o)                                                                    \
+    {.name = "json", .kind = CLI_OPT_FLAG, .b = &(o)->json,                                    \
+     .help = "print one JSON object instead of text"},                                         \
+    {.name = "out", .kind = CLI_OPT_STRING, .s = &(o)->out, .unit = "FILE",                    \
+     .help = "write the output file"}
+
+#endif /* HEVSIM_CLI_OPT_H */
