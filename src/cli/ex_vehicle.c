@@ -109,6 +109,110 @@ done:
     return rc;
 }
 
+/* Example 3.4's series, one value a second of the resampled cycle. */
+typedef struct bus_trace {
+    int n;
+    double *w, *tau, *cur, *pe, *tq; /* motor speed, demand torque, bus current, power, torque */
+    unsigned char *lim;              /* 1: clipped to the envelope */
+    double wmax, tmin, tmax, imin, imax;
+    int nlim;
+} bus_trace;
+
+static void trace_free(bus_trace *t)
+{
+    free(t->w);
+    free(t->tau);
+    free(t->cur);
+    free(t->pe);
+    free(t->tq);
+    free(t->lim);
+}
+
+/*
+** The motor's speed and demand torque from the trace: wheel demand of each
+** step (road load + inertia, Section 7) reflected through the final drive
+** (Figs 3.14-3.15); Eqs. 3.35-3.36 then clip it to the envelope and give the
+** bus current at vbus. Returns CLI_EXIT_OK or CLI_EXIT_FAIL (t to be freed).
+*/
+static int trace_run(const hev_vehicle *veh, const hev_cycle *cyc, double vbus, bus_trace *t)
+{
+    const int n = t->n = cyc->n - 1;
+    t->w = calloc((size_t)n, sizeof *t->w);
+    t->tau = calloc((size_t)n, sizeof *t->tau);
+    t->cur = calloc((size_t)n, sizeof *t->cur);
+    t->pe = calloc((size_t)n, sizeof *t->pe);
+    t->tq = calloc((size_t)n, sizeof *t->tq);
+    t->lim = calloc((size_t)n, 1);
+    if (!t->w || !t->tau || !t->cur || !t->pe || !t->tq || !t->lim)
+        return CLI_EXIT_FAIL;
+    for (int k = 0; k < n; ++k) {
+        hev_demand d;
+        hev_demand_from_speeds(veh, k * 1.0, 1.0, cyc->v[k], cyc->v[k + 1], 0.0, &d);
+        t->w[k] = veh->motor_ratio * hev_driveline_shaft_speed(&veh->driveline, d.v);
+        t->tau[k] =
+            hev_driveline_shaft_torque(&veh->driveline, d.wheel_torque) / veh->motor_ratio;
+        if (t->w[k] > t->wmax)
+            t->wmax = t->w[k];
+        if (t->tau[k] < t->tmin)
+            t->tmin = t->tau[k];
+        if (t->tau[k] > t->tmax)
+            t->tmax = t->tau[k];
+    }
+    if (hev_motor_bus_current_trace(&veh->motor, n, t->w, t->tau, vbus, t->cur, t->pe, t->tq,
+                                    t->lim) != HEV_OK)
+        return CLI_EXIT_FAIL;
+    for (int k = 0; k < n; ++k) {
+        if (t->cur[k] < t->imin)
+            t->imin = t->cur[k];
+        if (t->cur[k] > t->imax)
+            t->imax = t->cur[k];
+        t->nlim += t->lim[k] ? 1 : 0;
+    }
+    return CLI_EXIT_OK;
+}
+
+/* --out: the series as CSV. */
+static int trace_write_csv(const char *path, const bus_trace *t)
+{
+    hev_outfile f;
+    hev_error err;
+    if (hev_outfile_open(&f, path, &err) != HEV_OK)
+        return cli_fail(&err);
+    fprintf(f.f, "time_s,motor_speed_rpm,torque_demand_nm,torque_nm,elec_power_w,"
+                 "bus_current_a,limited\n");
+    for (int k = 0; k < t->n; ++k)
+        fprintf(f.f, "%d,%.6g,%.6g,%.6g,%.6g,%.6g,%d\n", k, t->w[k] * HEV_RADS_TO_RPM, t->tau[k],
+                t->tq[k], t->pe[k], t->cur[k], t->lim[k] ? 1 : 0);
+    if (hev_outfile_commit(&f, &err) != HEV_OK)
+        return cli_fail(&err);
+    return CLI_EXIT_OK;
+}
+
+/* The key figures as JSON or text. */
+static void trace_print(const hev_vehicle *veh, double vbus, const bus_trace *t, bool json)
+{
+    if (json) {
+        cJSON *j = cJSON_CreateObject();
+        cli_json_num(j, "current_min_a", t->imin);
+        cli_json_num(j, "current_max_a", t->imax);
+        cli_json_num(j, "bus_voltage_v", vbus);
+        cli_json_num(j, "motor_speed_max_rpm", t->wmax * HEV_RADS_TO_RPM);
+        cli_json_num(j, "torque_demand_min_nm", t->tmin);
+        cli_json_num(j, "torque_demand_max_nm", t->tmax);
+        cJSON_AddNumberToObject(j, "limited_steps", t->nlim);
+        cJSON_AddNumberToObject(j, "steps", t->n);
+        cli_print_json(j);
+        return;
+    }
+    printf("Traction motor of %s on US06 at %.0f V (Eqs. 3.35-3.36, Table 3.2)\n", veh->name,
+           vbus);
+    printf("  motor speed 0 ... %.0f rpm (Fig. 3.14); demand torque %.0f ... %.0f N*m "
+           "(Fig. 3.15), clipped to the envelope in %d of %d s\n",
+           t->wmax * HEV_RADS_TO_RPM, t->tmin, t->tmax, t->nlim, t->n);
+    printf("  bus current %.1f ... %.1f A (Fig. 3.17: about -150 ... +200 A)\n", t->imin,
+           t->imax);
+}
+
 int ex_series_us06_current(const cli_opts *o)
 {
     hev_vehicle *veh = NULL;
@@ -117,97 +221,14 @@ int ex_series_us06_current(const cli_opts *o)
     if (rc >= 0)
         return rc;
     memset(&cyc, 0, sizeof cyc);
-    double *w = NULL, *tau = NULL, *cur = NULL, *pe = NULL, *tq = NULL;
-    unsigned char *lim = NULL;
-    if (hev_cycle_resample(&raw, 1.0, &cyc) != HEV_OK) {
-        rc = CLI_EXIT_FAIL;
-        goto done;
-    }
-    int n = cyc.n - 1;
-    w = calloc((size_t)n, sizeof *w);
-    tau = calloc((size_t)n, sizeof *tau);
-    cur = calloc((size_t)n, sizeof *cur);
-    pe = calloc((size_t)n, sizeof *pe);
-    tq = calloc((size_t)n, sizeof *tq);
-    lim = calloc((size_t)n, 1);
-    if (!w || !tau || !cur || !pe || !tq || !lim) {
-        rc = CLI_EXIT_FAIL;
-        goto done;
-    }
-    /* the motor's speed and demand torque from the trace: wheel demand of
-    ** each step (road load + inertia, Section 7) reflected through the final
-    ** drive (Figs 3.14-3.15); Eqs. 3.35-3.36 then clip it to the envelope */
     const double vbus = 375.0;
-    double wmax = 0.0, tmin = 0.0, tmax = 0.0;
-    for (int k = 0; k < n; ++k) {
-        hev_demand d;
-        hev_demand_from_speeds(veh, k * 1.0, 1.0, cyc.v[k], cyc.v[k + 1], 0.0, &d);
-        w[k] = veh->motor_ratio * hev_driveline_shaft_speed(&veh->driveline, d.v);
-        tau[k] = hev_driveline_shaft_torque(&veh->driveline, d.wheel_torque) / veh->motor_ratio;
-        if (w[k] > wmax)
-            wmax = w[k];
-        if (tau[k] < tmin)
-            tmin = tau[k];
-        if (tau[k] > tmax)
-            tmax = tau[k];
-    }
-    if (hev_motor_bus_current_trace(&veh->motor, n, w, tau, vbus, cur, pe, tq, lim) != HEV_OK) {
+    bus_trace t = {0};
+    if (hev_cycle_resample(&raw, 1.0, &cyc) != HEV_OK)
         rc = CLI_EXIT_FAIL;
-        goto done;
-    }
-    double imin = 0.0, imax = 0.0;
-    int nlim = 0;
-    for (int k = 0; k < n; ++k) {
-        if (cur[k] < imin)
-            imin = cur[k];
-        if (cur[k] > imax)
-            imax = cur[k];
-        nlim += lim[k] ? 1 : 0;
-    }
-    if (o->out) {
-        hev_outfile f;
-        hev_error err;
-        if (hev_outfile_open(&f, o->out, &err) != HEV_OK) {
-            rc = cli_fail(&err);
-            goto done;
-        }
-        fprintf(f.f, "time_s,motor_speed_rpm,torque_demand_nm,torque_nm,elec_power_w,"
-                     "bus_current_a,limited\n");
-        for (int k = 0; k < n; ++k)
-            fprintf(f.f, "%d,%.6g,%.6g,%.6g,%.6g,%.6g,%d\n", k, w[k] * HEV_RADS_TO_RPM, tau[k],
-                    tq[k], pe[k], cur[k], lim[k] ? 1 : 0);
-        if (hev_outfile_commit(&f, &err) != HEV_OK) {
-            rc = cli_fail(&err);
-            goto done;
-        }
-    }
-    if (o->json) {
-        cJSON *j = cJSON_CreateObject();
-        cli_json_num(j, "current_min_a", imin);
-        cli_json_num(j, "current_max_a", imax);
-        cli_json_num(j, "bus_voltage_v", vbus);
-        cli_json_num(j, "motor_speed_max_rpm", wmax * HEV_RADS_TO_RPM);
-        cli_json_num(j, "torque_demand_min_nm", tmin);
-        cli_json_num(j, "torque_demand_max_nm", tmax);
-        cJSON_AddNumberToObject(j, "limited_steps", nlim);
-        cJSON_AddNumberToObject(j, "steps", n);
-        cli_print_json(j);
-    } else {
-        printf("Traction motor of %s on US06 at %.0f V (Eqs. 3.35-3.36, Table 3.2)\n",
-               veh->name, vbus);
-        printf("  motor speed 0 ... %.0f rpm (Fig. 3.14); demand torque %.0f ... %.0f N*m "
-               "(Fig. 3.15), clipped to the envelope in %d of %d s\n",
-               wmax * HEV_RADS_TO_RPM, tmin, tmax, nlim, n);
-        printf("  bus current %.1f ... %.1f A (Fig. 3.17: about -150 ... +200 A)\n", imin, imax);
-    }
-    rc = CLI_EXIT_OK;
-done:
-    free(w);
-    free(tau);
-    free(cur);
-    free(pe);
-    free(tq);
-    free(lim);
+    else if ((rc = trace_run(veh, &cyc, vbus, &t)) == CLI_EXIT_OK &&
+             (!o->out || (rc = trace_write_csv(o->out, &t)) == CLI_EXIT_OK))
+        trace_print(veh, vbus, &t, o->json);
+    trace_free(&t);
     hev_cycle_free(&cyc);
     hev_cycle_free(&raw);
     hev_vehicle_free(veh);
