@@ -142,7 +142,7 @@ int cli_opt_parse(const cli_optspec *sp, int argc, char **argv, cli_args *pos)
             return unknown(sp, argv[cur]);
         const int c = getopt_long(argc, argv, "-:", lopt, NULL);
         if (c == -1)
-            return -1;
+            return pos->n < sp->min_pos ? cli_usage_error("%s: %s", sp->cmd, sp->too_few) : -1;
         int rc;
         if (c == 1) {
             rc = positional(sp, pos, argv[cur]);

@@ -10,7 +10,7 @@
 ** strictly left to right and the first error stops the parse, printed as
 ** "hevsim: CMD: ..." (exit status CLI_EXIT_INPUT): an unknown option, an
 ** abbreviated one, "--", a missing value ("--NAME needs a value"), a number
-** outside its range, one positional argument too many.
+** outside its range, one positional argument too many, too few at the end.
 */
 #ifndef HEVSIM_CLI_OPT_H
 #define HEVSIM_CLI_OPT_H
@@ -65,6 +65,8 @@ typedef struct cli_optspec {
     const char *val_cmd;  /* prefix of the messages about a value (missing, bad
                           ** number); NULL: cmd */
     const cli_opt *opts;  /* the table, ended by an entry without name */
+    int min_pos;          /* positional arguments needed */
+    const char *too_few;  /* message when fewer are given (no "%s") */
     int max_pos;          /* positional arguments allowed; -1: any number */
     const char *too_many; /* message for one more ("%s": it); NULL:
                           ** "unexpected argument '%s'" */

@@ -50,14 +50,13 @@ static int parse(int argc, char **argv, battery_args *a)
          .unit = "s", .def = "0.1", .help = "simulation step"},
         {.name = NULL},
     };
-    const cli_optspec spec = {.cmd = "battery", .opts = opts, .max_pos = -1,
+    const cli_optspec spec = {.cmd = "battery", .opts = opts, .min_pos = 1,
+                              .too_few = "give a battery file (or 'default')", .max_pos = -1,
                               .check_pos = report_arg};
     cli_args pos;
     int rc = cli_opt_parse(&spec, argc, argv, &pos);
     if (rc >= 0)
         return rc;
-    if (pos.n == 0)
-        return cli_usage_error("battery: give a battery file (or 'default')");
     a->file = pos.v[0];
     if (pos.n > 1)
         a->what = pos.v[pos.n - 1]; /* the last report named */

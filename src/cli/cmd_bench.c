@@ -26,13 +26,11 @@ static int cmp_d(const void *a, const void *b)
 int cmd_bench(int argc, char **argv)
 {
     cli_run_args a;
-    int rc = cli_run_parse(argc, argv, &a, "bench");
-    if (rc >= 0)
-        return rc;
-    hev_vehicle *veh = NULL;
+    hev_vehicle *veh;
     hev_cycle cyc;
     hev_sim_options opt;
-    if ((rc = cli_run_setup(&a, &veh, &cyc, &opt)) >= 0)
+    int rc = cli_run_begin(argc, argv, "bench", &a, &veh, &cyc, &opt);
+    if (rc >= 0)
         return rc;
     opt.record = true;
     hev_error err;
@@ -106,14 +104,13 @@ int cmd_perf(int argc, char **argv)
          .unit = "km/h", .def = "50", .help = "speed of the gradeability figure"},
         {.name = NULL},
     };
-    const cli_optspec spec = {.cmd = "perf", .opts = opts, .max_pos = 1,
+    const cli_optspec spec = {.cmd = "perf", .opts = opts, .min_pos = 1,
+                              .too_few = "give a vehicle (name or file)", .max_pos = 1,
                               .unknown = "unexpected argument '%s'"};
     cli_args pos;
     int rc = cli_opt_parse(&spec, argc, argv, &pos);
     if (rc >= 0)
         return rc;
-    if (pos.n == 0)
-        return cli_usage_error("perf: give a vehicle (name or file)");
     const char *name = pos.v[0];
     hev_error err;
     hev_vehicle *veh = NULL;

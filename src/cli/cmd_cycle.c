@@ -21,14 +21,13 @@ int cmd_cycle(int argc, char **argv)
          .unit = "s", .def = "the file's own points", .help = "resample to this step"},
         {.name = NULL},
     };
-    const cli_optspec spec = {.cmd = "cycle", .opts = opts, .max_pos = 1,
+    const cli_optspec spec = {.cmd = "cycle", .opts = opts, .min_pos = 1,
+                              .too_few = "give a cycle name (e.g. udds) or a file", .max_pos = 1,
                               .too_many = "give one cycle name or file", .dash_pos = true};
     cli_args pos;
     int rc = cli_opt_parse(&spec, argc, argv, &pos);
     if (rc >= 0)
         return rc;
-    if (pos.n == 0)
-        return cli_usage_error("cycle: give a cycle name (e.g. udds) or a file");
     const char *src = pos.v[0];
 
     hev_error err;

@@ -216,14 +216,13 @@ static int ident_parse(int argc, char **argv, ident_args *a)
         {.name = NULL},
     };
     const cli_optspec spec = {.cmd = "hppc identify", .val_cmd = "hppc", .opts = opts,
-                              .max_pos = 1,
-                              .too_many = "one record file only"};
+                              .min_pos = 1,
+                              .too_few = "give a CSV record (time_s,current_a,voltage_v)",
+                              .max_pos = 1, .too_many = "one record file only"};
     cli_args pos;
     int rc = cli_opt_parse(&spec, argc, argv, &pos);
     if (rc >= 0)
         return rc;
-    if (pos.n == 0)
-        return cli_usage_error("hppc identify: give a CSV record (time_s,current_a,voltage_v)");
     a->file = pos.v[0];
     if (a->series != floor(a->series))
         return cli_usage_error("hppc identify: --series must be a whole number");

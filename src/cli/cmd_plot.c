@@ -641,13 +641,13 @@ int cmd_plot(int argc, char **argv)
          .def = "hevsim: CSV", .help = "figure title"},
         {.name = NULL},
     };
-    const cli_optspec spec = {.cmd = "plot", .opts = opts, .max_pos = 1,
-                              .too_many = "give one CSV file", .dash_pos = true};
+    const cli_optspec spec = {
+        .cmd = "plot", .opts = opts, .min_pos = 1,
+        .too_few = "give a CSV written by hevsim (run/example/cycle --out)", .max_pos = 1,
+        .too_many = "give one CSV file", .dash_pos = true};
     cli_args pos;
     int rc = cli_opt_parse(&spec, argc, argv, &pos);
     if (rc >= 0)
         return rc;
-    if (pos.n == 0)
-        return cli_usage_error("plot: give a CSV written by hevsim (run/example/cycle --out)");
     return cli_plot_csv(pos.v[0], &o);
 }

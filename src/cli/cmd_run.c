@@ -187,7 +187,12 @@ static int plot_opt(const cli_opt *opt, const char *value)
     return CLI_EXIT_OK;
 }
 
-int cli_run_parse(int argc, char **argv, cli_run_args *a, const char *cmd)
+/*
+** The options of run, balance and bench (cmd): one table, --plot for run
+** only; balance refuses --out after the parse. Returns -1 when parsed, else
+** the exit code (message printed).
+*/
+static int run_parse(int argc, char **argv, cli_run_args *a, const char *cmd)
 {
     memset(a, 0, sizeof *a);
     a->dt = -1.0;
@@ -220,25 +225,31 @@ int cli_run_parse(int argc, char **argv, cli_run_args *a, const char *cmd)
     };
     if (strcmp(cmd, "run") != 0)
         opts[sizeof opts / sizeof opts[0] - 2].name = NULL; /* no --plot */
-    const cli_optspec spec = {.cmd = cmd, .opts = opts, .max_pos = 1};
+    const cli_optspec spec = {.cmd = cmd, .opts = opts, .min_pos = 1,
+                              .too_few = "give a vehicle (name or file; see 'hevsim list')",
+                              .max_pos = 1};
     cli_args pos;
     int rc = cli_opt_parse(&spec, argc, argv, &pos);
     if (rc >= 0)
         return rc;
-    a->vehicle = pos.n ? pos.v[0] : NULL;
+    a->vehicle = pos.v[0];
     a->has_engine_temp = !isnan(a->engine_temp_c);
-    if (!a->vehicle)
-        return cli_usage_error("%s: give a vehicle (name or file; see 'hevsim list')", cmd);
     if (a->cold && a->has_engine_temp)
         return cli_usage_error("%s: give --cold or --engine-temp-c, not both", cmd);
     if (!a->cycle)
         a->cycle = "udds";
+    if (a->o.out && !strcmp(cmd, "balance"))
+        return cli_usage_error("balance: --out is not supported (use 'hevsim run')");
     return -1;
 }
 
-int cli_run_setup(const cli_run_args *a, hev_vehicle **veh, hev_cycle *cyc,
-                  hev_sim_options *opt)
+int cli_run_begin(int argc, char **argv, const char *cmd, cli_run_args *a, hev_vehicle **veh,
+                  hev_cycle *cyc, hev_sim_options *opt)
 {
+    *veh = NULL;
+    int rc = run_parse(argc, argv, a, cmd);
+    if (rc >= 0)
+        return rc;
     hev_error err;
     if (hev_vehicle_load_by_name(a->vehicle, veh, &err) != HEV_OK)
         return cli_fail(&err);
@@ -288,13 +299,11 @@ const char *cli_ems_name(const hev_vehicle *veh, const char *ems)
 int cmd_run(int argc, char **argv)
 {
     cli_run_args a;
-    int rc = cli_run_parse(argc, argv, &a, "run");
-    if (rc >= 0)
-        return rc;
-    hev_vehicle *veh = NULL;
+    hev_vehicle *veh;
     hev_cycle cyc;
     hev_sim_options opt;
-    if ((rc = cli_run_setup(&a, &veh, &cyc, &opt)) >= 0)
+    int rc = cli_run_begin(argc, argv, "run", &a, &veh, &cyc, &opt);
+    if (rc >= 0)
         return rc;
     hev_error err;
     hev_sim *sim = NULL;

@@ -120,13 +120,13 @@ static int parse(int argc, char **argv, sweep_args *a)
          .unit = "KEY=V1,V2,...", .help = "vehicle-file values to sweep (repeatable)"},
         {.name = NULL},
     };
-    const cli_optspec spec = {.cmd = "sweep", .opts = opts, .max_pos = 1};
+    const cli_optspec spec = {.cmd = "sweep", .opts = opts, .min_pos = 1,
+                              .too_few = "give a vehicle (name or file; see 'hevsim list')",
+                              .max_pos = 1};
     cli_args pos;
     int rc = cli_opt_parse(&spec, argc, argv, &pos);
     if (rc >= 0)
         return rc;
-    if (pos.n == 0)
-        return cli_usage_error("sweep: give a vehicle (name or file; see 'hevsim list')");
     a->vehicle = pos.v[0];
     if (!a->n_cycles) {
         a->cycles[0] = "udds";

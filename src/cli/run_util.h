@@ -26,14 +26,14 @@ typedef struct cli_run_args {
     double engine_temp_c;/* --engine-temp-c T: coolant start temperature, degC */
 } cli_run_args;
 
-/* Parses the options of run, balance and bench (cmd; --plot: run only).
-** Returns -1 when parsed, else the exit code (usage error printed). */
-int cli_run_parse(int argc, char **argv, cli_run_args *a, const char *cmd);
 /* The --dt S option of run and sweep: a step in (0, 10] s into *dt. */
 cli_opt cli_run_dt_opt(double *dt);
-/* Loads vehicle and cycle, fills options. Returns -1 on success, else an exit code. */
-int cli_run_setup(const cli_run_args *a, hev_vehicle **veh, hev_cycle *cyc,
-                  hev_sim_options *opt);
+/* The start of run, balance and bench (cmd): parses the options into a,
+** loads the vehicle and the cycle, fills the simulation options. Returns -1
+** on success (free *veh and *cyc), else the exit code (message printed;
+** nothing to free). */
+int cli_run_begin(int argc, char **argv, const char *cmd, cli_run_args *a, hev_vehicle **veh,
+                  hev_cycle *cyc, hev_sim_options *opt);
 /* Replaces res' SOC-corrected figure by the iterated charge-balanced one
 ** (soc_correct.h) for hybrids; reruns sim (write its series first). */
 void cli_soc_correct(const hev_vehicle *veh, hev_sim *sim, hev_results *res);
