@@ -89,22 +89,14 @@ int cmd_balance(int argc, char **argv)
     hev_sim *sim = NULL;
     hev_results nom, bal;
     hev_soc_corrected c;
-    hev_status s = hev_sim_create(veh, &cyc, &opt, &sim, &err);
-    if (s != HEV_OK) {
-        rc = s == HEV_ERR_NOMEM ? CLI_EXIT_FAIL : cli_fail(&err);
+    if ((rc = cli_run_sim(veh, &cyc, &opt, &sim, &nom)) != CLI_EXIT_OK)
         goto done;
-    }
-    if ((s = hev_sim_run(sim, &nom, &err)) != HEV_OK) {
-        cli_fail(&err);
-        rc = CLI_EXIT_FAIL;
-        goto done;
-    }
     hev_soc_corr_options co = hev_soc_corr_options_default();
     if (veh->has_store) {
         co.soc_lo = veh->soc_min;
         co.soc_hi = veh->soc_max;
     }
-    if ((s = hev_sim_soc_corrected(sim, &co, &nom, &c, &bal, &err)) != HEV_OK) {
+    if (hev_sim_soc_corrected(sim, &co, &nom, &c, &bal, &err) != HEV_OK) {
         cli_fail(&err);
         rc = CLI_EXIT_FAIL;
         goto done;

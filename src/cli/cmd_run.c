@@ -296,6 +296,20 @@ const char *cli_ems_name(const hev_vehicle *veh, const char *ems)
     return ems ? ems : hev_ems_kind_name(veh->ems.kind);
 }
 
+int cli_run_sim(const hev_vehicle *veh, const hev_cycle *cyc, const hev_sim_options *opt,
+                hev_sim **sim, hev_results *res)
+{
+    hev_error err;
+    hev_status s = hev_sim_create(veh, cyc, opt, sim, &err);
+    if (s != HEV_OK)
+        return s == HEV_ERR_NOMEM ? CLI_EXIT_FAIL : cli_fail(&err);
+    if (hev_sim_run(*sim, res, &err) != HEV_OK) {
+        cli_fail(&err);
+        return CLI_EXIT_FAIL; /* a failed audit or a store that cannot deliver */
+    }
+    return CLI_EXIT_OK;
+}
+
 int cmd_run(int argc, char **argv)
 {
     cli_run_args a;
@@ -308,17 +322,8 @@ int cmd_run(int argc, char **argv)
     hev_error err;
     hev_sim *sim = NULL;
     hev_results res;
-    hev_status s = hev_sim_create(veh, &cyc, &opt, &sim, &err);
-    if (s != HEV_OK) {
-        rc = s == HEV_ERR_NOMEM ? CLI_EXIT_FAIL : cli_fail(&err);
+    if ((rc = cli_run_sim(veh, &cyc, &opt, &sim, &res)) != CLI_EXIT_OK)
         goto done;
-    }
-    s = hev_sim_run(sim, &res, &err);
-    if (s != HEV_OK) {
-        cli_fail(&err);
-        rc = CLI_EXIT_FAIL; /* a failed audit or a store that cannot deliver */
-        goto done;
-    }
     if (a.o.out && hev_sim_write_csv(sim, a.o.out, &err) != HEV_OK) {
         cli_fail(&err);
         rc = CLI_EXIT_FAIL;

@@ -82,11 +82,9 @@ int ex_engine_cranking(const cli_opts *o)
     ex_run *r = &run_buf;
     simulate(&def, 1.0, r);
     const double speed_1s = r->rpm[r->n - 1];
-    if (o->out) {
-        int rc = write_csv(o->out, r);
-        if (rc != CLI_EXIT_OK)
-            return rc;
-    }
+    int rc = o->out ? write_csv(o->out, r) : CLI_EXIT_OK;
+    if (rc != CLI_EXIT_OK)
+        return rc;
     if (o->json) {
         cJSON *j = cJSON_CreateObject();
         cli_json_num(j, "fire_time_s", r->fire_time);
@@ -149,11 +147,9 @@ int ex_engine_idle(const cli_opts *o)
     def.gov_feedforward = true;
     simulate(&def, t_end, r);
     settle(r, target, &ts, &es);
-    if (o->out) {
-        int rc = write_csv(o->out, r);
-        if (rc != CLI_EXIT_OK)
-            return rc;
-    }
+    int rc = o->out ? write_csv(o->out, r) : CLI_EXIT_OK;
+    if (rc != CLI_EXIT_OK)
+        return rc;
     if (o->json) {
         cJSON *j = cJSON_CreateObject();
         cli_json_num(j, "settle_time_s", ts);

@@ -34,6 +34,11 @@ cli_opt cli_run_dt_opt(double *dt);
 ** nothing to free). */
 int cli_run_begin(int argc, char **argv, const char *cmd, cli_run_args *a, hev_vehicle **veh,
                   hev_cycle *cyc, hev_sim_options *opt);
+/* Creates the simulation (*sim: free it either way) and runs it once into res.
+** Returns CLI_EXIT_OK, else the exit code (message printed): 1 out of memory
+** or a failed run (audit, store), 2 a bad input. */
+int cli_run_sim(const hev_vehicle *veh, const hev_cycle *cyc, const hev_sim_options *opt,
+                hev_sim **sim, hev_results *res);
 /* Replaces res' SOC-corrected figure by the iterated charge-balanced one
 ** (soc_correct.h) for hybrids; reruns sim (write its series first). */
 void cli_soc_correct(const hev_vehicle *veh, hev_sim *sim, hev_results *res);
