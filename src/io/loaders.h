@@ -95,7 +95,7 @@ struct hev_chemistry;
 hev_status hev_chemistry_read(hev_cfg *c, hev_node *root, struct hev_chemistry *chem);
 hev_status hev_chemistry_check_file(hev_cfg *c, hev_node *root);
 
-/* engine (engine_file.c): reader of an engine mapping and the `kind: engine` checker. */
+/* engine (engine_io.c): reader of an engine mapping and the `kind: engine` checker. */
 struct hev_engine_def;
 hev_status hev_engine_def_read(hev_cfg *c, hev_node *map, struct hev_engine_def *def);
 hev_status hev_engine_check(hev_cfg *c, hev_node *root);

@@ -1,4 +1,4 @@
-/* engine_file.c - reading `kind: engine` files (see engine.h, docs/engine.md). */
+/* engine_io.c - reading `kind: engine` files (see engine.h, docs/engine.md). */
 #include <libfyaml.h>
 #include <math.h>
 #include <stdio.h>
