@@ -105,7 +105,7 @@ check_symbols() {
 }
 
 dot_text() {
-  local l files
+  local l files style
   echo "// written by scripts/layers.sh from the includes of src/ and include/hevsim/"
   echo "digraph layers {"
   echo "  rankdir=TB; node [shape=box, fontname=\"Helvetica\", fontsize=10];"
@@ -113,7 +113,12 @@ dot_text() {
   for l in $LAYERS; do
     files=$(cd src/"$l" && ls *.c | sed 's/\.c$//' | tr '\n' ' ' | fold -s -w 48 | sed 's/ *$//' \
             | paste -sd'|' - | sed 's/|/\\n/g')
-    echo "  $l [label=\"$l/\\n$files\"];"
+    case $l in # the stack white, io beside it blue, the front end grey
+      io) style=', style=filled, fillcolor="#dbe9f6"' ;;
+      cli) style=', style=filled, fillcolor="#eeeeee"' ;;
+      *) style='' ;;
+    esac
+    echo "  $l [label=\"$l/\\n$files\"$style];"
   done
   edges | awk '$1 != $2 && $2 != "?" {n[$1 " -> " $2]++}
                END {for (e in n) printf "  %s [label=\"%d\"];\n", e, n[e]}' | sort

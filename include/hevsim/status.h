@@ -25,7 +25,8 @@
     X(HEV_ERR_MODE, "invalid mode or command")                               \
     X(HEV_ERR_NOT_FOUND, "not found")                                        \
     X(HEV_ERR_NUMERIC, "numerical failure")                                  \
-    X(HEV_ERR_AUDIT, "energy audit does not close")
+    X(HEV_ERR_AUDIT, "energy audit does not close")                          \
+    X(HEV_ERR_RESOURCE, "resource limit exceeded")
 
 typedef enum hev_status {
 #define HEV_X_ENUM(name, text) name,
