@@ -108,8 +108,10 @@ static void bad_files_rejected_with_location(void **state)
     snprintf(base, sizeof base,
              "kind: vehicle\narchitecture: bev\nmotor: %s/data/batteries/seed_table33.yaml\n",
              HEV_SOURCE_DIR);
-    /* ... located in the component file itself */
-    expect_error("bad_kind.yaml", base, 0, 0, "seed_table33.yaml:1:7: kind: 'motor' of the vehicle needs kind 'motor'");
+    /* ... located at the reference: the vehicle's motor: line (issue 13) */
+    expect_error("bad_kind.yaml", base, 3, 8,
+                 "motor: " HEV_SOURCE_DIR "/data/batteries/seed_table33.yaml is a file of kind "
+                 "'battery'; 'motor' needs kind motor");
 }
 
 static hev_pt_state state_of(const hev_vehicle *v, double soc)

@@ -30,16 +30,23 @@
 typedef struct hev_csv_text {
     char *s;        /* the bytes read, NUL-terminated; NULL if the open failed */
     size_t len;     /* bytes read (the file may hold NUL bytes of its own) */
-    int open_errno; /* errno of a failed open, else 0 */
+    int open_errno; /* errno of a failed open (EISDIR for a directory), else 0 */
+    bool not_regular; /* the path is a named pipe, device or socket: not opened */
     int read_errno; /* errno of a read that failed after len bytes, else 0 */
 } hev_csv_text;
 
 /*
-** Reads the file at path. HEV_OK (check t->read_errno: the bytes before a
-** failed read are kept), HEV_ERR_IO when it cannot be opened (t->open_errno),
-** HEV_ERR_NOMEM. Sets no message: the caller words it for its format.
+** Reads the file at path. Only a regular file is read: a directory, named
+** pipe, device or socket is refused before any read (a pipe with no writer
+** would block forever). HEV_OK (check t->read_errno: the bytes before a
+** failed read are kept), HEV_ERR_IO when it cannot be opened (t->open_errno,
+** t->not_regular), HEV_ERR_NOMEM. Sets no message: the caller words it for
+** its format, with hev_csv_text_why for a failed open.
 */
 hev_status hev_csv_text_load(const char *path, hev_csv_text *t);
+/* Why the open failed, in words: "is a directory", "not a regular file (a
+** named pipe, device or socket)", or strerror(open_errno). */
+const char *hev_csv_text_why(const hev_csv_text *t);
 void hev_csv_text_free(hev_csv_text *t);
 
 /* ---- lines and fields ---------------------------------------------------- */

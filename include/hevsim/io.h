@@ -11,10 +11,19 @@
 /*
 ** Finds a file shipped under data/ (e.g. "engines/seed_diesel_1p8.yaml").
 ** Looks in each directory of HEVSIM_DATA_PATH (colon-separated), then in the
-** source tree's data/ directory. A path that exists as given is returned
-** unchanged. Returns HEV_ERR_NOT_FOUND when nothing matches.
+** source tree's data/ directory. A path that is a readable regular file as
+** given is returned unchanged (a directory, pipe or device is never a match).
+** Returns HEV_ERR_NOT_FOUND when nothing matches.
 */
 hev_status hev_find_data(const char *name, char *out, size_t size);
+
+/*
+** Like hev_find_data but never the name as given, relative to the current
+** directory: only HEVSIM_DATA_PATH and data/ (a relative name). So a bare
+** shipped name (a vehicle, a reference inside a data file) cannot be
+** shadowed by whatever the current directory holds.
+*/
+hev_status hev_find_shipped(const char *name, char *out, size_t size);
 
 /* Directory of the shared reference data (../shared beside the source tree,
 ** or HEVSIM_SHARED_DIR). */

@@ -2,12 +2,16 @@
 #include "io/cfg.h"
 
 #include <errno.h>
+#include <float.h>
 #include <libfyaml.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "hevsim/csv.h"
+#include "io/yaml_guard.h"
 
 /* --- locating nodes ------------------------------------------------------ */
 
@@ -75,6 +79,65 @@ void hev_cfg_key_path(hev_node *n, char *buf, size_t size)
     free(p);
 }
 
+hev_node *hev_cfg_node_at(hev_node *root, const char *key)
+{
+    char path[300];
+    size_t n = 0;
+    for (const char *p = key; p && *p && n + 2 < sizeof path; ++p) {
+        if (*p == '.' || *p == '[')
+            path[n++] = '/';
+        else if (*p != ']')
+            path[n++] = *p;
+    }
+    path[n] = '\0';
+    while (n > 0) { /* fall back to the nearest existing parent */
+        hev_node *x = fy_node_by_path(root, path, FY_NT, FYNWF_DONT_FOLLOW);
+        if (x)
+            return x;
+        char *slash = strrchr(path, '/');
+        if (!slash)
+            break;
+        *slash = '\0';
+        n = strlen(path);
+    }
+    return NULL;
+}
+
+/* Whether n is a or lies inside a. */
+static bool within(hev_node *n, hev_node *a)
+{
+    for (; n; n = fy_node_get_parent(n))
+        if (n == a)
+            return true;
+    return false;
+}
+
+/*
+** "--set key=value" when the error at n with message msg is an override's:
+** n is a value an override set (or lies inside one), or n holds an
+** overridden value that msg names by its key path (a cross-field check
+** reported at the mapping: "driveline.ratio 3 must equal ...").
+*/
+static const char *override_of(const hev_cfg *c, hev_node *n, const char *msg)
+{
+    for (int i = 0; i < c->n_set; ++i)
+        if (c->set_node[i] && within(n, c->set_node[i]))
+            return c->set_label[i];
+    for (int i = 0; msg && n && i < c->n_set; ++i)
+        if (c->set_node[i] && within(c->set_node[i], n) && strstr(msg, c->set_key[i]))
+            return c->set_label[i];
+    return NULL;
+}
+
+/* Records the error at line:col of c's file, or at the override that set n. */
+static hev_status located_error(hev_cfg *c, hev_node *n, hev_status s, int line, int col,
+                                const char *key, const char *msg)
+{
+    const char *ov = override_of(c, n, msg);
+    return hev_error_set(c->err, s, ov ? ov : c->path, ov ? 0 : line, ov ? 0 : col, key, "%s",
+                         msg);
+}
+
 hev_status hev_cfg_error_at(hev_cfg *c, hev_node *n, hev_status s, const char *fmt, ...)
 {
     if (c->err && c->err->status != HEV_OK)
@@ -87,7 +150,7 @@ hev_status hev_cfg_error_at(hev_cfg *c, hev_node *n, hev_status s, const char *f
     va_end(ap);
     int line, col;
     node_mark(n, &line, &col);
-    return hev_error_set(c->err, s, c->path, line, col, key[0] ? key : NULL, "%s", msg);
+    return located_error(c, n, s, line, col, key[0] ? key : NULL, msg);
 }
 
 /* Error for a key missing from map: located at the map, key path = map.key. */
@@ -100,50 +163,207 @@ static hev_status missing(hev_cfg *c, hev_node *map, const char *key)
     snprintf(full, sizeof full, "%s%s%s", path, path[0] ? "." : "", key);
     int line, col;
     node_mark(map, &line, &col);
-    return hev_error_set(c->err, HEV_ERR_KEY, c->path, line, col, full,
-                         "required key is missing");
+    return located_error(c, map, HEV_ERR_KEY, line, col, full, "required key is missing");
 }
 
 /* --- opening ------------------------------------------------------------- */
 
+/* A parser reporting into a diag that collects errors (none printed). */
+static struct fy_parser *new_parser(struct fy_diag **diag)
+{
+    struct fy_diag_cfg dcfg;
+    fy_diag_cfg_default(&dcfg);
+    dcfg.fp = NULL;
+    dcfg.output_fn = NULL;
+    dcfg.colorize = false;
+    *diag = fy_diag_create(&dcfg);
+    if (!*diag)
+        return NULL;
+    fy_diag_set_collect_errors(*diag, true);
+    struct fy_parse_cfg pcfg = {.search_path = "", .flags = FYPCF_QUIET, .userdata = NULL,
+                                .diag = *diag};
+    struct fy_parser *fyp = fy_parser_create(&pcfg);
+    if (!fyp) {
+        fy_diag_destroy(*diag);
+        *diag = NULL;
+    }
+    return fyp;
+}
+
+/* The first error the diag collected, as "YAML syntax: ..." at its mark. */
+static hev_status diag_error(struct fy_diag *diag, hev_error *err, const char *name,
+                             const char *key, const char *fallback)
+{
+    void *it = NULL;
+    struct fy_diag_error *e = diag ? fy_diag_errors_iterate(diag, &it) : NULL;
+    if (e)
+        return hev_error_set(err, HEV_ERR_PARSE, name, e->line, e->column, key,
+                             "YAML syntax: %s", e->msg ? e->msg : "invalid");
+    return hev_error_set(err, HEV_ERR_PARSE, name, 0, 0, key, "%s", fallback);
+}
+
+/* Nodes an alias-expanded document may hold, and how deep aliases may nest
+** (docs/reliability-io.md): a data file needs some thousands. */
+#define HEV_CFG_MAX_NODES 1000000L
+#define HEV_CFG_MAX_DEPTH 200
+
+/*
+** Nodes n stands for once its aliases are expanded, counted up to budget
+** (the walk stops there, so an alias bomb costs at most budget steps); a
+** cycle of aliases or nesting deeper than HEV_CFG_MAX_DEPTH counts as over.
+*/
+static long expanded_nodes(struct fy_node *n, long budget, int depth)
+{
+    if (!n)
+        return 0;
+    if (depth > HEV_CFG_MAX_DEPTH)
+        return budget + 1;
+    if (fy_node_is_alias(n)) {
+        n = fy_node_resolve_alias(n);
+        if (!n)
+            return 1; /* an undefined alias: resolving reports it */
+    }
+    long count = 1;
+    if (fy_node_is_sequence(n)) {
+        void *it = NULL;
+        struct fy_node *e;
+        while (count <= budget && (e = fy_node_sequence_iterate(n, &it)) != NULL)
+            count += expanded_nodes(e, budget - count, depth + 1);
+    } else if (fy_node_is_mapping(n)) {
+        void *it = NULL;
+        struct fy_node_pair *p;
+        while (count <= budget && (p = fy_node_mapping_iterate(n, &it)) != NULL) {
+            count += expanded_nodes(fy_node_pair_key(p), budget - count, depth + 1);
+            if (count <= budget)
+                count += expanded_nodes(fy_node_pair_value(p), budget - count, depth + 1);
+        }
+    }
+    return count;
+}
+
+/*
+** After the first document: the stream must end. A second document is
+** refused at its start (hevsim files hold one document; the rest would be
+** ignored silently).
+*/
+static hev_status expect_stream_end(struct fy_parser *fyp, struct fy_diag *diag,
+                                    const char *name, const char *key, hev_error *err)
+{
+    struct fy_event *ev = fy_parser_parse(fyp);
+    if (!ev)
+        return fy_diag_got_error(diag)
+                   ? diag_error(diag, err, name, key, "not valid YAML")
+                   : HEV_OK;
+    hev_status s = HEV_OK;
+    if (ev->type == FYET_DOCUMENT_START) {
+        const struct fy_mark *m = fy_event_start_mark(ev);
+        s = hev_error_set(err, HEV_ERR_PARSE, name, m ? m->line + 1 : 0, m ? m->column + 1 : 0,
+                          key, "a second YAML document starts here: a hevsim file holds one "
+                               "document (remove the '---' line and what follows, or merge them)");
+    }
+    fy_parser_event_free(fyp, ev);
+    return s;
+}
+
+/*
+** Parses text (malloc'd, len bytes; ownership passes to the parser's input,
+** which the document keeps alive) into exactly one document with its
+** aliases expanded. name and key (NULL for a file) label the messages.
+*/
+static hev_status parse_one(char *text, size_t len, const char *name, const char *key,
+                            struct fy_document **out, hev_error *err)
+{
+    *out = NULL;
+    struct fy_diag *diag = NULL;
+    struct fy_parser *fyp = new_parser(&diag);
+    if (!fyp) {
+        free(text);
+        return hev_error_set(err, HEV_ERR_NOMEM, name, 0, 0, key, "cannot create parser");
+    }
+    if (fy_parser_set_malloc_string(fyp, text, len) != 0) {
+        free(text);
+        fy_parser_destroy(fyp);
+        fy_diag_destroy(diag);
+        return hev_error_set(err, HEV_ERR_NOMEM, name, 0, 0, key, "cannot create parser");
+    }
+    struct fy_document *doc = fy_parse_load_document(fyp);
+    hev_status s = HEV_OK;
+    if (!doc && !fy_diag_got_error(diag))
+        s = hev_error_set(err, HEV_ERR_PARSE, name, key ? 0 : 1, key ? 0 : 1, key,
+                          "empty: no YAML document (expected a mapping of keys to values)");
+    else if (!doc || fy_diag_got_error(diag))
+        s = diag_error(diag, err, name, key, "not valid YAML");
+    if (s == HEV_OK)
+        s = expect_stream_end(fyp, diag, name, key, err);
+    if (s == HEV_OK &&
+        expanded_nodes(fy_document_root(doc), HEV_CFG_MAX_NODES, 0) > HEV_CFG_MAX_NODES)
+        s = hev_error_set(err, HEV_ERR_RESOURCE, name, 0, 0, key,
+                          "its aliases expand to more than %ld nodes or nest more than %d "
+                          "deep (the limit for one file: write the repeated parts out)",
+                          HEV_CFG_MAX_NODES, HEV_CFG_MAX_DEPTH);
+    if (s == HEV_OK && fy_document_resolve(doc) != 0)
+        s = diag_error(diag, err, name, key, "cannot resolve its aliases");
+    if (s == HEV_OK)
+        *out = doc;
+    else if (doc)
+        fy_parse_document_destroy(fyp, doc);
+    fy_parser_destroy(fyp);
+    fy_diag_destroy(diag);
+    return s;
+}
+
+/* The directory part of path ("." when it has none). */
+static void dir_of(const char *path, char *dir, size_t n)
+{
+    snprintf(dir, n, "%s", path);
+    char *slash = strrchr(dir, '/');
+    if (slash == dir)
+        slash[1] = '\0';
+    else if (slash)
+        *slash = '\0';
+    else
+        snprintf(dir, n, ".");
+}
+
+/*
+** Reads the file (a regular file only: never blocks on a pipe), guards its
+** text (yaml_guard.h) and parses it into c->doc; text given (open_string)
+** is copied and treated the same.
+*/
 static hev_status open_common(hev_cfg *c, const char *name, const char *text, hev_error *err)
 {
     memset(c, 0, sizeof *c);
     hev_error_clear(err); /* error_at keeps the first error: start clean */
     c->err = err;
     snprintf(c->path, sizeof c->path, "%s", name);
+    dir_of(name, c->dir, sizeof c->dir);
+    hev_csv_text t;
+    memset(&t, 0, sizeof t);
     if (!text) {
-        FILE *f = fopen(name, "rb");
-        if (!f)
+        hev_status s = hev_csv_text_load(name, &t);
+        if (s == HEV_ERR_IO)
             return hev_error_set(err, HEV_ERR_IO, name, 0, 0, NULL, "cannot open: %s",
-                                 strerror(errno));
-        fclose(f);
+                                 hev_csv_text_why(&t));
+        if (s != HEV_OK)
+            return hev_error_set(err, HEV_ERR_NOMEM, name, 0, 0, NULL, "out of memory");
+        if (t.read_errno) {
+            hev_csv_text_free(&t);
+            return hev_error_set(err, HEV_ERR_IO, name, 0, 0, NULL, "read error: %s",
+                                 strerror(t.read_errno));
+        }
+    } else {
+        t.len = strlen(text);
+        t.s = malloc(t.len + 1);
+        if (!t.s)
+            return hev_error_set(err, HEV_ERR_NOMEM, name, 0, 0, NULL, "out of memory");
+        memcpy(t.s, text, t.len + 1);
     }
-    struct fy_diag_cfg dcfg;
-    fy_diag_cfg_default(&dcfg);
-    dcfg.fp = NULL;
-    dcfg.output_fn = NULL;
-    dcfg.colorize = false;
-    struct fy_diag *diag = fy_diag_create(&dcfg);
-    if (!diag)
-        return hev_error_set(err, HEV_ERR_NOMEM, name, 0, 0, NULL, "cannot create parser");
-    fy_diag_set_collect_errors(diag, true);
-    struct fy_parse_cfg pcfg = {.search_path = "", .flags = FYPCF_QUIET, .userdata = NULL,
-                                .diag = diag};
-    c->doc = text ? fy_document_build_from_string(&pcfg, text, FY_NT)
-                  : fy_document_build_from_file(&pcfg, name);
-    hev_status s = HEV_OK;
-    if (!c->doc) {
-        void *it = NULL;
-        struct fy_diag_error *e = fy_diag_errors_iterate(diag, &it);
-        if (e)
-            s = hev_error_set(err, HEV_ERR_PARSE, name, e->line, e->column, NULL,
-                              "YAML syntax: %s", e->msg ? e->msg : "invalid");
-        else
-            s = hev_error_set(err, HEV_ERR_PARSE, name, 0, 0, NULL, "not valid YAML");
+    hev_yaml_flaw f;
+    if (!hev_yaml_guard(t.s, t.len, false, &f)) {
+        hev_csv_text_free(&t);
+        return hev_error_set(err, HEV_ERR_PARSE, name, f.line, f.col, NULL, "%s", f.what);
     }
-    fy_diag_destroy(diag);
-    return s;
+    return parse_one(t.s, t.len, name, NULL, &c->doc, err);
 }
 
 hev_status hev_cfg_open(hev_cfg *c, const char *path, hev_error *err)
@@ -236,19 +456,61 @@ hev_status hev_cfg_check_keys(hev_cfg *c, hev_node *map, const char *const *allo
     return HEV_OK;
 }
 
+/*
+** The override's value as a node of c->doc: guarded and parsed as a
+** one-document YAML text of its own (located syntax errors, no leak when it
+** is broken), then copied into the document. An empty value is an empty
+** scalar (which no number or name accepts).
+*/
+static hev_status override_value(hev_cfg *c, const char *label, const char *key_path,
+                                 const char *yaml_value, hev_node **out)
+{
+    size_t len = strlen(yaml_value);
+    hev_yaml_flaw f;
+    if (!hev_yaml_guard(yaml_value, len, true, &f))
+        return hev_error_set(c->err, HEV_ERR_PARSE, label, 0, 0, key_path,
+                             "byte %d of the value: %s", f.col, f.what);
+    char *text = malloc(len + 1);
+    if (!text)
+        return hev_error_set(c->err, HEV_ERR_NOMEM, label, 0, 0, key_path, "out of memory");
+    memcpy(text, yaml_value, len + 1);
+    hev_error perr;
+    hev_error_clear(&perr);
+    struct fy_document *vd = NULL;
+    hev_status s = parse_one(text, len, label, key_path, &vd, &perr);
+    if (s != HEV_OK) {
+        char shown[200];
+        hev_printable(yaml_value, shown, sizeof shown);
+        if (perr.line > 0)
+            return hev_error_set(c->err, s, label, 0, 0, key_path,
+                                 "'%s' is not a YAML value (line %d, column %d: %s)", shown,
+                                 perr.line, perr.column, perr.message);
+        return hev_error_set(c->err, s, label, 0, 0, key_path, "'%s' is not a YAML value (%s)",
+                             shown, perr.message);
+    }
+    hev_node *root = fy_document_root(vd);
+    *out = root ? fy_node_copy(c->doc, root) : fy_node_create_scalar_copy(c->doc, "", 0);
+    fy_document_destroy(vd);
+    if (!*out)
+        return hev_error_set(c->err, HEV_ERR_NOMEM, label, 0, 0, key_path, "cannot set the value");
+    return HEV_OK;
+}
+
 hev_status hev_cfg_set(hev_cfg *c, const char *key_path, const char *yaml_value)
 {
     hev_node *map = c->doc ? fy_document_root(c->doc) : NULL;
-    char path[256];
+    char path[256], label[320], shown[100];
     if (!key_path || !yaml_value || snprintf(path, sizeof path, "%s", key_path) >= (int)sizeof path)
         return hev_error_set(c->err, HEV_ERR_ARG, NULL, 0, 0, key_path, "bad key path");
+    hev_printable(yaml_value, shown, sizeof shown);
+    snprintf(label, sizeof label, "--set %.200s=%.99s", key_path, shown);
     char *seg = path, *dot;
     while ((dot = strchr(seg, '.')) != NULL) {
         *dot = '\0';
         hev_node *next = hev_cfg_is_map(map) ? fy_node_mapping_lookup_by_string(map, seg, FY_NT)
                                              : NULL;
         if (!hev_cfg_is_map(next))
-            return hev_error_set(c->err, HEV_ERR_KEY, NULL, 0, 0, key_path,
+            return hev_error_set(c->err, HEV_ERR_KEY, label, 0, 0, key_path,
                                  "'%s' is not a mapping in %s (a component given as a file "
                                  "name cannot be changed key by key: hold it inline)",
                                  seg, c->path);
@@ -256,16 +518,25 @@ hev_status hev_cfg_set(hev_cfg *c, const char *key_path, const char *yaml_value)
         seg = dot + 1;
     }
     if (!hev_cfg_is_map(map) || !seg[0])
-        return hev_error_set(c->err, HEV_ERR_KEY, NULL, 0, 0, key_path, "bad key path");
-    hev_node *v = fy_node_build_from_string(c->doc, yaml_value, FY_NT);
-    if (!v)
-        return hev_error_set(c->err, HEV_ERR_PARSE, NULL, 0, 0, key_path,
-                             "'%s' is not a YAML value", yaml_value);
+        return hev_error_set(c->err, HEV_ERR_KEY, label, 0, 0, key_path, "bad key path");
+    if (c->n_set >= HEV_CFG_MAX_SETS)
+        return hev_error_set(c->err, HEV_ERR_ARG, label, 0, 0, key_path,
+                             "more than %d overrides of one file", HEV_CFG_MAX_SETS);
+    hev_node *v = NULL;
+    hev_status s = override_value(c, label, key_path, yaml_value, &v);
+    if (s != HEV_OK)
+        return s;
     /* replace = remove + append: append is what sets the new node's parent,
     ** which its key path and location in messages need */
     if (fy_node_mapping_lookup_pair_by_string(map, seg, FY_NT)) {
         hev_node *kq = fy_node_create_scalar_copy(c->doc, seg, FY_NT); /* consumed */
         hev_node *old = kq ? fy_node_mapping_remove_by_key(map, kq) : NULL;
+        for (int i = 0; old && i < c->n_set; ++i) /* forget overrides it held */
+            for (hev_node *q = c->set_node[i]; q; q = fy_node_get_parent(q))
+                if (q == old) {
+                    c->set_node[i] = NULL;
+                    break;
+                }
         if (old)
             fy_node_free(old);
     }
@@ -275,8 +546,12 @@ hev_status hev_cfg_set(hev_cfg *c, const char *key_path, const char *yaml_value)
         fy_node_free(k);
     if (rc != 0) {
         fy_node_free(v);
-        return hev_error_set(c->err, HEV_ERR_NOMEM, NULL, 0, 0, key_path, "cannot set the value");
+        return hev_error_set(c->err, HEV_ERR_NOMEM, label, 0, 0, key_path, "cannot set the value");
     }
+    c->set_node[c->n_set] = v;
+    snprintf(c->set_label[c->n_set], sizeof c->set_label[0], "%s", label);
+    snprintf(c->set_key[c->n_set], sizeof c->set_key[0], "%s", key_path);
+    ++c->n_set;
     return HEV_OK;
 }
 
@@ -304,20 +579,35 @@ static bool is_null_scalar(hev_node *n)
            strcmp(b, "") == 0;
 }
 
+/*
+** A scalar as a finite number: strtod (C locale) over the whole text, which
+** a number must fill (its end pointer at the end). Overflow (1e999), inf and
+** nan are refused, and so is a value that underflows to a subnormal or to
+** zero (1e-320): no physical input of hevsim is that small, and such values
+** lose precision silently.
+*/
 hev_status hev_cfg_node_num(hev_cfg *c, hev_node *n, double *out)
 {
     char b[64];
-    if (!hev_cfg_is_scalar(n) || !scalar_text(n, b, sizeof b))
+    if (!hev_cfg_is_scalar(n))
         return hev_cfg_error_at(c, n, HEV_ERR_VALUE, "expected a number");
+    if (!scalar_text(n, b, sizeof b))
+        return hev_cfg_error_at(c, n, HEV_ERR_VALUE, "expected a number (of at most %zu "
+                                "characters)", sizeof b - 1);
     char *end;
     errno = 0;
     double v = strtod(b, &end);
+    int e = errno;
     while (*end == ' ')
         ++end;
-    if (end == b || *end != '\0' || errno == ERANGE)
+    if (end == b || *end != '\0')
         return hev_cfg_error_at(c, n, HEV_ERR_VALUE, "'%s' is not a number", b);
-    if (!isfinite(v))
+    if (!isfinite(v) || (e == ERANGE && fabs(v) > 1.0))
         return hev_cfg_error_at(c, n, HEV_ERR_VALUE, "'%s' is not a finite number", b);
+    if (e == ERANGE || (v != 0.0 && fabs(v) < DBL_MIN))
+        return hev_cfg_error_at(c, n, HEV_ERR_VALUE,
+                                "'%s' is too small to be represented (below %g): write 0 or a "
+                                "larger value", b, DBL_MIN);
     *out = v;
     return HEV_OK;
 }
@@ -328,7 +618,7 @@ hev_status hev_cfg_num(hev_cfg *c, hev_node *map, const char *key, double scale,
     hev_node *n = hev_cfg_get(c, map, key);
     if (!n)
         return required ? missing(c, map, key) : HEV_OK;
-    double v;
+    double v = 0.0;
     hev_status s = hev_cfg_node_num(c, n, &v);
     if (s != HEV_OK)
         return s;
@@ -410,14 +700,50 @@ hev_status hev_cfg_enum(hev_cfg *c, hev_node *map, const char *key, const char *
 
 /* --- arrays and tables --------------------------------------------------- */
 
-static hev_status read_seq(hev_cfg *c, hev_node *n, double scale, int max, double *out,
-                           unsigned char *bad, int *count)
+/*
+** Physical magnitudes of the numbers in lists and tables, by key (in the
+** file's units): a breakpoint or value beyond them is a typo or garbage,
+** never data (an engine speed of -1e308 rpm). The readers check signs and
+** orders of their own; these bounds only keep every number finite and
+** plausible. A key not named here gets |x| <= 1e9.
+*/
+typedef struct key_range {
+    const char *key;
+    double lo, hi;
+} key_range;
+
+static const key_range key_ranges[] = {
+    {"speed_rpm", 0.0, 1e6},          {"torque_nm", -1e6, 1e6},
+    {"power_kw", -1e5, 1e5},          {"power_w", -1e8, 1e8},
+    {"fuel_g_s", -1e4, 1e4},          {"fuel_ml_s", -1e4, 1e4},
+    {"efficiency_pct", -1e3, 1e3},    {"speed_ratio", 0.0, 100.0},
+    {"ratio", -1e3, 1e3},             {"rpm_per_sqrt_nm", 0.0, 1e6},
+    {"factor", -1e3, 1e3},            {"temp_c", -1e4, 1e4},
+    {"soc_pct", -1e3, 1e3},           {"fmep_bar", -1e3, 1e3},
+    {"ratios", -1e3, 1e3},            {"efficiencies", -1e3, 1e3},
+    {"voltage_v", -1e5, 1e5},         {NULL, -1e9, 1e9},
+};
+
+/* The allowed range of values listed under key (key_ranges). */
+static const key_range *range_of(const char *key)
+{
+    const key_range *r = key_ranges;
+    while (r->key && (!key || strcmp(r->key, key) != 0))
+        ++r;
+    return r;
+}
+
+/* The numbers of sequence n under key (NULL: unnamed), each in key's range
+** (range_of) and times scale; bad (when given) marks null cells. */
+static hev_status read_seq(hev_cfg *c, hev_node *n, const char *key, double scale, int max,
+                           double *out, unsigned char *bad, int *count)
 {
     if (!hev_cfg_is_seq(n))
         return hev_cfg_error_at(c, n, HEV_ERR_VALUE, "expected a list of numbers [a, b, ...]");
     int len = fy_node_sequence_item_count(n);
     if (len > max)
         return hev_cfg_error_at(c, n, HEV_ERR_TABLE, "%d values; at most %d are allowed", len, max);
+    const key_range *r = range_of(key);
     for (int i = 0; i < len; ++i) {
         hev_node *e = fy_node_sequence_get_by_index(n, i);
         if (bad && is_null_scalar(e)) {
@@ -427,10 +753,13 @@ static hev_status read_seq(hev_cfg *c, hev_node *n, double scale, int max, doubl
         }
         if (bad)
             bad[i] = 0;
-        double v;
+        double v = 0.0;
         hev_status s = hev_cfg_node_num(c, e, &v);
         if (s != HEV_OK)
             return s;
+        if (v < r->lo || v > r->hi)
+            return hev_cfg_error_at(c, e, HEV_ERR_VALUE, "%g is outside the allowed range [%g, %g]",
+                                    v, r->lo, r->hi);
         out[i] = v * scale;
     }
     *count = len;
@@ -443,7 +772,7 @@ hev_status hev_cfg_num_array(hev_cfg *c, hev_node *map, const char *key, double 
     hev_node *v = hev_cfg_get(c, map, key);
     if (!v)
         return required ? missing(c, map, key) : HEV_OK;
-    return read_seq(c, v, scale, max, out, NULL, n);
+    return read_seq(c, v, key, scale, max, out, NULL, n);
 }
 
 static const char *const oor_names[] = {"clamp", "extrapolate", NULL};
@@ -532,7 +861,8 @@ hev_status hev_cfg_table2d(hev_cfg *c, hev_node *map, const char *key, const cha
     for (int i = 0; i < nx; ++i) {
         hev_node *row = fy_node_sequence_get_by_index(z, i);
         int nr = 0;
-        if ((s = read_seq(c, row, zscale, HEV_TABLE2D_MAX, w->z[i], w->infeasible[i], &nr)))
+        if ((s = read_seq(c, row, zkey, zscale, HEV_TABLE2D_MAX, w->z[i], w->infeasible[i],
+                          &nr)))
             goto done;
         if (nr != ny) {
             s = hev_cfg_error_at(c, row, HEV_ERR_TABLE, "row has %d values; '%s' has %d breakpoints",

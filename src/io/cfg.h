@@ -22,15 +22,30 @@ struct fy_document;
 struct fy_node;
 typedef struct fy_node hev_node;
 
+/* At most this many hev_cfg_set overrides are remembered for messages. */
+#define HEV_CFG_MAX_SETS 16
+
 typedef struct hev_cfg {
     struct fy_document *doc;
     char path[512];
+    char dir[512]; /* where the file's references are resolved (its folder) */
     hev_error *err;
+    int n_set;                /* overrides applied (hev_cfg_set) */
+    hev_node *set_node[HEV_CFG_MAX_SETS];
+    char set_label[HEV_CFG_MAX_SETS][320]; /* "--set key=value" */
+    char set_key[HEV_CFG_MAX_SETS][256];   /* its key path */
 } hev_cfg;
 
-/* Parses a YAML file. Syntax errors come with line and column. */
+/*
+** Parses a YAML file: a regular file only (a directory, pipe or device is
+** refused before any read), UTF-8 text with well-formed directives
+** (yaml_guard.h), exactly one document, anchors and aliases expanded (at
+** most HEV_CFG_MAX_NODES nodes: HEV_ERR_RESOURCE beyond). Syntax errors
+** come with line and column. c->dir is the file's folder.
+*/
 hev_status hev_cfg_open(hev_cfg *c, const char *path, hev_error *err);
-/* Parses YAML text held in memory; `name` is used in messages. */
+/* Parses YAML text held in memory the same way; `name` is used in messages
+** (set c->dir afterwards when references should resolve elsewhere). */
 hev_status hev_cfg_open_string(hev_cfg *c, const char *name, const char *text,
                                hev_error *err);
 void hev_cfg_close(hev_cfg *c);
@@ -56,6 +71,9 @@ hev_status hev_cfg_error_at(hev_cfg *c, hev_node *n, hev_status s, const char *f
     ;
 /* The dotted key path of a node: "engine.fuel_map.z[3][2]". */
 void hev_cfg_key_path(hev_node *n, char *buf, size_t size);
+/* The node at a dotted key path ("driveline.ratio", "a.b[2]") under root,
+** else its nearest existing ancestor under root, else NULL. */
+hev_node *hev_cfg_node_at(hev_node *root, const char *key);
 
 /* Scalars. */
 hev_status hev_cfg_node_num(hev_cfg *c, hev_node *n, double *out);
@@ -97,9 +115,11 @@ hev_status hev_cfg_table2d(hev_cfg *c, hev_node *map, const char *key,
 
 /*
 ** Sets the value at a dotted key path ("body.mass_kg") of the open document
-** to `yaml_value` (parsed as YAML: a number, a word, a [list]). Intermediate
-** keys must exist and be mappings; the last key is replaced or added.
-** Errors fill err with the key path as key.
+** to `yaml_value` (parsed as YAML: a number, a word, a [list]; guarded as a
+** file's text is, one value, no directive). Intermediate keys must exist and
+** be mappings; the last key is replaced or added. Errors fill err with
+** "--set key=value" as the file and the key path as key; any later error at
+** the new value (or inside it) is reported the same way, not in the file.
 */
 hev_status hev_cfg_set(hev_cfg *c, const char *key_path, const char *yaml_value);
 

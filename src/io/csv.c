@@ -1,8 +1,13 @@
 /* csv.c - the shared CSV reader: file bytes, lines and located fields, numbers,
 ** tables of named columns (see csv.h). */
+#define _POSIX_C_SOURCE 200809L
 #include "hevsim/csv.h"
 
 #include <errno.h>
+#include <fcntl.h>
+#include <stdint.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -18,23 +23,68 @@ void hev_csv_text_free(hev_csv_text *t)
     memset(t, 0, sizeof *t);
 }
 
+/*
+** Opens path for reading only when it is a regular file: open(O_NONBLOCK)
+** cannot block on a named pipe with no writer (fopen would wait forever),
+** and fstat of the open descriptor tells what was opened, before any read.
+** Returns the FILE or NULL with t->open_errno / t->not_regular set.
+*/
+static FILE *open_regular(const char *path, hev_csv_text *t)
+{
+    int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
+    if (fd < 0) {
+        t->open_errno = errno;
+        return NULL;
+    }
+    struct stat sb;
+    if (fstat(fd, &sb) != 0) {
+        t->open_errno = errno;
+        close(fd);
+        return NULL;
+    }
+    if (!S_ISREG(sb.st_mode)) {
+        if (S_ISDIR(sb.st_mode))
+            t->open_errno = EISDIR;
+        else
+            t->not_regular = true;
+        close(fd);
+        return NULL;
+    }
+    int fl = fcntl(fd, F_GETFL);
+    if (fl != -1)
+        (void)fcntl(fd, F_SETFL, fl & ~O_NONBLOCK);
+    FILE *f = fdopen(fd, "rb");
+    if (!f) {
+        t->open_errno = errno;
+        close(fd);
+    }
+    return f;
+}
+
+const char *hev_csv_text_why(const hev_csv_text *t)
+{
+    if (t->not_regular)
+        return "not a regular file (a named pipe, device or socket)";
+    if (t->open_errno == EISDIR)
+        return "is a directory";
+    return strerror(t->open_errno ? t->open_errno : EIO);
+}
+
 /* The whole file, grown by doubling; a read error keeps what came before it
 ** (each format decides what a failed read means for it). */
 hev_status hev_csv_text_load(const char *path, hev_csv_text *t)
 {
     memset(t, 0, sizeof *t);
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        t->open_errno = errno;
+    FILE *f = open_regular(path, t);
+    if (!f)
         return HEV_ERR_IO;
-    }
     size_t cap = 1 << 16, n = 0;
     char *buf = malloc(cap);
     size_t got;
     while (buf && (got = fread(buf + n, 1, cap - n - 1, f)) > 0) {
         n += got;
         if (n + 1 >= cap) {
-            char *nb = realloc(buf, cap * 2);
+            char *nb = cap <= SIZE_MAX / 2 ? realloc(buf, cap * 2) : NULL;
             if (!nb) {
                 free(buf);
                 buf = NULL;
@@ -438,7 +488,7 @@ hev_status hev_csv_table_read(const char *path, hev_csv_table *t, hev_error *err
     hev_status s = hev_csv_text_load(path, &txt);
     if (s == HEV_ERR_IO)
         return hev_error_set(err, HEV_ERR_IO, path, 0, 0, NULL, "cannot read: %s",
-                             strerror(txt.open_errno));
+                             hev_csv_text_why(&txt));
     if (s != HEV_OK)
         return hev_error_set(err, s, path, 0, 0, NULL, "out of memory");
     s = table_from_text(t, txt.s, txt.len, txt.read_errno, err);

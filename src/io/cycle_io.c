@@ -364,7 +364,7 @@ hev_status hev_cycle_read_file(const char *path, hev_cycle *out, hev_error *err)
     hev_status s = hev_csv_text_load(path, &txt);
     if (s == HEV_ERR_IO)
         return hev_error_set(err, HEV_ERR_IO, path, 0, 0, NULL, "cannot open: %s",
-                             strerror(txt.open_errno));
+                             hev_csv_text_why(&txt));
     if (s != HEV_OK)
         return hev_error_set(err, HEV_ERR_NOMEM, path, 0, 0, NULL, "out of memory");
     if (txt.read_errno)
@@ -466,11 +466,22 @@ hev_status hev_cycle_find(const char *name, char *out, size_t size, hev_error *e
                          HEV_CYCLE_PATH_ENV, HEV_EPA_SCHEDULES_URL);
 }
 
+/*
+** A cycle argument: a path when it holds a '/' (read as it is: a pipe or a
+** directory is refused by the reader, never waited on); a file name with an
+** extension when the current directory has it (whatever it is, so that a
+** pipe or directory there is reported rather than skipped); else a name
+** looked up with hev_cycle_find, never in the current directory (a file
+** there named like a cycle cannot shadow it).
+*/
 hev_status hev_cycle_load(const char *path_or_name, hev_cycle *out, hev_error *err)
 {
     if (!path_or_name || !*path_or_name)
         return hev_error_set(err, HEV_ERR_ARG, NULL, 0, 0, "cycle", "no cycle given");
-    if (readable_file(path_or_name) || strchr(path_or_name, '/'))
+    const char *dot = strrchr(path_or_name, '.');
+    struct stat sb;
+    if (strchr(path_or_name, '/') ||
+        (dot && dot != path_or_name && stat(path_or_name, &sb) == 0))
         return hev_cycle_read_file(path_or_name, out, err);
     char path[1200];
     hev_status s = hev_cycle_find(path_or_name, path, sizeof path, err);

@@ -1,5 +1,4 @@
 /* engine_io.c - reading `kind: engine` files (see engine.h, docs/engine.md). */
-#include <libfyaml.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -7,31 +6,6 @@
 #include "hevsim/engine.h"
 #include "hevsim/units.h"
 #include "io/loaders.h"
-
-/* Node of a dotted key path ("a.b[2]") under root, or NULL. */
-static hev_node *node_by_key(hev_node *root, const char *key)
-{
-    char path[300];
-    size_t n = 0;
-    for (const char *p = key; *p && n + 2 < sizeof path; ++p) {
-        if (*p == '.' || *p == '[')
-            path[n++] = '/';
-        else if (*p != ']')
-            path[n++] = *p;
-    }
-    path[n] = '\0';
-    while (n > 0) { /* fall back to the nearest existing parent */
-        hev_node *x = fy_node_by_path(root, path, FY_NT, FYNWF_DONT_FOLLOW);
-        if (x)
-            return x;
-        char *slash = strrchr(path, '/');
-        if (!slash)
-            break;
-        *slash = '\0';
-        n = strlen(path);
-    }
-    return NULL;
-}
 
 /* Reads a list under `key` of map, which must have exactly n values. */
 static hev_status read_list_n(hev_cfg *c, hev_node *map, const char *key, int n, double *out)
@@ -387,7 +361,7 @@ hev_status hev_engine_def_read(hev_cfg *c, hev_node *root, hev_engine_def *d)
     hev_error e;
     hev_error_clear(&e);
     if (hev_engine_def_validate(d, &e) != HEV_OK) {
-        hev_node *at = node_by_key(root, e.key);
+        hev_node *at = hev_cfg_node_at(root, e.key);
         return hev_cfg_error_at(c, at ? at : root, e.status, "%s", e.message);
     }
     return HEV_OK;

@@ -124,7 +124,7 @@ hev_status hev_hppc_record_load(const char *path, hev_hppc_record *r, hev_error 
     hev_status s = hev_csv_text_load(path, &txt);
     if (s == HEV_ERR_IO)
         return hev_error_set(err, HEV_ERR_IO, path, 0, 0, NULL, "cannot open: %s",
-                             strerror(txt.open_errno));
+                             hev_csv_text_why(&txt));
     if (s != HEV_OK)
         return hev_error_set(err, HEV_ERR_NOMEM, path, 0, 0, NULL, "out of memory");
     /* A failed read ends the record where it failed (txt.read_errno is not

@@ -5,11 +5,15 @@
 #include <errno.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+/* A readable regular file: a directory, pipe or device named like a data
+** file is not one (and must not shadow the data file). */
 static int exists(const char *p)
 {
-    return access(p, R_OK) == 0;
+    struct stat sb;
+    return stat(p, &sb) == 0 && S_ISREG(sb.st_mode) && access(p, R_OK) == 0;
 }
 
 hev_status hev_find_data(const char *name, char *out, size_t size)
@@ -19,6 +23,17 @@ hev_status hev_find_data(const char *name, char *out, size_t size)
     if (exists(name)) {
         snprintf(out, size, "%s", name);
         return HEV_OK;
+    }
+    return hev_find_shipped(name, out, size);
+}
+
+hev_status hev_find_shipped(const char *name, char *out, size_t size)
+{
+    if (!name || !out || size == 0)
+        return HEV_ERR_ARG;
+    if (name[0] == '/' || !name[0]) {
+        out[0] = '\0';
+        return HEV_ERR_NOT_FOUND;
     }
     const char *env = getenv("HEVSIM_DATA_PATH");
     if (env && *env) {

@@ -1,11 +1,60 @@
 /* loaders.c - loading a definition file of one kind (see loaders.h). */
+#define _POSIX_C_SOURCE 200809L
 #include "io/loaders.h"
 
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "hevsim/io.h"
+
+/*
+** A reference is looked up beside the file that holds it, then in the
+** folder above that one (the data tree the file sits in: a shipped shift
+** file names `transmissions/at6.yaml`), then in HEVSIM_DATA_PATH and data/
+** (hev_find_shipped); never relative to the current directory, so a copied
+** data tree uses its own files. An absolute name is taken as it is.
+*/
+hev_status hev_cfg_find_ref(hev_cfg *c, hev_node *n, const char *name, char *path,
+                            size_t size)
+{
+    if (!name[0])
+        return hev_cfg_error_at(c, n, HEV_ERR_VALUE, "an empty file name");
+    char cand[2][1200];
+    int nc = 0;
+    if (name[0] == '/') {
+        snprintf(cand[nc++], sizeof cand[0], "%s", name);
+    } else {
+        snprintf(cand[nc++], sizeof cand[0], "%s/%s", c->dir[0] ? c->dir : ".", name);
+        snprintf(cand[nc++], sizeof cand[0], "%s/../%s", c->dir[0] ? c->dir : ".", name);
+    }
+    const char *odd = NULL; /* the first candidate that exists but is no file */
+    bool odd_dir = false;
+    for (int i = 0; i < nc; ++i) {
+        struct stat sb;
+        if (stat(cand[i], &sb) != 0)
+            continue;
+        if (S_ISREG(sb.st_mode)) {
+            snprintf(path, size, "%s", cand[i]);
+            return HEV_OK;
+        }
+        if (!odd) {
+            odd = cand[i];
+            odd_dir = S_ISDIR(sb.st_mode);
+        }
+    }
+    if (name[0] != '/' && hev_find_shipped(name, path, size) == HEV_OK)
+        return HEV_OK;
+    if (odd)
+        return hev_cfg_error_at(c, n, HEV_ERR_IO, "'%s' (%s) is %s", name, odd,
+                                odd_dir ? "a directory, not a file"
+                                        : "not a regular file (a named pipe, device or socket)");
+    return hev_cfg_error_at(c, n, HEV_ERR_NOT_FOUND,
+                            "cannot find the file '%s' (looked beside %s, in the folder above "
+                            "it, in HEVSIM_DATA_PATH and in data/)",
+                            name, c->path);
+}
 
 hev_status hev_def_load_file(const char *path, const char *kind, hev_def_init_fn init,
                              hev_def_read_fn read, void *def, size_t size, hev_error *err)

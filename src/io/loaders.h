@@ -43,6 +43,16 @@ hev_status hev_def_load_file(const char *path, const char *kind, hev_def_init_fn
 hev_status hev_def_check(hev_cfg *c, hev_node *root, const char *kind, hev_def_init_fn init,
                          hev_def_read_fn read, size_t size);
 
+/*
+** Finds the file a reference `name` (written at node n of c's file) names:
+** beside c's file (c->dir), then in the folder above it, then through
+** hev_find_shipped; an absolute name as it is. Never the current directory.
+** Errors are located at n: an empty name, a directory or other non-file,
+** nothing found.
+*/
+hev_status hev_cfg_find_ref(hev_cfg *c, hev_node *n, const char *name, char *path,
+                            size_t size);
+
 /* Turns a validate() error into a located cfg error: at the node of the
 ** first key named by e->key inside map when present, else at map. */
 hev_status hev_cfg_error_from(hev_cfg *c, hev_node *map, const hev_error *e);

@@ -192,11 +192,12 @@ hev_status hev_shift_def_read(hev_cfg *c, hev_node *map, hev_shift_def *d)
             if ((s = hev_gearbox_def_read(c, g, &gb)))
                 return s;
         } else {
-            char name[512];
+            char name[512], path[1100];
             hev_error e;
-            if ((s = hev_cfg_str(c, map, "gearbox", name, sizeof name, true)))
+            if ((s = hev_cfg_str(c, map, "gearbox", name, sizeof name, true)) ||
+                (s = hev_cfg_find_ref(c, g, name, path, sizeof path)))
                 return s;
-            if (hev_gearbox_def_load(name, &gb, &e) != HEV_OK) {
+            if (hev_gearbox_def_load(path, &gb, &e) != HEV_OK) {
                 char msg[1600];
                 hev_error_format(&e, msg, sizeof msg);
                 return hev_cfg_error_at(c, g, e.status, "%s", msg);

@@ -17,6 +17,7 @@
 #include "hevsim/units.h"
 #include "io/cfg.h"
 #include "io/loaders.h"
+#include "io/yaml_guard.h"
 
 
 /* The body, driveline, brakes and driver mappings are read by their modules'
@@ -147,41 +148,60 @@ static hev_status document_root(hev_cfg *c, hev_status opened, hev_node **root)
     return c->err->status;
 }
 
-/* Finds a component file: beside the vehicle file (dir) unless the name is
-** absolute, then through hev_find_data. */
-static bool find_component_file(const char *name, const char *dir, char *path, size_t size)
+/* "battery or ultracap": the kinds a key accepts, for a message. */
+static void kinds_text(const char *const *kinds, char *buf, size_t size)
 {
-    bool found = false;
-    if (name[0] != '/' && dir && dir[0]) {
-        snprintf(path, size, "%s/%s", dir, name);
-        found = access(path, R_OK) == 0;
+    size_t n = 0;
+    buf[0] = '\0';
+    for (int i = 0; kinds[i] && n < size; ++i) {
+        int w = snprintf(buf + n, size - n, "%s%s", i == 0 ? "" : kinds[i + 1] ? ", " : " or ",
+                         kinds[i]);
+        if (w > 0)
+            n += (size_t)w;
     }
-    if (!found)
-        found = hev_find_data(name, path, size) == HEV_OK;
-    return found;
 }
 
-/* Reads the component file at path with rd, after checking its `kind:` is
-** one of kinds (errors are located in that file; c->err receives them). */
-static hev_status read_component_file(hev_cfg *c, const char *key, const char *path,
-                                      const char *const *kinds, hev_def_read_fn rd, void *def)
+/*
+** Reads the component file at path (named at node ref of c's file) with rd.
+** What makes the reference wrong is reported at the reference: a file that
+** cannot be opened, has no kind: or is of another kind. Errors inside a
+** file of the right kind are located in that file.
+*/
+static hev_status read_component_file(hev_cfg *c, hev_node *ref, const char *key,
+                                      const char *path, const char *const *kinds,
+                                      hev_def_read_fn rd, void *def)
 {
     hev_cfg sub;
-    hev_node *r = NULL;
-    hev_status s = document_root(&sub, hev_cfg_open(&sub, path, c->err), &r);
-    if (s != HEV_OK)
+    hev_error e;
+    hev_status s = hev_cfg_open(&sub, path, &e);
+    if (s == HEV_ERR_IO)
+        return hev_cfg_error_at(c, ref, s, "%s", e.message);
+    sub.err = c->err;
+    if (s != HEV_OK) {
+        *c->err = e;
         return s;
-    char kind[64] = "";
-    s = hev_cfg_str(&sub, r, "kind", kind, sizeof kind, true);
-    if (s == HEV_OK) {
-        bool ok = false;
+    }
+    hev_node *r = hev_cfg_root(&sub);
+    if (!r) {
+        hev_cfg_close(&sub);
+        return c->err->status;
+    }
+    char want[128], kind[64] = "";
+    kinds_text(kinds, want, sizeof want);
+    hev_node *kn = hev_cfg_get(&sub, r, "kind");
+    bool ok = false;
+    if (kn && hev_cfg_str(&sub, r, "kind", kind, sizeof kind, true) == HEV_OK)
         for (int i = 0; kinds[i]; ++i)
             ok = ok || strcmp(kind, kinds[i]) == 0;
-        if (!ok)
-            s = hev_cfg_error_at(&sub, hev_cfg_get(&sub, r, "kind"), HEV_ERR_VALUE,
-                                 "'%s' of the vehicle needs kind '%s', found '%s'", key, kinds[0],
-                                 kind);
-    }
+    if (!ok && c->err->status == HEV_OK)
+        s = kn ? hev_cfg_error_at(c, ref, HEV_ERR_VALUE,
+                                  "%s is a file of kind '%s'; '%s' needs kind %s", path, kind,
+                                  key, want)
+               : hev_cfg_error_at(c, ref, HEV_ERR_VALUE,
+                                  "%s has no 'kind:' key; '%s' needs a file of kind %s", path,
+                                  key, want);
+    else if (!ok)
+        s = c->err->status;
     if (s == HEV_OK)
         s = rd(&sub, r, def);
     hev_cfg_close(&sub);
@@ -189,11 +209,11 @@ static hev_status read_component_file(hev_cfg *c, const char *key, const char *p
 }
 
 /*
-** A component given as a file name (relative to the vehicle file, then via
-** hev_find_data) or as an inline mapping. *present tells whether the key
-** was there. Errors inside a component file are located in that file.
+** A component given as a file name (resolved as hev_cfg_find_ref says) or
+** as an inline mapping. *present tells whether the key was there. Errors
+** inside a component file are located in that file.
 */
-static hev_status read_component(hev_cfg *c, hev_node *root, const char *key, const char *dir,
+static hev_status read_component(hev_cfg *c, hev_node *root, const char *key,
                                  const char *const *kinds, hev_def_read_fn rd, void *def,
                                  bool *present)
 {
@@ -204,14 +224,13 @@ static hev_status read_component(hev_cfg *c, hev_node *root, const char *key, co
     if (hev_cfg_is_map(n))
         return rd(c, n, def);
     char name[512];
-    if (hev_cfg_str(c, root, key, name, sizeof name, true) != HEV_OK)
+    if (!hev_cfg_is_scalar(n) || hev_cfg_str(c, root, key, name, sizeof name, true) != HEV_OK)
         return hev_cfg_error_at(c, n, HEV_ERR_VALUE, "expected a file name or a mapping");
     char path[1100] = "";
-    if (!find_component_file(name, dir, path, sizeof path))
-        return hev_cfg_error_at(c, n, HEV_ERR_NOT_FOUND,
-                                "cannot find component file '%s' (looked beside the vehicle "
-                                "file, in HEVSIM_DATA_PATH and in data/)", name);
-    return read_component_file(c, key, path, kinds, rd, def);
+    hev_status s = hev_cfg_find_ref(c, n, name, path, sizeof path);
+    if (s != HEV_OK)
+        return s;
+    return read_component_file(c, n, key, path, kinds, rd, def);
 }
 
 static const char *const archs[] = {"conventional", "series", "parallel", "power_split", "bev",
@@ -251,7 +270,7 @@ typedef struct comp_present {
 } comp_present;
 
 /* Every component key of the file, in the file's documented order. */
-static hev_status read_components(hev_cfg *c, hev_node *root, const char *dir, hev_vehicle *v,
+static hev_status read_components(hev_cfg *c, hev_node *root, hev_vehicle *v,
                                   comp_present *p)
 {
     static const char *const k_engine[] = {"engine", NULL};
@@ -264,20 +283,20 @@ static hev_status read_components(hev_cfg *c, hev_node *root, const char *dir, h
     static const char *const k_ecvt[] = {"ecvt", NULL};
     bool opt; /* an optional component: its presence is not checked */
     hev_status s;
-    if ((s = read_component(c, root, "engine", dir, k_engine, rd_engine, &v->engine,
+    if ((s = read_component(c, root, "engine", k_engine, rd_engine, &v->engine,
                             &p->engine)) ||
-        (s = read_component(c, root, "generator", dir, k_motor, rd_motor, &v->generator,
+        (s = read_component(c, root, "generator", k_motor, rd_motor, &v->generator,
                             &p->generator)) ||
-        (s = read_component(c, root, "motor", dir, k_motor, rd_motor, &v->motor, &p->motor)) ||
-        (s = read_component(c, root, "store", dir, k_store, rd_store, &v->store, &p->store)) ||
-        (s = read_component(c, root, "gearbox", dir, k_gearbox, rd_gearbox, &v->gearbox,
+        (s = read_component(c, root, "motor", k_motor, rd_motor, &v->motor, &p->motor)) ||
+        (s = read_component(c, root, "store", k_store, rd_store, &v->store, &p->store)) ||
+        (s = read_component(c, root, "gearbox", k_gearbox, rd_gearbox, &v->gearbox,
                             &p->gearbox)) ||
-        (s = read_component(c, root, "shift", dir, k_shift, rd_shift, &v->shift, &opt)) ||
-        (s = read_component(c, root, "torque_converter", dir, k_tc, rd_tc, &v->torque_converter,
+        (s = read_component(c, root, "shift", k_shift, rd_shift, &v->shift, &opt)) ||
+        (s = read_component(c, root, "torque_converter", k_tc, rd_tc, &v->torque_converter,
                             &opt)) ||
-        (s = read_component(c, root, "planetary", dir, k_pg, rd_planetary, &v->planetary,
+        (s = read_component(c, root, "planetary", k_pg, rd_planetary, &v->planetary,
                             &opt)) ||
-        (s = read_component(c, root, "ecvt", dir, k_ecvt, rd_ecvt, &v->ecvt, &opt)))
+        (s = read_component(c, root, "ecvt", k_ecvt, rd_ecvt, &v->ecvt, &opt)))
         return s;
     return HEV_OK;
 }
@@ -358,14 +377,9 @@ static hev_status prepare_located(hev_cfg *c, hev_node *root, hev_vehicle *v)
     hev_status s = hev_vehicle_prepare(v, &e);
     if (s == HEV_OK)
         return HEV_OK;
-    char top[256];
-    snprintf(top, sizeof top, "%.255s", e.key);
-    char *dot = strchr(top, '.');
-    if (dot)
-        *dot = '\0';
-    hev_node *at = top[0] ? hev_cfg_get(c, root, top) : NULL;
-    return hev_cfg_error_at(c, at ? at : root, s, "%s%s%s", at ? "" : e.key, at ? "" : ": ",
-                            e.message);
+    hev_node *at = e.key[0] ? hev_cfg_node_at(root, e.key) : NULL;
+    return hev_cfg_error_at(c, at ? at : root, s, "%s%s%s", at ? "" : e.key,
+                            at || !e.key[0] ? "" : ": ", e.message);
 }
 
 /*
@@ -373,7 +387,7 @@ static hev_status prepare_located(hev_cfg *c, hev_node *root, hev_vehicle *v)
 ** overridden by the sections, components and numbers the file gives (in
 ** that order: the first error wins), then prepared. *out only on success.
 */
-static hev_status read_vehicle(hev_cfg *c, hev_node *root, const char *dir, hev_vehicle **out)
+static hev_status read_vehicle(hev_cfg *c, hev_node *root, hev_vehicle **out)
 {
     int arch = 0;
     hev_status s = read_architecture(c, root, &arch);
@@ -384,7 +398,7 @@ static hev_status read_vehicle(hev_cfg *c, hev_node *root, const char *dir, hev_
         return hev_error_set(c->err, HEV_ERR_NOMEM, c->path, 0, 0, NULL, "out of memory");
     snprintf(v->path, sizeof v->path, "%s", c->path);
     comp_present p = {false, false, false, false, false};
-    if ((s = read_sections(c, root, v)) || (s = read_components(c, root, dir, v, &p)) ||
+    if ((s = read_sections(c, root, v)) || (s = read_components(c, root, v, &p)) ||
         (s = read_numbers(c, root, v)) || (s = read_store_cells(c, root, v)) ||
         (s = check_required(c, root, v, arch, &p)) || (s = prepare_located(c, root, v))) {
         hev_vehicle_free(v);
@@ -392,17 +406,6 @@ static hev_status read_vehicle(hev_cfg *c, hev_node *root, const char *dir, hev_
     }
     *out = v;
     return HEV_OK;
-}
-
-/* The directory part of path ("." when it has none). */
-static void dir_of(const char *path, char *dir, size_t n)
-{
-    snprintf(dir, n, "%s", path);
-    char *slash = strrchr(dir, '/');
-    if (slash)
-        *slash = '\0';
-    else
-        snprintf(dir, n, ".");
 }
 
 /* Opens the file `full`, applies the overrides and reads the vehicle. */
@@ -416,22 +419,21 @@ static hev_status load_file(const char *full, const hev_override *ov, int n_ov,
         return s;
     for (int i = 0; i < n_ov && s == HEV_OK; ++i)
         s = hev_cfg_set(&c, ov[i].key, ov[i].value);
-    char dir[1024];
-    dir_of(full, dir, sizeof dir);
     if (s == HEV_OK)
-        s = read_vehicle(&c, root, dir, out);
+        s = read_vehicle(&c, root, out);
     hev_cfg_close(&c);
-    if (s != HEV_OK && n_ov > 0) {
-        /* an error at an overridden key is the override's, not the file's */
-        for (int i = 0; i < n_ov; ++i) {
-            size_t len = strlen(ov[i].key);
-            if (!strncmp(err->key, ov[i].key, len) &&
-                (err->key[len] == '\0' || err->key[len] == '.' || err->key[len] == '[')) {
-                snprintf(err->file, sizeof err->file, "--set %.200s=%.200s", ov[i].key,
-                         ov[i].value);
-                err->line = err->column = 0;
-                break;
-            }
+    /* an error the file's readers set without a node (a validator's key)
+    ** at an overridden key is the override's, not the file's */
+    bool in_file = s != HEV_OK && (!err->file[0] || !strcmp(err->file, full));
+    for (int i = 0; in_file && i < n_ov; ++i) {
+        size_t len = strlen(ov[i].key);
+        if (!strncmp(err->key, ov[i].key, len) &&
+            (err->key[len] == '\0' || err->key[len] == '.' || err->key[len] == '[')) {
+            char shown[100];
+            hev_printable(ov[i].value, shown, sizeof shown);
+            snprintf(err->file, sizeof err->file, "--set %.200s=%s", ov[i].key, shown);
+            err->line = err->column = 0;
+            break;
         }
     }
     return s;
@@ -461,7 +463,8 @@ hev_status hev_vehicle_load_string(const char *name, const char *text, const cha
     hev_status s = document_root(&c, hev_cfg_open_string(&c, name, text, err), &root);
     if (s != HEV_OK)
         return s;
-    s = read_vehicle(&c, root, dir ? dir : ".", out);
+    snprintf(c.dir, sizeof c.dir, "%s", dir ? dir : ".");
+    s = read_vehicle(&c, root, out);
     hev_cfg_close(&c);
     return s;
 }
@@ -493,8 +496,18 @@ static void shipped_list(char *list, size_t size)
         closedir(d);
 }
 
-/* A vehicle by path, else data/vehicles/<name>.yaml, with overrides (see
-** vehicle.h); an unknown name lists the shipped vehicles. */
+/* A path names a file: it holds a '/' or its name has an extension (a '.'
+** after its first character). Anything else is a shipped vehicle's name. */
+static bool is_path(const char *name)
+{
+    const char *dot = strrchr(name, '.');
+    return strchr(name, '/') != NULL || (dot && dot != name);
+}
+
+/* A vehicle file by path, else the shipped data/vehicles/<name>.yaml (also
+** searched in HEVSIM_DATA_PATH, never in the current directory: a folder
+** or file there named like a shipped vehicle cannot shadow it), with
+** overrides (see vehicle.h); an unknown name lists the shipped vehicles. */
 hev_status hev_vehicle_load_with(const char *name, const hev_override *ov, int n_ov,
                                  hev_vehicle **out, hev_error *err)
 {
@@ -502,15 +515,17 @@ hev_status hev_vehicle_load_with(const char *name, const hev_override *ov, int n
     *out = NULL;
     if (!name || !name[0])
         return hev_error_set(err, HEV_ERR_ARG, NULL, 0, 0, NULL, "no vehicle name");
-    if (access(name, R_OK) == 0)
+    if (is_path(name))
         return load_file(name, ov, n_ov, out, err);
     char rel[600], full[1024];
     snprintf(rel, sizeof rel, "vehicles/%s.yaml", name);
-    if (hev_find_data(rel, full, sizeof full) != HEV_OK) {
+    if (hev_find_shipped(rel, full, sizeof full) != HEV_OK) {
         char list[1024];
         shipped_list(list, sizeof list);
         return hev_error_set(err, HEV_ERR_NOT_FOUND, name, 0, 0, NULL,
-                             "no such vehicle file or shipped vehicle (shipped: %s)", list);
+                             "no shipped vehicle of that name (shipped: %s; a vehicle file is "
+                             "given by a path with a '/' or an extension, e.g. ./%s.yaml)",
+                             list, name);
     }
     return load_file(full, ov, n_ov, out, err);
 }
@@ -557,10 +572,8 @@ int hev_vehicle_list(hev_vehicle_list_fn fn, void *ctx)
 /* `hevsim check` of a vehicle file (registered in check.c). */
 hev_status hev_vehicle_check(hev_cfg *c, hev_node *root)
 {
-    char dir[1024];
-    dir_of(c->path, dir, sizeof dir);
     hev_vehicle *v = NULL;
-    hev_status s = read_vehicle(c, root, dir, &v);
+    hev_status s = read_vehicle(c, root, &v);
     hev_vehicle_free(v);
     return s;
 }
