@@ -10,6 +10,7 @@ endif()
 
 option(HEV_WERROR "Treat warnings as errors (CI)" OFF)
 option(HEV_SANITIZE "Build with AddressSanitizer + UBSan" OFF)
+option(HEV_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang only)" OFF)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FYAML REQUIRED IMPORTED_TARGET libfyaml)
@@ -26,6 +27,16 @@ endif()
 add_compile_options(${HEV_WARN} -ffp-contract=off -fno-semantic-interposition)
 if(HEV_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(HEV_FUZZ)
+  if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "HEV_FUZZ needs clang (libFuzzer): configure with CC=clang")
+  endif()
+  # everything instrumented for coverage and checked by ASan + UBSan; the
+  # harnesses alone link libFuzzer's main (tests/fuzz, below)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -89,6 +100,31 @@ foreach(src ${HEV_CLI_TESTS})
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(${name} PROPERTIES TIMEOUT 900)
 endforeach()
+
+# ---- fuzzers (tests/fuzz; HEV_FUZZ=ON with clang) -------------------------
+# Each harness gets a smoke test (label "fuzz"): a fixed number of executions
+# from a fixed seed over its seed corpora (the shipped data/ files, the shared
+# cycles read in place) with its dictionary. scripts/fuzz.sh runs them long.
+if(HEV_FUZZ)
+  set(HEV_FUZZ_RUNS 3000 CACHE STRING "executions of each fuzz smoke test")
+  set(HEV_SHARED_CYCLES "${CMAKE_CURRENT_SOURCE_DIR}/../shared/cycles")
+  set(D "${CMAKE_CURRENT_SOURCE_DIR}/data")
+  set(F "${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz")
+  set(fuzz_yaml_seeds ${D}/vehicles ${D}/engines ${D}/motors ${D}/batteries ${D}/ultracaps
+      ${D}/transmissions ${D}/ecvt ${D}/chemistries)
+  set(fuzz_cycle_seeds ${D}/cycles ${HEV_SHARED_CYCLES})
+  set(fuzz_set_seeds ${F}/set_seeds)
+  foreach(h yaml cycle set)
+    add_executable(fuzz_${h} tests/fuzz/fuzz_${h}.c)
+    target_include_directories(fuzz_${h} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+    target_link_libraries(fuzz_${h} PRIVATE hevsim_static)
+    target_link_options(fuzz_${h} PRIVATE -fsanitize=fuzzer)
+    add_test(NAME fuzz_${h}_smoke
+             COMMAND bash ${F}/smoke.sh $<TARGET_FILE:fuzz_${h}> ${F}/${h}.dict ${HEV_FUZZ_RUNS}
+                     ${fuzz_${h}_seeds})
+    set_tests_properties(fuzz_${h}_smoke PROPERTIES LABELS fuzz TIMEOUT 600)
+  endforeach()
+endif()
 
 # ---- benchmarks (print figures; never pass/fail on time) -------------------
 file(GLOB HEV_BENCH CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_*.c)

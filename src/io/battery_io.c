@@ -14,11 +14,31 @@
 #include "hevsim/units.h"
 #include "io/loaders.h"
 
-/* Reads table `key` (rows per temperature) into t with the given axes. */
+/*
+** The largest cell value each parameter may take (the bounds the battery's
+** validate() applies, checked here so that a bad value is reported at its
+** own key and line): V, ohm, ohm, F, and 1 for the coulombic efficiency.
+*/
+static double cell_max(const char *key)
+{
+    if (!strncmp(key, "v_oc", 4))
+        return 1e4;
+    if (!strncmp(key, "r_ohm", 5))
+        return 1e3;
+    if (!strncmp(key, "r_dyn", 5))
+        return 1e6;
+    if (!strncmp(key, "c_dyn", 5))
+        return 1e9;
+    return 1.0;
+}
+
+/* Reads table `key` (rows per temperature) into t with the given axes; each
+** value times scale (the cell value) in (0, cell_max(key)]. */
 static hev_status read_param(hev_cfg *c, hev_node *m, const char *key, const double *soc,
                              int ns, const double *temp, int nt, hev_oor rule, double scale,
                              bool required, bool *found, hev_table2d *t)
 {
+    const double hi = cell_max(key);
     hev_node *v = hev_cfg_get(c, m, key);
     *found = v != NULL;
     if (!v) {
@@ -49,6 +69,12 @@ static hev_status read_param(hev_cfg *c, hev_node *m, const char *key, const dou
                 return s;
             if (!(z > 0.0) || !isfinite(z))
                 return hev_cfg_error_at(c, e, HEV_ERR_VALUE, "%g must be > 0", z);
+            if (!(z * scale <= hi) && scale == 1.0)
+                return hev_cfg_error_at(c, e, HEV_ERR_VALUE, "%g is outside (0, %g]", z, hi);
+            if (!(z * scale <= hi))
+                return hev_cfg_error_at(c, e, HEV_ERR_VALUE,
+                                        "%g is %g per cell (level: pack), outside (0, %g]", z,
+                                        z * scale, hi);
             t->z[i][j] = z * scale;
         }
     }
@@ -243,7 +269,11 @@ static void init_def(void *def)
 static hev_status read_valid(hev_cfg *c, hev_node *map, void *def)
 {
     hev_status s = hev_battery_def_read(c, map, def);
-    return s == HEV_OK ? hev_battery_def_validate(def, c->err) : s;
+    if (s != HEV_OK)
+        return s;
+    hev_error e;
+    hev_error_clear(&e);
+    return hev_battery_def_validate(def, &e) == HEV_OK ? HEV_OK : hev_cfg_error_from(c, map, &e);
 }
 
 /* `hevsim check` entry for kind: battery. */

@@ -288,8 +288,13 @@ static hev_status parse_one(char *text, size_t len, const char *name, const char
     }
     struct fy_document *doc = fy_parse_load_document(fyp);
     hev_status s = HEV_OK;
+    if (!doc && !fy_diag_got_error(diag) && key) {
+        fy_parser_destroy(fyp); /* an empty value: no document, no node */
+        fy_diag_destroy(diag);
+        return HEV_OK;
+    }
     if (!doc && !fy_diag_got_error(diag))
-        s = hev_error_set(err, HEV_ERR_PARSE, name, key ? 0 : 1, key ? 0 : 1, key,
+        s = hev_error_set(err, HEV_ERR_PARSE, name, 1, 1, NULL,
                           "empty: no YAML document (expected a mapping of keys to values)");
     else if (!doc || fy_diag_got_error(diag))
         s = diag_error(diag, err, name, key, "not valid YAML");
@@ -330,7 +335,8 @@ static void dir_of(const char *path, char *dir, size_t n)
 ** text (yaml_guard.h) and parses it into c->doc; text given (open_string)
 ** is copied and treated the same.
 */
-static hev_status open_common(hev_cfg *c, const char *name, const char *text, hev_error *err)
+static hev_status open_common(hev_cfg *c, const char *name, const char *text, size_t len,
+                              hev_error *err)
 {
     memset(c, 0, sizeof *c);
     hev_error_clear(err); /* error_at keeps the first error: start clean */
@@ -347,16 +353,18 @@ static hev_status open_common(hev_cfg *c, const char *name, const char *text, he
         if (s != HEV_OK)
             return hev_error_set(err, HEV_ERR_NOMEM, name, 0, 0, NULL, "out of memory");
         if (t.read_errno) {
+            int e = t.read_errno;
             hev_csv_text_free(&t);
             return hev_error_set(err, HEV_ERR_IO, name, 0, 0, NULL, "read error: %s",
-                                 strerror(t.read_errno));
+                                 strerror(e));
         }
     } else {
-        t.len = strlen(text);
-        t.s = malloc(t.len + 1);
+        t.len = len;
+        t.s = malloc(len + 1);
         if (!t.s)
             return hev_error_set(err, HEV_ERR_NOMEM, name, 0, 0, NULL, "out of memory");
-        memcpy(t.s, text, t.len + 1);
+        memcpy(t.s, text, len);
+        t.s[len] = '\0';
     }
     hev_yaml_flaw f;
     if (!hev_yaml_guard(t.s, t.len, false, &f)) {
@@ -368,12 +376,18 @@ static hev_status open_common(hev_cfg *c, const char *name, const char *text, he
 
 hev_status hev_cfg_open(hev_cfg *c, const char *path, hev_error *err)
 {
-    return open_common(c, path, NULL, err);
+    return open_common(c, path, NULL, 0, err);
 }
 
 hev_status hev_cfg_open_string(hev_cfg *c, const char *name, const char *text, hev_error *err)
 {
-    return open_common(c, name, text, err);
+    return open_common(c, name, text ? text : "", text ? strlen(text) : 0, err);
+}
+
+hev_status hev_cfg_open_mem(hev_cfg *c, const char *name, const char *text, size_t len,
+                            hev_error *err)
+{
+    return open_common(c, name, text ? text : "", text ? len : 0, err);
 }
 
 void hev_cfg_close(hev_cfg *c)
@@ -488,9 +502,10 @@ static hev_status override_value(hev_cfg *c, const char *label, const char *key_
         return hev_error_set(c->err, s, label, 0, 0, key_path, "'%s' is not a YAML value (%s)",
                              shown, perr.message);
     }
-    hev_node *root = fy_document_root(vd);
+    hev_node *root = vd ? fy_document_root(vd) : NULL;
     *out = root ? fy_node_copy(c->doc, root) : fy_node_create_scalar_copy(c->doc, "", 0);
-    fy_document_destroy(vd);
+    if (vd)
+        fy_document_destroy(vd);
     if (!*out)
         return hev_error_set(c->err, HEV_ERR_NOMEM, label, 0, 0, key_path, "cannot set the value");
     return HEV_OK;

@@ -48,6 +48,9 @@ hev_status hev_cfg_open(hev_cfg *c, const char *path, hev_error *err);
 ** (set c->dir afterwards when references should resolve elsewhere). */
 hev_status hev_cfg_open_string(hev_cfg *c, const char *name, const char *text,
                                hev_error *err);
+/* The same for len bytes that may hold NUL bytes (refused by the guard). */
+hev_status hev_cfg_open_mem(hev_cfg *c, const char *name, const char *text, size_t len,
+                            hev_error *err);
 void hev_cfg_close(hev_cfg *c);
 
 /* The document's root, which must be a mapping (else an error, NULL). */

@@ -45,33 +45,45 @@ void hev_check_kinds(char *buf, size_t size)
     }
 }
 
-hev_status hev_check_file(const char *path, hev_error *err)
+/* Dispatches the open document c on its `kind:` and closes it. */
+static hev_status check_open(hev_cfg *c, hev_error *err)
 {
-    hev_cfg c;
-    hev_error_clear(err);
-    hev_status s = hev_cfg_open(&c, path, err);
-    if (s != HEV_OK)
-        return s;
-    hev_node *root = hev_cfg_root(&c);
+    hev_node *root = hev_cfg_root(c);
     if (!root) {
-        hev_cfg_close(&c);
+        hev_cfg_close(c);
         return err->status;
     }
     char kind[64] = "";
-    s = hev_cfg_str(&c, root, "kind", kind, sizeof kind, true);
+    hev_status s = hev_cfg_str(c, root, "kind", kind, sizeof kind, true);
     if (s == HEV_OK) {
         const hev_kind *k = hev_kinds;
         while (k->name && strcmp(k->name, kind) != 0)
             ++k;
         if (k->name) {
-            s = k->check(&c, root);
+            s = k->check(c, root);
         } else {
             char list[512];
             hev_check_kinds(list, sizeof list);
-            s = hev_cfg_error_at(&c, hev_cfg_get(&c, root, "kind"), HEV_ERR_VALUE,
+            s = hev_cfg_error_at(c, hev_cfg_get(c, root, "kind"), HEV_ERR_VALUE,
                                  "unknown kind '%s' (known: %s)", kind, list);
         }
     }
-    hev_cfg_close(&c);
+    hev_cfg_close(c);
     return s;
+}
+
+hev_status hev_check_file(const char *path, hev_error *err)
+{
+    hev_cfg c;
+    hev_error_clear(err);
+    hev_status s = hev_cfg_open(&c, path, err);
+    return s == HEV_OK ? check_open(&c, err) : s;
+}
+
+hev_status hev_check_text(const char *name, const char *text, size_t len, hev_error *err)
+{
+    hev_cfg c;
+    hev_error_clear(err);
+    hev_status s = hev_cfg_open_mem(&c, name, text, len, err);
+    return s == HEV_OK ? check_open(&c, err) : s;
 }

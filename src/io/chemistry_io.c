@@ -3,10 +3,12 @@
 ** format in docs/chemistry.md) and finding a preset by name; the presets' names
 ** and the pack sizing are in components/chemistry.c.
 */
+#define _POSIX_C_SOURCE 200809L
 #include "hevsim/chemistry.h"
 
 #include <stdio.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "hevsim/io.h"
 #include "io/loaders.h"
@@ -181,7 +183,12 @@ hev_status hev_chemistry_read(hev_cfg *c, hev_node *root, hev_chemistry *ch)
 hev_status hev_chemistry_check_file(hev_cfg *c, hev_node *root)
 {
     hev_chemistry ch;
-    return hev_chemistry_read(c, root, &ch);
+    hev_status s = hev_chemistry_read(c, root, &ch);
+    hev_error e;
+    hev_error_clear(&e);
+    if (s == HEV_OK && hev_chemistry_validate(&ch, &e) != HEV_OK)
+        s = hev_cfg_error_from(c, root, &e);
+    return s; /* what hev_chemistry_load accepts */
 }
 
 hev_status hev_chemistry_load(const char *name_or_path, hev_chemistry *chem, hev_error *err)
@@ -204,7 +211,8 @@ hev_status hev_chemistry_load(const char *name_or_path, hev_chemistry *chem, hev
     hev_cfg c;
     hev_status s = hev_cfg_open(&c, path, err);
     if (s != HEV_OK) {
-        if (!preset && s == HEV_ERR_IO) {
+        struct stat sb;
+        if (!preset && s == HEV_ERR_IO && stat(name_or_path, &sb) != 0) { /* no such file */
             char list[256] = "";
             size_t n = 0;
             for (int i = 0; hev_chemistry_names[i] && n < sizeof list; ++i) {
@@ -225,8 +233,10 @@ hev_status hev_chemistry_load(const char *name_or_path, hev_chemistry *chem, hev
         s = hev_cfg_expect_kind(&c, root, "chemistry");
     if (s == HEV_OK)
         s = hev_chemistry_read(&c, root, chem);
+    hev_error e;
+    hev_error_clear(&e);
+    if (s == HEV_OK && hev_chemistry_validate(chem, &e) != HEV_OK)
+        s = hev_cfg_error_from(&c, root, &e);
     hev_cfg_close(&c);
-    if (s == HEV_OK)
-        s = hev_chemistry_validate(chem, err);
     return s;
 }

@@ -114,6 +114,8 @@ hev_status hev_cfg_error_from(hev_cfg *c, hev_node *map, const hev_error *e)
         k[strcspn(k, ".[")] = '\0';
         n = hev_cfg_get(c, map, k);
     }
-    return hev_cfg_error_at(c, n ? n : map, e->status ? e->status : HEV_ERR_VALUE, "%s",
-                            e->message);
+    hev_status s = e->status ? e->status : HEV_ERR_VALUE;
+    if (n || !e->key[0])
+        return hev_cfg_error_at(c, n ? n : map, s, "%s", e->message);
+    return hev_cfg_error_at(c, map, s, "%s: %s", e->key, e->message); /* an internal name */
 }

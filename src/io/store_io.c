@@ -116,7 +116,11 @@ static void init_def(void *def)
 static hev_status read_valid(hev_cfg *c, hev_node *map, void *def)
 {
     hev_status s = hev_ultracap_def_read(c, map, def);
-    return s == HEV_OK ? hev_ultracap_def_validate(def, c->err) : s;
+    if (s != HEV_OK)
+        return s;
+    hev_error e;
+    hev_error_clear(&e);
+    return hev_ultracap_def_validate(def, &e) == HEV_OK ? HEV_OK : hev_cfg_error_from(c, map, &e);
 }
 
 /* `hevsim check` entry for kind: ultracap. */
@@ -154,10 +158,9 @@ hev_status hev_store_read(hev_cfg *c, hev_node *map, hev_store *s)
         return hev_cfg_error_at(c, hev_cfg_get(c, map, "kind"), HEV_ERR_VALUE,
                                 "expected kind 'battery' or 'ultracap', found '%s'", kind);
     }
-    st = hev_store_validate(s, c->err);
-    if (st != HEV_OK && !c->err->file[0])
-        snprintf(c->err->file, sizeof c->err->file, "%.500s", c->path);
-    return st;
+    hev_error e;
+    hev_error_clear(&e);
+    return hev_store_validate(s, &e) == HEV_OK ? HEV_OK : hev_cfg_error_from(c, map, &e);
 }
 
 hev_status hev_store_load(const char *path, hev_store *s, double soc, double temperature,
