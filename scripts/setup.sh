@@ -10,6 +10,9 @@ PKGS="build-essential cmake pkg-config libfyaml-dev libcjson-dev libcmocka-dev"
 PKGS="$PKGS libplplot-dev plplot-driver-cairo"
 # graphviz: dot draws docs/img/layers.svg (scripts/layers.sh draw)
 PKGS="$PKGS graphviz"
+# clang + libclang-rt-14-dev: libFuzzer and the sanitizers' runtime, for the
+# fuzz harnesses (tests/fuzz, scripts/fuzz.sh, the third stage of scripts/test.sh)
+PKGS="$PKGS clang libclang-rt-14-dev"
 missing=""
 for p in $PKGS; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"

@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # The whole test suite: a strict build (-Werror) and an AddressSanitizer +
-# UndefinedBehaviorSanitizer build, each running every test with ctest.
+# UndefinedBehaviorSanitizer build, each running every test with ctest; then
+# the fuzz smoke stage: the libFuzzer harnesses of tests/fuzz (clang,
+# -DHEV_FUZZ=ON) each run for a fixed number of executions (ctest -L fuzz;
+# scripts/fuzz.sh runs them for longer).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
@@ -13,3 +16,7 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DHEV_WERROR=ON -DHEV_SANITIZE
 cmake --build build-asan -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure -j"$jobs"
+
+CC=clang cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHEV_FUZZ=ON >/dev/null
+cmake --build build-fuzz -j"$jobs" --target fuzz_yaml fuzz_cycle fuzz_set
+ctest --test-dir build-fuzz -L fuzz --output-on-failure -j"$jobs"

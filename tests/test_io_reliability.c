@@ -189,6 +189,15 @@ static void guard_in_components_and_overrides(void **state)
     expect(s, &err, HEV_ERR_PARSE, "--set body.mass_kg=%\\xff: body.mass_kg: byte 2");
     s = hev_vehicle_load_with("seed-series", &ov[1], 1, &x, &err);
     expect(s, &err, HEV_ERR_PARSE, "a value cannot hold a YAML directive");
+    /* the key path too (fuzz_set found libfyaml's lookup parses a key as YAML) */
+    const hev_override kv[] = {{"%\xff", "1"}, {"body.%YAML", "1"}, {"body.", "1"}};
+    for (int i = 0; i < 3; ++i) {
+        alarm(20);
+        s = hev_vehicle_load_with("seed-series", &kv[i], 1, &x, &err);
+        alarm(0);
+        expect(s, &err, HEV_ERR_KEY, "is not a key name");
+    }
+    expect(s, &err, HEV_ERR_KEY, "--set body.=1: body.: '' is not a key name");
     free(t);
     free(v);
 }

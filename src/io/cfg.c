@@ -511,47 +511,101 @@ static hev_status override_value(hev_cfg *c, const char *label, const char *key_
     return HEV_OK;
 }
 
-hev_status hev_cfg_set(hev_cfg *c, const char *key_path, const char *yaml_value)
+/* The value under the key whose scalar text is name, comparing texts:
+** libfyaml's lookup by string parses the name as YAML, and an override's key
+** is user input that must never reach its parser (a `%\xff` key loops). */
+static hev_node *child_named(hev_node *map, const char *name)
 {
-    hev_node *map = c->doc ? fy_document_root(c->doc) : NULL;
-    char path[256], label[320], shown[100];
-    if (!key_path || !yaml_value || snprintf(path, sizeof path, "%s", key_path) >= (int)sizeof path)
-        return hev_error_set(c->err, HEV_ERR_ARG, NULL, 0, 0, key_path, "bad key path");
-    hev_printable(yaml_value, shown, sizeof shown);
-    snprintf(label, sizeof label, "--set %.200s=%.99s", key_path, shown);
-    char *seg = path, *dot;
-    while ((dot = strchr(seg, '.')) != NULL) {
-        *dot = '\0';
-        hev_node *next = hev_cfg_is_map(map) ? fy_node_mapping_lookup_by_string(map, seg, FY_NT)
-                                             : NULL;
+    if (!hev_cfg_is_map(map))
+        return NULL;
+    size_t n = strlen(name);
+    void *it = NULL;
+    struct fy_node_pair *p;
+    while ((p = fy_node_mapping_iterate(map, &it)) != NULL) {
+        hev_node *k = fy_node_pair_key(p);
+        size_t len = 0;
+        const char *t = hev_cfg_is_scalar(k) ? fy_node_get_scalar(k, &len) : NULL;
+        if (t && len == n && !memcmp(t, name, n))
+            return fy_node_pair_value(p);
+    }
+    return NULL;
+}
+
+/* A key name of a data file: letters, digits, '_' and '-'. */
+static bool key_name(const char *s)
+{
+    if (!*s)
+        return false;
+    for (; *s; ++s)
+        if (!((*s >= 'a' && *s <= 'z') || (*s >= 'A' && *s <= 'Z') || (*s >= '0' && *s <= '9') ||
+              *s == '_' || *s == '-'))
+            return false;
+    return true;
+}
+
+/*
+** The mapping an override's key path (split in place in path) lands in and
+** its last key (*seg): every key a name, every key but the last an existing
+** mapping. Errors are the override's (label, key shown).
+*/
+static hev_status set_target(hev_cfg *c, char *path, const char *label, const char *key,
+                             hev_node **map, char **seg)
+{
+    *map = c->doc ? fy_document_root(c->doc) : NULL;
+    *seg = path;
+    for (;;) {
+        char *dot = strchr(*seg, '.');
+        if (dot)
+            *dot = '\0';
+        if (!key_name(*seg)) {
+            char shown[100];
+            hev_printable(*seg, shown, sizeof shown);
+            return hev_error_set(c->err, HEV_ERR_KEY, label, 0, 0, key,
+                                 "'%s' is not a key name (letters, digits, '_' and '-', "
+                                 "joined by '.')", shown);
+        }
+        if (!dot)
+            return hev_cfg_is_map(*map)
+                       ? HEV_OK
+                       : hev_error_set(c->err, HEV_ERR_KEY, label, 0, 0, key, "bad key path");
+        hev_node *next = child_named(*map, *seg);
         if (!hev_cfg_is_map(next))
-            return hev_error_set(c->err, HEV_ERR_KEY, label, 0, 0, key_path,
+            return hev_error_set(c->err, HEV_ERR_KEY, label, 0, 0, key,
                                  "'%s' is not a mapping in %s (a component given as a file "
                                  "name cannot be changed key by key: hold it inline)",
-                                 seg, c->path);
-        map = next;
-        seg = dot + 1;
+                                 *seg, c->path);
+        *map = next;
+        *seg = dot + 1;
     }
-    if (!hev_cfg_is_map(map) || !seg[0])
-        return hev_error_set(c->err, HEV_ERR_KEY, label, 0, 0, key_path, "bad key path");
+}
+
+hev_status hev_cfg_set(hev_cfg *c, const char *key_path, const char *yaml_value)
+{
+    char path[256], label[320], vshown[100], key[200];
+    if (!key_path || !yaml_value || snprintf(path, sizeof path, "%s", key_path) >= (int)sizeof path)
+        return hev_error_set(c->err, HEV_ERR_ARG, NULL, 0, 0, NULL, "bad key path");
+    hev_printable(yaml_value, vshown, sizeof vshown);
+    hev_printable(key_path, key, sizeof key);
+    snprintf(label, sizeof label, "--set %s=%s", key, vshown);
+    hev_node *map = NULL;
+    char *seg = NULL;
+    hev_status s = set_target(c, path, label, key, &map, &seg);
+    if (s != HEV_OK)
+        return s;
     if (c->n_set >= HEV_CFG_MAX_SETS)
-        return hev_error_set(c->err, HEV_ERR_ARG, label, 0, 0, key_path,
+        return hev_error_set(c->err, HEV_ERR_ARG, label, 0, 0, key,
                              "more than %d overrides of one file", HEV_CFG_MAX_SETS);
     hev_node *v = NULL;
-    hev_status s = override_value(c, label, key_path, yaml_value, &v);
-    if (s != HEV_OK)
+    if ((s = override_value(c, label, key, yaml_value, &v)) != HEV_OK)
         return s;
     /* replace = remove + append: append is what sets the new node's parent,
     ** which its key path and location in messages need */
-    if (fy_node_mapping_lookup_pair_by_string(map, seg, FY_NT)) {
+    if (child_named(map, seg)) {
         hev_node *kq = fy_node_create_scalar_copy(c->doc, seg, FY_NT); /* consumed */
         hev_node *old = kq ? fy_node_mapping_remove_by_key(map, kq) : NULL;
         for (int i = 0; old && i < c->n_set; ++i) /* forget overrides it held */
-            for (hev_node *q = c->set_node[i]; q; q = fy_node_get_parent(q))
-                if (q == old) {
-                    c->set_node[i] = NULL;
-                    break;
-                }
+            if (c->set_node[i] && within(c->set_node[i], old))
+                c->set_node[i] = NULL;
         if (old)
             fy_node_free(old);
     }
@@ -561,7 +615,7 @@ hev_status hev_cfg_set(hev_cfg *c, const char *key_path, const char *yaml_value)
         fy_node_free(k);
     if (rc != 0) {
         fy_node_free(v);
-        return hev_error_set(c->err, HEV_ERR_NOMEM, label, 0, 0, key_path, "cannot set the value");
+        return hev_error_set(c->err, HEV_ERR_NOMEM, label, 0, 0, key, "cannot set the value");
     }
     c->set_node[c->n_set] = v;
     snprintf(c->set_label[c->n_set], sizeof c->set_label[0], "%s", label);
