@@ -280,6 +280,42 @@ static void numbers_are_finite_and_physical(void **state)
     engine_refused("idle_speed_rpm: 770", "idle_speed_rpm: 4.9e-324", "too small");
     engine_refused("idle_speed_rpm: 770", "idle_speed_rpm: 1e400", "not a finite number");
     engine_refused("idle_speed_rpm: 770", "idle_speed_rpm: 7e9", "outside the allowed range");
+    /* the same classes in cycle, record and plot CSVs, located */
+    struct {
+        const char *text;
+        int line, col;
+        const char *want;
+    } cyc[] = {
+        {"time_s,speed_mps\n0,0\n1,1e-320\n", 3, 3, "speed: '1e-320' is too small"},
+        {"time_s,speed_mps\n0,0\n1,1e999\n", 3, 3, "speed: '1e999' is not a finite number"},
+        {"time_s,speed_mps\n0,0\n1e12,1\n", 3, 1, "time: time 1e+12 s is beyond"},
+        {"time_s,speed_kmh\n0,0\n1,4e6\n", 3, 3, "speed: speed 4e+06 is above 1000 m/s"},
+        {"time_s,speed_mps\n0,0\n1,2x\n", 3, 3, "speed: '2x' is not a number"},
+    };
+    for (size_t i = 0; i < sizeof cyc / sizeof cyc[0]; ++i) {
+        hev_cycle c;
+        memset(&c, 0, sizeof c);
+        hev_error err;
+        hev_status s = hev_cycle_parse("c.csv", cyc[i].text, &c, &err);
+        hev_cycle_free(&c);
+        char buf[1600];
+        hev_error_format(&err, buf, sizeof buf);
+        if (s == HEV_OK || err.line != cyc[i].line || err.column != cyc[i].col ||
+            !strstr(buf, cyc[i].want))
+            fail_msg("cycle %zu: '%s'; expected %d:%d '%s'", i, buf, cyc[i].line, cyc[i].col,
+                     cyc[i].want);
+    }
+    hev_csv_table t;
+    hev_error err;
+    const char *tab = "a,b\n1,2\n3,1e-320\n";
+    expect(hev_csv_table_parse("p.csv", tab, strlen(tab), &t, &err), &err, HEV_ERR_PARSE,
+           "p.csv:3:3: b: '1e-320' is too small");
+    char rec[700];
+    const char *r = "time_s,current_a,voltage_v\n0,0,3.6\n1,1e-310,3.6\n";
+    write_bytes("rec.csv", r, strlen(r), rec, sizeof rec);
+    hev_hppc_record hr;
+    expect(hev_hppc_record_load(rec, &hr, &err), &err, HEV_ERR_VALUE,
+           "rec.csv:3:3: current_a: '1e-310' is too small");
 }
 
 /* ---- 8. a broken override does not leak ------------------------------------- */

@@ -5,6 +5,7 @@
 
 #include <errno.h>
 #include <fcntl.h>
+#include <float.h>
 #include <stdint.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -303,9 +304,9 @@ hev_csv_num hev_csv_number(const hev_csv_field *f, double *x)
     if (!whole)
         return HEV_CSV_NUM_NONE;
     *x = v;
-    if (!isfinite(v))
+    if (!isfinite(v) || (range && fabs(v) > 1.0))
         return HEV_CSV_NUM_NONFINITE;
-    return range ? HEV_CSV_NUM_TINY : HEV_CSV_NUM_OK;
+    return range || (v != 0.0 && fabs(v) < DBL_MIN) ? HEV_CSV_NUM_TINY : HEV_CSV_NUM_OK;
 }
 
 /* ---- a table of named columns ------------------------------------------- */
@@ -404,11 +405,16 @@ static hev_status add_row(hev_csv_table *t, const hev_csv_reader *r, int *cap, h
         if (!t->col[i].numeric)
             continue;
         double x;
-        if (hev_csv_number(&f[i], &x) != HEV_CSV_NUM_OK) {
+        hev_csv_num k = hev_csv_number(&f[i], &x);
+        if (k != HEV_CSV_NUM_OK) {
             int len = f[i].len;
             if (len == 0)
                 return hev_error_set(err, HEV_ERR_PARSE, t->file, r->line, f[i].col,
                                      t->col[i].name, "empty value, expected a number");
+            if (k == HEV_CSV_NUM_TINY)
+                return hev_error_set(err, HEV_ERR_PARSE, t->file, r->line, f[i].col,
+                                     t->col[i].name, "'%.*s' is too small to be represented "
+                                     "(write 0)", len > 40 ? 40 : len, f[i].s);
             return hev_error_set(err, HEV_ERR_PARSE, t->file, r->line, f[i].col,
                                  t->col[i].name, "'%.*s' is not a finite number",
                                  len > 40 ? 40 : len, f[i].s);

@@ -32,8 +32,9 @@ static const hev_csv_dialect cycle_dialect = {
     .lead = " \t", .trail = " \t\r", .blank_sep = true, .trim_line = true,
     .comment = '#', .skip_blank = true, .bom = true};
 
-/* Parses a field as a number: 0 ok, 1 not a number, 2 not finite. A cycle's
-** numbers are short: 80 characters or more is not one. */
+/* Parses a field as a number: 0 ok, 1 not a number, 2 not finite, 3 too
+** small to be represented (underflow, a subnormal). A cycle's numbers are
+** short: 80 characters or more is not one. */
 static int field_num(const hev_csv_field *f, double *out)
 {
     if (f->len >= 80)
@@ -41,15 +42,21 @@ static int field_num(const hev_csv_field *f, double *out)
     double x = 0.0;
     switch (hev_csv_number(f, &x)) {
     case HEV_CSV_NUM_OK:
-    case HEV_CSV_NUM_TINY:
         *out = x;
         return 0;
+    case HEV_CSV_NUM_TINY:
+        return 3;
     case HEV_CSV_NUM_NONFINITE:
         return 2;
     default:
         return 1;
     }
 }
+
+/* A cycle's physical magnitudes: times within +-1e9 s (31 years), speeds up
+** to 1000 m/s; beyond is a typo or garbage, never a drive cycle. */
+#define CYCLE_MAX_TIME_S 1e9
+#define CYCLE_MAX_SPEED_MPS 1e3
 
 typedef struct layout {
     int ncols;       /* numeric columns expected (2 or 3); 0 = from first row */
@@ -263,6 +270,10 @@ static hev_status row_numbers(const cycle_reading *c, const hev_csv_reader *r, d
             return hev_error_set(err, HEV_ERR_VALUE, c->file, r->line, f->col, keys[k],
                                  "'%.*s' is not a finite number", f->len > 40 ? 40 : f->len,
                                  f->s);
+        if (res == 3)
+            return hev_error_set(err, HEV_ERR_VALUE, c->file, r->line, f->col, keys[k],
+                                 "'%.*s' is too small to be represented (write 0)",
+                                 f->len > 40 ? 40 : f->len, f->s);
     }
     return HEV_OK;
 }
@@ -282,6 +293,12 @@ static hev_status add_sample(cycle_reading *c, const hev_csv_reader *r, const do
     if (val[1] < 0.0)
         return hev_error_set(err, HEV_ERR_VALUE, c->file, r->line, f[1].col, "speed",
                              "negative speed %g", val[1]);
+    if (fabs(val[0]) > CYCLE_MAX_TIME_S)
+        return hev_error_set(err, HEV_ERR_VALUE, c->file, r->line, f[0].col, "time",
+                             "time %g s is beyond +-%g s", val[0], CYCLE_MAX_TIME_S);
+    if (val[1] * speed_scale[c->lay.speed_unit] > CYCLE_MAX_SPEED_MPS)
+        return hev_error_set(err, HEV_ERR_VALUE, c->file, r->line, f[1].col, "speed",
+                             "speed %g is above %g m/s", val[1], CYCLE_MAX_SPEED_MPS);
     double theta = 0.0;
     if (c->lay.ncols == 3) {
         if (c->lay.grade_unit == GRADE_FRAC)

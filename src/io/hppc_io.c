@@ -67,7 +67,12 @@ static hev_status add_row(hev_hppc_record *r, size_t *cap, const hev_csv_reader 
     double v[3];
     for (int i = 0; i < 3; ++i) {
         const hev_csv_field *f = &rd->field[i];
-        if (hev_csv_number(f, &v[i]) != HEV_CSV_NUM_OK)
+        hev_csv_num k = hev_csv_number(f, &v[i]);
+        if (k == HEV_CSV_NUM_TINY)
+            return hev_error_set(err, HEV_ERR_VALUE, path, rd->line, f->col, csv_cols[i],
+                                 "'%.*s' is too small to be represented (write 0)", f->len,
+                                 f->s);
+        if (k != HEV_CSV_NUM_OK)
             return hev_error_set(err, HEV_ERR_VALUE, path, rd->line, f->col, csv_cols[i],
                                  "'%.*s' is not a finite number", f->len, f->s);
     }
