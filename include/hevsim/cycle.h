@@ -77,8 +77,10 @@ hev_status hev_cycle_read_file(const char *path, hev_cycle *out, hev_error *err)
 hev_status hev_cycle_find(const char *name, char *out, size_t size, hev_error *err);
 
 /*
-** Loads a cycle given a path (if a readable file of that name exists) or a
-** name (looked up with hev_cycle_find). This is what `--cycle X` uses.
+** Loads a cycle given a path or a name. X is a path when it holds a '/' or
+** an extension ("./udds.csv", "my.txt"): read as given, a regular file only.
+** A bare name ("udds") is looked up with hev_cycle_find on the search path,
+** never in the current directory. This is what `--cycle X` uses.
 */
 hev_status hev_cycle_load(const char *path_or_name, hev_cycle *out, hev_error *err);
 

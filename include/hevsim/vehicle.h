@@ -98,7 +98,9 @@ struct hev_vehicle {
 /* Reads a `kind: vehicle` file (path, or a name under data/vehicles/ via
 ** hev_find_data) and prepares it. Errors are located (file:line:col: key). */
 hev_status hev_vehicle_load(const char *path, hev_vehicle **out, hev_error *err);
-/* Finds data/vehicles/<name>.yaml (also a path as given) and loads it. */
+/* A bare name ("power-split") is data/vehicles/<name>.yaml on the data path
+** (never a file of the current directory); a name with a '/' or an
+** extension is a path, read as given. Loads and prepares it. */
 hev_status hev_vehicle_load_by_name(const char *name, hev_vehicle **out, hev_error *err);
 /* Parses vehicle YAML text held in memory; `name` is used in messages and
 ** component paths are resolved relative to `dir` (NULL: current directory). */
