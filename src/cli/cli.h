@@ -1,7 +1,14 @@
 /*
 ** cli.h - the hevsim command line: one cmd_* function per subcommand.
-** Exit status: 0 success, 1 simulation-level failure (e.g. audit), 2 bad
-** input (file, key, argument).
+**
+** The exit status of every command (README "Exit status", `hevsim help`):
+**   0  ok;
+**   1  a run that failed on valid input (the energy audit does not close, a
+**      numerical failure, out of memory);
+**   2  bad input or usage: a file, a key, a value, an option, an output path;
+**   3  a resource limit would be exceeded (HEV_ERR_RESOURCE): the message
+**      names the limit and how to raise it.
+** cli_exit_status() is the one place a status becomes an exit status.
 */
 #ifndef HEVSIM_CLI_H
 #define HEVSIM_CLI_H
@@ -14,8 +21,9 @@
 #include "hevsim/status.h"
 
 #define CLI_EXIT_OK 0
-#define CLI_EXIT_FAIL 1
-#define CLI_EXIT_INPUT 2
+#define CLI_EXIT_FAIL 1     /* a run failed on valid input */
+#define CLI_EXIT_INPUT 2    /* bad input or usage */
+#define CLI_EXIT_RESOURCE 3 /* a resource limit would be exceeded */
 
 typedef struct cli_command {
     const char *name;
@@ -39,8 +47,21 @@ int cmd_hppc(int argc, char **argv);
 int cmd_chemistry(int argc, char **argv);
 int cmd_plot(int argc, char **argv); /* cmd_plot.c (PLplot figures) */
 
-/* Prints the formatted error to stderr; returns CLI_EXIT_INPUT. */
+/*
+** The exit status for a status s. in_run: s comes from running on input that
+** was read and checked (hev_sim_run, a characterisation, a sizing), so any
+** failure but a resource limit is a failed run (1); otherwise s comes from
+** reading or checking input and options (2). Out of memory is 1 and
+** HEV_ERR_RESOURCE 3 in both.
+*/
+int cli_exit_status(hev_status s, bool in_run);
+/* Prints the formatted error to stderr; returns cli_exit_status(its status,
+** false): 2 for bad input, 1 out of memory, 3 a resource limit. */
 int cli_fail(const hev_error *err);
+/* The same for an error of a run on checked input: cli_exit_status(.., true). */
+int cli_fail_run(const hev_error *err);
+/* Prints "hevsim: CMD: out of memory (WHAT)"; returns CLI_EXIT_FAIL. */
+int cli_nomem(const char *cmd, const char *what);
 /* Prints "hevsim: message" to stderr; returns CLI_EXIT_INPUT. */
 int cli_usage_error(const char *fmt, ...)
 #if defined(__GNUC__)

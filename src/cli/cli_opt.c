@@ -3,6 +3,7 @@
 
 #include <errno.h>
 #include <getopt.h>
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -39,29 +40,62 @@ static bool in_range(const cli_opt *o, double v)
 }
 
 /*
+** True if text is a plain decimal number as a user types it: an optional
+** sign, digits with at most one point, an optional exponent. Leaves out what
+** strtod would also take (leading blanks, "inf", "nan", hex) so that only
+** numbers reach it.
+*/
+static bool decimal_text(const char *t, bool integer)
+{
+    if (*t == '+' || *t == '-')
+        ++t;
+    int digits = 0, points = 0;
+    for (; (*t >= '0' && *t <= '9') || (*t == '.' && !integer); ++t) {
+        if (*t == '.')
+            ++points;
+        else
+            ++digits;
+    }
+    if (digits == 0 || points > 1)
+        return false;
+    if (!integer && (*t == 'e' || *t == 'E')) {
+        ++t;
+        if (*t == '+' || *t == '-')
+            ++t;
+        if (!(*t >= '0' && *t <= '9'))
+            return false;
+        while (*t >= '0' && *t <= '9')
+            ++t;
+    }
+    return *t == '\0';
+}
+
+/*
 ** Reads a DOUBLE or INT value into its destination. The whole text must be
-** the number (strtod / strtol, base 10), finite and in range; CLI_OPT_LAX
-** reads as the checks that came before this parser did (cli_opt.h).
+** the number (an empty one is refused), finite and not subnormal, without
+** overflow or underflow (strtod's ERANGE: 1e999, 1e-320), an INT without
+** overflow (99999999999), and in the option's range. Any refusal names the
+** option and shows the value.
 */
 static int store_number(const char *cmd, const cli_opt *o, const char *value)
 {
-    const bool lax = (o->flags & CLI_OPT_LAX) != 0;
-    char *end;
-    bool ok;
-    double v;
-    if (o->kind == CLI_OPT_DOUBLE) {
+    char *end = NULL;
+    bool ok = decimal_text(value, o->kind == CLI_OPT_INT);
+    double v = 0.0;
+    errno = 0;
+    if (ok && o->kind == CLI_OPT_DOUBLE) {
         v = strtod(value, &end);
-        ok = (end != value || lax) && *end == '\0' && isfinite(v);
-    } else {
-        errno = 0;
+        ok = *end == '\0' && errno == 0 && isfinite(v) && fpclassify(v) != FP_SUBNORMAL;
+    } else if (ok) {
         const long l = strtol(value, &end, 10);
+        ok = *end == '\0' && errno == 0 && l >= INT_MIN && l <= INT_MAX;
         v = (double)l;
-        ok = lax || (end != value && *end == '\0' && errno == 0);
     }
     if (!ok || !in_range(o, v)) {
         char text[128];
         if (!o->bad)
-            snprintf(text, sizeof text, ": '%%s' is not a number in [%g, %g]", o->lo, o->hi);
+            snprintf(text, sizeof text, ": '%%s' is not a%s number in [%g, %g]",
+                     o->kind == CLI_OPT_INT ? " whole" : "", o->lo, o->hi);
         return say(cmd, o->name, o->bad ? o->bad : text, value);
     }
     if (o->kind == CLI_OPT_DOUBLE)

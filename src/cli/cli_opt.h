@@ -10,7 +10,8 @@
 ** strictly left to right and the first error stops the parse, printed as
 ** "hevsim: CMD: ..." (exit status CLI_EXIT_INPUT): an unknown option, an
 ** abbreviated one, "--", a missing value ("--NAME needs a value"), a number
-** outside its range, one positional argument too many, too few at the end.
+** that is not one (empty, trailing text, overflow, subnormal) or is outside
+** its range, one positional argument too many, too few at the end.
 */
 #ifndef HEVSIM_CLI_OPT_H
 #define HEVSIM_CLI_OPT_H
@@ -20,8 +21,9 @@
 typedef enum cli_opt_kind {
     CLI_OPT_FLAG,   /* no value: *b = true */
     CLI_OPT_STRING, /* *s = the value (points into argv) */
-    CLI_OPT_DOUBLE, /* *d = the value, a finite number in lo..hi */
-    CLI_OPT_INT,    /* *i = the value, a whole number in lo..hi */
+    CLI_OPT_DOUBLE, /* *d = the value: a decimal number (sign, digits, point,
+                    ** exponent; nothing else), finite, not subnormal, in lo..hi */
+    CLI_OPT_INT,    /* *i = the value: a whole decimal number in lo..hi */
     CLI_OPT_CALL    /* call(opt, value): values that need more than storing
                     ** (lists, repeated options kept in order, checks made
                     ** as the option is met) */
@@ -30,10 +32,6 @@ typedef enum cli_opt_kind {
 /* cli_opt.flags */
 #define CLI_OPT_OPEN_LO 1u /* lo itself is refused: (lo, ... */
 #define CLI_OPT_OPEN_HI 2u /* hi itself is refused: ..., hi) */
-/* Kept from the hand-written checks this parser replaced (same values
-** accepted): DOUBLE, an empty value reads as 0; INT, read like atoi (the
-** leading number; the rest is ignored). */
-#define CLI_OPT_LAX 4u
 
 typedef struct cli_opt cli_opt;
 struct cli_opt {
@@ -47,10 +45,10 @@ struct cli_opt {
         void *ctx; /* CLI_OPT_CALL: for call(), as opt->ctx */
     };
     double lo, hi;   /* DOUBLE, INT: accepted range (closed unless flags say) */
-    unsigned flags;  /* CLI_OPT_OPEN_LO | CLI_OPT_OPEN_HI | CLI_OPT_LAX */
+    unsigned flags;  /* CLI_OPT_OPEN_LO | CLI_OPT_OPEN_HI */
     /* DOUBLE, INT: message for a refused value, after "CMD: --NAME"; a "%s"
     ** in it is replaced by the value. NULL: ": '%s' is not a number in
-    ** [lo, hi]". */
+    ** [lo, hi]" ("a whole number" for INT). */
     const char *bad;
     /* CLI_OPT_CALL: returns CLI_EXIT_OK, or an exit code (message printed). */
     int (*call)(const cli_opt *opt, const char *value);

@@ -97,8 +97,7 @@ int cmd_balance(int argc, char **argv)
         co.soc_hi = veh->soc_max;
     }
     if (hev_sim_soc_corrected(sim, &co, &nom, &c, &bal, &err) != HEV_OK) {
-        cli_fail(&err);
-        rc = CLI_EXIT_FAIL;
+        rc = cli_fail_run(&err);
         goto done;
     }
     const char *ems = cli_ems_name(veh, a.ems);

@@ -67,12 +67,22 @@ static int parse(int argc, char **argv, battery_args *a)
     return -1;
 }
 
+/* A report that failed with status s: the message and exit status (the
+** options are checked, so a refusal of their combination is bad usage). */
+static int report_failed(const char *what, hev_status s)
+{
+    fprintf(stderr, "hevsim: battery: %s: %s\n", what,
+            s == HEV_ERR_ARG ? "bad arguments" : hev_status_str(s));
+    return cli_exit_status(s, false);
+}
+
 /* The reports: each adds its figures to j (--json) or prints them. */
 static int peak_power(const hev_battery_def *def, const battery_args *a, double T, cJSON *j)
 {
     double pc, pd;
-    if (hev_battery_peak_power(def, a->soc, T, a->pulse, a->dt, &pc, &pd) != HEV_OK)
-        return cli_usage_error("battery: peak-power: bad arguments");
+    hev_status s = hev_battery_peak_power(def, a->soc, T, a->pulse, a->dt, &pc, &pd);
+    if (s != HEV_OK)
+        return report_failed("peak-power", s);
     if (j) {
         cli_json_num(j, "pulse_s", a->pulse);
         cli_json_num(j, "p_charge_peak_kw", pc / HEV_KW);
@@ -89,8 +99,9 @@ static int peak_power(const hev_battery_def *def, const battery_args *a, double 
 static int round_trip(const hev_battery_def *def, const battery_args *a, double T, cJSON *j)
 {
     hev_battery_round_trip_result r;
-    if (hev_battery_round_trip(def, a->lo, a->hi, a->c_rate, T, a->dt, &r) != HEV_OK)
-        return cli_usage_error("battery: round-trip: bad arguments");
+    hev_status s = hev_battery_round_trip(def, a->lo, a->hi, a->c_rate, T, a->dt, &r);
+    if (s != HEV_OK)
+        return report_failed("round-trip", s);
     if (j) {
         cli_json_num(j, "c_rate", a->c_rate);
         cli_json_num(j, "soc_lo", a->lo);
@@ -156,9 +167,10 @@ static void summary_print(const hev_battery_summary *s, const battery_args *a)
 static int summary(const hev_battery_def *def, const battery_args *a, double T, cJSON *j)
 {
     hev_battery_summary s;
-    if (hev_battery_summarize(def, a->soc, T, a->pulse, a->c_rate, a->lo, a->hi, a->dt, &s) !=
-        HEV_OK)
-        return cli_usage_error("battery: summary: bad arguments");
+    hev_status st =
+        hev_battery_summarize(def, a->soc, T, a->pulse, a->c_rate, a->lo, a->hi, a->dt, &s);
+    if (st != HEV_OK)
+        return report_failed("summary", st);
     if (j)
         summary_json(&s, a, j);
     else

@@ -45,8 +45,7 @@ int cmd_bench(int argc, char **argv)
     /* warm-up run, also sizes the repetition count to about 1 s */
     double t0 = now_s();
     if (hev_sim_run(sim, &res, &err) != HEV_OK) {
-        cli_fail(&err);
-        rc = CLI_EXIT_FAIL;
+        rc = cli_fail_run(&err);
         goto done;
     }
     double one = now_s() - t0;
@@ -56,7 +55,7 @@ int cmd_bench(int argc, char **argv)
     }
     t = malloc((size_t)runs * sizeof *t);
     if (!t) {
-        rc = CLI_EXIT_FAIL;
+        rc = cli_nomem("bench", "the run times");
         goto done;
     }
     for (int i = 0; i < runs; ++i) {
@@ -98,7 +97,7 @@ int cmd_perf(int argc, char **argv)
     cli_opts o = {0};
     double vg_kmh = 50.0;
     const cli_opt opts[] = {
-        CLI_OPT_JSON_OUT(&o), /* --out is taken and not used */
+        CLI_OPT_JSON_OUT(&o), /* --out is refused below */
         {.name = "grade-speed-kmh", .kind = CLI_OPT_DOUBLE, .d = &vg_kmh, .lo = 0.0, .hi = 400.0,
          .flags = CLI_OPT_OPEN_LO | CLI_OPT_OPEN_HI, .bad = " needs a speed in (0, 400)",
          .unit = "km/h", .def = "50", .help = "speed of the gradeability figure"},
@@ -111,6 +110,8 @@ int cmd_perf(int argc, char **argv)
     int rc = cli_opt_parse(&spec, argc, argv, &pos);
     if (rc >= 0)
         return rc;
+    if (o.out)
+        return cli_usage_error("perf: --out is not used by this command");
     const char *name = pos.v[0];
     hev_error err;
     hev_vehicle *veh = NULL;
@@ -120,8 +121,7 @@ int cmd_perf(int argc, char **argv)
     const double vg = vg_kmh * HEV_KMH_TO_MPS;
     if (hev_perf_run(veh, 0.05, vg, &p, &err) != HEV_OK) {
         hev_vehicle_free(veh);
-        cli_fail(&err);
-        return CLI_EXIT_FAIL;
+        return cli_fail_run(&err);
     }
     if (o.json) {
         cJSON *j = cJSON_CreateObject();

@@ -203,7 +203,7 @@ static int size_pack(const hev_chemistry *ch, const chem_args *a)
     hev_error_clear(&err);
     hev_battery_def *def = malloc(sizeof *def);
     if (!def)
-        return CLI_EXIT_FAIL;
+        return cli_nomem("chemistry", "the sized pack");
     if (hev_chemistry_size_pack(ch, &req, &z, def, &err) != HEV_OK) {
         free(def);
         return cli_fail(&err);

@@ -3,6 +3,7 @@
 ** its statistics, optionally write it resampled as CSV. */
 #include "cli.h"
 #include "cli_opt.h"
+#include "cli_out.h"
 
 #include <math.h>
 
@@ -29,6 +30,8 @@ int cmd_cycle(int argc, char **argv)
     if (rc >= 0)
         return rc;
     const char *src = pos.v[0];
+    if (o.out && (rc = cli_out_check("cycle", "out", o.out, NULL)) != CLI_EXIT_OK)
+        return rc;
 
     hev_error err;
     hev_error_clear(&err);
@@ -38,9 +41,11 @@ int cmd_cycle(int argc, char **argv)
     if (dt > 0.0) {
         hev_status s = hev_cycle_resample(&raw, dt, &c);
         hev_cycle_free(&raw);
-        if (s != HEV_OK)
-            return cli_usage_error("cycle: cannot resample to --dt %g s: %s", dt,
-                                   hev_status_str(s));
+        if (s != HEV_OK) {
+            fprintf(stderr, "hevsim: cycle: --dt %g: cannot resample the cycle: %s\n", dt,
+                    hev_status_str(s));
+            return cli_exit_status(s, false);
+        }
     } else {
         c = raw;
     }

@@ -2,6 +2,7 @@
 #include <string.h>
 
 #include "cli_opt.h"
+#include "cli_out.h"
 #include "examples.h"
 
 static const example_entry examples[] = {
@@ -43,7 +44,10 @@ int cmd_example(int argc, char **argv)
         return rc;
     }
     for (const example_entry *e = examples; e->id; ++e)
-        if (!strcmp(e->id, id))
+        if (!strcmp(e->id, id)) {
+            if (o.out && (rc = cli_out_check("example", "out", o.out, NULL)) != CLI_EXIT_OK)
+                return rc; /* checked before the example runs */
             return e->run(&o);
+        }
     return cli_usage_error("example: unknown example '%s' (see 'hevsim example list')", id);
 }

@@ -16,6 +16,7 @@
 
 #include "cli.h"
 #include "cli_opt.h"
+#include "cli_out.h"
 #include "hevsim/battery.h"
 #include "hevsim/hppc.h"
 #include "hevsim/io.h"
@@ -68,6 +69,8 @@ static int gen_parse(int argc, char **argv, gen_args *a)
         return rc;
     if (!a->o.out)
         return cli_usage_error("hppc generate: give --out FILE.csv");
+    if ((rc = cli_out_check("hppc generate", "out", a->o.out, NULL)) != CLI_EXIT_OK)
+        return rc;
     return -1;
 }
 
@@ -126,7 +129,7 @@ static int gen_run(const gen_args *a, const hev_battery_def *def)
     hev_battery_state st = hev_battery_state_init(hd.soc_start, def->t_coolant);
     if (hev_hppc_run(def, &st, &prof, &rec, &err) != HEV_OK) {
         fprintf(stderr, "hevsim: hppc generate: %s\n", err.message);
-        rc = CLI_EXIT_FAIL;
+        rc = cli_exit_status(err.status, true);
         goto done;
     }
     hev_outfile of;
@@ -136,7 +139,8 @@ static int gen_run(const gen_args *a, const hev_battery_def *def)
     }
     if (hev_hppc_record_write(&rec, of.f) != HEV_OK) {
         hev_outfile_abort(&of);
-        rc = CLI_EXIT_FAIL;
+        fprintf(stderr, "%s: cannot write the record\n", a->o.out);
+        rc = cli_exit_status(HEV_ERR_IO, false);
         goto done;
     }
     if (hev_outfile_commit(&of, &err) != HEV_OK) {
@@ -158,7 +162,7 @@ static int generate(int argc, char **argv)
         return rc;
     hev_battery_def *def = malloc(sizeof *def);
     if (!def)
-        return CLI_EXIT_FAIL;
+        return cli_nomem("hppc generate", "the pack");
     hev_error err;
     hev_error_clear(&err);
     if (!a.pack || !strcmp(a.pack, "default"))
@@ -226,6 +230,8 @@ static int ident_parse(int argc, char **argv, ident_args *a)
     a->file = pos.v[0];
     if (a->series != floor(a->series))
         return cli_usage_error("hppc identify: --series must be a whole number");
+    if (a->o.out && (rc = cli_out_check("hppc identify", "out", a->o.out, NULL)) != CLI_EXIT_OK)
+        return rc;
     return -1;
 }
 
@@ -292,6 +298,15 @@ static void ident_print(const ident_args *a, const hev_hppc_record *rec,
         printf("wrote %s\n", a->o.out);
 }
 
+/* True if a pulse was identified at some SOC point. */
+static bool any_pulse(const hev_hppc_result *res)
+{
+    for (int i = 0; i < res->n; ++i)
+        if (res->p[i].has_chg || res->p[i].has_dis)
+            return true;
+    return false;
+}
+
 static int identify(int argc, char **argv)
 {
     ident_args a;
@@ -309,12 +324,16 @@ static int identify(int argc, char **argv)
     hev_hppc_result *res = malloc(sizeof *res);
     if (!res) {
         hev_hppc_record_free(&rec);
-        return CLI_EXIT_FAIL;
+        return cli_nomem("hppc identify", "the result");
     }
     if (hev_hppc_identify(&rec, &io, res, &err) != HEV_OK) {
         if (!err.file[0])
             snprintf(err.file, sizeof err.file, "%s", a.file);
         rc = cli_fail(&err);
+    } else if (!any_pulse(res)) { /* nothing identified: bad input, --out or not */
+        fprintf(stderr, "%s: no charge or discharge pulse in the record (an HPPC test: "
+                        "'hevsim hppc generate')\n", a.file);
+        rc = cli_exit_status(HEV_ERR_VALUE, false);
     } else if (!a.o.out || (rc = write_yaml(&a, &rec, res)) == CLI_EXIT_OK) {
         ident_print(&a, &rec, res);
         rc = CLI_EXIT_OK;

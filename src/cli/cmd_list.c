@@ -14,7 +14,7 @@ static void add_name(const char *name, const char *path, void *ctx)
 int cmd_list(int argc, char **argv)
 {
     cli_opts o = {0};
-    const cli_opt opts[] = {CLI_OPT_JSON_OUT(&o), /* --out is taken and not used */
+    const cli_opt opts[] = {CLI_OPT_JSON_OUT(&o), /* --out is refused below */
                             {.name = NULL}};
     const cli_optspec spec = {.cmd = "list", .opts = opts, .max_pos = 0,
                               .too_many = "unknown argument '%s'",
@@ -23,6 +23,8 @@ int cmd_list(int argc, char **argv)
     int rc = cli_opt_parse(&spec, argc, argv, &pos);
     if (rc >= 0)
         return rc;
+    if (o.out)
+        return cli_usage_error("list: --out is not used by this command");
     cJSON *obj = cJSON_CreateObject();
     cJSON *veh = cJSON_AddArrayToObject(obj, "vehicles");
     cJSON *cyc = cJSON_AddArrayToObject(obj, "cycles");

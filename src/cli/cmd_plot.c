@@ -18,6 +18,7 @@
 
 #include "cli.h"
 #include "cli_opt.h"
+#include "cli_out.h"
 #include "plot.h"
 
 #if defined(__SANITIZE_ADDRESS__)
@@ -496,9 +497,15 @@ static const char *device_for(const char *path)
     return NULL;
 }
 
-/* Draws the table into out via a temporary file renamed on success. */
+/*
+** Draws the table as the figure out (its ending picks the driver) into the
+** file dest (out itself, or a command's temporary name for it), written as
+** dest.tmp.PID and renamed on success, so a failure leaves nothing.
+** Messages name out. Returns 0, 2 (out cannot be written) or 1 (no driver,
+** no figure, out of memory).
+*/
 static int render(const plot_table *t, int xc, const panel *p, int np, const char *title,
-                  const char *out)
+                  const char *out, const char *dest)
 {
     const char *dev = device_for(out);
     if (!have_device(dev)) {
@@ -508,13 +515,13 @@ static int render(const plot_table *t, int xc, const panel *p, int np, const cha
         return CLI_EXIT_FAIL;
     }
     char tmp[1200];
-    snprintf(tmp, sizeof tmp, "%s.tmp.%ld", out, (long)getpid());
+    snprintf(tmp, sizeof tmp, "%s.tmp.%ld", dest, (long)getpid());
     /* PLplot retries and then exits the process when it cannot open its file:
     ** find out first */
     FILE *probe = fopen(tmp, "wb");
     if (!probe) {
         fprintf(stderr, "%s: cannot write: %s\n", out, strerror(errno));
-        return CLI_EXIT_FAIL;
+        return CLI_EXIT_INPUT;
     }
     fclose(probe);
     double *xbuf = malloc((size_t)t->nrow * sizeof *xbuf);
@@ -523,8 +530,7 @@ static int render(const plot_table *t, int xc, const panel *p, int np, const cha
         free(xbuf);
         free(ybuf);
         remove(tmp);
-        fprintf(stderr, "%s: out of memory\n", out);
-        return CLI_EXIT_FAIL;
+        return cli_nomem("plot", out);
     }
     plsdev(dev);
     plsfnam(tmp);
@@ -532,7 +538,8 @@ static int render(const plot_table *t, int xc, const panel *p, int np, const cha
     free(xbuf);
     free(ybuf);
     struct stat st;
-    if (stat(tmp, &st) != 0 || st.st_size == 0 || rename(tmp, out) != 0) {
+    errno = 0;
+    if (stat(tmp, &st) != 0 || st.st_size == 0 || rename(tmp, dest) != 0) {
         int e = errno;
         remove(tmp);
         fprintf(stderr, "%s: PLplot wrote no figure (%s)\n", out, e ? strerror(e) : "empty");
@@ -541,26 +548,36 @@ static int render(const plot_table *t, int xc, const panel *p, int np, const cha
     return CLI_EXIT_OK;
 }
 
+/* The figure's name: o->out, or the CSV's name with .svg (results.csv ->
+** results.svg). */
+static void figure_name(const char *csv, const plot_opts *o, char *out, size_t size)
+{
+    if (o->out) {
+        snprintf(out, size, "%s", o->out);
+        return;
+    }
+    size_t n = strlen(csv);
+    if (n > 4 && !strcmp(csv + n - 4, ".csv"))
+        snprintf(out, size, "%.*s.svg", (int)(n - 4), csv);
+    else
+        snprintf(out, size, "%s.svg", csv);
+}
+
 int cli_plot_csv(const char *csv, const plot_opts *o)
 {
     char out[1024];
-    if (o->out)
-        snprintf(out, sizeof out, "%s", o->out);
-    else { /* results.csv -> results.svg */
-        size_t n = strlen(csv);
-        if (n > 4 && !strcmp(csv + n - 4, ".csv"))
-            snprintf(out, sizeof out, "%.*s.svg", (int)(n - 4), csv);
-        else
-            snprintf(out, sizeof out, "%s.svg", csv);
-    }
-    if (!device_for(out))
+    figure_name(csv, o, out, sizeof out);
+    if (!o->dest) { /* the command's own output: checked before reading */
+        int r = cli_out_check("plot", "out", out, cli_out_fig_exts);
+        if (r != CLI_EXIT_OK)
+            return r;
+    } else if (!device_for(out)) {
         return cli_usage_error("plot: --out '%s': give a .svg or .png file name", out);
+    }
     plot_table t;
     hev_error err;
-    if (plot_table_read(csv, &t, &err) != HEV_OK) {
-        cli_fail(&err);
-        return err.status == HEV_ERR_NOMEM ? CLI_EXIT_FAIL : CLI_EXIT_INPUT;
-    }
+    if (plot_table_read(csv, &t, &err) != HEV_OK)
+        return cli_fail(&err);
     int rc = CLI_EXIT_INPUT, xc = 0, np = 0;
     panel p[PLOT_MAX_PANELS];
     if (o->x) {
@@ -593,7 +610,7 @@ int cli_plot_csv(const char *csv, const plot_opts *o)
         const char *base = strrchr(csv, '/');
         snprintf(title, sizeof title, "hevsim: %s", base ? base + 1 : csv);
     }
-    rc = render(&t, xc, p, np, title, out);
+    rc = render(&t, xc, p, np, title, out, o->dest ? o->dest : out);
 done:
     plot_table_free(&t);
     return rc;
@@ -604,23 +621,23 @@ bool cli_plot_format_ok(const char *path)
     return device_for(path) != NULL;
 }
 
-int cli_plot_run(const hev_sim *sim, const char *csv, const char *fig, const char *vehicle,
-                 const char *cycle, const char *ems, bool forward)
+int cli_plot_run(const hev_sim *sim, const char *csv, const char *fig, const char *dest,
+                 const char *vehicle, const char *cycle, const char *ems, bool forward)
 {
     char title[600];
     snprintf(title, sizeof title, "%s on %s (%s, %s-looking)", vehicle, cycle, ems,
              forward ? "forward" : "backward");
-    plot_opts o = {.out = fig, .title = title};
+    plot_opts o = {.out = fig, .dest = dest, .title = title};
     if (!device_for(fig))
         return cli_usage_error("run: --plot '%s': give a .svg or .png file name", fig);
     if (csv)
         return cli_plot_csv(csv, &o);
     char tmp[1200];
-    snprintf(tmp, sizeof tmp, "%s.csv.tmp.%ld", fig, (long)getpid());
+    snprintf(tmp, sizeof tmp, "%s.csv.tmp.%ld", dest, (long)getpid());
     hev_error err;
     if (hev_sim_write_csv(sim, tmp, &err) != HEV_OK) {
-        cli_fail(&err);
-        return CLI_EXIT_FAIL;
+        snprintf(err.file, sizeof err.file, "%s", fig);
+        return cli_fail(&err);
     }
     int rc = cli_plot_csv(tmp, &o);
     remove(tmp);

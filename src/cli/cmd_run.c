@@ -8,6 +8,7 @@
 
 #include "cli.h"
 #include "cli_opt.h"
+#include "cli_out.h"
 #include "hevsim/cycle.h"
 #include "hevsim/sim.h"
 #include "hevsim/soc_correct.h"
@@ -178,7 +179,8 @@ cli_opt cli_run_dt_opt(double *dt)
                      .unit = "s", .def = "1 backward, 0.1 forward", .help = "time step"};
 }
 
-/* run --plot FIG: the format is checked as the option is met. */
+/* run --plot FIG: the format is checked as the option is met (the rest of
+** the path before the run, cli_out.h). */
 static int plot_opt(const cli_opt *opt, const char *value)
 {
     if (!cli_plot_format_ok(value))
@@ -208,16 +210,17 @@ static int run_parse(int argc, char **argv, cli_run_args *a, const char *cmd)
          .def = "the vehicle's", .help = "energy management strategy"},
         cli_run_dt_opt(&a->dt),
         {.name = "soc", .kind = CLI_OPT_DOUBLE, .d = &a->soc, .lo = 0.0, .hi = 1.0,
-         .flags = CLI_OPT_LAX, .bad = " needs a fraction in [0, 1], got '%s'",
+         .bad = " needs a fraction in [0, 1], got '%s'",
          .unit = "fraction", .def = "the vehicle's", .help = "initial state of charge"},
         {.name = "cold", .kind = CLI_OPT_FLAG, .b = &a->cold,
          .help = "engine coolant starts at the vehicle's ambient temperature"},
         {.name = "engine-temp-c", .kind = CLI_OPT_DOUBLE, .d = &a->engine_temp_c,
-         .lo = -HEV_CELSIUS_K, .hi = 500.0, .flags = CLI_OPT_OPEN_LO | CLI_OPT_LAX,
+         .lo = -HEV_CELSIUS_K, .hi = 500.0, .flags = CLI_OPT_OPEN_LO,
          .bad = " needs a temperature in degC above absolute zero and <= 500, got '%s'",
          .unit = "degC", .help = "engine coolant start temperature"},
-        {.name = "runs", .kind = CLI_OPT_INT, .i = &a->runs, .lo = 1, .hi = INT_MAX,
-         .flags = CLI_OPT_LAX, .bad = " needs a positive count", .def = "about 1 s of runs",
+        {.name = "runs", .kind = CLI_OPT_INT, .i = &a->runs, .lo = 1, .hi = CLI_BENCH_MAX_RUNS,
+         .bad = " needs a whole number of runs in [1, " CLI_STR(CLI_BENCH_MAX_RUNS) "], got '%s'",
+         .def = "about 1 s of runs",
          .help = "bench: repetitions"},
         {.name = "plot", .kind = CLI_OPT_CALL, .ctx = &a->plot, .call = plot_opt,
          .unit = "FIG.svg|FIG.png", .help = "draw the run's series"}, /* run only */
@@ -300,13 +303,44 @@ int cli_run_sim(const hev_vehicle *veh, const hev_cycle *cyc, const hev_sim_opti
                 hev_sim **sim, hev_results *res)
 {
     hev_error err;
-    hev_status s = hev_sim_create(veh, cyc, opt, sim, &err);
-    if (s != HEV_OK)
-        return s == HEV_ERR_NOMEM ? CLI_EXIT_FAIL : cli_fail(&err);
-    if (hev_sim_run(*sim, res, &err) != HEV_OK) {
-        cli_fail(&err);
-        return CLI_EXIT_FAIL; /* a failed audit or a store that cannot deliver */
+    if (hev_sim_create(veh, cyc, opt, sim, &err) != HEV_OK)
+        return cli_fail(&err);
+    if (hev_sim_run(*sim, res, &err) != HEV_OK)
+        return cli_fail_run(&err); /* e.g. a failed audit */
+    return CLI_EXIT_OK;
+}
+
+/*
+** run's output files: the series (--out) and the figure (--plot), checked
+** before the run (cli_out.h). *k_csv / *k_fig: their places in outs, -1 when
+** not asked for. Returns CLI_EXIT_OK or the exit status (message printed).
+*/
+static int run_outputs(const cli_run_args *a, cli_outset *outs, int *k_csv, int *k_fig)
+{
+    cli_out_init(outs, "run");
+    *k_csv = *k_fig = -1;
+    int rc = CLI_EXIT_OK;
+    if (a->o.out && (rc = cli_out_add(outs, "out", a->o.out, NULL)) == CLI_EXIT_OK)
+        *k_csv = outs->n - 1;
+    if (rc == CLI_EXIT_OK && a->plot &&
+        (rc = cli_out_add(outs, "plot", a->plot, cli_out_fig_exts)) == CLI_EXIT_OK)
+        *k_fig = outs->n - 1;
+    return rc;
+}
+
+/* Writes the asked-for outputs of the run under their temporary names. */
+static int run_write(const cli_run_args *a, const hev_sim *sim, const cli_outset *outs,
+                     int k_csv, int k_fig, const hev_vehicle *veh, const char *cycle)
+{
+    hev_error err;
+    const char *csv = k_csv >= 0 ? cli_out_tmp(outs, k_csv) : NULL;
+    if (csv && hev_sim_write_csv(sim, csv, &err) != HEV_OK) {
+        snprintf(err.file, sizeof err.file, "%s", a->o.out); /* the name asked for */
+        return cli_fail(&err);
     }
+    if (k_fig >= 0)
+        return cli_plot_run(sim, csv, a->plot, cli_out_tmp(outs, k_fig), veh->name, cycle,
+                            cli_ems_name(veh, a->ems), a->forward);
     return CLI_EXIT_OK;
 }
 
@@ -319,26 +353,24 @@ int cmd_run(int argc, char **argv)
     int rc = cli_run_begin(argc, argv, "run", &a, &veh, &cyc, &opt);
     if (rc >= 0)
         return rc;
-    hev_error err;
     hev_sim *sim = NULL;
     hev_results res;
-    if ((rc = cli_run_sim(veh, &cyc, &opt, &sim, &res)) != CLI_EXIT_OK)
-        goto done;
-    if (a.o.out && hev_sim_write_csv(sim, a.o.out, &err) != HEV_OK) {
-        cli_fail(&err);
-        rc = CLI_EXIT_FAIL;
-        goto done;
-    }
-    if (a.plot && (rc = cli_plot_run(sim, a.o.out, a.plot, veh->name, cyc.name,
-                                     cli_ems_name(veh, a.ems), a.forward)) != CLI_EXIT_OK)
+    cli_outset outs;
+    int k_csv, k_fig;
+    if ((rc = run_outputs(&a, &outs, &k_csv, &k_fig)) != CLI_EXIT_OK ||
+        (rc = cli_run_sim(veh, &cyc, &opt, &sim, &res)) != CLI_EXIT_OK ||
+        (rc = run_write(&a, sim, &outs, k_csv, k_fig, veh, cyc.name)) != CLI_EXIT_OK)
         goto done;
     cli_soc_correct(veh, sim, &res);
+    if ((rc = cli_out_commit(&outs)) != CLI_EXIT_OK)
+        goto done;
     if (a.o.json)
         cli_print_json(cli_results_json(veh, cyc.name, cli_ems_name(veh, a.ems), a.forward, &res));
     else
         cli_results_print(veh, cyc.name, cli_ems_name(veh, a.ems), a.forward, &res);
-    rc = CLI_EXIT_OK;
 done:
+    if (rc != CLI_EXIT_OK)
+        cli_out_abort(&outs);
     hev_sim_free(sim);
     hev_cycle_free(&cyc);
     hev_vehicle_free(veh);

@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "cli_out.h"
 #include "hevsim/io.h"
 #include "run_util.h"
 
@@ -40,16 +41,27 @@ typedef struct sweep_args {
     int n_buffers;
 } sweep_args;
 
-/* Splits a comma-separated list in place into items[] (at most max). */
+/*
+** Splits a comma-separated list in place into items[] (at most max).
+** Returns the count, -1 for too many, 0 when an item is empty ("a,,b",
+** "a,", "" itself): every value given is meant, none is dropped.
+*/
 static int split_list(char *text, char **items, int max)
 {
     int n = 0;
-    for (char *p = strtok(text, ","); p; p = strtok(NULL, ","))
-        if (n < max)
-            items[n++] = p;
-        else
+    for (char *p = text;; ++n) {
+        char *comma = strchr(p, ',');
+        if (comma)
+            *comma = '\0';
+        if (!*p)
+            return 0;
+        if (n == max)
             return -1;
-    return n;
+        items[n] = p;
+        if (!comma)
+            return n + 1;
+        p = comma + 1;
+    }
 }
 
 static char *keep(sweep_args *a, const char *text)
@@ -74,8 +86,12 @@ static int list_opt(const cli_opt *opt, const char *value)
     if (cyc ? a->n_cycles : a->n_ems)
         return cli_usage_error("sweep: give --%s once, with a comma-separated list", opt->name);
     char *t = keep(a, value);
-    int n = t ? split_list(t, cyc ? a->cycles : a->ems, SWEEP_MAX_LIST) : -1;
-    if (n < 1)
+    if (!t)
+        return cli_nomem("sweep", opt->name);
+    int n = split_list(t, cyc ? a->cycles : a->ems, SWEEP_MAX_LIST);
+    if (n == 0)
+        return cli_usage_error("sweep: --%s '%s': an empty name in the list", opt->name, value);
+    if (n < 0)
         return cli_usage_error("sweep: --%s: 1 to %d comma-separated names", opt->name,
                                SWEEP_MAX_LIST);
     *(cyc ? &a->n_cycles : &a->n_ems) = n;
@@ -94,8 +110,12 @@ static int set_opt(const cli_opt *opt, const char *kv)
         return cli_usage_error("sweep: --set needs KEY=VALUE[,VALUE...], got '%s'", kv);
     snprintf(s->key, sizeof s->key, "%.*s", (int)(eq - kv), kv);
     char *t = keep(a, eq + 1);
-    s->n = t ? split_list(t, s->value, SWEEP_MAX_VALUES) : -1;
-    if (s->n < 1)
+    if (!t)
+        return cli_nomem("sweep", "--set");
+    s->n = split_list(t, s->value, SWEEP_MAX_VALUES);
+    if (s->n == 0)
+        return cli_usage_error("sweep: --set %s: an empty value in '%s'", s->key, eq + 1);
+    if (s->n < 0)
         return cli_usage_error("sweep: --set %s: 1 to %d comma-separated values", s->key,
                                SWEEP_MAX_VALUES);
     ++a->n_sets;
@@ -128,6 +148,8 @@ static int parse(int argc, char **argv, sweep_args *a)
     if (rc >= 0)
         return rc;
     a->vehicle = pos.v[0];
+    if (a->o.out && (rc = cli_out_check("sweep", "out", a->o.out, NULL)) != CLI_EXIT_OK)
+        return rc;
     if (!a->n_cycles) {
         a->cycles[0] = "udds";
         a->n_cycles = 1;
@@ -189,8 +211,7 @@ static int run_one(const sweep_args *a, const hev_override *ov, const hev_cycle 
     if (s != HEV_OK) {
         rc = cli_fail(&err);
     } else if ((s = hev_sim_run(sim, res, &err)) != HEV_OK) {
-        cli_fail(&err);
-        rc = CLI_EXIT_FAIL;
+        rc = cli_fail_run(&err);
     } else {
         cli_soc_correct(veh, sim, res);
     }

@@ -47,15 +47,10 @@ int ex_series_udds(const cli_opts *o)
     hev_sim *sim = NULL;
     hev_results r;
     hev_error err;
-    if (hev_sim_create(veh, &cyc, &opt, &sim, &err) != HEV_OK ||
-        hev_sim_run(sim, &r, &err) != HEV_OK) {
-        cli_fail(&err);
-        rc = CLI_EXIT_FAIL;
+    if ((rc = cli_run_sim(veh, &cyc, &opt, &sim, &r)) != CLI_EXIT_OK)
         goto done;
-    }
     if (o->out && hev_sim_write_csv(sim, o->out, &err) != HEV_OK) {
-        cli_fail(&err);
-        rc = CLI_EXIT_FAIL;
+        rc = cli_fail(&err);
         goto done;
     }
     cli_soc_correct(veh, sim, &r);
@@ -132,7 +127,8 @@ static void trace_free(bus_trace *t)
 ** The motor's speed and demand torque from the trace: wheel demand of each
 ** step (road load + inertia, Section 7) reflected through the final drive
 ** (Figs 3.14-3.15); Eqs. 3.35-3.36 then clip it to the envelope and give the
-** bus current at vbus. Returns CLI_EXIT_OK or CLI_EXIT_FAIL (t to be freed).
+** bus current at vbus. Returns CLI_EXIT_OK or the exit status, message
+** printed (t to be freed).
 */
 static int trace_run(const hev_vehicle *veh, const hev_cycle *cyc, double vbus, bus_trace *t)
 {
@@ -144,7 +140,7 @@ static int trace_run(const hev_vehicle *veh, const hev_cycle *cyc, double vbus, 
     t->tq = calloc((size_t)n, sizeof *t->tq);
     t->lim = calloc((size_t)n, 1);
     if (!t->w || !t->tau || !t->cur || !t->pe || !t->tq || !t->lim)
-        return CLI_EXIT_FAIL;
+        return cli_nomem("example 3.4", "the bus-current trace");
     for (int k = 0; k < n; ++k) {
         hev_demand d;
         hev_demand_from_speeds(veh, k * 1.0, 1.0, cyc->v[k], cyc->v[k + 1], 0.0, &d);
@@ -158,9 +154,12 @@ static int trace_run(const hev_vehicle *veh, const hev_cycle *cyc, double vbus, 
         if (t->tau[k] > t->tmax)
             t->tmax = t->tau[k];
     }
-    if (hev_motor_bus_current_trace(&veh->motor, n, t->w, t->tau, vbus, t->cur, t->pe, t->tq,
-                                    t->lim) != HEV_OK)
-        return CLI_EXIT_FAIL;
+    hev_status s = hev_motor_bus_current_trace(&veh->motor, n, t->w, t->tau, vbus, t->cur,
+                                               t->pe, t->tq, t->lim);
+    if (s != HEV_OK) {
+        fprintf(stderr, "hevsim: example 3.4: bus current trace: %s\n", hev_status_str(s));
+        return cli_exit_status(s, true);
+    }
     for (int k = 0; k < n; ++k) {
         if (t->cur[k] < t->imin)
             t->imin = t->cur[k];
@@ -223,9 +222,11 @@ int ex_series_us06_current(const cli_opts *o)
     memset(&cyc, 0, sizeof cyc);
     const double vbus = 375.0;
     bus_trace t = {0};
-    if (hev_cycle_resample(&raw, 1.0, &cyc) != HEV_OK)
-        rc = CLI_EXIT_FAIL;
-    else if ((rc = trace_run(veh, &cyc, vbus, &t)) == CLI_EXIT_OK &&
+    hev_status s = hev_cycle_resample(&raw, 1.0, &cyc);
+    if (s != HEV_OK) {
+        fprintf(stderr, "hevsim: example 3.4: cannot resample US06: %s\n", hev_status_str(s));
+        rc = cli_exit_status(s, true);
+    } else if ((rc = trace_run(veh, &cyc, vbus, &t)) == CLI_EXIT_OK &&
              (!o->out || (rc = trace_write_csv(o->out, &t)) == CLI_EXIT_OK))
         trace_print(veh, vbus, &t, o->json);
     trace_free(&t);

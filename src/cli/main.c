@@ -35,7 +35,16 @@ static void usage(FILE *f)
     for (int i = 0; i < n_commands; ++i)
         fprintf(f, "  hevsim %s %s\n      %s\n", commands[i].name, commands[i].usage,
                 commands[i].summary);
-    fprintf(f, "\nWith no command, hevsim runs its built-in default job.\n");
+    fprintf(f, "\nWith no command, hevsim runs its built-in default job.\n"
+               "\nExit status (every command):\n"
+               "  0  ok\n"
+               "  1  a run failed on valid input (the energy audit does not close, out of "
+               "memory)\n"
+               "  2  bad input or usage: a file, key, value, option or output path "
+               "(file:line:col: key: what)\n"
+               "  3  a resource limit would be exceeded (the message names the limit and how "
+               "to raise it)\n"
+               "A failed command leaves no output file behind.\n");
 }
 
 /* The built-in default: the seed's series HEV of Example 3.3 on UDDS

@@ -37,7 +37,10 @@ int plot_table_find(const plot_table *t, const char *name);
 
 /* ---- the figure (cmd_plot.c) --------------------------------------------- */
 typedef struct plot_opts {
-    const char *out;   /* figure file, .svg or .png */
+    const char *out;   /* figure file, .svg or .png; NULL: the CSV's name with .svg */
+    const char *dest;  /* NULL: write out (checked first, cli_out.h); else the
+                       ** file to write the figure of out to (a command's
+                       ** temporary name for it, already checked) */
     const char *x;     /* x column; NULL: the first column */
     const char *y;     /* panels "a,b+c,d" ('+' overlays in one panel); NULL: default set */
     const char *title; /* NULL: "hevsim: <csv file name>" */
@@ -46,18 +49,20 @@ typedef struct plot_opts {
 /*
 ** Draws csv into o->out (written under a temporary name and renamed, so a
 ** failure leaves no file). Prints errors to stderr; returns the exit code:
-** 0 ok, 2 bad CSV / column / option, 1 output could not be produced.
+** 0 ok, 2 bad CSV / column / option / output path, 1 the figure could not be
+** produced (no driver, out of memory).
 */
 int cli_plot_csv(const char *csv, const plot_opts *o);
 
 /*
 ** `hevsim run ... --plot FIG`: plots the run's recorded series (sim has run),
-** titled "VEHICLE on CYCLE (EMS, forward|backward)". csv: the CSV the run
-** already wrote (--out), or NULL to write a temporary one beside fig and
-** remove it afterwards. Returns an exit code as above.
+** titled "VEHICLE on CYCLE (EMS, forward|backward)", into dest (the run's
+** temporary name for fig; messages name fig). csv: the CSV the run already
+** wrote (--out), or NULL to write a temporary one beside dest and remove it
+** afterwards. Returns an exit code as above.
 */
-int cli_plot_run(const hev_sim *sim, const char *csv, const char *fig, const char *vehicle,
-                 const char *cycle, const char *ems, bool forward);
+int cli_plot_run(const hev_sim *sim, const char *csv, const char *fig, const char *dest,
+                 const char *vehicle, const char *cycle, const char *ems, bool forward);
 /* True if path names a figure format plot can write (.svg, .png). */
 bool cli_plot_format_ok(const char *path);
 

@@ -11,6 +11,11 @@
 #include "hevsim/sim.h"
 #include "hevsim/vehicle.h"
 
+/* bench --runs: at most this many timed repetitions (their times are kept). */
+#define CLI_BENCH_MAX_RUNS 1000000
+#define CLI_STR_(x) #x
+#define CLI_STR(x) CLI_STR_(x)
+
 typedef struct cli_run_args {
     cli_opts o;
     const char *vehicle; /* name or file */
@@ -35,8 +40,9 @@ cli_opt cli_run_dt_opt(double *dt);
 int cli_run_begin(int argc, char **argv, const char *cmd, cli_run_args *a, hev_vehicle **veh,
                   hev_cycle *cyc, hev_sim_options *opt);
 /* Creates the simulation (*sim: free it either way) and runs it once into res.
-** Returns CLI_EXIT_OK, else the exit code (message printed): 1 out of memory
-** or a failed run (audit, store), 2 a bad input. */
+** Returns CLI_EXIT_OK, else the exit status of cli_exit_status (message
+** printed): creating is checking input (2, or 3 for a resource limit), a
+** failure of the run itself is 1 (the audit; 3 for a resource limit). */
 int cli_run_sim(const hev_vehicle *veh, const hev_cycle *cyc, const hev_sim_options *opt,
                 hev_sim **sim, hev_results *res);
 /* Replaces res' SOC-corrected figure by the iterated charge-balanced one
