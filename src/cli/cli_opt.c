@@ -112,6 +112,8 @@ static int store(const char *cmd, const cli_opt *o, const char *value)
         *o->b = true;
         return CLI_EXIT_OK;
     case CLI_OPT_STRING:
+        if (!value[0] && !(o->flags & CLI_OPT_EMPTY_OK))
+            return say(cmd, o->name, " needs a value, got ''", "");
         *o->s = value;
         return CLI_EXIT_OK;
     case CLI_OPT_DOUBLE:

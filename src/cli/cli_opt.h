@@ -20,7 +20,8 @@
 
 typedef enum cli_opt_kind {
     CLI_OPT_FLAG,   /* no value: *b = true */
-    CLI_OPT_STRING, /* *s = the value (points into argv) */
+    CLI_OPT_STRING, /* *s = the value (points into argv); not empty unless
+                    ** CLI_OPT_EMPTY_OK */
     CLI_OPT_DOUBLE, /* *d = the value: a decimal number (sign, digits, point,
                     ** exponent; nothing else), finite, not subnormal, in lo..hi */
     CLI_OPT_INT,    /* *i = the value: a whole decimal number in lo..hi */
@@ -32,6 +33,7 @@ typedef enum cli_opt_kind {
 /* cli_opt.flags */
 #define CLI_OPT_OPEN_LO 1u /* lo itself is refused: (lo, ... */
 #define CLI_OPT_OPEN_HI 2u /* hi itself is refused: ..., hi) */
+#define CLI_OPT_EMPTY_OK 4u /* STRING: an empty value is taken (else refused) */
 
 typedef struct cli_opt cli_opt;
 struct cli_opt {
@@ -45,7 +47,7 @@ struct cli_opt {
         void *ctx; /* CLI_OPT_CALL: for call(), as opt->ctx */
     };
     double lo, hi;   /* DOUBLE, INT: accepted range (closed unless flags say) */
-    unsigned flags;  /* CLI_OPT_OPEN_LO | CLI_OPT_OPEN_HI */
+    unsigned flags;  /* CLI_OPT_OPEN_LO | CLI_OPT_OPEN_HI | CLI_OPT_EMPTY_OK */
     /* DOUBLE, INT: message for a refused value, after "CMD: --NAME"; a "%s"
     ** in it is replaced by the value. NULL: ": '%s' is not a number in
     ** [lo, hi]" ("a whole number" for INT). */

@@ -654,7 +654,8 @@ int cmd_plot(int argc, char **argv)
          .def = "the first column", .help = "x axis"},
         {.name = "y", .kind = CLI_OPT_STRING, .s = &o.y, .unit = "COL1,COL2+COL3,...",
          .def = "by the kind of CSV", .help = "one panel per entry, '+' overlays"},
-        {.name = "title", .kind = CLI_OPT_STRING, .s = &o.title, .unit = "TEXT",
+        {.name = "title", .kind = CLI_OPT_STRING, .s = &o.title, .flags = CLI_OPT_EMPTY_OK,
+         .unit = "TEXT",
          .def = "hevsim: CSV", .help = "figure title"},
         {.name = NULL},
     };

@@ -1,0 +1,4 @@
+%YAML 1.2
+%þÿ x
+---
+kind: motor
