@@ -108,6 +108,10 @@ int cli_out_check(const char *cmd, const char *opt, const char *path, const char
     return check_path(cmd, opt, path, exts, NULL);
 }
 
+/*
+** Checks one more output and gives it its temporary name beside it (same
+** directory, so the commit is a rename on one file system).
+*/
 int cli_out_add(cli_outset *s, const char *opt, const char *path, const char *const *exts)
 {
     if (s->n == CLI_OUT_MAX)
@@ -135,6 +139,11 @@ const char *cli_out_tmp(const cli_outset *s, int k)
     return k >= 0 && k < s->n ? s->f[k].tmp : NULL;
 }
 
+/*
+** Renames the outputs in order. A rename that fails (the paths were checked,
+** so only a change under our feet) removes what is left of the temporary
+** files and the outputs renamed so far: all or none.
+*/
 int cli_out_commit(cli_outset *s)
 {
     for (int k = 0; k < s->n; ++k) {
