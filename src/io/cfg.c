@@ -655,6 +655,13 @@ static bool is_null_scalar(hev_node *n)
 ** zero (1e-320): no physical input of hevsim is that small, and such values
 ** lose precision silently.
 */
+/* Only what a decimal number is written with: strtod also takes hex floats
+** (0x1p13), which no YAML or hevsim file means as a number. */
+static bool decimal_text(const char *s)
+{
+    return s[strspn(s, "+-.0123456789eE ")] == '\0';
+}
+
 hev_status hev_cfg_node_num(hev_cfg *c, hev_node *n, double *out)
 {
     char b[64];
@@ -673,6 +680,8 @@ hev_status hev_cfg_node_num(hev_cfg *c, hev_node *n, double *out)
         return hev_cfg_error_at(c, n, HEV_ERR_VALUE, "'%s' is not a number", b);
     if (!isfinite(v) || (e == ERANGE && fabs(v) > 1.0))
         return hev_cfg_error_at(c, n, HEV_ERR_VALUE, "'%s' is not a finite number", b);
+    if (!decimal_text(b))
+        return hev_cfg_error_at(c, n, HEV_ERR_VALUE, "'%s' is not a decimal number", b);
     if (e == ERANGE || (v != 0.0 && fabs(v) < DBL_MIN))
         return hev_cfg_error_at(c, n, HEV_ERR_VALUE,
                                 "'%s' is too small to be represented (below %g): write 0 or a "
