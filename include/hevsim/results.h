@@ -86,6 +86,13 @@ typedef struct hev_results {
     double engine_power_max_w;/* highest, W */
     double map_extrapolated_s;/* time the fuel map was extrapolated above its top row, s */
     double infeasible_s;      /* time the powertrain could not meet the demand, s */
+    double store_depleted_s;  /* start of the first step at which the store was at its
+                                 discharge limit (empty, or at its power limit) while the
+                                 demand went unmet, s on the cycle's clock; < 0: never.
+                                 Not an error: the vehicle falls behind (trace miss) and
+                                 the accessories go short (docs/simulation.md) */
+    double accessory_unmet_j; /* accessory energy the store could not feed (shed), J; the
+                                 audit's accessory_j is what was fed */
 
     /* store electrical and thermal ranges over the recorded samples (0 without a store) */
     double store_current_min_a, store_current_max_a; /* A, > 0 charges (step values) */

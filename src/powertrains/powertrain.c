@@ -310,8 +310,13 @@ void hev_pt_motor_limit_draw(const hev_vehicle *veh, const hev_demand *d, double
     if (ev->p_mot_elec <= p_elec_max)
         return;
     ev->flags |= HEV_PT_STORE_LIMIT;
+    /* a regenerating (or idle) motor feeds the bus: less regen would only
+    ** draw more; what the store still cannot give is accessory load
+    ** (shed by the simulation, docs/simulation.md) */
+    if (ev->mot_torque <= 0.0)
+        return;
     double tau;
-    if (ev->mot_torque <= 0.0 || hev_motor_elec_power(m, 0.0, wm) > p_elec_max) {
+    if (hev_motor_elec_power(m, 0.0, wm) > p_elec_max) {
         tau = 0.0;
     } else {
         double lo = 0.0, hi = ev->mot_torque;

@@ -99,8 +99,10 @@ double hev_pt_op_speed(const hev_vehicle *veh, double p);
 */
 void hev_pt_motor_drive(const hev_vehicle *veh, const hev_demand *d, double regen_elec_max,
                         hev_eval *ev);
-/* Reduces the motor's torque so that its electrical draw is at most
-** p_elec_max (W; traction) and recomputes the dependent fields. */
+/* Reduces the motor's traction torque so that its electrical draw is at
+** most p_elec_max (W; 0 torque when p_elec_max < 0) and recomputes the
+** dependent fields. A regenerating motor is left as it is (only flagged):
+** less regen would draw more. */
 void hev_pt_motor_limit_draw(const hev_vehicle *veh, const hev_demand *d, double p_elec_max,
                              hev_eval *ev);
 

@@ -316,23 +316,134 @@ hev_sim_series hev_sim_get_series(const hev_sim *sim)
 
 /* ---- the run ------------------------------------------------------------------ */
 
-/* Evaluates the powertrain for the step v0 -> v1; on a shortfall lowers v1
-** (or raises it, for unmet braking) by bisection until the demand is met. */
-static hev_status eval_step(const hev_vehicle *veh, const hev_pt_state *ps, double t, double dt,
-                            double v0, double *v1, double grade, double p_eng, hev_demand *d,
-                            const hev_ems_state *ems, hev_eval *ev)
+/* What a step's evaluation needs besides its demand: the vehicle, the
+** powertrain state, the step's start time, length, start speed, grade and
+** the energy manager's engine power. */
+typedef struct step_ctx {
+    const hev_vehicle *veh;
+    const hev_pt_state *ps;
+    double t, dt, v0, grade, p_eng;
+} step_ctx;
+
+/*
+** The step split in two quasi-static points, the moving one (mv, for the
+** fraction w of the step) and the standing one (rest, for the remainder):
+** every power (fuel, emissions, store, engine, machines, forces, losses) is
+** the time average, so each point's own balance carries over to the step.
+** Speeds, torques, gear and mode stay the moving point's.
+*/
+static void eval_mix_rest(hev_eval *mv, const hev_eval *rest, double w)
 {
+    const double u = 1.0 - w;
+#define MIX(f) (mv->f = w * mv->f + u * rest->f)
+    MIX(fuel_kg_s);
+    MIX(p_fuel);
+    for (int i = 0; i < HEV_SPECIES_COUNT; ++i)
+        MIX(emis_g_s[i]);
+    MIX(co2_g_s);
+    MIX(p_batt);
+    MIX(p_engine);
+    MIX(p_gen_elec);
+    MIX(p_mot_elec);
+    MIX(wheel_force);
+    MIX(brake_force);
+    MIX(loss.engine);
+    MIX(loss.generator);
+    MIX(loss.motor);
+    MIX(loss.transmission);
+    MIX(loss.final_drive);
+    MIX(loss.friction_brake);
+    MIX(loss.accessory);
+#undef MIX
+    mv->engine_on = mv->engine_on || rest->engine_on;
+    mv->flags |= rest->flags;
+    mv->feasible = mv->feasible && rest->feasible;
+}
+
+/*
+** The end of a step that fell behind its target (docs/simulation.md, "The
+** step"): the powertrain delivered the net force f = wheel - brake at the
+** midpoint speed vm of the point it was evaluated at, so the body's energy
+** equation gives the end speed:
+**   1/2 m v1^2 = 1/2 m v0^2 + f vm dt - E_road(vm, dt).
+** The kinetic energy of the state is then exactly what the delivered force
+** and the road loads leave (no tolerance of the powertrain's "met" test, no
+** demand the powertrain did not deliver, enters the audit). When that energy
+** would be negative the vehicle stops within the step, at
+**   tau = dt * 1/2 m v0^2 / (E_road - f vm dt)  (< dt),
+** moving at vm with the force f until then and standing, held by the
+** brakes, for the rest: the step is the time average of the moving point
+** and the powertrain at rest (same engine power). It never rolls back.
+*/
+static hev_status settle_behind(const step_ctx *c, hev_demand *d, hev_eval *ev, double *v1,
+                                double *t_move)
+{
+    const hev_vehicle *veh = c->veh;
+    const double m = veh->m_eff, vm = d->v, dt = c->dt;
+    const double f = ev->wheel_force - ev->brake_force;
+    double ea, er, eg;
+    road_energies(&veh->body, vm, c->grade, dt, &ea, &er, &eg);
+    const double e_road = ea + er + eg;
+    const double ek0 = 0.5 * m * c->v0 * c->v0;
+    const double ek1 = ek0 + f * vm * dt - e_road;
+    *t_move = dt;
+    if (ek1 >= 0.0) {
+        *v1 = sqrt(2.0 * ek1 / m);
+        return HEV_OK;
+    }
+    *v1 = 0.0;
+    const double tau = dt * ek0 / (e_road - f * vm * dt);
+    hev_demand dr;
+    hev_eval rest;
+    hev_demand_from_speeds(veh, c->t, dt, 0.0, 0.0, c->grade, &dr);
+    hev_status s = hev_pt_eval(veh, c->ps, &dr, c->p_eng, &rest);
+    if (s != HEV_OK)
+        return s;
+    if (!(tau > 0.0)) { /* did not move at all: the whole step at rest */
+        *t_move = 0.0;
+        *d = dr;
+        *ev = rest;
+        ev->flags |= HEV_PT_SHORTFALL;
+        return HEV_OK;
+    }
+    *t_move = tau;
+    eval_mix_rest(ev, &rest, tau / dt);
+    /* the demand of the moving part: the force it had, over tau */
+    d->a = -c->v0 / tau;
+    d->wheel_force = f;
+    d->wheel_torque = hev_driveline_torque_from_force(&veh->driveline, f);
+    return HEV_OK;
+}
+
+/*
+** Evaluates the powertrain for the step v0 -> v1; on a shortfall lowers v1
+** (or raises it, for unmet braking) by bisection until the demand is met,
+** then settles the end speed on the force actually delivered
+** (settle_behind). *behind: the step fell short of its target; *t_move: the
+** time the vehicle moved (dt unless it stopped within the step).
+*/
+static hev_status eval_step(const step_ctx *c, double *v1, hev_demand *d,
+                            const hev_ems_state *ems, hev_eval *ev, bool *behind,
+                            double *t_move)
+{
+    const hev_vehicle *veh = c->veh;
+    const double t = c->t, dt = c->dt, v0 = c->v0, grade = c->grade;
+    *behind = false;
+    *t_move = dt;
     /* d holds the demand of v0 -> *v1 already (computed for the EMS); the
     ** EMS may have evaluated exactly this point (same ps, d, p_eng) */
     hev_status s = HEV_OK;
-    if (ems->eval_valid && ems->eval_p == p_eng)
+    if (ems->eval_valid && ems->eval_p == c->p_eng)
         *ev = ems->eval;
     else
-        s = hev_pt_eval(veh, ps, d, p_eng, ev);
+        s = hev_pt_eval(veh, c->ps, d, c->p_eng, ev);
     if (s != HEV_OK || !(ev->flags & HEV_PT_SHORTFALL))
         return s;
-    /* coasting end speed: zero drive force; always deliverable unless the
-    ** store cannot even feed the accessories */
+    *behind = true;
+    /* coasting end speed: zero drive force; deliverable unless the store
+    ** cannot even feed the accessories, or the vehicle would stop (and roll
+    ** back) within the step: then the coast point at rest (v1 = 0) still
+    ** asks for a positive force (settle_behind stops it within the step) */
     double vc = end_speed_for_force(veh, v0, 0.0, grade, dt);
     if (vc < 0.0)
         vc = 0.0;
@@ -340,21 +451,18 @@ static hev_status eval_step(const hev_vehicle *veh, const hev_pt_state *ps, doub
     hev_demand dg;
     hev_eval eg;
     hev_demand_from_speeds(veh, t, dt, v0, good, grade, &dg);
-    if ((s = hev_pt_eval(veh, ps, &dg, p_eng, &eg)) != HEV_OK)
+    if ((s = hev_pt_eval(veh, c->ps, &dg, c->p_eng, &eg)) != HEV_OK)
         return s;
-    if (eg.flags & HEV_PT_SHORTFALL) {
-        /* nothing can be delivered: keep the coast point (flagged) */
-        *v1 = good;
-        *d = dg;
-        *ev = eg;
-        return HEV_OK;
-    }
-    for (int i = 0; i < 60 && fabs(bad - good) > 1e-12 * (1.0 + fabs(good)); ++i) {
+    /* unless nothing can be delivered (then the coast point is kept),
+    ** bisection on the target between it and the coast point */
+    for (int i = 0; !(eg.flags & HEV_PT_SHORTFALL) && i < 60 &&
+                    fabs(bad - good) > 1e-12 * (1.0 + fabs(good));
+         ++i) {
         double mid = 0.5 * (bad + good);
         hev_demand dm;
         hev_eval em;
         hev_demand_from_speeds(veh, t, dt, v0, mid, grade, &dm);
-        if ((s = hev_pt_eval(veh, ps, &dm, p_eng, &em)) != HEV_OK)
+        if ((s = hev_pt_eval(veh, c->ps, &dm, c->p_eng, &em)) != HEV_OK)
             return s;
         if (em.flags & HEV_PT_SHORTFALL) {
             bad = mid;
@@ -364,11 +472,10 @@ static hev_status eval_step(const hev_vehicle *veh, const hev_pt_state *ps, doub
             eg = em;
         }
     }
-    *v1 = good;
     *d = dg;
     *ev = eg;
     ev->flags |= HEV_PT_SHORTFALL; /* the step fell short of its target */
-    return HEV_OK;
+    return settle_behind(c, d, ev, v1, t_move);
 }
 
 /*
@@ -403,6 +510,9 @@ typedef struct step_vals {
     double t;                /* s, the step's start: t0 + k*dt */
     double vr0, vr1, grade;  /* trace speeds at both ends (m/s), mean grade (rad) */
     double v1;               /* m/s, the end speed the step aims at, then reaches */
+    bool behind;             /* the step fell short of its target (eval_step) */
+    double t_move;           /* s, the time the vehicle moved: dt unless it stopped within */
+    double acc_shed;         /* W, accessory load the store could not feed (shed_accessories) */
     const pre_step *pre;     /* the trace's precomputed step while on the trace, else NULL */
     hev_demand d;
     double p_eng;            /* W, the energy manager's engine power (< 0: its own choice) */
@@ -427,6 +537,7 @@ static hev_status run_begin(hev_sim *sim, run_state *rs, hev_results *res, hev_e
     memset(rs, 0, sizeof *rs);
     res->dt = dt;
     res->steps = sim->steps;
+    res->store_depleted_s = -1.0;
     sim->store.state = veh->store.state;
     if (veh->has_store) {
         if (sim->store.kind == HEV_STORE_BATTERY)
@@ -543,14 +654,41 @@ static hev_status phase_ems(hev_sim *sim, run_state *rs, step_vals *st, hev_erro
     return HEV_OK;
 }
 
-/* powertrain: what can be delivered (v1 lowered on a shortfall, eval_step). */
+/*
+** The store at its discharge limit cannot feed the bus (docs/simulation.md,
+** "A store that runs empty"): the accessories are fed first and traction
+** gets what is left (the powertrains' own rule), so once traction is at zero
+** what is still missing is accessory load, which goes unmet (shed). ev's
+** store power is raised to the limit and its accessory consumption lowered
+** by the same amount; the step is a shortfall. Returns the power shed (W).
+** The store's own acceptance test (store_common.h: 1e-12 relative + 1e-12 W)
+** is the threshold, so a point it would accept is left alone.
+*/
+static double shed_accessories(const hev_vehicle *veh, const hev_pt_state *ps, hev_eval *ev)
+{
+    const double pd = ps->p_store_discharge_max;
+    if (!veh->has_store || !(ev->p_batt < -(pd * (1.0 + 1e-12) + 1e-12)))
+        return 0.0;
+    double cut = -pd - ev->p_batt;
+    if (cut > veh->accessory_power)
+        cut = veh->accessory_power; /* more is not accessory load: the store step says so */
+    ev->p_batt += cut;
+    ev->loss.accessory -= cut;
+    ev->flags |= HEV_PT_SHORTFALL | HEV_PT_STORE_LIMIT;
+    ev->feasible = false;
+    return cut;
+}
+
+/* powertrain: what can be delivered (v1 lowered on a shortfall, eval_step;
+** accessories shed when the store cannot feed them, shed_accessories). */
 static hev_status phase_powertrain(hev_sim *sim, run_state *rs, step_vals *st, hev_error *err)
 {
-    hev_status s = eval_step(sim->veh, &rs->ps, st->t, sim->opt.dt, rs->v, &st->v1, st->grade,
-                             st->p_eng, &st->d, &sim->ems, &st->ev);
+    const step_ctx c = {sim->veh, &rs->ps, st->t, sim->opt.dt, rs->v, st->grade, st->p_eng};
+    hev_status s = eval_step(&c, &st->v1, &st->d, &sim->ems, &st->ev, &st->behind, &st->t_move);
     if (s != HEV_OK)
         return hev_error_set(err, s, NULL, 0, 0, "powertrain",
                              "powertrain evaluation failed at t = %g s", st->t);
+    st->acc_shed = shed_accessories(sim->veh, &rs->ps, &st->ev);
     return HEV_OK;
 }
 
@@ -609,12 +747,12 @@ static void phase_dynamics(const hev_sim *sim, run_state *rs, const step_vals *s
 {
     const hev_vehicle *veh = sim->veh;
     double ea, er, eg;
-    if (st->pre && st->v1 == st->vr1) { /* the step stayed on the trace */
+    if (st->pre && !st->behind && st->v1 == st->vr1) { /* the step stayed on the trace */
         ea = st->pre->aero;
         er = st->pre->rolling;
         eg = st->pre->grade;
     } else {
-        road_energies(&veh->body, st->d.v, st->grade, sim->opt.dt, &ea, &er, &eg);
+        road_energies(&veh->body, st->d.v, st->grade, st->t_move, &ea, &er, &eg);
     }
     rs->A.aero_j += ea;
     rs->A.rolling_j += er;
@@ -646,7 +784,7 @@ static void integrate_totals(const hev_sim *sim, run_state *rs, const step_vals 
     rs->co2 += ev->co2_g_s * dt;
     for (int i = 0; i < HEV_SPECIES_COUNT; ++i)
         rs->emis[i] += ev->emis_g_s[i] * dt;
-    rs->dist += st->d.v * dt;
+    rs->dist += st->d.v * st->t_move;
     rs->e_term += so->e_terminal;
     if (so->e_terminal > 0.0) {
         rs->e_chg_term += so->e_terminal;
@@ -673,8 +811,16 @@ static void integrate_totals(const hev_sim *sim, run_state *rs, const step_vals 
     res->time_in_mode_s[ev->mode] += dt;
     if (ev->flags & HEV_PT_MAP_EXTRAPOLATED)
         res->map_extrapolated_s += dt;
-    if (ev->flags & HEV_PT_SHORTFALL)
+    if (ev->flags & HEV_PT_SHORTFALL) {
         res->infeasible_s += dt;
+        /* the store at its discharge limit with the demand unmet: the first
+        ** such step is when the store ran empty (or out of power) */
+        const double pd = rs->ps.p_store_discharge_max;
+        if (veh->has_store && res->store_depleted_s < 0.0 &&
+            ev->p_batt <= -pd * (1.0 - 1e-9) + 1e-6)
+            res->store_depleted_s = st->t;
+    }
+    res->accessory_unmet_j += st->acc_shed * dt;
 }
 
 /* integration, 2/2: the next step's state (gear, engine, store limits,
