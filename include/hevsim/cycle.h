@@ -105,6 +105,16 @@ int hev_cycle_list(hev_cycle_list_fn fn, void *ctx);
 */
 hev_status hev_cycle_resample(const hev_cycle *in, double dt, hev_cycle *out);
 
+/*
+** K, the number of steps hev_cycle_resample(in, dt) makes (it gives K + 1
+** samples), computed in double so that a caller can check it against a
+** limit before anything is allocated: may be < 1 (dt longer than the
+** trace), far beyond an int, or +inf / NaN for a degenerate dt. 0 for a
+** cycle of fewer than 2 samples. The resampler itself refuses K > 1e8
+** (HEV_ERR_ARG).
+*/
+double hev_cycle_resample_steps(const hev_cycle *in, double dt);
+
 /* Linear interpolation of the trace at time t (clamped to the ends). */
 double hev_cycle_speed_at(const hev_cycle *c, double t);
 double hev_cycle_grade_at(const hev_cycle *c, double t);

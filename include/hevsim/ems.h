@@ -41,6 +41,11 @@ typedef struct hev_ems_state {
     bool eval_valid;
     double eval_p;
     hev_eval eval;
+    /* Resource limits a strategy's init checks its tables against before
+    ** allocating them (dp: grid points, cells, memory; limits.h), set by
+    ** hev_ems_init_limited: NULL = hev_limits_from_env(). */
+    const struct hev_limits *limits;
+    double memory_used_bytes; /* bytes the run already holds, counted against the limit */
 } hev_ems_state;
 
 /*
@@ -86,6 +91,13 @@ const char *hev_ems_kind_name(hev_ems_kind kind);
 hev_status hev_ems_init(const hev_ems_strategy *s, const hev_vehicle *veh,
                         const hev_ems_params *p, const hev_ems_context *ctx,
                         hev_ems_state *st, hev_error *err);
+/* hev_ems_init with the run's resource limits (NULL: the environment's,
+** hev_limits_from_env) and the bytes the run already holds: a strategy whose
+** tables would exceed them fails with HEV_ERR_RESOURCE before allocating. */
+hev_status hev_ems_init_limited(const hev_ems_strategy *s, const hev_vehicle *veh,
+                                const hev_ems_params *p, const hev_ems_context *ctx,
+                                const struct hev_limits *limits, double memory_used_bytes,
+                                hev_ems_state *st, hev_error *err);
 /* One decision: *p_engine (W, < 0 off). Updates st's on/off timers with d->dt. */
 hev_status hev_ems_decide(const hev_vehicle *veh, const hev_ems_params *p,
                           hev_ems_state *st, const hev_pt_state *pst,

@@ -21,6 +21,7 @@
 #include <stdbool.h>
 
 #include "hevsim/ems.h"
+#include "hevsim/limits.h"
 #include "hevsim/powertrain.h"
 #include "hevsim/results.h"
 #include "hevsim/status.h"
@@ -47,6 +48,8 @@ typedef struct hev_sim_options {
                             emission rates are multiplied by lambda_x(T)/lambda_x(T_hot)
                             (Eqs. 3.15-3.19); the energy management still decides on
                             the hot maps (docs/simulation.md). No effect without engine. */
+    const hev_limits *limits; /* resource limits (limits.h), checked before allocating;
+                            NULL (default): hev_limits_from_env() at create */
 } hev_sim_options;
 
 /* engine_start_temp value meaning "the engine's hot (thermostat) temperature". */
@@ -95,13 +98,25 @@ typedef struct hev_sim_series {
 ** opt->dt inside). veh and cycle must outlive the sim, and veh must not
 ** change while it exists (the trace's demands, the EPA band and the forward
 ** driver's force scale are computed here, once). Errors: HEV_ERR_ARG
-** (bad options), HEV_ERR_NOT_FOUND (unknown EMS name), HEV_ERR_MODE (EMS
-** does not support the architecture), HEV_ERR_NOMEM.
+** (bad options; dt must be in (0, 10] s and at most the cycle's span),
+** HEV_ERR_NOT_FOUND (unknown EMS name), HEV_ERR_MODE (EMS does not support
+** the architecture), HEV_ERR_VALUE (an invalid HEVSIM_MAX_* variable, key =
+** its name), HEV_ERR_RESOURCE (the run's steps or memory beyond opt->limits:
+** checked before allocating, the message names the limit and how to raise
+** it), HEV_ERR_NOMEM (an allocation failed; the message says which).
 */
 hev_status hev_sim_create(const hev_vehicle *veh, const struct hev_cycle *cycle,
                           const hev_sim_options *opt, hev_sim **out, hev_error *err);
+/* Bytes hev_sim_create allocates for cycle at step dt (the series, the
+** resampled trace, the steps' demands), in double so that a huge request
+** cannot wrap: what is checked against limits->max_memory_bytes. 0 when the
+** cycle has fewer than one step at dt. */
+double hev_sim_memory_bytes(const struct hev_cycle *cycle, double dt);
 /* Runs the whole cycle from the initial state (may be called again: it
-** restarts). Fills res. HEV_ERR_AUDIT when the audit fails (res filled). */
+** restarts). Fills res. HEV_ERR_AUDIT when the audit fails (res filled);
+** HEV_ERR_RESOURCE when the dp strategy's grid exceeds the limits (checked
+** before its tables are allocated). A store that cannot deliver is not an
+** error: the vehicle falls behind (res->store_depleted_s, trace miss). */
 hev_status hev_sim_run(hev_sim *sim, hev_results *res, hev_error *err);
 /* Sets the initial SOC for the next hev_sim_run (SOC-balancing iterations). */
 hev_status hev_sim_set_soc_initial(hev_sim *sim, double soc);

@@ -215,9 +215,10 @@ const char *hev_ems_kind_name(hev_ems_kind kind)
     return (kind >= 0 && kind < HEV_EMS_KIND_COUNT) ? names[kind] : "?";
 }
 
-hev_status hev_ems_init(const hev_ems_strategy *s, const hev_vehicle *veh,
-                        const hev_ems_params *p, const hev_ems_context *ctx,
-                        hev_ems_state *st, hev_error *err)
+hev_status hev_ems_init_limited(const hev_ems_strategy *s, const hev_vehicle *veh,
+                                const hev_ems_params *p, const hev_ems_context *ctx,
+                                const struct hev_limits *limits, double memory_used_bytes,
+                                hev_ems_state *st, hev_error *err)
 {
     memset(st, 0, sizeof *st);
     if (!s || !veh || !p)
@@ -228,7 +229,16 @@ hev_status hev_ems_init(const hev_ems_strategy *s, const hev_vehicle *veh,
                              hev_arch_name(veh->arch));
     st->strategy = s;
     st->t_off = 1e9; /* long off: a first start is never held back by t_min_off */
+    st->limits = limits;
+    st->memory_used_bytes = memory_used_bytes;
     return s->init ? s->init(veh, p, ctx, st, err) : HEV_OK;
+}
+
+hev_status hev_ems_init(const hev_ems_strategy *s, const hev_vehicle *veh,
+                        const hev_ems_params *p, const hev_ems_context *ctx,
+                        hev_ems_state *st, hev_error *err)
+{
+    return hev_ems_init_limited(s, veh, p, ctx, NULL, 0.0, st, err);
 }
 
 hev_status hev_ems_decide(const hev_vehicle *veh, const hev_ems_params *p, hev_ems_state *st,

@@ -13,6 +13,7 @@
 #include "hevsim/cycle.h"
 #include "hevsim/dp.h"
 #include "hevsim/ems_opt.h"
+#include "hevsim/limits.h"
 #include "hevsim/numerics.h"
 #include "hevsim/vehicle.h"
 
@@ -174,6 +175,51 @@ static hev_dp_def plan_dp_def(const hev_vehicle *veh, const hev_ems_params *p,
     return def;
 }
 
+/* Bytes of a plan of def: the cost-to-go table (float per cell), the
+** candidate table, the grid's store models, the forward pass's SOCs. */
+static double plan_bytes(const hev_dp_def *def)
+{
+    const double n = def->n_steps, m = def->n_soc;
+    return (n + 1.0) * m * (double)sizeof(float) + n * DP_U * (double)sizeof(dp_cand) +
+           m * (double)sizeof(hev_store_pt) + (n + 1.0) * (double)sizeof(double) +
+           (double)sizeof(dp_plan) + 256.0 /* the solver object */;
+}
+
+/*
+** The plan's size against the resource limits (limits.h) before anything
+** is allocated: SOC grid points, cells = (steps + 1) x points (the work of
+** the backward pass grows with them), and memory with what the run holds.
+*/
+static hev_status plan_check_limits(const hev_dp_def *def, const hev_ems_state *st,
+                                    hev_error *err)
+{
+    hev_limits lim;
+    hev_status s = st->limits ? (lim = *st->limits, hev_limits_validate(&lim, err))
+                              : hev_limits_from_env(&lim, err);
+    if (s != HEV_OK)
+        return s;
+    if ((long long)def->n_soc > lim.max_dp_points)
+        return hev_error_set(err, HEV_ERR_RESOURCE, NULL, 0, 0, "ems.dp_soc_points",
+                             "%d SOC points exceed the limit of %lld points (%s raises it)",
+                             def->n_soc, lim.max_dp_points, HEV_LIMITS_ENV_DP_POINTS);
+    const double cells = ((double)def->n_steps + 1.0) * (double)def->n_soc;
+    if (!(cells <= (double)lim.max_dp_cells))
+        return hev_error_set(err, HEV_ERR_RESOURCE, NULL, 0, 0, "ems",
+                             "dp over %d steps x %d SOC points = %.0f cells exceeds the limit "
+                             "of %lld cells (%s raises it; a longer dt or fewer "
+                             "ems.dp_soc_points need fewer)",
+                             def->n_steps, def->n_soc, cells, lim.max_dp_cells,
+                             HEV_LIMITS_ENV_DP_CELLS);
+    const double bytes = plan_bytes(def) + st->memory_used_bytes;
+    if (!(bytes <= (double)lim.max_memory_bytes))
+        return hev_error_set(err, HEV_ERR_RESOURCE, NULL, 0, 0, "ems",
+                             "dp tables and the run's arrays need %.0f MiB, which exceeds the "
+                             "limit of %lld MiB (%s raises it)",
+                             ceil(bytes / 1048576.0), lim.max_memory_bytes / 1048576LL,
+                             HEV_LIMITS_ENV_MEMORY_MB);
+    return HEV_OK;
+}
+
 /* Creates the DP and allocates the candidate table and the grid's store
 ** models. */
 static hev_status plan_create(dp_plan *pl, const hev_dp_def *def, hev_error *err)
@@ -184,7 +230,9 @@ static hev_status plan_create(dp_plan *pl, const hev_dp_def *def, hev_error *err
     pl->cand = malloc((size_t)pl->n_steps * DP_U * sizeof *pl->cand);
     pl->grid = malloc((size_t)def->n_soc * sizeof *pl->grid);
     if (!pl->cand || !pl->grid)
-        return hev_error_set(err, HEV_ERR_NOMEM, NULL, 0, 0, "ems", "out of memory");
+        return hev_error_set(err, HEV_ERR_NOMEM, NULL, 0, 0, "ems",
+                             "dp: out of memory for the candidate table (%d steps)",
+                             pl->n_steps);
     return HEV_OK;
 }
 
@@ -268,7 +316,8 @@ static hev_status plan_solve(dp_plan *pl, const hev_dp_def *def, double soc_init
     *fuel = INFINITY;
     double *socs = malloc((size_t)(pl->n_steps + 1) * sizeof *socs);
     if (!socs)
-        return hev_error_set(err, HEV_ERR_NOMEM, NULL, 0, 0, "ems", "out of memory");
+        return hev_error_set(err, HEV_ERR_NOMEM, NULL, 0, 0, "ems",
+                             "dp: out of memory for the forward pass (%d steps)", pl->n_steps);
     hev_status fs = bs == HEV_OK ? hev_dp_forward(pl->dp, soc_initial, plan_stage, pl, NULL,
                                                   socs, fuel, &phi)
                                  : bs;
@@ -313,16 +362,20 @@ static hev_status dp_init(const hev_vehicle *veh, const hev_ems_params *p,
         return hev_error_set(err, HEV_ERR_ARG, NULL, 0, 0, "ems",
                              "dp needs the resampled cycle at init");
     const double t0 = now_s();
+    hev_dp_def def = plan_dp_def(veh, p, ctx, ctx->cycle->n - 1);
+    hev_status s = plan_check_limits(&def, st, err);
+    if (s != HEV_OK)
+        return s;
     dp_plan *pl = calloc(1, sizeof *pl);
     if (!pl)
-        return hev_error_set(err, HEV_ERR_NOMEM, NULL, 0, 0, "ems", "out of memory");
+        return hev_error_set(err, HEV_ERR_NOMEM, NULL, 0, 0, "ems",
+                             "dp: out of memory for the plan");
     pl->veh = veh;
     pl->n_steps = ctx->cycle->n - 1;
     pl->dt = ctx->dt;
-    hev_dp_def def = plan_dp_def(veh, p, ctx, pl->n_steps);
     hev_pt_state pst;
     double fuel = INFINITY;
-    hev_status s = plan_create(pl, &def, err);
+    s = plan_create(pl, &def, err);
     if (s == HEV_OK) {
         plan_store_grid(pl, &def, &pst);
         plan_candidates(pl, ctx->cycle, &pst);

@@ -118,12 +118,19 @@ double hev_cycle_grade_at(const hev_cycle *c, double t)
     return interp(c, c->grade, t);
 }
 
+double hev_cycle_resample_steps(const hev_cycle *in, double dt)
+{
+    if (!in || in->n < 2)
+        return 0.0;
+    return floor((in->t[in->n - 1] - in->t[0]) / dt + 1e-9);
+}
+
 hev_status hev_cycle_resample(const hev_cycle *in, double dt, hev_cycle *out)
 {
     if (!in || !out || in == out || in->n < 2 || !(dt > 0.0) || !isfinite(dt))
         return HEV_ERR_ARG;
-    double t0 = in->t[0], span = in->t[in->n - 1] - t0;
-    double kmax = floor(span / dt + 1e-9);
+    double t0 = in->t[0];
+    double kmax = hev_cycle_resample_steps(in, dt);
     if (kmax < 1.0 || kmax > 1e8)
         return HEV_ERR_ARG;
     int n = (int)kmax + 1;

@@ -34,7 +34,8 @@ enum { S_T, S_VTRACE, S_V, S_FW, S_PENG, S_WENG, S_TENG, S_WMOT, S_TMOT, S_WGEN,
 struct hev_sim {
     const hev_vehicle *veh;
     hev_cycle cyc;            /* resampled, owned */
-    hev_sim_options opt;
+    hev_sim_options opt;      /* opt.limits points at lim */
+    hev_limits lim;           /* the resource limits in force (limits.h) */
     const hev_ems_strategy *strategy;
     double soc0;
     int steps;
@@ -70,6 +71,7 @@ hev_sim_options hev_sim_options_default(void)
     o.record = true;
     o.check_audit = true;
     o.engine_start_temp = HEV_SIM_ENGINE_HOT;
+    o.limits = NULL;
     return o;
 }
 
@@ -164,24 +166,20 @@ static void road_energies(const hev_body_def *body, double vm, double grade, dou
 
 /* ---- create / free ----------------------------------------------------------- */
 
-hev_status hev_sim_create(const hev_vehicle *veh, const hev_cycle *cycle,
-                          const hev_sim_options *opt_in, hev_sim **out, hev_error *err)
+/* Options and strategy: dt, start temperature, the strategy by name or the
+** vehicle's own, and that it supports the architecture. */
+static hev_status create_check_options(const hev_vehicle *veh, const hev_sim_options *opt,
+                                       const hev_ems_strategy **strat, hev_error *err)
 {
-    hev_error_clear(err);
-    *out = NULL;
-    hev_sim_options opt = opt_in ? *opt_in : hev_sim_options_default();
-    if (!veh || !cycle || cycle->n < 2)
-        return hev_error_set(err, HEV_ERR_ARG, NULL, 0, 0, NULL, "no vehicle or cycle");
-    if (!(opt.dt > 0.0) || !isfinite(opt.dt) || opt.dt > 10.0)
+    if (!(opt->dt > 0.0) || !isfinite(opt->dt) || opt->dt > 10.0)
         return hev_error_set(err, HEV_ERR_ARG, NULL, 0, 0, "dt",
-                             "step must be in (0, 10] s, got %g", opt.dt);
-    if (!isfinite(opt.engine_start_temp) || opt.engine_start_temp > 1000.0)
+                             "step must be in (0, 10] s, got %g s", opt->dt);
+    if (!isfinite(opt->engine_start_temp) || opt->engine_start_temp > 1000.0)
         return hev_error_set(err, HEV_ERR_ARG, NULL, 0, 0, "engine_start_temp",
                              "engine start temperature must be <= 1000 K (<= 0: hot), got %g",
-                             opt.engine_start_temp);
-    const hev_ems_strategy *strat =
-        opt.ems ? hev_ems_find(opt.ems) : hev_ems_by_kind(veh->ems.kind);
-    if (!strat) {
+                             opt->engine_start_temp);
+    *strat = opt->ems ? hev_ems_find(opt->ems) : hev_ems_by_kind(veh->ems.kind);
+    if (!*strat) {
         char list[512] = "";
         size_t n = 0;
         for (int i = 0; hev_ems_at(i) && n < sizeof list - 40; ++i) {
@@ -191,51 +189,133 @@ hev_status hev_sim_create(const hev_vehicle *veh, const hev_cycle *cycle,
         }
         return hev_error_set(err, HEV_ERR_NOT_FOUND, NULL, 0, 0, "ems",
                              "unknown energy management '%s' (known: %s)",
-                             opt.ems ? opt.ems : hev_ems_kind_name(veh->ems.kind), list);
+                             opt->ems ? opt->ems : hev_ems_kind_name(veh->ems.kind), list);
     }
-    if (!(strat->archs & (1u << (unsigned)veh->arch)))
+    if (!((*strat)->archs & (1u << (unsigned)veh->arch)))
         return hev_error_set(err, HEV_ERR_MODE, NULL, 0, 0, "ems",
                              "energy management '%s' does not support a %s vehicle",
-                             strat->name, hev_arch_name(veh->arch));
-    hev_sim *sim = calloc(1, sizeof *sim);
-    if (!sim)
-        return hev_error_set(err, HEV_ERR_NOMEM, NULL, 0, 0, NULL, "out of memory");
-    sim->veh = veh;
-    sim->opt = opt;
-    sim->strategy = strat;
-    sim->soc0 = opt.soc_initial >= 0.0 ? opt.soc_initial : veh->soc_initial;
-    hev_status s = hev_cycle_resample(cycle, opt.dt, &sim->cyc);
-    if (s != HEV_OK) {
-        free(sim);
-        return hev_error_set(err, s, NULL, 0, 0, "cycle", "cannot resample the cycle");
-    }
+                             (*strat)->name, hev_arch_name(veh->arch));
+    return HEV_OK;
+}
+
+/* Bytes a sim of `steps` steps allocates (series, band, gear/mode, the
+** resampled trace, the steps' demands, the object): what create allocates,
+** in double so that a huge request cannot wrap. */
+static double sim_bytes(double steps)
+{
+    const double per_sample = (S_NREAL + 2) * sizeof(double) + 2 * sizeof(int) +
+                              3 * sizeof(double); /* + t, v, grade of the trace */
+    return (steps + 1.0) * per_sample + steps * (double)sizeof(pre_step) +
+           (double)sizeof(hev_sim);
+}
+
+double hev_sim_memory_bytes(const hev_cycle *cycle, double dt)
+{
+    const double steps = hev_cycle_resample_steps(cycle, dt);
+    return steps >= 1.0 ? sim_bytes(steps) : 0.0;
+}
+
+/*
+** The run's size against the limits (limits.h), before anything is
+** allocated: the step count of the resampled cycle, computed in double
+** (hev_cycle_resample_steps) and checked before it becomes an int, then the
+** memory of its arrays. *lim gets the limits in force (opt->limits, or the
+** environment's).
+*/
+static hev_status create_check_resources(const hev_cycle *cycle, const hev_sim_options *opt,
+                                         hev_limits *lim, hev_error *err)
+{
+    hev_status s = opt->limits ? (*lim = *opt->limits, hev_limits_validate(lim, err))
+                               : hev_limits_from_env(lim, err);
+    if (s != HEV_OK)
+        return s;
+    const double span = cycle->t[cycle->n - 1] - cycle->t[0];
+    const double steps = hev_cycle_resample_steps(cycle, opt->dt);
+    if (!(steps >= 1.0))
+        return hev_error_set(err, HEV_ERR_ARG, NULL, 0, 0, "dt",
+                             "step of %g s is longer than the cycle's span of %g s", opt->dt,
+                             span);
+    if (!(steps <= (double)lim->max_steps))
+        return hev_error_set(err, HEV_ERR_RESOURCE, NULL, 0, 0, "dt",
+                             "the run needs %.15g steps (cycle of %g s at dt = %g s), which "
+                             "exceeds the limit of %lld steps (%s raises it)",
+                             steps, span, opt->dt, lim->max_steps, HEV_LIMITS_ENV_STEPS);
+    const double bytes = sim_bytes(steps);
+    if (!(bytes <= (double)lim->max_memory_bytes))
+        return hev_error_set(err, HEV_ERR_RESOURCE, NULL, 0, 0, "dt",
+                             "the run's arrays need %.15g MiB (%.15g steps), which exceeds the "
+                             "limit of %lld MiB (%s raises it)",
+                             ceil(bytes / 1048576.0), steps,
+                             lim->max_memory_bytes / 1048576LL, HEV_LIMITS_ENV_MEMORY_MB);
+    return HEV_OK;
+}
+
+/* The sim's arrays: the resampled trace, one block for the series and the
+** EPA band, one for gear and mode, the steps' demands. */
+static hev_status create_alloc(hev_sim *sim, const hev_cycle *cycle, hev_error *err)
+{
+    const double dt = sim->opt.dt;
+    hev_status s = hev_cycle_resample(cycle, dt, &sim->cyc);
+    if (s != HEV_OK)
+        return hev_error_set(err, s, NULL, 0, 0, "cycle",
+                             s == HEV_ERR_NOMEM ? "out of memory for the resampled cycle "
+                                                  "(%.0f steps)"
+                                                : "cannot resample the cycle to %.0f steps",
+                             hev_cycle_resample_steps(cycle, dt));
     snprintf(sim->cyc.name, sizeof sim->cyc.name, "%s", cycle->name);
     sim->steps = sim->cyc.n - 1;
     size_t n = (size_t)sim->cyc.n;
     sim->block = calloc(n * (S_NREAL + 2), sizeof(double));
     sim->iblock = calloc(n * 2, sizeof(int));
-    if (!sim->block || !sim->iblock) {
-        hev_sim_free(sim);
-        return hev_error_set(err, HEV_ERR_NOMEM, NULL, 0, 0, NULL, "out of memory");
-    }
+    sim->pre = malloc((size_t)sim->steps * sizeof *sim->pre);
+    if (!sim->block || !sim->iblock || !sim->pre)
+        return hev_error_set(err, HEV_ERR_NOMEM, NULL, 0, 0, "cycle",
+                             "out of memory for the run's series (%zu samples, %.0f MiB)", n,
+                             ceil(sim_bytes((double)sim->steps) / 1048576.0));
     for (int i = 0; i < S_NREAL; ++i)
         sim->real[i] = sim->block + (size_t)i * n;
     sim->gear = sim->iblock;
     sim->mode = sim->iblock + n;
+    sim->band_lo = sim->block + (size_t)S_NREAL * n;
+    sim->band_hi = sim->band_lo + n;
+    return HEV_OK;
+}
+
+hev_status hev_sim_create(const hev_vehicle *veh, const hev_cycle *cycle,
+                          const hev_sim_options *opt_in, hev_sim **out, hev_error *err)
+{
+    hev_error_clear(err);
+    *out = NULL;
+    hev_sim_options opt = opt_in ? *opt_in : hev_sim_options_default();
+    if (!veh || !cycle || cycle->n < 2)
+        return hev_error_set(err, HEV_ERR_ARG, NULL, 0, 0, NULL, "no vehicle or cycle");
+    const hev_ems_strategy *strat = NULL;
+    hev_limits lim;
+    hev_status s = create_check_options(veh, &opt, &strat, err);
+    if (s != HEV_OK || (s = create_check_resources(cycle, &opt, &lim, err)) != HEV_OK)
+        return s;
+    hev_sim *sim = calloc(1, sizeof *sim);
+    if (!sim)
+        return hev_error_set(err, HEV_ERR_NOMEM, NULL, 0, 0, NULL,
+                             "out of memory for the simulation (%zu bytes)", sizeof *sim);
+    sim->veh = veh;
+    sim->opt = opt;
+    sim->lim = lim;
+    sim->opt.limits = &sim->lim; /* the limits in force, owned by the sim */
+    sim->strategy = strat;
+    sim->soc0 = opt.soc_initial >= 0.0 ? opt.soc_initial : veh->soc_initial;
+    if ((s = create_alloc(sim, cycle, err)) != HEV_OK) {
+        hev_sim_free(sim);
+        return s;
+    }
+    const size_t n = (size_t)sim->cyc.n;
     hev_cycle_summary cs;
     sim->dist_trace = hev_cycle_stats(&sim->cyc, &cs) == HEV_OK ? cs.distance_m : 0.0;
     /* the EPA band (cycle.h helper) depends on the trace only: once per sim */
-    sim->band_lo = sim->block + (size_t)S_NREAL * n;
-    sim->band_hi = sim->band_lo + n;
     for (size_t j = 0; j < n; ++j)
         hev_cycle_epa_band(&sim->cyc, sim->cyc.t[0] + (double)j * opt.dt, &sim->band_lo[j],
                            &sim->band_hi[j]);
     { /* backward: the steps' demands; forward: the driver's feed-forward reference */
-        sim->pre = malloc((size_t)sim->steps * sizeof *sim->pre);
-        if (!sim->pre) {
-            hev_sim_free(sim);
-            return hev_error_set(err, HEV_ERR_NOMEM, NULL, 0, 0, NULL, "out of memory");
-        }
         const hev_cycle *c = &sim->cyc;
         for (int k = 0; k < sim->steps; ++k) {
             pre_step *q = &sim->pre[k];
@@ -548,7 +628,8 @@ static hev_status run_begin(hev_sim *sim, run_state *rs, hev_results *res, hev_e
     }
     hev_ems_release(&sim->ems);
     hev_ems_context ctx = {cyc, dt, sim->soc0, sim->opt.mode == HEV_SIM_FORWARD};
-    hev_status s = hev_ems_init(sim->strategy, veh, &veh->ems, &ctx, &sim->ems, err);
+    hev_status s = hev_ems_init_limited(sim->strategy, veh, &veh->ems, &ctx, &sim->lim,
+                                        sim_bytes((double)sim->steps), &sim->ems, err);
     if (s != HEV_OK)
         return s;
     hev_driver_reset(&rs->drv);

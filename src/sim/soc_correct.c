@@ -57,12 +57,13 @@ static hev_soc_corr_options options_normalized(const hev_soc_corr_options *opt_i
 /*
 ** A run that failed from some initial SOC (e.g. the store cannot take what
 ** the strategy asks at the window's edge) is counted and the search goes on
-** without it; out of memory or a bad argument is fatal (true: the sim is
+** without it; out of memory, a resource limit or a bad argument is fatal
+** (no other initial SOC changes them; true: the sim is
 ** set back to its own initial SOC and the caller returns the status).
 */
 static bool run_failed(hev_sim *sim, double s_nom, hev_status s, hev_soc_corrected *out)
 {
-    if (s == HEV_ERR_NOMEM || s == HEV_ERR_ARG) {
+    if (s == HEV_ERR_NOMEM || s == HEV_ERR_RESOURCE || s == HEV_ERR_ARG) {
         hev_sim_set_soc_initial(sim, s_nom);
         return true;
     }
