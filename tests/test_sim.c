@@ -63,7 +63,7 @@ static void add(const char *name, const char *path, void *ctx)
 
 /* The main correctness net: every shipped vehicle on every cycle of
 ** ../shared/cycles, backward at 1 s and forward at 0.1 s, closes its energy
-** audit within 1e-6 (hev_sim_run fails otherwise) and has no NaN. */
+** audit within HEV_AUDIT_TOL = 1e-9 (hev_sim_run fails otherwise) and has no NaN. */
 static void audit_closes_everywhere(void **state)
 {
     (void)state;

@@ -20,7 +20,7 @@
 ** residual_j = left - right; residual_rel = |residual_j| / max(|left|, |right|).
 ** A run whose residual_rel exceeds HEV_AUDIT_TOL fails with HEV_ERR_AUDIT.
 */
-#define HEV_AUDIT_TOL 1e-6
+#define HEV_AUDIT_TOL 1e-9
 
 typedef struct hev_audit {
     double fuel_j;            /* fuel burned x lower heating value, J */

@@ -736,19 +736,39 @@ static hev_status phase_ems(hev_sim *sim, run_state *rs, step_vals *st, hev_erro
 }
 
 /*
-** The store at its discharge limit cannot feed the bus (docs/simulation.md,
-** "A store that runs empty"): the accessories are fed first and traction
-** gets what is left (the powertrains' own rule), so once traction is at zero
-** what is still missing is accessory load, which goes unmet (shed). ev's
-** store power is raised to the limit and its accessory consumption lowered
-** by the same amount; the step is a shortfall. Returns the power shed (W).
-** The store's own acceptance test (store_common.h: 1e-12 relative + 1e-12 W)
-** is the threshold, so a point it would accept is left alone.
+** The step's store power against the store's limits for this step
+** (docs/simulation.md, "A store that runs empty"), with the store's own
+** acceptance test (store_common.h: 1e-12 relative + 1e-12 W), so a point it
+** would accept is left alone:
+**  - beyond the discharge limit the store cannot feed the bus: the
+**    accessories are fed first and traction gets what is left (the
+**    powertrains' own rule), so once traction is at zero what is still
+**    missing is accessory load, which goes unmet (shed): ev's store power is
+**    raised to the limit, its accessory consumption lowered by the same
+**    amount, the step is a shortfall. Returns the power shed (W).
+**  - beyond the charge limit by round-off only (at most 1e-9 of the bus's
+**    flows: a regen or generator power cut to the store's room by bisection,
+**    converted back through the driveline), the excess is dissipated in the
+**    motor's inverter (loss.motor) instead of charging a full store.
+** Anything larger is left for the store step to refuse (an inconsistency of
+** the powertrain, reported as an error).
 */
-static double shed_accessories(const hev_vehicle *veh, const hev_pt_state *ps, hev_eval *ev)
+static double fit_store_limits(const hev_vehicle *veh, const hev_pt_state *ps, hev_eval *ev)
 {
-    const double pd = ps->p_store_discharge_max;
-    if (!veh->has_store || !(ev->p_batt < -(pd * (1.0 + 1e-12) + 1e-12)))
+    if (!veh->has_store)
+        return 0.0;
+    const double pd = ps->p_store_discharge_max, pc = ps->p_store_charge_max;
+    if (ev->p_batt > pc * (1.0 + 1e-12) + 1e-12) {
+        const double excess = ev->p_batt - pc;
+        const double flows = fabs(ev->p_mot_elec) + fabs(ev->p_gen_elec) +
+                             veh->accessory_power + 1.0;
+        if (excess <= 1e-9 * flows) {
+            ev->p_batt = pc;
+            ev->loss.motor += excess;
+        }
+        return 0.0;
+    }
+    if (!(ev->p_batt < -(pd * (1.0 + 1e-12) + 1e-12)))
         return 0.0;
     double cut = -pd - ev->p_batt;
     if (cut > veh->accessory_power)
@@ -761,7 +781,7 @@ static double shed_accessories(const hev_vehicle *veh, const hev_pt_state *ps, h
 }
 
 /* powertrain: what can be delivered (v1 lowered on a shortfall, eval_step;
-** accessories shed when the store cannot feed them, shed_accessories). */
+** accessories shed when the store cannot feed them, fit_store_limits). */
 static hev_status phase_powertrain(hev_sim *sim, run_state *rs, step_vals *st, hev_error *err)
 {
     const step_ctx c = {sim->veh, &rs->ps, st->t, sim->opt.dt, rs->v, st->grade, st->p_eng};
@@ -769,7 +789,7 @@ static hev_status phase_powertrain(hev_sim *sim, run_state *rs, step_vals *st, h
     if (s != HEV_OK)
         return hev_error_set(err, s, NULL, 0, 0, "powertrain",
                              "powertrain evaluation failed at t = %g s", st->t);
-    st->acc_shed = shed_accessories(sim->veh, &rs->ps, &st->ev);
+    st->acc_shed = fit_store_limits(sim->veh, &rs->ps, &st->ev);
     return HEV_OK;
 }
 
@@ -808,7 +828,9 @@ static void phase_engine_coolant(const hev_sim *sim, run_state *rs, step_vals *s
 }
 
 /* store: the terminal power the bus needs, with the limits prepared for
-** this step. */
+** this step. fit_store_limits kept it within them, so a refusal here is an
+** inconsistency of the powertrain (reported, HEV_ERR_LIMIT), not a store
+** that ran empty (a result: the vehicle falls behind). */
 static hev_status phase_store(hev_sim *sim, run_state *rs, step_vals *st, hev_error *err)
 {
     memset(&st->so, 0, sizeof st->so);
@@ -818,7 +840,8 @@ static hev_status phase_store(hev_sim *sim, run_state *rs, step_vals *st, hev_er
         hev_store_step_power_prepared(&sim->store, &rs->prep, st->ev.p_batt, sim->opt.dt, &st->so);
     if (s != HEV_OK)
         return hev_error_set(err, s == HEV_ERR_LIMIT ? HEV_ERR_LIMIT : s, NULL, 0, 0, "store",
-                             "store cannot deliver %.1f W at t = %g s (SOC %.4f, limit %.1f W)",
+                             "store refuses %.6g W at t = %g s (SOC %.4f, limit %.6g W): the "
+                             "powertrain went beyond the store's limit (internal error)",
                              st->ev.p_batt, st->t, hev_store_soc(&sim->store), st->so.p_limit);
     return HEV_OK;
 }
