@@ -21,7 +21,9 @@
 **     (results and series).
 ** Deterministic: a fixed seed and this file's own PRNG (splitmix64). The
 ** count is HEV_PROPERTY_RUNS (default 300, ~30 s); HEV_PROPERTY_SEED
-** changes the seed. The residual distribution is printed at the end
+** changes the seed; HEV_PROPERTY_ONLY=K repeats case K alone (K = the
+** failing "property run" number + 1); HEV_PROPERTY_VERBOSE=1 prints each
+** case's overrides and cycle (time, speed, grade angle). The residual distribution is printed at the end
 ** (docs/reliability-sim.md gives it for 2000 runs).
 */
 #include "hev_sim_test.h"
@@ -332,6 +334,14 @@ static void property_case(int k, uint64_t seed, hev_vehicle *const *base, tally 
     hev_cycle cyc = {0};
     if (hev_cycle_from_arrays(rc->n, rc->t, rc->v, rc->g, "random", &cyc, &err) != HEV_OK)
         CASE_FAIL("cycle refused: %s: %s", err.key, err.message);
+    if (getenv("HEV_PROPERTY_VERBOSE")) { /* the case, to rebuild it elsewhere */
+        printf("case %d: %s %s %s dt %.17g soc0 %.17g\n", k + 1, base_names[vi], st->name,
+               fwd ? "forward" : "backward", dt, soc0);
+        for (int i = 0; i < ov.n; ++i)
+            printf("  --set %s=%s\n", ov.key[i], ov.val[i]);
+        for (int i = 0; i < rc->n; ++i)
+            printf("  %.17g,%.17g,%.17g\n", rc->t[i], rc->v[i], rc->g[i]);
+    }
     hev_vehicle *veh = NULL;
     if (hev_vehicle_load_with(base_names[vi], ov.ov, ov.n, &veh, &err) != HEV_OK) {
         CASE_FAIL("the random vehicle is refused: %s: %s", err.key, err.message);
@@ -422,7 +432,8 @@ static void random_vehicles_and_cycles(void **state)
     rcycle *rc = malloc(sizeof *rc);
     assert_non_null(ty.residual);
     assert_non_null(rc);
-    for (int k = 0; k < runs; ++k)
+    const int only = env_int("HEV_PROPERTY_ONLY", 0); /* 1-based case, to repeat one */
+    for (int k = only ? only - 1 : 0; k < (only ? only : runs); ++k)
         property_case(k, seed, base, &ty, rc);
     qsort(ty.residual, (size_t)ty.n_residual, sizeof(double), cmp_double);
     const int n = ty.n_residual;
@@ -430,7 +441,7 @@ static void random_vehicles_and_cycles(void **state)
            "median %.3g, 99th percentile %.3g, max %.3g\n",
            ty.runs, ty.dp_infeasible, n, n ? ty.residual[n / 2] : 0.0,
            n ? ty.residual[(int)(0.99 * (n - 1))] : 0.0, n ? ty.residual[n - 1] : 0.0);
-    assert_true(n >= runs / 2); /* most cases really ran */
+    assert_true(only || n >= runs / 2); /* most cases really ran */
     free(rc);
     free(ty.residual);
     for (int i = 0; i < N_BASE; ++i)

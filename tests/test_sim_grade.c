@@ -285,6 +285,118 @@ static void normal_run_not_depleted(void **state)
     hev_cycle_free(&c);
 }
 
+/* Runs veh (with overrides ov) on a constant-grade cycle at speed v (m/s,
+** from the first sample) for T s; the run must succeed with the audit
+** closed. soc < 0: the vehicle's own; strategy NULL: the vehicle's. */
+static void run_constant(const char *name, const hev_override *ov, int n_ov, double v,
+                         double grade, double T, double soc, const char *strategy)
+{
+    enum { N = 64 };
+    double t[N], vv[N], g[N];
+    for (int i = 0; i < N; ++i) {
+        t[i] = T * i / (N - 1);
+        vv[i] = v;
+        g[i] = grade;
+    }
+    hev_cycle c;
+    hev_error err;
+    assert_int_equal(hev_cycle_from_arrays(N, t, vv, g, "constant", &c, &err), HEV_OK);
+    hev_vehicle *veh = NULL;
+    if (hev_vehicle_load_with(name, ov, n_ov, &veh, &err) != HEV_OK)
+        fail_msg("%s: %s: %s", name, err.key, err.message);
+    for (int m = 0; m < 2; ++m) {
+        hev_sim_options o = hev_sim_options_default();
+        o.mode = m ? HEV_SIM_FORWARD : HEV_SIM_BACKWARD;
+        o.dt = m ? 0.1 : 1.440907584916133;
+        o.soc_initial = soc;
+        o.ems = strategy;
+        hev_sim *sim = NULL;
+        hev_results r;
+        hev_status s = hev_sim_create(veh, &c, &o, &sim, &err);
+        if (s == HEV_OK)
+            s = hev_sim_run(sim, &r, &err);
+        if (s != HEV_OK)
+            fail_msg("%s at %g m/s on %g rad (%s): %s", name, v, grade,
+                     m ? "forward" : "backward", err.message);
+        assert_true(r.audit.residual_rel <= AUDIT_REL);
+        assert_true(r.soc_max <= veh->soc_max + 1e-9 || soc > veh->soc_max);
+        check_series(sim);
+        hev_sim_free(sim);
+    }
+    hev_vehicle_free(veh);
+    hev_cycle_free(&c);
+}
+
+/*
+** A full store (found by the property test, case 398): a heavy power split
+** (2209 kg) meets at 30 m/s an 81 degree (1.418 rad) descent with its pack
+** at the top of its window. Gravity beats the saturated brakes, the car runs
+** away, and with the engine off MG1 would overspeed, so the unfuelled engine
+** is spun and MG1, holding it against its drag, generates (3.75 kW at
+** 38 m/s) more than the accessories take. The full store takes nothing, so
+** the surplus is dissipated in MG1 (its loss) instead of being refused by
+** the store (before: "store cannot deliver", exit 1).
+*/
+static void full_store_on_a_descent(void **state)
+{
+    (void)state;
+    const hev_override ov[] = {{"body.mass_kg", "2209.32"},
+                               {"driveline.wheel_radius_m", "0.311327"},
+                               {"accessory_power_w", "1059.07"}};
+    hev_vehicle *veh = hev_test_vehicle("power-split");
+    const double soc_max = veh->soc_max;
+    hev_vehicle_free(veh);
+    const double grades[] = {-1.4182, -0.8, -0.3};
+    for (int j = 0; j < 3; ++j) {
+        run_constant("power-split", ov, 3, 30.0, grades[j], 60.0, soc_max, NULL);
+        run_constant("power-split", ov, 3, 30.0, grades[j], 60.0, soc_max, "ecms");
+    }
+}
+
+/*
+** The parallel car's electric launch up a grade it can barely take (found
+** by the property test): the converter slips, the motor's speed follows the
+** pump torque, so where the store's limit cuts the torque the motor's draw
+** is checked again at the new speed (before: 2.7 kW beyond the store's
+** limit, "store cannot deliver").
+*/
+static void parallel_launch_on_a_climb(void **state)
+{
+    (void)state;
+    const hev_override ov[] = {{"accessory_power_w", "1868"}};
+    const double grades[] = {0.5, 0.8, 0.958, 1.2};
+    for (int j = 0; j < 4; ++j)
+        for (int e = 0; e < 2; ++e) {
+            enum { N = 40 };
+            double t[N], v[N], g[N];
+            for (int i = 0; i < N; ++i) {
+                t[i] = i;
+                v[i] = i < 20 ? i * 1.1 : 21.2;
+                g[i] = grades[j];
+            }
+            hev_cycle c;
+            hev_error err;
+            assert_int_equal(hev_cycle_from_arrays(N, t, v, g, "launch", &c, &err), HEV_OK);
+            hev_vehicle *veh = NULL;
+            assert_int_equal(hev_vehicle_load_with("seed-parallel", ov, 1, &veh, &err), HEV_OK);
+            for (int m = 0; m < 2; ++m) {
+                hev_sim_options o = hev_sim_options_default();
+                o.mode = m ? HEV_SIM_FORWARD : HEV_SIM_BACKWARD;
+                o.dt = m ? 0.1 : 1.15165;
+                o.ems = e ? "ecms" : "rule";
+                o.soc_initial = 0.309;
+                hev_results r;
+                hev_status s = hev_simulate(veh, &c, &o, &r, &err);
+                if (s != HEV_OK)
+                    fail_msg("seed-parallel launch on %g rad (%s, %s): %s", grades[j], o.ems,
+                             m ? "forward" : "backward", err.message);
+                assert_true(r.audit.residual_rel <= AUDIT_REL);
+            }
+            hev_vehicle_free(veh);
+            hev_cycle_free(&c);
+        }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -294,6 +406,8 @@ int main(void)
         cmocka_unit_test(bev_starting_empty),
         cmocka_unit_test(bev_runs_empty),
         cmocka_unit_test(normal_run_not_depleted),
+        cmocka_unit_test(full_store_on_a_descent),
+        cmocka_unit_test(parallel_launch_on_a_climb),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

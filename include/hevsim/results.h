@@ -17,8 +17,12 @@
 **                      + loss_engine_j + loss_generator_j + loss_motor_j
 **                      + loss_transmission_j + loss_final_drive_j
 **                      + loss_brake_j + loss_store_j + accessory_j
-** residual_j = left - right; residual_rel = |residual_j| / max(|left|, |right|).
-** A run whose residual_rel exceeds HEV_AUDIT_TOL fails with HEV_ERR_AUDIT.
+** residual_j = left - right; residual_rel = |residual_j| / max(|left|, |right|,
+** |grade_j|, |kinetic_j|, 1 J): relative to the largest energy that enters or
+** leaves (a descent's potential energy and a slowing vehicle's kinetic energy
+** are inputs too; on a level cycle from rest to rest this is max(|left|,
+** |right|)). A run whose residual_rel exceeds HEV_AUDIT_TOL fails with
+** HEV_ERR_AUDIT.
 */
 #define HEV_AUDIT_TOL 1e-9
 
@@ -40,7 +44,7 @@ typedef struct hev_audit {
     double left_j;            /* fuel_j + store_j */
     double right_j;           /* sum of the other terms */
     double residual_j;        /* left_j - right_j */
-    double residual_rel;      /* |residual_j| / max(|left_j|, |right_j|, 1 J) */
+    double residual_rel;      /* |residual_j| / max(|left_j|, |right_j|, |grade_j|, |kinetic_j|, 1 J) */
 } hev_audit;
 
 /* How fuel_l_per_100km_soc_corrected was obtained. */

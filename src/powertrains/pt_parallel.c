@@ -450,8 +450,13 @@ static hev_status par_011(const hev_vehicle *veh, const hev_pt_state *st, const 
             tm = tb;
             ev->flags |= HEV_PT_STORE_LIMIT;
         }
-        if (tm != m011_torque(pg, x.tau_p)) {
-            /* limited: the converter's point at the smaller pump torque */
+        /* limited: the converter's point at the smaller pump torque. The
+        ** motor's speed moves with it (a slipping converter's pump speed
+        ** follows its torque), so where the store's limit binds again at the
+        ** new speed the point is limited and solved again (the magnitudes
+        ** only fall: a few passes) */
+        const double draw_max = st->p_store_discharge_max - p_acc;
+        for (int it = 0; it < 30 && tm != m011_torque(pg, x.tau_p); ++it) {
             double tau_p = -k * tm;
             if (!x.locked && tau_p > 0.0) {
                 double wp, sr;
@@ -466,6 +471,11 @@ static hev_status par_011(const hev_vehicle *veh, const hev_pt_state *st, const 
             double t2 = hev_motor_max_torque(m, wm);
             if (-tm > t2)
                 tm = -t2;
+            double tb2 = motor_bus_limit(m, tm, wm, draw_max, 1e300);
+            if (tb2 == tm)
+                break; /* within the store's limit at the new speed: done */
+            tm = tb2;
+            ev->flags |= HEV_PT_STORE_LIMIT;
         }
     } else if (x.tau_p < 0.0) {
         /* regen through the brake blending: regen capacity at the wheels */

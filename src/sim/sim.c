@@ -737,21 +737,22 @@ static hev_status phase_ems(hev_sim *sim, run_state *rs, step_vals *st, hev_erro
 
 /*
 ** The step's store power against the store's limits for this step
-** (docs/simulation.md, "A store that runs empty"), with the store's own
-** acceptance test (store_common.h: 1e-12 relative + 1e-12 W), so a point it
-** would accept is left alone:
+** (docs/simulation.md, "A store that runs empty", "A full store"), with the
+** store's own acceptance test (store_common.h: 1e-12 relative + 1e-12 W),
+** so a point it would accept is left alone:
 **  - beyond the discharge limit the store cannot feed the bus: the
 **    accessories are fed first and traction gets what is left (the
 **    powertrains' own rule), so once traction is at zero what is still
 **    missing is accessory load, which goes unmet (shed): ev's store power is
 **    raised to the limit, its accessory consumption lowered by the same
 **    amount, the step is a shortfall. Returns the power shed (W).
-**  - beyond the charge limit by round-off only (at most 1e-9 of the bus's
-**    flows: a regen or generator power cut to the store's room by bisection,
-**    converted back through the driveline), the excess is dissipated in the
-**    motor's inverter (loss.motor) instead of charging a full store.
-** Anything larger is left for the store step to refuse (an inconsistency of
-** the powertrain, reported as an error).
+**  - beyond the charge limit (a full store, and a machine that must
+**    generate: MG1 holding a spun engine at its speed limit, or round-off
+**    of a regen cut to the store's room), the surplus is dissipated in the
+**    machine that generates it (loss-maximising control: the generator if
+**    it generates, else the motor), booked as that machine's loss.
+** More shed than the accessory load is left for the store step to refuse
+** (an inconsistency of the powertrain, reported as an error).
 */
 static double fit_store_limits(const hev_vehicle *veh, const hev_pt_state *ps, hev_eval *ev)
 {
@@ -759,13 +760,13 @@ static double fit_store_limits(const hev_vehicle *veh, const hev_pt_state *ps, h
         return 0.0;
     const double pd = ps->p_store_discharge_max, pc = ps->p_store_charge_max;
     if (ev->p_batt > pc * (1.0 + 1e-12) + 1e-12) {
-        const double excess = ev->p_batt - pc;
-        const double flows = fabs(ev->p_mot_elec) + fabs(ev->p_gen_elec) +
-                             veh->accessory_power + 1.0;
-        if (excess <= 1e-9 * flows) {
-            ev->p_batt = pc;
-            ev->loss.motor += excess;
-        }
+        const double surplus = ev->p_batt - pc;
+        ev->p_batt = pc;
+        if (ev->p_gen_elec < 0.0)
+            ev->loss.generator += surplus;
+        else
+            ev->loss.motor += surplus;
+        ev->flags |= HEV_PT_STORE_LIMIT | HEV_PT_BUS_IMBALANCE;
         return 0.0;
     }
     if (!(ev->p_batt < -(pd * (1.0 + 1e-12) + 1e-12)))
@@ -1126,7 +1127,12 @@ static hev_status results_audit(const hev_sim *sim, const run_state *rs, hev_res
                 A.loss_generator_j + A.loss_motor_j + A.loss_transmission_j +
                 A.loss_final_drive_j + A.loss_brake_j + A.loss_store_j + A.accessory_j;
     A.residual_j = A.left_j - A.right_j;
-    double scale = fmax(fmax(fabs(A.left_j), fabs(A.right_j)), 1.0);
+    /* relative to the largest energy that enters or leaves: the potential
+    ** and kinetic energy a descent or a slowing vehicle releases count as
+    ** inputs too (rolling down a hill with the brakes on, fuel and store
+    ** are ~0 while the flows are large) */
+    double scale = fmax(fmax(fabs(A.left_j), fabs(A.right_j)),
+                        fmax(fmax(fabs(A.grade_j), fabs(A.kinetic_j)), 1.0));
     A.residual_rel = fabs(A.residual_j) / scale;
     res->audit = A;
     if (sim->opt.check_audit && !(A.residual_rel <= HEV_AUDIT_TOL))
