@@ -17,10 +17,14 @@
 **                      + loss_engine_j + loss_generator_j + loss_motor_j
 **                      + loss_transmission_j + loss_final_drive_j
 **                      + loss_brake_j + loss_store_j + accessory_j
-** residual_j = left - right; residual_rel = |residual_j| / max(|left|, |right|).
-** A run whose residual_rel exceeds HEV_AUDIT_TOL fails with HEV_ERR_AUDIT.
+** residual_j = left - right; residual_rel = |residual_j| / max(|left|, |right|,
+** |grade_j|, |kinetic_j|, 1 J): relative to the largest energy that enters or
+** leaves (a descent's potential energy and a slowing vehicle's kinetic energy
+** are inputs too; on a level cycle from rest to rest this is max(|left|,
+** |right|)). A run whose residual_rel exceeds HEV_AUDIT_TOL fails with
+** HEV_ERR_AUDIT.
 */
-#define HEV_AUDIT_TOL 1e-6
+#define HEV_AUDIT_TOL 1e-9
 
 typedef struct hev_audit {
     double fuel_j;            /* fuel burned x lower heating value, J */
@@ -40,7 +44,7 @@ typedef struct hev_audit {
     double left_j;            /* fuel_j + store_j */
     double right_j;           /* sum of the other terms */
     double residual_j;        /* left_j - right_j */
-    double residual_rel;      /* |residual_j| / max(|left_j|, |right_j|, 1 J) */
+    double residual_rel;      /* |residual_j| / max(|left_j|, |right_j|, |grade_j|, |kinetic_j|, 1 J) */
 } hev_audit;
 
 /* How fuel_l_per_100km_soc_corrected was obtained. */
@@ -86,6 +90,13 @@ typedef struct hev_results {
     double engine_power_max_w;/* highest, W */
     double map_extrapolated_s;/* time the fuel map was extrapolated above its top row, s */
     double infeasible_s;      /* time the powertrain could not meet the demand, s */
+    double store_depleted_s;  /* start of the first step at which the store was at its
+                                 discharge limit (empty, or at its power limit) while the
+                                 demand went unmet, s on the cycle's clock; < 0: never.
+                                 Not an error: the vehicle falls behind (trace miss) and
+                                 the accessories go short (docs/simulation.md) */
+    double accessory_unmet_j; /* accessory energy the store could not feed (shed), J; the
+                                 audit's accessory_j is what was fed */
 
     /* store electrical and thermal ranges over the recorded samples (0 without a store) */
     double store_current_min_a, store_current_max_a; /* A, > 0 charges (step values) */

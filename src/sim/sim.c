@@ -34,7 +34,8 @@ enum { S_T, S_VTRACE, S_V, S_FW, S_PENG, S_WENG, S_TENG, S_WMOT, S_TMOT, S_WGEN,
 struct hev_sim {
     const hev_vehicle *veh;
     hev_cycle cyc;            /* resampled, owned */
-    hev_sim_options opt;
+    hev_sim_options opt;      /* opt.limits points at lim */
+    hev_limits lim;           /* the resource limits in force (limits.h) */
     const hev_ems_strategy *strategy;
     double soc0;
     int steps;
@@ -70,6 +71,7 @@ hev_sim_options hev_sim_options_default(void)
     o.record = true;
     o.check_audit = true;
     o.engine_start_temp = HEV_SIM_ENGINE_HOT;
+    o.limits = NULL;
     return o;
 }
 
@@ -164,24 +166,20 @@ static void road_energies(const hev_body_def *body, double vm, double grade, dou
 
 /* ---- create / free ----------------------------------------------------------- */
 
-hev_status hev_sim_create(const hev_vehicle *veh, const hev_cycle *cycle,
-                          const hev_sim_options *opt_in, hev_sim **out, hev_error *err)
+/* Options and strategy: dt, start temperature, the strategy by name or the
+** vehicle's own, and that it supports the architecture. */
+static hev_status create_check_options(const hev_vehicle *veh, const hev_sim_options *opt,
+                                       const hev_ems_strategy **strat, hev_error *err)
 {
-    hev_error_clear(err);
-    *out = NULL;
-    hev_sim_options opt = opt_in ? *opt_in : hev_sim_options_default();
-    if (!veh || !cycle || cycle->n < 2)
-        return hev_error_set(err, HEV_ERR_ARG, NULL, 0, 0, NULL, "no vehicle or cycle");
-    if (!(opt.dt > 0.0) || !isfinite(opt.dt) || opt.dt > 10.0)
+    if (!(opt->dt > 0.0) || !isfinite(opt->dt) || opt->dt > 10.0)
         return hev_error_set(err, HEV_ERR_ARG, NULL, 0, 0, "dt",
-                             "step must be in (0, 10] s, got %g", opt.dt);
-    if (!isfinite(opt.engine_start_temp) || opt.engine_start_temp > 1000.0)
+                             "step must be in (0, 10] s, got %g s", opt->dt);
+    if (!isfinite(opt->engine_start_temp) || opt->engine_start_temp > 1000.0)
         return hev_error_set(err, HEV_ERR_ARG, NULL, 0, 0, "engine_start_temp",
                              "engine start temperature must be <= 1000 K (<= 0: hot), got %g",
-                             opt.engine_start_temp);
-    const hev_ems_strategy *strat =
-        opt.ems ? hev_ems_find(opt.ems) : hev_ems_by_kind(veh->ems.kind);
-    if (!strat) {
+                             opt->engine_start_temp);
+    *strat = opt->ems ? hev_ems_find(opt->ems) : hev_ems_by_kind(veh->ems.kind);
+    if (!*strat) {
         char list[512] = "";
         size_t n = 0;
         for (int i = 0; hev_ems_at(i) && n < sizeof list - 40; ++i) {
@@ -191,51 +189,133 @@ hev_status hev_sim_create(const hev_vehicle *veh, const hev_cycle *cycle,
         }
         return hev_error_set(err, HEV_ERR_NOT_FOUND, NULL, 0, 0, "ems",
                              "unknown energy management '%s' (known: %s)",
-                             opt.ems ? opt.ems : hev_ems_kind_name(veh->ems.kind), list);
+                             opt->ems ? opt->ems : hev_ems_kind_name(veh->ems.kind), list);
     }
-    if (!(strat->archs & (1u << (unsigned)veh->arch)))
+    if (!((*strat)->archs & (1u << (unsigned)veh->arch)))
         return hev_error_set(err, HEV_ERR_MODE, NULL, 0, 0, "ems",
                              "energy management '%s' does not support a %s vehicle",
-                             strat->name, hev_arch_name(veh->arch));
-    hev_sim *sim = calloc(1, sizeof *sim);
-    if (!sim)
-        return hev_error_set(err, HEV_ERR_NOMEM, NULL, 0, 0, NULL, "out of memory");
-    sim->veh = veh;
-    sim->opt = opt;
-    sim->strategy = strat;
-    sim->soc0 = opt.soc_initial >= 0.0 ? opt.soc_initial : veh->soc_initial;
-    hev_status s = hev_cycle_resample(cycle, opt.dt, &sim->cyc);
-    if (s != HEV_OK) {
-        free(sim);
-        return hev_error_set(err, s, NULL, 0, 0, "cycle", "cannot resample the cycle");
-    }
+                             (*strat)->name, hev_arch_name(veh->arch));
+    return HEV_OK;
+}
+
+/* Bytes a sim of `steps` steps allocates (series, band, gear/mode, the
+** resampled trace, the steps' demands, the object): what create allocates,
+** in double so that a huge request cannot wrap. */
+static double sim_bytes(double steps)
+{
+    const double per_sample = (S_NREAL + 2) * sizeof(double) + 2 * sizeof(int) +
+                              3 * sizeof(double); /* + t, v, grade of the trace */
+    return (steps + 1.0) * per_sample + steps * (double)sizeof(pre_step) +
+           (double)sizeof(hev_sim);
+}
+
+double hev_sim_memory_bytes(const hev_cycle *cycle, double dt)
+{
+    const double steps = hev_cycle_resample_steps(cycle, dt);
+    return steps >= 1.0 ? sim_bytes(steps) : 0.0;
+}
+
+/*
+** The run's size against the limits (limits.h), before anything is
+** allocated: the step count of the resampled cycle, computed in double
+** (hev_cycle_resample_steps) and checked before it becomes an int, then the
+** memory of its arrays. *lim gets the limits in force (opt->limits, or the
+** environment's).
+*/
+static hev_status create_check_resources(const hev_cycle *cycle, const hev_sim_options *opt,
+                                         hev_limits *lim, hev_error *err)
+{
+    hev_status s = opt->limits ? (*lim = *opt->limits, hev_limits_validate(lim, err))
+                               : hev_limits_from_env(lim, err);
+    if (s != HEV_OK)
+        return s;
+    const double span = cycle->t[cycle->n - 1] - cycle->t[0];
+    const double steps = hev_cycle_resample_steps(cycle, opt->dt);
+    if (!(steps >= 1.0))
+        return hev_error_set(err, HEV_ERR_ARG, NULL, 0, 0, "dt",
+                             "step of %g s is longer than the cycle's span of %g s", opt->dt,
+                             span);
+    if (!(steps <= (double)lim->max_steps))
+        return hev_error_set(err, HEV_ERR_RESOURCE, NULL, 0, 0, "dt",
+                             "the run needs %.15g steps (cycle of %g s at dt = %g s), which "
+                             "exceeds the limit of %lld steps (%s raises it)",
+                             steps, span, opt->dt, lim->max_steps, HEV_LIMITS_ENV_STEPS);
+    const double bytes = sim_bytes(steps);
+    if (!(bytes <= (double)lim->max_memory_bytes))
+        return hev_error_set(err, HEV_ERR_RESOURCE, NULL, 0, 0, "dt",
+                             "the run's arrays need %.15g MiB (%.15g steps), which exceeds the "
+                             "limit of %lld MiB (%s raises it)",
+                             ceil(bytes / 1048576.0), steps,
+                             lim->max_memory_bytes / 1048576LL, HEV_LIMITS_ENV_MEMORY_MB);
+    return HEV_OK;
+}
+
+/* The sim's arrays: the resampled trace, one block for the series and the
+** EPA band, one for gear and mode, the steps' demands. */
+static hev_status create_alloc(hev_sim *sim, const hev_cycle *cycle, hev_error *err)
+{
+    const double dt = sim->opt.dt;
+    hev_status s = hev_cycle_resample(cycle, dt, &sim->cyc);
+    if (s != HEV_OK)
+        return hev_error_set(err, s, NULL, 0, 0, "cycle",
+                             s == HEV_ERR_NOMEM ? "out of memory for the resampled cycle "
+                                                  "(%.0f steps)"
+                                                : "cannot resample the cycle to %.0f steps",
+                             hev_cycle_resample_steps(cycle, dt));
     snprintf(sim->cyc.name, sizeof sim->cyc.name, "%s", cycle->name);
     sim->steps = sim->cyc.n - 1;
     size_t n = (size_t)sim->cyc.n;
     sim->block = calloc(n * (S_NREAL + 2), sizeof(double));
     sim->iblock = calloc(n * 2, sizeof(int));
-    if (!sim->block || !sim->iblock) {
-        hev_sim_free(sim);
-        return hev_error_set(err, HEV_ERR_NOMEM, NULL, 0, 0, NULL, "out of memory");
-    }
+    sim->pre = malloc((size_t)sim->steps * sizeof *sim->pre);
+    if (!sim->block || !sim->iblock || !sim->pre)
+        return hev_error_set(err, HEV_ERR_NOMEM, NULL, 0, 0, "cycle",
+                             "out of memory for the run's series (%zu samples, %.0f MiB)", n,
+                             ceil(sim_bytes((double)sim->steps) / 1048576.0));
     for (int i = 0; i < S_NREAL; ++i)
         sim->real[i] = sim->block + (size_t)i * n;
     sim->gear = sim->iblock;
     sim->mode = sim->iblock + n;
+    sim->band_lo = sim->block + (size_t)S_NREAL * n;
+    sim->band_hi = sim->band_lo + n;
+    return HEV_OK;
+}
+
+hev_status hev_sim_create(const hev_vehicle *veh, const hev_cycle *cycle,
+                          const hev_sim_options *opt_in, hev_sim **out, hev_error *err)
+{
+    hev_error_clear(err);
+    *out = NULL;
+    hev_sim_options opt = opt_in ? *opt_in : hev_sim_options_default();
+    if (!veh || !cycle || cycle->n < 2)
+        return hev_error_set(err, HEV_ERR_ARG, NULL, 0, 0, NULL, "no vehicle or cycle");
+    const hev_ems_strategy *strat = NULL;
+    hev_limits lim;
+    hev_status s = create_check_options(veh, &opt, &strat, err);
+    if (s != HEV_OK || (s = create_check_resources(cycle, &opt, &lim, err)) != HEV_OK)
+        return s;
+    hev_sim *sim = calloc(1, sizeof *sim);
+    if (!sim)
+        return hev_error_set(err, HEV_ERR_NOMEM, NULL, 0, 0, NULL,
+                             "out of memory for the simulation (%zu bytes)", sizeof *sim);
+    sim->veh = veh;
+    sim->opt = opt;
+    sim->lim = lim;
+    sim->opt.limits = &sim->lim; /* the limits in force, owned by the sim */
+    sim->strategy = strat;
+    sim->soc0 = opt.soc_initial >= 0.0 ? opt.soc_initial : veh->soc_initial;
+    if ((s = create_alloc(sim, cycle, err)) != HEV_OK) {
+        hev_sim_free(sim);
+        return s;
+    }
+    const size_t n = (size_t)sim->cyc.n;
     hev_cycle_summary cs;
     sim->dist_trace = hev_cycle_stats(&sim->cyc, &cs) == HEV_OK ? cs.distance_m : 0.0;
     /* the EPA band (cycle.h helper) depends on the trace only: once per sim */
-    sim->band_lo = sim->block + (size_t)S_NREAL * n;
-    sim->band_hi = sim->band_lo + n;
     for (size_t j = 0; j < n; ++j)
         hev_cycle_epa_band(&sim->cyc, sim->cyc.t[0] + (double)j * opt.dt, &sim->band_lo[j],
                            &sim->band_hi[j]);
     { /* backward: the steps' demands; forward: the driver's feed-forward reference */
-        sim->pre = malloc((size_t)sim->steps * sizeof *sim->pre);
-        if (!sim->pre) {
-            hev_sim_free(sim);
-            return hev_error_set(err, HEV_ERR_NOMEM, NULL, 0, 0, NULL, "out of memory");
-        }
         const hev_cycle *c = &sim->cyc;
         for (int k = 0; k < sim->steps; ++k) {
             pre_step *q = &sim->pre[k];
@@ -316,23 +396,134 @@ hev_sim_series hev_sim_get_series(const hev_sim *sim)
 
 /* ---- the run ------------------------------------------------------------------ */
 
-/* Evaluates the powertrain for the step v0 -> v1; on a shortfall lowers v1
-** (or raises it, for unmet braking) by bisection until the demand is met. */
-static hev_status eval_step(const hev_vehicle *veh, const hev_pt_state *ps, double t, double dt,
-                            double v0, double *v1, double grade, double p_eng, hev_demand *d,
-                            const hev_ems_state *ems, hev_eval *ev)
+/* What a step's evaluation needs besides its demand: the vehicle, the
+** powertrain state, the step's start time, length, start speed, grade and
+** the energy manager's engine power. */
+typedef struct step_ctx {
+    const hev_vehicle *veh;
+    const hev_pt_state *ps;
+    double t, dt, v0, grade, p_eng;
+} step_ctx;
+
+/*
+** The step split in two quasi-static points, the moving one (mv, for the
+** fraction w of the step) and the standing one (rest, for the remainder):
+** every power (fuel, emissions, store, engine, machines, forces, losses) is
+** the time average, so each point's own balance carries over to the step.
+** Speeds, torques, gear and mode stay the moving point's.
+*/
+static void eval_mix_rest(hev_eval *mv, const hev_eval *rest, double w)
 {
+    const double u = 1.0 - w;
+#define MIX(f) (mv->f = w * mv->f + u * rest->f)
+    MIX(fuel_kg_s);
+    MIX(p_fuel);
+    for (int i = 0; i < HEV_SPECIES_COUNT; ++i)
+        MIX(emis_g_s[i]);
+    MIX(co2_g_s);
+    MIX(p_batt);
+    MIX(p_engine);
+    MIX(p_gen_elec);
+    MIX(p_mot_elec);
+    MIX(wheel_force);
+    MIX(brake_force);
+    MIX(loss.engine);
+    MIX(loss.generator);
+    MIX(loss.motor);
+    MIX(loss.transmission);
+    MIX(loss.final_drive);
+    MIX(loss.friction_brake);
+    MIX(loss.accessory);
+#undef MIX
+    mv->engine_on = mv->engine_on || rest->engine_on;
+    mv->flags |= rest->flags;
+    mv->feasible = mv->feasible && rest->feasible;
+}
+
+/*
+** The end of a step that fell behind its target (docs/simulation.md, "The
+** step"): the powertrain delivered the net force f = wheel - brake at the
+** midpoint speed vm of the point it was evaluated at, so the body's energy
+** equation gives the end speed:
+**   1/2 m v1^2 = 1/2 m v0^2 + f vm dt - E_road(vm, dt).
+** The kinetic energy of the state is then exactly what the delivered force
+** and the road loads leave (no tolerance of the powertrain's "met" test, no
+** demand the powertrain did not deliver, enters the audit). When that energy
+** would be negative the vehicle stops within the step, at
+**   tau = dt * 1/2 m v0^2 / (E_road - f vm dt)  (< dt),
+** moving at vm with the force f until then and standing, held by the
+** brakes, for the rest: the step is the time average of the moving point
+** and the powertrain at rest (same engine power). It never rolls back.
+*/
+static hev_status settle_behind(const step_ctx *c, hev_demand *d, hev_eval *ev, double *v1,
+                                double *t_move)
+{
+    const hev_vehicle *veh = c->veh;
+    const double m = veh->m_eff, vm = d->v, dt = c->dt;
+    const double f = ev->wheel_force - ev->brake_force;
+    double ea, er, eg;
+    road_energies(&veh->body, vm, c->grade, dt, &ea, &er, &eg);
+    const double e_road = ea + er + eg;
+    const double ek0 = 0.5 * m * c->v0 * c->v0;
+    const double ek1 = ek0 + f * vm * dt - e_road;
+    *t_move = dt;
+    if (ek1 >= 0.0) {
+        *v1 = sqrt(2.0 * ek1 / m);
+        return HEV_OK;
+    }
+    *v1 = 0.0;
+    const double tau = dt * ek0 / (e_road - f * vm * dt);
+    hev_demand dr;
+    hev_eval rest;
+    hev_demand_from_speeds(veh, c->t, dt, 0.0, 0.0, c->grade, &dr);
+    hev_status s = hev_pt_eval(veh, c->ps, &dr, c->p_eng, &rest);
+    if (s != HEV_OK)
+        return s;
+    if (!(tau > 0.0)) { /* did not move at all: the whole step at rest */
+        *t_move = 0.0;
+        *d = dr;
+        *ev = rest;
+        ev->flags |= HEV_PT_SHORTFALL;
+        return HEV_OK;
+    }
+    *t_move = tau;
+    eval_mix_rest(ev, &rest, tau / dt);
+    /* the demand of the moving part: the force it had, over tau */
+    d->a = -c->v0 / tau;
+    d->wheel_force = f;
+    d->wheel_torque = hev_driveline_torque_from_force(&veh->driveline, f);
+    return HEV_OK;
+}
+
+/*
+** Evaluates the powertrain for the step v0 -> v1; on a shortfall lowers v1
+** (or raises it, for unmet braking) by bisection until the demand is met,
+** then settles the end speed on the force actually delivered
+** (settle_behind). *behind: the step fell short of its target; *t_move: the
+** time the vehicle moved (dt unless it stopped within the step).
+*/
+static hev_status eval_step(const step_ctx *c, double *v1, hev_demand *d,
+                            const hev_ems_state *ems, hev_eval *ev, bool *behind,
+                            double *t_move)
+{
+    const hev_vehicle *veh = c->veh;
+    const double t = c->t, dt = c->dt, v0 = c->v0, grade = c->grade;
+    *behind = false;
+    *t_move = dt;
     /* d holds the demand of v0 -> *v1 already (computed for the EMS); the
     ** EMS may have evaluated exactly this point (same ps, d, p_eng) */
     hev_status s = HEV_OK;
-    if (ems->eval_valid && ems->eval_p == p_eng)
+    if (ems->eval_valid && ems->eval_p == c->p_eng)
         *ev = ems->eval;
     else
-        s = hev_pt_eval(veh, ps, d, p_eng, ev);
+        s = hev_pt_eval(veh, c->ps, d, c->p_eng, ev);
     if (s != HEV_OK || !(ev->flags & HEV_PT_SHORTFALL))
         return s;
-    /* coasting end speed: zero drive force; always deliverable unless the
-    ** store cannot even feed the accessories */
+    *behind = true;
+    /* coasting end speed: zero drive force; deliverable unless the store
+    ** cannot even feed the accessories, or the vehicle would stop (and roll
+    ** back) within the step: then the coast point at rest (v1 = 0) still
+    ** asks for a positive force (settle_behind stops it within the step) */
     double vc = end_speed_for_force(veh, v0, 0.0, grade, dt);
     if (vc < 0.0)
         vc = 0.0;
@@ -340,21 +531,18 @@ static hev_status eval_step(const hev_vehicle *veh, const hev_pt_state *ps, doub
     hev_demand dg;
     hev_eval eg;
     hev_demand_from_speeds(veh, t, dt, v0, good, grade, &dg);
-    if ((s = hev_pt_eval(veh, ps, &dg, p_eng, &eg)) != HEV_OK)
+    if ((s = hev_pt_eval(veh, c->ps, &dg, c->p_eng, &eg)) != HEV_OK)
         return s;
-    if (eg.flags & HEV_PT_SHORTFALL) {
-        /* nothing can be delivered: keep the coast point (flagged) */
-        *v1 = good;
-        *d = dg;
-        *ev = eg;
-        return HEV_OK;
-    }
-    for (int i = 0; i < 60 && fabs(bad - good) > 1e-12 * (1.0 + fabs(good)); ++i) {
+    /* unless nothing can be delivered (then the coast point is kept),
+    ** bisection on the target between it and the coast point */
+    for (int i = 0; !(eg.flags & HEV_PT_SHORTFALL) && i < 60 &&
+                    fabs(bad - good) > 1e-12 * (1.0 + fabs(good));
+         ++i) {
         double mid = 0.5 * (bad + good);
         hev_demand dm;
         hev_eval em;
         hev_demand_from_speeds(veh, t, dt, v0, mid, grade, &dm);
-        if ((s = hev_pt_eval(veh, ps, &dm, p_eng, &em)) != HEV_OK)
+        if ((s = hev_pt_eval(veh, c->ps, &dm, c->p_eng, &em)) != HEV_OK)
             return s;
         if (em.flags & HEV_PT_SHORTFALL) {
             bad = mid;
@@ -364,11 +552,10 @@ static hev_status eval_step(const hev_vehicle *veh, const hev_pt_state *ps, doub
             eg = em;
         }
     }
-    *v1 = good;
     *d = dg;
     *ev = eg;
     ev->flags |= HEV_PT_SHORTFALL; /* the step fell short of its target */
-    return HEV_OK;
+    return settle_behind(c, d, ev, v1, t_move);
 }
 
 /*
@@ -403,6 +590,9 @@ typedef struct step_vals {
     double t;                /* s, the step's start: t0 + k*dt */
     double vr0, vr1, grade;  /* trace speeds at both ends (m/s), mean grade (rad) */
     double v1;               /* m/s, the end speed the step aims at, then reaches */
+    bool behind;             /* the step fell short of its target (eval_step) */
+    double t_move;           /* s, the time the vehicle moved: dt unless it stopped within */
+    double acc_shed;         /* W, accessory load the store could not feed (shed_accessories) */
     const pre_step *pre;     /* the trace's precomputed step while on the trace, else NULL */
     hev_demand d;
     double p_eng;            /* W, the energy manager's engine power (< 0: its own choice) */
@@ -427,6 +617,7 @@ static hev_status run_begin(hev_sim *sim, run_state *rs, hev_results *res, hev_e
     memset(rs, 0, sizeof *rs);
     res->dt = dt;
     res->steps = sim->steps;
+    res->store_depleted_s = -1.0;
     sim->store.state = veh->store.state;
     if (veh->has_store) {
         if (sim->store.kind == HEV_STORE_BATTERY)
@@ -437,7 +628,8 @@ static hev_status run_begin(hev_sim *sim, run_state *rs, hev_results *res, hev_e
     }
     hev_ems_release(&sim->ems);
     hev_ems_context ctx = {cyc, dt, sim->soc0, sim->opt.mode == HEV_SIM_FORWARD};
-    hev_status s = hev_ems_init(sim->strategy, veh, &veh->ems, &ctx, &sim->ems, err);
+    hev_status s = hev_ems_init_limited(sim->strategy, veh, &veh->ems, &ctx, &sim->lim,
+                                        sim_bytes((double)sim->steps), &sim->ems, err);
     if (s != HEV_OK)
         return s;
     hev_driver_reset(&rs->drv);
@@ -543,14 +735,62 @@ static hev_status phase_ems(hev_sim *sim, run_state *rs, step_vals *st, hev_erro
     return HEV_OK;
 }
 
-/* powertrain: what can be delivered (v1 lowered on a shortfall, eval_step). */
+/*
+** The step's store power against the store's limits for this step
+** (docs/simulation.md, "A store that runs empty", "A full store"), with the
+** store's own acceptance test (store_common.h: 1e-12 relative + 1e-12 W),
+** so a point it would accept is left alone:
+**  - beyond the discharge limit the store cannot feed the bus: the
+**    accessories are fed first and traction gets what is left (the
+**    powertrains' own rule), so once traction is at zero what is still
+**    missing is accessory load, which goes unmet (shed): ev's store power is
+**    raised to the limit, its accessory consumption lowered by the same
+**    amount, the step is a shortfall. Returns the power shed (W).
+**  - beyond the charge limit (a full store, and a machine that must
+**    generate: MG1 holding a spun engine at its speed limit, or round-off
+**    of a regen cut to the store's room), the surplus is dissipated in the
+**    machine that generates it (loss-maximising control: the generator if
+**    it generates, else the motor), booked as that machine's loss.
+** More shed than the accessory load is left for the store step to refuse
+** (an inconsistency of the powertrain, reported as an error).
+*/
+static double fit_store_limits(const hev_vehicle *veh, const hev_pt_state *ps, hev_eval *ev)
+{
+    if (!veh->has_store)
+        return 0.0;
+    const double pd = ps->p_store_discharge_max, pc = ps->p_store_charge_max;
+    if (ev->p_batt > pc * (1.0 + 1e-12) + 1e-12) {
+        const double surplus = ev->p_batt - pc;
+        ev->p_batt = pc;
+        if (ev->p_gen_elec < 0.0)
+            ev->loss.generator += surplus;
+        else
+            ev->loss.motor += surplus;
+        ev->flags |= HEV_PT_STORE_LIMIT | HEV_PT_BUS_IMBALANCE;
+        return 0.0;
+    }
+    if (!(ev->p_batt < -(pd * (1.0 + 1e-12) + 1e-12)))
+        return 0.0;
+    double cut = -pd - ev->p_batt;
+    if (cut > veh->accessory_power)
+        cut = veh->accessory_power; /* more is not accessory load: the store step says so */
+    ev->p_batt += cut;
+    ev->loss.accessory -= cut;
+    ev->flags |= HEV_PT_SHORTFALL | HEV_PT_STORE_LIMIT;
+    ev->feasible = false;
+    return cut;
+}
+
+/* powertrain: what can be delivered (v1 lowered on a shortfall, eval_step;
+** accessories shed when the store cannot feed them, fit_store_limits). */
 static hev_status phase_powertrain(hev_sim *sim, run_state *rs, step_vals *st, hev_error *err)
 {
-    hev_status s = eval_step(sim->veh, &rs->ps, st->t, sim->opt.dt, rs->v, &st->v1, st->grade,
-                             st->p_eng, &st->d, &sim->ems, &st->ev);
+    const step_ctx c = {sim->veh, &rs->ps, st->t, sim->opt.dt, rs->v, st->grade, st->p_eng};
+    hev_status s = eval_step(&c, &st->v1, &st->d, &sim->ems, &st->ev, &st->behind, &st->t_move);
     if (s != HEV_OK)
         return hev_error_set(err, s, NULL, 0, 0, "powertrain",
                              "powertrain evaluation failed at t = %g s", st->t);
+    st->acc_shed = fit_store_limits(sim->veh, &rs->ps, &st->ev);
     return HEV_OK;
 }
 
@@ -589,7 +829,9 @@ static void phase_engine_coolant(const hev_sim *sim, run_state *rs, step_vals *s
 }
 
 /* store: the terminal power the bus needs, with the limits prepared for
-** this step. */
+** this step. fit_store_limits kept it within them, so a refusal here is an
+** inconsistency of the powertrain (reported, HEV_ERR_LIMIT), not a store
+** that ran empty (a result: the vehicle falls behind). */
 static hev_status phase_store(hev_sim *sim, run_state *rs, step_vals *st, hev_error *err)
 {
     memset(&st->so, 0, sizeof st->so);
@@ -599,7 +841,8 @@ static hev_status phase_store(hev_sim *sim, run_state *rs, step_vals *st, hev_er
         hev_store_step_power_prepared(&sim->store, &rs->prep, st->ev.p_batt, sim->opt.dt, &st->so);
     if (s != HEV_OK)
         return hev_error_set(err, s == HEV_ERR_LIMIT ? HEV_ERR_LIMIT : s, NULL, 0, 0, "store",
-                             "store cannot deliver %.1f W at t = %g s (SOC %.4f, limit %.1f W)",
+                             "store refuses %.6g W at t = %g s (SOC %.4f, limit %.6g W): the "
+                             "powertrain went beyond the store's limit (internal error)",
                              st->ev.p_batt, st->t, hev_store_soc(&sim->store), st->so.p_limit);
     return HEV_OK;
 }
@@ -609,12 +852,12 @@ static void phase_dynamics(const hev_sim *sim, run_state *rs, const step_vals *s
 {
     const hev_vehicle *veh = sim->veh;
     double ea, er, eg;
-    if (st->pre && st->v1 == st->vr1) { /* the step stayed on the trace */
+    if (st->pre && !st->behind && st->v1 == st->vr1) { /* the step stayed on the trace */
         ea = st->pre->aero;
         er = st->pre->rolling;
         eg = st->pre->grade;
     } else {
-        road_energies(&veh->body, st->d.v, st->grade, sim->opt.dt, &ea, &er, &eg);
+        road_energies(&veh->body, st->d.v, st->grade, st->t_move, &ea, &er, &eg);
     }
     rs->A.aero_j += ea;
     rs->A.rolling_j += er;
@@ -646,7 +889,7 @@ static void integrate_totals(const hev_sim *sim, run_state *rs, const step_vals 
     rs->co2 += ev->co2_g_s * dt;
     for (int i = 0; i < HEV_SPECIES_COUNT; ++i)
         rs->emis[i] += ev->emis_g_s[i] * dt;
-    rs->dist += st->d.v * dt;
+    rs->dist += st->d.v * st->t_move;
     rs->e_term += so->e_terminal;
     if (so->e_terminal > 0.0) {
         rs->e_chg_term += so->e_terminal;
@@ -673,8 +916,16 @@ static void integrate_totals(const hev_sim *sim, run_state *rs, const step_vals 
     res->time_in_mode_s[ev->mode] += dt;
     if (ev->flags & HEV_PT_MAP_EXTRAPOLATED)
         res->map_extrapolated_s += dt;
-    if (ev->flags & HEV_PT_SHORTFALL)
+    if (ev->flags & HEV_PT_SHORTFALL) {
         res->infeasible_s += dt;
+        /* the store at its discharge limit with the demand unmet: the first
+        ** such step is when the store ran empty (or out of power) */
+        const double pd = rs->ps.p_store_discharge_max;
+        if (veh->has_store && res->store_depleted_s < 0.0 &&
+            ev->p_batt <= -pd * (1.0 - 1e-9) + 1e-6)
+            res->store_depleted_s = st->t;
+    }
+    res->accessory_unmet_j += st->acc_shed * dt;
 }
 
 /* integration, 2/2: the next step's state (gear, engine, store limits,
@@ -876,7 +1127,12 @@ static hev_status results_audit(const hev_sim *sim, const run_state *rs, hev_res
                 A.loss_generator_j + A.loss_motor_j + A.loss_transmission_j +
                 A.loss_final_drive_j + A.loss_brake_j + A.loss_store_j + A.accessory_j;
     A.residual_j = A.left_j - A.right_j;
-    double scale = fmax(fmax(fabs(A.left_j), fabs(A.right_j)), 1.0);
+    /* relative to the largest energy that enters or leaves: the potential
+    ** and kinetic energy a descent or a slowing vehicle releases count as
+    ** inputs too (rolling down a hill with the brakes on, fuel and store
+    ** are ~0 while the flows are large) */
+    double scale = fmax(fmax(fabs(A.left_j), fabs(A.right_j)),
+                        fmax(fmax(fabs(A.grade_j), fabs(A.kinetic_j)), 1.0));
     A.residual_rel = fabs(A.residual_j) / scale;
     res->audit = A;
     if (sim->opt.check_audit && !(A.residual_rel <= HEV_AUDIT_TOL))
