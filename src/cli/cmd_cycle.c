@@ -8,6 +8,7 @@
 #include <math.h>
 
 #include "hevsim/cycle.h"
+#include "hevsim/limits.h"
 #include "hevsim/io.h"
 #include "hevsim/units.h"
 
@@ -39,6 +40,20 @@ int cmd_cycle(int argc, char **argv)
     if (hev_cycle_load(src, &raw, &err) != HEV_OK)
         return cli_fail(&err);
     if (dt > 0.0) {
+        /* the step count against the limits before anything is allocated */
+        hev_limits lim;
+        double steps = hev_cycle_resample_steps(&raw, dt);
+        if (hev_limits_from_env(&lim, &err) != HEV_OK) {
+            hev_cycle_free(&raw);
+            return cli_fail(&err);
+        }
+        if (!(steps <= (double)lim.max_steps)) {
+            hev_cycle_free(&raw);
+            fprintf(stderr, "hevsim: cycle: --dt %g: resampling needs %.15g steps, which exceeds "
+                    "the limit of %lld steps (%s raises it)\n", dt, steps, lim.max_steps,
+                    HEV_LIMITS_ENV_STEPS);
+            return cli_exit_status(HEV_ERR_RESOURCE, false);
+        }
         hev_status s = hev_cycle_resample(&raw, dt, &c);
         hev_cycle_free(&raw);
         if (s != HEV_OK) {

@@ -97,6 +97,11 @@ cJSON *cli_results_json(const hev_vehicle *veh, const char *cycle, const char *e
     cJSON_AddNumberToObject(o, "trace_miss_samples", r->trace_miss_samples);
     cli_json_num(o, "max_speed_shortfall_mps", r->max_speed_shortfall_mps);
     cli_json_num(o, "distance_error_m", r->distance_error_m);
+    if (r->store_depleted_s >= 0.0) /* a result, not an error (docs/simulation.md) */
+        cli_json_num(o, "store_depleted_s", r->store_depleted_s);
+    else
+        cJSON_AddNullToObject(o, "store_depleted_s");
+    cli_json_num(o, "accessory_unmet_j", r->accessory_unmet_j);
     cli_json_num(o, "audit_residual_rel", r->audit.residual_rel);
     add_audit(o, &r->audit);
     return o;
@@ -152,6 +157,9 @@ void cli_results_print(const hev_vehicle *veh, const char *cycle, const char *em
     if (r->infeasible_s > 0.0)
         printf("  demand not met      %10.1f s (the vehicle fell behind the trace)\n",
                r->infeasible_s);
+    if (r->store_depleted_s >= 0.0)
+        printf("  store depleted      at t = %.1f s (the demand went unmet from then on; %.1f kJ "
+               "of accessory load shed)\n", r->store_depleted_s, r->accessory_unmet_j / 1e3);
     printf("  trace               %s (%d samples outside the EPA band, largest shortfall "
            "%.2f m/s, distance error %.1f m)\n",
            r->trace_miss ? "MISSED" : "followed", r->trace_miss_samples,
