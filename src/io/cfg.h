@@ -23,7 +23,7 @@ struct fy_node;
 typedef struct fy_node hev_node;
 
 /* At most this many hev_cfg_set overrides are remembered for messages. */
-#define HEV_CFG_MAX_SETS 16
+#define HEV_CFG_MAX_SETS 32
 
 typedef struct hev_cfg {
     struct fy_document *doc;
