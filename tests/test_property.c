@@ -24,7 +24,7 @@
 ** changes the seed; HEV_PROPERTY_ONLY=K repeats case K alone (K = the
 ** failing "property run" number + 1); HEV_PROPERTY_VERBOSE=1 prints each
 ** case's overrides and cycle (time, speed, grade angle). The residual distribution is printed at the end
-** (docs/reliability-sim.md gives it for 2000 runs).
+** (docs/reliability.md gives it for 2000 runs).
 */
 #include "hev_sim_test.h"
 

@@ -203,7 +203,7 @@ static hev_status diag_error(struct fy_diag *diag, hev_error *err, const char *n
 }
 
 /* Nodes an alias-expanded document may hold, and how deep aliases may nest
-** (docs/reliability-io.md): a data file needs some thousands. */
+** (docs/reliability.md): a data file needs some thousands. */
 #define HEV_CFG_MAX_NODES 1000000L
 #define HEV_CFG_MAX_DEPTH 200
 

@@ -3,7 +3,7 @@
 **
 ** libfyaml 0.7.12 loops forever on a directive line (`%...`) that holds a
 ** byte sequence which is not UTF-8 (`printf '%%\xff'` is a 2-byte
-** reproducer; docs/reliability-io.md). The guard makes that input
+** reproducer; docs/reliability.md). The guard makes that input
 ** unreachable: the text must be UTF-8 throughout (no overlong forms, no
 ** surrogates, nothing above U+10FFFF), hold no NUL byte, and every line
 ** that starts with '%' (a YAML directive) must be a well-formed `%YAML 1.x`
