@@ -48,6 +48,13 @@ hev_status hev_csv_text_load(const char *path, hev_csv_text *t);
 ** named pipe, device or socket)", or strerror(open_errno). */
 const char *hev_csv_text_why(const hev_csv_text *t);
 void hev_csv_text_free(hev_csv_text *t);
+/*
+** hev_csv_text_load with its two failures worded in err: a file that cannot
+** be opened ("<verb>: why", verb e.g. "cannot open") and out of memory.
+** HEV_OK leaves t->read_errno for the caller's format to judge.
+*/
+hev_status hev_csv_text_load_err(const char *path, hev_csv_text *t, const char *verb,
+                                 hev_error *err);
 
 /* ---- lines and fields ---------------------------------------------------- */
 

@@ -346,12 +346,9 @@ static hev_status open_common(hev_cfg *c, const char *name, const char *text, si
     hev_csv_text t;
     memset(&t, 0, sizeof t);
     if (!text) {
-        hev_status s = hev_csv_text_load(name, &t);
-        if (s == HEV_ERR_IO)
-            return hev_error_set(err, HEV_ERR_IO, name, 0, 0, NULL, "cannot open: %s",
-                                 hev_csv_text_why(&t));
+        hev_status s = hev_csv_text_load_err(name, &t, "cannot open", err);
         if (s != HEV_OK)
-            return hev_error_set(err, HEV_ERR_NOMEM, name, 0, 0, NULL, "out of memory");
+            return s;
         if (t.read_errno) {
             int e = t.read_errno;
             hev_csv_text_free(&t);

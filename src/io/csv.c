@@ -485,18 +485,27 @@ hev_status hev_csv_table_parse(const char *file, const char *text, size_t len,
     return s;
 }
 
+hev_status hev_csv_text_load_err(const char *path, hev_csv_text *t, const char *verb,
+                                 hev_error *err)
+{
+    hev_status s = hev_csv_text_load(path, t);
+    if (s == HEV_ERR_IO)
+        return hev_error_set(err, HEV_ERR_IO, path, 0, 0, NULL, "%s: %s", verb,
+                             hev_csv_text_why(t));
+    if (s != HEV_OK)
+        return hev_error_set(err, HEV_ERR_NOMEM, path, 0, 0, NULL, "out of memory");
+    return HEV_OK;
+}
+
 hev_status hev_csv_table_read(const char *path, hev_csv_table *t, hev_error *err)
 {
     hev_error_clear(err);
     memset(t, 0, sizeof *t);
     snprintf(t->file, sizeof t->file, "%s", path);
     hev_csv_text txt;
-    hev_status s = hev_csv_text_load(path, &txt);
-    if (s == HEV_ERR_IO)
-        return hev_error_set(err, HEV_ERR_IO, path, 0, 0, NULL, "cannot read: %s",
-                             hev_csv_text_why(&txt));
+    hev_status s = hev_csv_text_load_err(path, &txt, "cannot read", err);
     if (s != HEV_OK)
-        return hev_error_set(err, s, path, 0, 0, NULL, "out of memory");
+        return s;
     s = table_from_text(t, txt.s, txt.len, txt.read_errno, err);
     hev_csv_text_free(&txt);
     if (s != HEV_OK)

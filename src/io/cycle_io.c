@@ -378,12 +378,9 @@ hev_status hev_cycle_parse(const char *file, const char *text, hev_cycle *out,
 hev_status hev_cycle_read_file(const char *path, hev_cycle *out, hev_error *err)
 {
     hev_csv_text txt;
-    hev_status s = hev_csv_text_load(path, &txt);
-    if (s == HEV_ERR_IO)
-        return hev_error_set(err, HEV_ERR_IO, path, 0, 0, NULL, "cannot open: %s",
-                             hev_csv_text_why(&txt));
+    hev_status s = hev_csv_text_load_err(path, &txt, "cannot open", err);
     if (s != HEV_OK)
-        return hev_error_set(err, HEV_ERR_NOMEM, path, 0, 0, NULL, "out of memory");
+        return s;
     if (txt.read_errno)
         s = hev_error_set(err, HEV_ERR_IO, path, 0, 0, NULL, "read error");
     else if (memchr(txt.s, '\0', txt.len))

@@ -126,12 +126,9 @@ hev_status hev_hppc_record_load(const char *path, hev_hppc_record *r, hev_error 
 {
     memset(r, 0, sizeof *r);
     hev_csv_text txt;
-    hev_status s = hev_csv_text_load(path, &txt);
-    if (s == HEV_ERR_IO)
-        return hev_error_set(err, HEV_ERR_IO, path, 0, 0, NULL, "cannot open: %s",
-                             hev_csv_text_why(&txt));
+    hev_status s = hev_csv_text_load_err(path, &txt, "cannot open", err);
     if (s != HEV_OK)
-        return hev_error_set(err, HEV_ERR_NOMEM, path, 0, 0, NULL, "out of memory");
+        return s;
     /* A failed read ends the record where it failed (txt.read_errno is not
     ** an error of its own): the rows before it are judged as the file. */
     s = read_lines(r, path, &txt, err);
