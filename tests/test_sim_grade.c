@@ -307,7 +307,8 @@ static void run_constant(const char *name, const hev_override *ov, int n_ov, dou
     for (int m = 0; m < 2; ++m) {
         hev_sim_options o = hev_sim_options_default();
         o.mode = m ? HEV_SIM_FORWARD : HEV_SIM_BACKWARD;
-        o.dt = m ? 0.1 : 1.440907584916133;
+        o.dt = m ? 0.1 : 1.440907584916133; /* backward: a step that divides neither the
+                                               cycle's span nor its sampling */
         o.soc_initial = soc;
         o.ems = strategy;
         hev_sim *sim = NULL;

@@ -12,6 +12,42 @@
 #include "hevsim/io.h"
 #include "hevsim/units.h"
 
+/*
+** raw resampled to dt into *c (dt <= 0: *c takes raw as it is). The step
+** count is checked against the limits (limits.h) before anything is
+** allocated. raw is consumed either way; returns CLI_EXIT_OK or the exit
+** status, the message printed.
+*/
+static int resample_within_limits(hev_cycle *raw, double dt, hev_cycle *c)
+{
+    if (!(dt > 0.0)) {
+        *c = *raw;
+        return CLI_EXIT_OK;
+    }
+    hev_error err;
+    hev_limits lim;
+    double steps = hev_cycle_resample_steps(raw, dt);
+    if (hev_limits_from_env(&lim, &err) != HEV_OK) {
+        hev_cycle_free(raw);
+        return cli_fail(&err);
+    }
+    if (!(steps <= (double)lim.max_steps)) {
+        hev_cycle_free(raw);
+        fprintf(stderr, "hevsim: cycle: --dt %g: resampling needs %.15g steps, which exceeds "
+                "the limit of %lld steps (%s raises it)\n", dt, steps, lim.max_steps,
+                HEV_LIMITS_ENV_STEPS);
+        return cli_exit_status(HEV_ERR_RESOURCE, false);
+    }
+    hev_status s = hev_cycle_resample(raw, dt, c);
+    hev_cycle_free(raw);
+    if (s != HEV_OK) {
+        fprintf(stderr, "hevsim: cycle: --dt %g: cannot resample the cycle: %s\n", dt,
+                hev_status_str(s));
+        return cli_exit_status(s, false);
+    }
+    return CLI_EXIT_OK;
+}
+
 int cmd_cycle(int argc, char **argv)
 {
     cli_opts o = {0};
@@ -39,31 +75,8 @@ int cmd_cycle(int argc, char **argv)
     hev_cycle raw = {0}, c = {0};
     if (hev_cycle_load(src, &raw, &err) != HEV_OK)
         return cli_fail(&err);
-    if (dt > 0.0) {
-        /* the step count against the limits before anything is allocated */
-        hev_limits lim;
-        double steps = hev_cycle_resample_steps(&raw, dt);
-        if (hev_limits_from_env(&lim, &err) != HEV_OK) {
-            hev_cycle_free(&raw);
-            return cli_fail(&err);
-        }
-        if (!(steps <= (double)lim.max_steps)) {
-            hev_cycle_free(&raw);
-            fprintf(stderr, "hevsim: cycle: --dt %g: resampling needs %.15g steps, which exceeds "
-                    "the limit of %lld steps (%s raises it)\n", dt, steps, lim.max_steps,
-                    HEV_LIMITS_ENV_STEPS);
-            return cli_exit_status(HEV_ERR_RESOURCE, false);
-        }
-        hev_status s = hev_cycle_resample(&raw, dt, &c);
-        hev_cycle_free(&raw);
-        if (s != HEV_OK) {
-            fprintf(stderr, "hevsim: cycle: --dt %g: cannot resample the cycle: %s\n", dt,
-                    hev_status_str(s));
-            return cli_exit_status(s, false);
-        }
-    } else {
-        c = raw;
-    }
+    if ((rc = resample_within_limits(&raw, dt, &c)) != CLI_EXIT_OK)
+        return rc;
     hev_cycle_summary st;
     hev_cycle_stats(&c, &st);
 
