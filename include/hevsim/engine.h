@@ -229,6 +229,9 @@ typedef struct hev_engine_inputs {
     bool clutched;         /* crankshaft coupled to a shaft whose speed is imposed */
     double shaft_speed;    /* rad/s, the imposed speed when clutched */
     double ambient_temp;   /* K, for the warm-up model */
+    double idle_load;      /* N*m, load on the free shaft while IDLE (e.g. an alternator),
+                              held against by the governor (added to its Eq. 3.8
+                              feed-forward when gov_feedforward); 0 = none */
 } hev_engine_inputs;
 
 typedef struct hev_engine_outputs {

@@ -41,7 +41,12 @@ typedef struct hev_audit {
     double loss_brake_j;      /* friction brakes, J */
     double loss_store_j;      /* store internal: ohmic + RC heat + coulombic + RC energy change, J */
     double accessory_j;       /* accessory consumption, J */
-    double left_j;            /* fuel_j + store_j */
+    double starter_j;         /* drawn from a conventional car's 12 V starter battery (its
+                                 starter, and the accessories while the engine is not
+                                 running), dynamic runs, J; 0 otherwise */
+    double rotating_j;        /* change of the engine's rotating kinetic energy (with the
+                                 machine geared to it), dynamic runs, J; 0 otherwise */
+    double left_j;            /* fuel_j + store_j + starter_j */
     double right_j;           /* sum of the other terms */
     double residual_j;        /* left_j - right_j */
     double residual_rel;      /* |residual_j| / max(|left_j|, |right_j|, |grade_j|, |kinetic_j|, 1 J) */
@@ -84,8 +89,16 @@ typedef struct hev_results {
     double soc_correction_eff;             /* engine fuel -> store terminal efficiency used, - */
 
     double time_in_mode_s[HEV_MODE_COUNT]; /* s */
-    int engine_starts;        /* off -> on transitions */
+    int engine_starts;        /* off -> on transitions (dynamic: cranking sequences begun) */
     double engine_on_s;       /* s */
+    double engine_start_fuel_g;   /* fuel burnt by starts: from firing until the engine has
+                                     run up to (90 % of) its idle speed (dynamic runs; 0
+                                     otherwise: a quasi-static start costs nothing), g */
+    double engine_start_energy_j; /* crank energy of the starts (electrical, from the
+                                     bus or the 12 V battery), dynamic runs, J */
+    double engine_state_s[4];     /* time in each engine state: off, cranking, idle, on
+                                     (backward / forward: off, -, idle points, on), s */
+    int gear_shifts;              /* gear changes of the run (stepped gearboxes) */
     double engine_power_min_w;/* lowest engine-shaft demand seen (series: motor + accessories), W */
     double engine_power_max_w;/* highest, W */
     double map_extrapolated_s;/* time the fuel map was extrapolated above its top row, s */

@@ -10,7 +10,10 @@
 ** become a wheel force request; in both the powertrain limits what is
 ** delivered and the body dynamics give the next speed, so a vehicle that
 ** cannot follow the trace falls behind and the miss is reported. The same
-** vehicle file runs both ways. Time is t = k*dt from the step counter.
+** vehicle file runs both ways. DYNAMIC is forward with the seed's engine
+** states in the loop (src/sim/engine_dyn.h): the energy manager's starts
+** go through cranking and the idle governor, the engine's speed is a state
+** with its inertia. Time is t = k*dt from the step counter.
 **
 ** The hev_sim object owns all its memory; arrays are sized once at create,
 ** nothing is allocated while stepping.
@@ -30,7 +33,10 @@ struct hev_cycle;
 
 typedef enum hev_sim_mode {
     HEV_SIM_BACKWARD = 0, /* demand from the trace (quasi-static) */
-    HEV_SIM_FORWARD = 1   /* driver closes the loop on speed */
+    HEV_SIM_FORWARD = 1,  /* driver closes the loop on speed */
+    HEV_SIM_DYNAMIC = 2   /* forward, with the seed's component dynamics in the loop:
+                             the engine's states and speed (cranking, idle governor,
+                             inertia, run-down), docs/dynamic.md; dt 0.01 s advised */
 } hev_sim_mode;
 
 typedef struct hev_sim_options {

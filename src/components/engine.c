@@ -548,7 +548,7 @@ static double shaft_free(const hev_engine_def *d, double temp, double w0, double
 
 /* Eq. 3.21 governor, sampled every Ts; returns the held, limited torque. */
 static double governor(const hev_engine_def *d, hev_engine_state *st, double w, double temp,
-                       double dt)
+                       double load, double dt)
 {
     st->gov_clock += dt;
     if (st->gov_clock + 1e-9 * d->gov_ts >= d->gov_ts) {
@@ -561,7 +561,7 @@ static double governor(const hev_engine_def *d, hev_engine_state *st, double w, 
             st->gov_primed = true;
         }
         const double ref = d->gov_feedforward
-                               ? hev_engine_access_torque(d, w) + hev_engine_cct(d, w, temp)
+                               ? hev_engine_access_torque(d, w) + hev_engine_cct(d, w, temp) + load
                                : 0.0; /* Eq. 3.8 */
         const double tmax = hev_engine_max_torque(d, w);
         const double sum_new = st->gov_sum + d->gov_ts * e;
@@ -719,9 +719,10 @@ static void step_one(const hev_engine_def *d, hev_engine_state *st, const hev_en
         shaft_unfired(d, mode, in, w0, temp, dt, &sh);
         break;
     case HEV_ENGINE_IDLE: /* Eqs. 3.8-3.9 / 3.21: governor holds the idle speed, clutch open */
-        sh.tau_gen = governor(d, st, w0, temp, dt);
+        sh.tau_gen = governor(d, st, w0, temp, fmax(in->idle_load, 0.0), dt);
         sh.limited = sh.tau_gen >= hev_engine_max_torque(d, w0) * (1.0 - 1e-12);
-        sh.w1 = shaft_free(d, temp, w0, sh.tau_gen, 0.0, dt);
+        sh.w1 = shaft_free(d, temp, w0, sh.tau_gen, fmax(in->idle_load, 0.0), dt);
+        sh.tb_out = fmax(in->idle_load, 0.0);
         break;
     case HEV_ENGINE_ON:
         shaft_on(d, in, w0, temp, dt, &sh);
@@ -761,7 +762,7 @@ hev_status hev_engine_step(const hev_engine_def *d, hev_engine_state *st,
                            const hev_engine_inputs *in, double dt, hev_engine_outputs *out)
 {
     if (!(dt > 0.0) || !isfinite(dt) || !isfinite(in->starter_torque) ||
-        !isfinite(in->torque_demand) || !isfinite(in->ambient_temp) ||
+        !isfinite(in->torque_demand) || !isfinite(in->ambient_temp) || !isfinite(in->idle_load) ||
         (in->clutched && !(in->shaft_speed >= 0.0 && isfinite(in->shaft_speed)))) {
         memset(out, 0, sizeof *out);
         out->mode = st->mode;

@@ -106,6 +106,7 @@ static hev_status conv_idle(const hev_vehicle *veh, const hev_pt_state *st, cons
         ev->flags |= HEV_PT_ENGINE_LIMIT;
     }
     ev->loss.accessory += ta * w; /* alternator shaft power: accessories + its loss */
+    ev->flags |= HEV_PT_ENGINE_IDLE;
     ev->wheel_force = 0.0;
     ev->brake_force = d->wheel_force < 0.0 ? -d->wheel_force : 0.0;
     ev->loss.friction_brake = ev->brake_force * d->v;
@@ -192,11 +193,31 @@ static double feasible_torque_below(const hev_vehicle *veh, const gear_pt *gp)
 ** gearbox loss as transmission loss); a delivered force below the demand is
 ** a shortfall.
 */
+/* The engine not running (it is being started: only a dynamic run asks for
+** this): no traction, the friction brakes hold, the accessories are fed by
+** the 12 V battery (booked by the caller); a positive demand is a shortfall. */
+static hev_status conv_stopped(const hev_demand *d, const hev_vehicle *veh, hev_eval *ev)
+{
+    ev->gear = 1;
+    ev->loss.accessory = veh->accessory_power;
+    ev->brake_force = d->wheel_force < 0.0 ? -d->wheel_force : 0.0;
+    ev->loss.friction_brake = ev->brake_force * d->v;
+    if (d->wheel_force > 1e-9) {
+        ev->shortfall_force = d->wheel_force;
+        ev->flags |= HEV_PT_SHORTFALL;
+        ev->feasible = false;
+    }
+    return HEV_OK;
+}
+
 static hev_status conv_eval(const hev_vehicle *veh, const hev_pt_state *st, const hev_demand *d,
                             double p_engine, hev_eval *ev)
 {
-    (void)p_engine; /* the engine follows the demand; it is always on */
+    /* the engine follows the demand; it is always on once started (p_engine
+    ** >= 0 from every strategy; < 0 only while a dynamic run starts it) */
     hev_pt_eval_clear(ev);
+    if (p_engine < 0.0)
+        return conv_stopped(d, veh, ev);
     const hev_driveline_def *dl = &veh->driveline;
     double w_fd = hev_driveline_shaft_speed(dl, d->v);
     double tw = hev_driveline_torque_from_force(dl, d->wheel_force);

@@ -341,6 +341,7 @@ static double motor_bus_limit(const hev_motor_def *m, double tau, double w, doub
 
 static void engine_idle(const hev_vehicle *veh, hev_eval *ev)
 {
+    ev->flags |= HEV_PT_ENGINE_IDLE;
     if (hev_pt_engine_run(veh, veh->engine.w_idle, 0.0, ev) & HEV_LOOKUP_INFEASIBLE) {
         ev->flags |= HEV_PT_ENGINE_LIMIT;
         ev->feasible = false;

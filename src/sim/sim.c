@@ -23,6 +23,7 @@
 #include "hevsim/numerics.h"
 #include "hevsim/units.h"
 #include "hevsim/vehicle.h"
+#include "sim/engine_dyn.h"
 
 #define FMAX_N 91      /* max-force table: 0..90 m/s */
 #define FMAX_DV 1.0    /* m/s */
@@ -49,6 +50,7 @@ struct hev_sim {
     struct pre_step *pre;     /* demand and road-load energies of each trace step (once) */
     hev_store store;          /* working copy */
     hev_ems_state ems;
+    dyn_engine dyn;           /* the engine's states (dynamic runs only) */
     bool ran;
 };
 
@@ -171,6 +173,10 @@ static void road_energies(const hev_body_def *body, double vm, double grade, dou
 static hev_status create_check_options(const hev_vehicle *veh, const hev_sim_options *opt,
                                        const hev_ems_strategy **strat, hev_error *err)
 {
+    if (opt->mode != HEV_SIM_BACKWARD && opt->mode != HEV_SIM_FORWARD &&
+        opt->mode != HEV_SIM_DYNAMIC)
+        return hev_error_set(err, HEV_ERR_ARG, NULL, 0, 0, "mode", "unknown simulation mode %d",
+                             (int)opt->mode);
     if (!(opt->dt > 0.0) || !isfinite(opt->dt) || opt->dt > 10.0)
         return hev_error_set(err, HEV_ERR_ARG, NULL, 0, 0, "dt",
                              "step must be in (0, 10] s, got %g s", opt->dt);
@@ -582,6 +588,7 @@ typedef struct run_state {
     double pdem_min, pdem_max;
     int starts;
     double st_max, i_min, i_max, u_min, u_max;
+    int shifts;             /* gear changes */
 } run_state;
 
 /* One step's working values, handed from phase to phase. */
@@ -596,8 +603,10 @@ typedef struct step_vals {
     const pre_step *pre;     /* the trace's precomputed step while on the trace, else NULL */
     hev_demand d;
     double p_eng;            /* W, the energy manager's engine power (< 0: its own choice) */
+    bool want_on;            /* the energy manager wants the engine running (dynamic) */
     hev_eval ev;
     hev_store_out so;
+    dyn_engine_book dyn;     /* the engine's states' energies (dynamic runs) */
 } step_vals;
 
 /* ---- the run's start --------------------------------------------------------- */
@@ -627,7 +636,7 @@ static hev_status run_begin(hev_sim *sim, run_state *rs, hev_results *res, hev_e
                 hev_ultracap_state_at_soc(&sim->store.def.ultracap, sim->soc0, veh->temperature);
     }
     hev_ems_release(&sim->ems);
-    hev_ems_context ctx = {cyc, dt, sim->soc0, sim->opt.mode == HEV_SIM_FORWARD};
+    hev_ems_context ctx = {cyc, dt, sim->soc0, sim->opt.mode != HEV_SIM_BACKWARD};
     hev_status s = hev_ems_init_limited(sim->strategy, veh, &veh->ems, &ctx, &sim->lim,
                                         sim_bytes((double)sim->steps), &sim->ems, err);
     if (s != HEV_OK)
@@ -654,6 +663,8 @@ static hev_status run_begin(hev_sim *sim, run_state *rs, hev_results *res, hev_e
     if (veh->has_engine)
         rs->t_cool = sim->opt.engine_start_temp > 0.0 ? sim->opt.engine_start_temp : rs->t_hot;
     res->cold_start = veh->has_engine && rs->t_cool < rs->t_hot;
+    if (sim->opt.mode == HEV_SIM_DYNAMIC)
+        dyn_engine_init(&sim->dyn, veh, rs->t_hot);
     res->engine_temp_initial = rs->t_cool;
     rs->f_brake_max = veh->brakes.max_torque / veh->driveline.wheel_radius;
     rs->soc_min = rs->soc_max = rs->soc_init;
@@ -696,7 +707,7 @@ static void phase_cycle(const hev_sim *sim, int k, step_vals *st)
 */
 static void phase_driver(const hev_sim *sim, run_state *rs, step_vals *st)
 {
-    if (sim->opt.mode != HEV_SIM_FORWARD) {
+    if (sim->opt.mode == HEV_SIM_BACKWARD) {
         st->v1 = st->vr1;
         return;
     }
@@ -721,7 +732,7 @@ static void phase_driver(const hev_sim *sim, run_state *rs, step_vals *st)
 static hev_status phase_ems(hev_sim *sim, run_state *rs, step_vals *st, hev_error *err)
 {
     const hev_vehicle *veh = sim->veh;
-    const bool fwd = sim->opt.mode == HEV_SIM_FORWARD;
+    const bool fwd = sim->opt.mode != HEV_SIM_BACKWARD;
     st->pre = !fwd && rs->v == st->vr0 ? &sim->pre[st->k] : NULL;
     if (st->pre)
         st->d = st->pre->d;
@@ -732,6 +743,11 @@ static hev_status phase_ems(hev_sim *sim, run_state *rs, step_vals *st, hev_erro
     if (s != HEV_OK)
         return hev_error_set(err, s, NULL, 0, 0, "ems", "energy management failed at t = %g s",
                              st->t);
+    /* dynamic: the decision goes through the engine's states (a start
+    ** takes the time it takes: the engine off until it runs) */
+    st->want_on = st->p_eng >= 0.0;
+    if (sim->opt.mode == HEV_SIM_DYNAMIC)
+        st->p_eng = dyn_engine_gate(&sim->dyn, veh, st->p_eng);
     return HEV_OK;
 }
 
@@ -787,6 +803,10 @@ static hev_status phase_powertrain(hev_sim *sim, run_state *rs, step_vals *st, h
 {
     const step_ctx c = {sim->veh, &rs->ps, st->t, sim->opt.dt, rs->v, st->grade, st->p_eng};
     hev_status s = eval_step(&c, &st->v1, &st->d, &sim->ems, &st->ev, &st->behind, &st->t_move);
+    if (s == HEV_OK && sim->opt.mode == HEV_SIM_DYNAMIC)
+        s = dyn_engine_apply(&sim->dyn, sim->veh, st->want_on, sim->opt.dt, &st->ev, &st->dyn);
+    else
+        memset(&st->dyn, 0, sizeof st->dyn);
     if (s != HEV_OK)
         return hev_error_set(err, s, NULL, 0, 0, "powertrain",
                              "powertrain evaluation failed at t = %g s", st->t);
@@ -885,6 +905,8 @@ static void integrate_totals(const hev_sim *sim, run_state *rs, const step_vals 
     A->loss_final_drive_j += ev->loss.final_drive * dt;
     A->loss_brake_j += ev->loss.friction_brake * dt;
     A->accessory_j += ev->loss.accessory * dt;
+    A->starter_j += st->dyn.starter_j;
+    A->rotating_j += st->dyn.rotating_j;
     rs->fuel_kg += ev->fuel_kg_s * dt;
     rs->co2 += ev->co2_g_s * dt;
     for (int i = 0; i < HEV_SPECIES_COUNT; ++i)
@@ -908,6 +930,8 @@ static void integrate_totals(const hev_sim *sim, run_state *rs, const step_vals 
             ++rs->starts;
     }
     rs->was_on = ev->engine_on;
+    if (veh->has_engine && sim->opt.mode != HEV_SIM_DYNAMIC) /* dynamic: the machine counts */
+        res->engine_state_s[!ev->engine_on ? 0 : (ev->flags & HEV_PT_ENGINE_IDLE) ? 2 : 3] += dt;
     double pdem = veh->has_motor ? ev->p_mot_elec + veh->accessory_power : ev->p_engine;
     if (pdem < rs->pdem_min)
         rs->pdem_min = pdem;
@@ -939,6 +963,8 @@ static void integrate_state(const hev_sim *sim, run_state *rs, const step_vals *
         ps->gear_time += sim->opt.dt;
     else
         ps->gear_time = 0.0;
+    if (ev->gear > 0 && ps->gear > 0 && ev->gear != ps->gear)
+        ++rs->shifts;
     ps->gear = ev->gear > 0 ? ev->gear : ps->gear;
     ps->engine_on = ev->engine_on;
     ps->engine_speed = ev->eng_speed;
@@ -1030,6 +1056,15 @@ static void results_totals(const hev_sim *sim, const run_state *rs, hev_results 
     res->soc_min = rs->soc_min;
     res->soc_max = rs->soc_max;
     res->engine_starts = rs->starts;
+    res->gear_shifts = rs->shifts;
+    if (sim->opt.mode == HEV_SIM_DYNAMIC && sim->dyn.active) {
+        const dyn_engine *de = &sim->dyn;
+        res->engine_starts = de->starts;
+        res->engine_start_fuel_g = de->start_fuel_kg * 1e3;
+        res->engine_start_energy_j = de->start_energy_j;
+        for (int i = 0; i < DYN_ENG_NSTATES; ++i)
+            res->engine_state_s[i] = de->state_s[i];
+    }
     res->engine_power_min_w = isfinite(rs->pdem_min) ? rs->pdem_min : 0.0;
     res->engine_power_max_w = isfinite(rs->pdem_max) ? rs->pdem_max : 0.0;
     if (veh->has_store && sim->steps > 0) {
@@ -1122,8 +1157,8 @@ static hev_status results_audit(const hev_sim *sim, const run_state *rs, hev_res
                                 hev_error *err)
 {
     hev_audit A = rs->A;
-    A.left_j = A.fuel_j + A.store_j;
-    A.right_j = A.aero_j + A.rolling_j + A.grade_j + A.kinetic_j + A.loss_engine_j +
+    A.left_j = A.fuel_j + A.store_j + A.starter_j;
+    A.right_j = A.aero_j + A.rolling_j + A.grade_j + A.kinetic_j + A.rotating_j + A.loss_engine_j +
                 A.loss_generator_j + A.loss_motor_j + A.loss_transmission_j +
                 A.loss_final_drive_j + A.loss_brake_j + A.loss_store_j + A.accessory_j;
     A.residual_j = A.left_j - A.right_j;

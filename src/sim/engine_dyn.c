@@ -1,0 +1,257 @@
+/*
+** engine_dyn.c - the engine's states in the dynamic run (engine_dyn.h,
+** docs/dynamic.md): the seed's state machine (engine.h, Eqs. 3.1-3.21) in
+** the loop, on the powertrain's quasi-static operating points.
+*/
+#include "sim/engine_dyn.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "hevsim/motor.h"
+
+/* Example 3.1's cranking torque, N*m (the seed's motor/generator). */
+#define CRANK_TORQUE_SEED 50.0
+/* The crank torque is at least this multiple of the engine's drag at its
+** firing speed, so that every engine fires (documented choice). */
+#define CRANK_MARGIN 1.5
+/* A conventional car's 12 V starter: electrical -> crankshaft efficiency
+** (documented choice: a typical permanent-magnet starter at cranking load). */
+#define STARTER_EFF 0.5
+/* Up to speed: idle after firing gives way to load from this share of w_idle. */
+#define READY_SHARE 0.9
+
+/* The machine that cranks the engine and its speed ratio to the crankshaft;
+** its rotor inertia, geared to the crankshaft, joins the engine's
+** (J_eng + k^2 J_mot, Eqs. 3.57 and 3.60 for the planetary's mode 110). */
+static void crank_machine(dyn_engine *de, const hev_vehicle *veh)
+{
+    de->crank_motor = NULL;
+    de->k_crank = 1.0;
+    de->crank_is_generator = false;
+    if (veh->arch == HEV_ARCH_SERIES && veh->has_generator) {
+        de->crank_motor = &veh->generator;
+        de->k_crank = veh->gen_ratio;
+        de->crank_is_generator = true;
+    } else if (veh->arch == HEV_ARCH_POWER_SPLIT && veh->has_generator) {
+        de->crank_motor = &veh->generator; /* MG1 on the sun, ring held by the wheels */
+        de->k_crank = (veh->ecvt.n_ring + veh->ecvt.n_sun) / veh->ecvt.n_sun;
+        de->crank_is_generator = true;
+    } else if (veh->arch == HEV_ARCH_PARALLEL && veh->has_motor) {
+        de->crank_motor = &veh->motor; /* mode 110: sun -> carrier, ring stationary */
+        de->k_crank = (veh->planetary.n_ring + veh->planetary.n_sun) / veh->planetary.n_sun;
+    }
+    if (de->crank_motor)
+        de->def.inertia += de->k_crank * de->k_crank * de->crank_motor->inertia;
+}
+
+void dyn_engine_init(dyn_engine *de, const hev_vehicle *veh, double temp)
+{
+    memset(de, 0, sizeof *de);
+    de->active = veh->has_engine;
+    if (!de->active)
+        return;
+    de->def = veh->engine;
+    crank_machine(de, veh);
+    const hev_engine_def *e = &veh->engine;
+    const double t_hot = e->t_thermostat;
+    const double drag = hev_engine_breakaway_torque(e, t_hot) +
+                        hev_engine_cct(e, e->w_fire, t_hot) +
+                        hev_engine_access_torque(e, e->w_fire);
+    de->crank_torque = fmax(CRANK_TORQUE_SEED, CRANK_MARGIN * drag);
+    de->starter_eff = STARTER_EFF;
+    hev_engine_state_init(&de->def, &de->st, temp);
+}
+
+double dyn_engine_gate(dyn_engine *de, const hev_vehicle *veh, double p_req)
+{
+    if (!de->active)
+        return p_req;
+    if (!(p_req >= 0.0))
+        return -1.0;
+    if (de->st.mode == HEV_ENGINE_ON)
+        return p_req;
+    if (de->st.mode == HEV_ENGINE_IDLE && de->st.speed >= READY_SHARE * veh->engine.w_idle)
+        return p_req;
+    return -1.0;
+}
+
+/* Energies of one apply, summed over the machine's sub-steps, J. */
+typedef struct sub_sums {
+    double fuel_kg, fuel_j, emis_g[HEV_SPECIES_COUNT], co2_g;
+    double crank_mech_j, crank_elec_j, access_j, load_j, rot_j;
+} sub_sums;
+
+/* The crank machine's electrical energy for mechanical work w_j at mean
+** engine speed wm over h (motor.h map at the machine's own speed). */
+static double crank_electric(const dyn_engine *de, double tau, double wm, double h)
+{
+    if (!de->crank_motor)
+        return tau * wm * h / de->starter_eff;
+    const double p = hev_motor_elec_power(de->crank_motor, tau / de->k_crank, wm * de->k_crank);
+    return fmax(p, tau * wm) * h; /* a map never gives more than it takes */
+}
+
+/*
+** The machine unloaded (off, cranking, idle) or idling against load_torque,
+** in sub-steps of at most the governor's sample time, each booked from the
+** machine's own torques: fuel in, crank work in, rotating energy, accessory
+** and load work out; the remainder is the engine's loss (combustion and
+** Eq. 3.2 friction).
+*/
+static hev_status run_free(dyn_engine *de, const hev_vehicle *veh, bool want_on,
+                           double load_torque, double dt, sub_sums *s)
+{
+    const hev_engine_def *d = &de->def;
+    const int n = dt <= d->gov_ts * (1.0 + 1e-9) ? 1 : (int)ceil(dt / d->gov_ts - 1e-9);
+    const double h = dt / n;
+    hev_engine_inputs in;
+    memset(&in, 0, sizeof in);
+    in.run = want_on;
+    in.starter_torque = de->crank_torque;
+    in.ambient_temp = veh->temperature;
+    in.idle_load = load_torque;
+    for (int i = 0; i < n; ++i) {
+        const double w0 = de->st.speed;
+        const hev_engine_mode m0 = de->st.mode;
+        de->st.coolant_temp = d->t_thermostat; /* hot maps: sim.c applies cold factors */
+        if (want_on && m0 == HEV_ENGINE_OFF) {
+            ++de->starts;
+            de->starting = true;
+        }
+        hev_engine_outputs o;
+        if (hev_engine_step(d, &de->st, &in, h, &o) != HEV_OK)
+            return HEV_ERR_NUMERIC;
+        const double w1 = de->st.speed, wm = 0.5 * (w0 + w1);
+        const bool cranked = want_on && (m0 == HEV_ENGINE_OFF || m0 == HEV_ENGINE_CRANKING);
+        if (cranked) {
+            s->crank_mech_j += de->crank_torque * wm * h;
+            s->crank_elec_j += crank_electric(de, de->crank_torque, wm, h);
+        }
+        s->fuel_kg += o.fuel_rate * h;
+        s->fuel_j += o.fuel_power * h;
+        for (int k = 1; k < HEV_SPECIES_COUNT; ++k)
+            s->emis_g[k] += o.emissions_g_s[k] * h;
+        s->co2_g += o.co2_g_s * h;
+        s->access_j += o.torque_access * wm * h;
+        if (o.mode == HEV_ENGINE_IDLE)
+            s->load_j += load_torque * wm * h;
+        s->rot_j += 0.5 * d->inertia * (w1 * w1 - w0 * w0);
+        de->state_s[o.mode] += h;
+        if (de->starting)
+            de->start_fuel_kg += o.fuel_rate * h;
+        if (o.mode == HEV_ENGINE_IDLE && w1 >= READY_SHARE * veh->engine.w_idle)
+            de->starting = false; /* run up: the start is over */
+    }
+    return HEV_OK;
+}
+
+/* ev's engine part from the free run's sums (replacing the evaluation's). */
+static void book_free(dyn_engine *de, const hev_vehicle *veh, const sub_sums *s,
+                      double load_torque, bool eval_on, double dt, hev_eval *ev,
+                      dyn_engine_book *bk)
+{
+    ev->fuel_kg_s = s->fuel_kg / dt;
+    ev->p_fuel = s->fuel_j / dt;
+    ev->emis_g_s[HEV_SPECIES_FUEL] = 1e3 * ev->fuel_kg_s;
+    for (int k = 1; k < HEV_SPECIES_COUNT; ++k)
+        ev->emis_g_s[k] = s->emis_g[k] / dt;
+    ev->co2_g_s = s->co2_g / dt;
+    ev->loss.engine = (s->fuel_j + s->crank_mech_j - s->rot_j - s->access_j - s->load_j) / dt;
+    ev->loss.accessory += (s->access_j + s->load_j) / dt;
+    const double crank_loss = (s->crank_elec_j - s->crank_mech_j) / dt;
+    if (de->crank_motor) {
+        ev->p_batt -= s->crank_elec_j / dt;
+        if (de->crank_is_generator)
+            ev->loss.generator += crank_loss;
+        else
+            ev->loss.motor += crank_loss;
+    } else {
+        bk->starter_j += s->crank_elec_j;
+        ev->loss.motor += crank_loss; /* the starter is an electric motor */
+    }
+    de->start_energy_j += s->crank_elec_j;
+    bk->rotating_j += s->rot_j;
+    const bool running = de->st.mode == HEV_ENGINE_IDLE || de->st.mode == HEV_ENGINE_ON;
+    ev->engine_on = running;
+    ev->eng_speed = de->st.speed;
+    ev->eng_torque = de->st.mode == HEV_ENGINE_IDLE ? load_torque : 0.0;
+    ev->p_engine = s->load_j / dt;
+    /* a conventional car's engine not running: the 12 V battery feeds the
+    ** accessories (the powertrain booked them, conv_eval) */
+    if (veh->arch == HEV_ARCH_CONVENTIONAL && !eval_on)
+        bk->starter_j += veh->accessory_power * dt;
+}
+
+/*
+** On (Eqs. 3.10-3.14) at the powertrain's point (speed wt, brake torque te):
+** the inertia torque tau_a = J (w1 - w0)/dt is asked of the engine on top
+** of load and accessories, limited by the torque reserve tau_max(wt) - te -
+** tau_acc (the speed then lags the point), and the fuel is read at the
+** whole torque. The rotating energy 1/2 J (w1^2 - w0^2) is booked; the
+** engine's loss is the map's fuel power less the work it delivers.
+*/
+static void run_on(dyn_engine *de, const hev_vehicle *veh, double dt, hev_eval *ev,
+                   dyn_engine_book *bk)
+{
+    const hev_engine_def *e = &veh->engine;
+    const double J = de->def.inertia, w0 = de->st.speed;
+    const double wt = ev->eng_speed, te = ev->eng_torque;
+    const double acc = hev_engine_access_torque(e, wt);
+    const double want = J * (wt - w0) / dt;
+    double ta = fmin(want, hev_engine_max_torque(e, wt) - te - acc);
+    ta = fmax(ta, -(te + acc)); /* the shaft's energy feeds the load, never the map below 0 */
+    double w1 = w0 + ta * dt / J;
+    if (w1 < 0.0) {
+        w1 = 0.0;
+        ta = -J * w0 / dt;
+    }
+    double g[HEV_SPECIES_COUNT];
+    if (hev_engine_emission_rates_lam(e, te + acc + ta, wt, veh->lambda_hot, g) &
+        HEV_LOOKUP_INFEASIBLE) { /* no fuel defined there: the speed holds */
+        w1 = w0;
+        ta = 0.0;
+    } else {
+        ev->fuel_kg_s = g[HEV_SPECIES_FUEL] * 1e-3;
+        ev->p_fuel = ev->fuel_kg_s * e->fuel.lhv;
+        for (int i = 0; i < HEV_SPECIES_COUNT; ++i)
+            ev->emis_g_s[i] = g[i];
+        ev->co2_g_s = ev->fuel_kg_s * veh->co2_per_kg_fuel * 1e3;
+    }
+    if (ta < want)
+        ev->flags |= HEV_PT_ENGINE_LIMIT;
+    const double rot = 0.5 * J * (w1 * w1 - w0 * w0);
+    ev->loss.engine = ev->p_fuel - (te + acc) * wt - rot / dt;
+    bk->rotating_j += rot;
+    if (de->st.mode != HEV_ENGINE_ON)
+        de->st.mode = HEV_ENGINE_ON;
+    de->st.speed = w1;
+    de->starting = false;
+    de->state_s[HEV_ENGINE_ON] += dt;
+}
+
+hev_status dyn_engine_apply(dyn_engine *de, const hev_vehicle *veh, bool want_on, double dt,
+                            hev_eval *ev, dyn_engine_book *bk)
+{
+    memset(bk, 0, sizeof *bk);
+    if (!de->active)
+        return HEV_OK;
+    if (ev->engine_on && !(ev->flags & HEV_PT_ENGINE_IDLE)) {
+        run_on(de, veh, dt, ev, bk);
+        return HEV_OK;
+    }
+    double load = 0.0;
+    const bool eval_on = ev->engine_on;
+    if (eval_on) { /* an idle point: the governor holds it, against its load */
+        const double we = ev->eng_speed;
+        load = ev->eng_torque > 0.0 ? ev->eng_torque : 0.0;
+        ev->loss.accessory -= hev_engine_access_torque(&veh->engine, we) * we + load * we;
+    }
+    sub_sums s;
+    memset(&s, 0, sizeof s);
+    hev_status st = run_free(de, veh, want_on, load, dt, &s);
+    if (st != HEV_OK)
+        return st;
+    book_free(de, veh, &s, load, eval_on, dt, ev, bk);
+    return HEV_OK;
+}

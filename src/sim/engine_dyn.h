@@ -1,0 +1,76 @@
+/*
+** engine_dyn.h - private to src/sim: the engine as a state machine with its
+** speed as a state, in the dynamic run (HEV_SIM_DYNAMIC, docs/dynamic.md).
+**
+** The powertrain's evaluation stays quasi-static: it says where the engine
+** should run this step (speed, brake torque) or that it is off. This layer
+** holds what the evaluation has no memory of, the seed's engine states
+** (Section 3.1, engine.h):
+**   off -> cranking (Eq. 3.1: the starter, the generator or MG1 / the
+**   planetary motor turns the crankshaft through its inertia against the
+**   closed-throttle torque) -> fires at w_fire -> idle (the Eq. 3.21
+**   governor) -> on (Eqs. 3.10-3.14: the inertia torque J dw/dt is asked of
+**   the engine on top of its load, so spinning up costs fuel, and the speed
+**   rises only as fast as the torque reserve allows) -> off (Eq. 3.7: the
+**   shaft runs down under the closed-throttle and accessory torques).
+** The energy manager's start and stop decisions pass through it: while the
+** engine is not yet running the step is evaluated with the engine off, so a
+** start takes the time it takes. Every joule is booked: the crank energy
+** from the bus (or the 12 V starter battery of a conventional car), the
+** rotating kinetic energy of the engine (and the machine geared to it), the
+** fuel of the start.
+*/
+#ifndef HEVSIM_SIM_ENGINE_DYN_H
+#define HEVSIM_SIM_ENGINE_DYN_H
+
+#include <stdbool.h>
+
+#include "hevsim/engine.h"
+#include "hevsim/powertrain.h"
+#include "hevsim/vehicle.h"
+
+/* Engine states counted in the results (the machine's, plus "running down"
+** counted as off). */
+enum { DYN_ENG_OFF = 0, DYN_ENG_CRANKING, DYN_ENG_IDLE, DYN_ENG_ON, DYN_ENG_NSTATES };
+
+typedef struct dyn_engine {
+    bool active;               /* the vehicle has an engine */
+    hev_engine_def def;        /* the engine, inertia incl. the machine geared to it */
+    hev_engine_state st;       /* the machine's state (mode, speed, governor) */
+    const hev_motor_def *crank_motor; /* machine that cranks, NULL: the 12 V starter */
+    double k_crank;            /* crank machine speed / engine speed, - */
+    bool crank_is_generator;   /* its losses are the generator's (else the motor's) */
+    double crank_torque;       /* N*m at the crankshaft while cranking */
+    double starter_eff;        /* 12 V starter efficiency (conventional), - */
+    bool starting;             /* a start is under way (until the engine first runs on) */
+    /* counters of the run */
+    int starts;
+    double start_fuel_kg, start_energy_j;
+    double state_s[DYN_ENG_NSTATES];
+} dyn_engine;
+
+/* What a step books beyond the evaluation's own fields, J. */
+typedef struct dyn_engine_book {
+    double rotating_j;  /* change of the engine's rotating kinetic energy */
+    double starter_j;   /* energy drawn from the 12 V starter battery */
+} dyn_engine_book;
+
+/* Sets up the machine for a run: the engine at rest (off), coolant at temp. */
+void dyn_engine_init(dyn_engine *de, const hev_vehicle *veh, double temp);
+
+/* The engine power the step's evaluation may use: the energy manager's
+** request p_req (W, < 0: off) when the engine runs (on, or idle and up to
+** speed), else -1 (the step runs with the engine off while it starts). */
+double dyn_engine_gate(dyn_engine *de, const hev_vehicle *veh, double p_req);
+
+/*
+** Advances the machine over the step whose evaluation is ev (engine point or
+** engine off), wanting it running when want_on: fills ev's engine fields,
+** fuel, emissions and losses from the machine, adds the crank machine's
+** electrical power to ev->p_batt, and returns in bk what the audit needs
+** beyond ev. HEV_ERR_NUMERIC if the engine step fails.
+*/
+hev_status dyn_engine_apply(dyn_engine *de, const hev_vehicle *veh, bool want_on, double dt,
+                            hev_eval *ev, dyn_engine_book *bk);
+
+#endif /* HEVSIM_SIM_ENGINE_DYN_H */
