@@ -12,8 +12,9 @@
 
 /* Example 3.1's cranking torque, N*m (the seed's motor/generator). */
 #define CRANK_TORQUE_SEED 50.0
-/* The crank torque is at least this multiple of the engine's drag at its
-** firing speed, so that every engine fires (documented choice). */
+/* The crank torque is at least this multiple of the larger of the engine's
+** breakaway torque and its drag at the firing speed, so that every engine
+** fires (documented choice). */
 #define CRANK_MARGIN 1.5
 /* A conventional car's 12 V starter: electrical -> crankshaft efficiency
 ** (documented choice: a typical permanent-magnet starter at cranking load). */
@@ -55,9 +56,10 @@ void dyn_engine_init(dyn_engine *de, const hev_vehicle *veh, double temp)
     crank_machine(de, veh);
     const hev_engine_def *e = &veh->engine;
     const double t_hot = e->t_thermostat;
-    const double drag = hev_engine_breakaway_torque(e, t_hot) +
-                        hev_engine_cct(e, e->w_fire, t_hot) +
-                        hev_engine_access_torque(e, e->w_fire);
+    /* to turn, it must beat the breakaway torque; to fire, the drag up to w_fire */
+    const double drag = fmax(hev_engine_breakaway_torque(e, t_hot),
+                             hev_engine_cct(e, e->w_fire, t_hot) +
+                                 hev_engine_access_torque(e, e->w_fire));
     de->crank_torque = fmax(CRANK_TORQUE_SEED, CRANK_MARGIN * drag);
     de->starter_eff = STARTER_EFF;
     hev_engine_state_init(&de->def, &de->st, temp);
