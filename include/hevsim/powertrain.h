@@ -25,6 +25,7 @@
 #include <stdbool.h>
 
 #include "hevsim/engine.h" /* hev_species */
+#include "hevsim/shift.h"
 #include "hevsim/status.h"
 
 typedef struct hev_vehicle hev_vehicle; /* vehicle.h */
@@ -105,6 +106,13 @@ typedef struct hev_pt_state {
     double engine_speed;          /* engine speed in the previous step, rad/s */
     hev_pt_memo *memo;            /* look-up memo the evaluations may use (NULL: none; the
                                      caller owns it; a const state still fills it) */
+    /* The transmission controller's outputs for this step (Eqs. 3.77-3.84),
+    ** when a persistent controller runs (the simulation's, src/sim/shift_ctl.c):
+    ** gear_cmd 0 = none, the powertrain applies the controller's rules for one
+    ** step from (gear, gear_time) itself. */
+    int gear_cmd;                 /* commanded gear, 1-based (0: no controller) */
+    bool shifting;                /* a shift is in progress: no torque through the gearbox */
+    bool tc_lockup;               /* lock-up command (Eq. 3.84), with gear_cmd > 0 */
 } hev_pt_state;
 
 /* Reasons a point is infeasible or limited (hev_eval.flags, bitwise OR). */
@@ -165,6 +173,9 @@ typedef struct hev_eval {
     double p_mot_elec;    /* traction motor / MG2 electrical power drawn from the bus, W */
 
     int gear;             /* gear engaged, 1-based (0: none) */
+    bool tc_locked;       /* torque converter locked (true without a converter) */
+    double tc_pump_speed;    /* converter impeller (pump) speed, rad/s (0: no converter) */
+    double tc_turbine_speed; /* converter turbine speed, rad/s (0: no converter) */
     double wheel_force;   /* force the powertrain delivers at the tyres (before friction brakes), N */
     double brake_force;   /* friction brake force magnitude at the tyres, N, >= 0 */
     double shortfall_force; /* required - (delivered - brake) when the demand is not met, N, >= 0 */
@@ -182,6 +193,17 @@ typedef struct hev_eval {
 */
 hev_status hev_pt_eval(const hev_vehicle *veh, const hev_pt_state *st,
                        const hev_demand *d, double p_engine, hev_eval *ev);
+
+/*
+** The transmission controller's view of a vehicle with a stepped gearbox
+** (conventional, parallel): the schedule to apply (*sh, the vehicle's, with
+** an electric-drive overspeed limit in EV) and the load-rate source and
+** maximum-torque callbacks at the converter input (*in; the caller fills
+** w_out, tau_in, tc_locked, s_r). engine_on: the engine drives (else EV).
+** HEV_ERR_MODE for an architecture without a gearbox.
+*/
+hev_status hev_pt_shift_inputs(const hev_vehicle *veh, bool engine_on, hev_shift_def *sh,
+                               hev_shift_input *in);
 
 /*
 ** Range of engine power requests (W) worth evaluating at this step when the

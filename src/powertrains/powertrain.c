@@ -61,10 +61,34 @@ hev_status hev_pt_eval(const hev_vehicle *veh, const hev_pt_state *st, const hev
     const hev_pt_ops *ops = hev_pt_ops_for(veh->arch);
     if (!ops)
         return HEV_ERR_MODE;
-    hev_status s = ops->eval(veh, st, d, p_engine, ev);
+    hev_status s;
+    if (st->shifting && d->wheel_force > 0.0) {
+        /* a shift in progress (Eq. 3.83): no torque through the gearbox, the
+        ** powertrain coasts and the request is a shortfall */
+        hev_demand dc = *d;
+        dc.wheel_force = 0.0;
+        dc.wheel_torque = 0.0;
+        s = ops->eval(veh, st, &dc, p_engine, ev);
+        ev->shortfall_force = d->wheel_force - (ev->wheel_force - ev->brake_force);
+        ev->flags |= HEV_PT_SHORTFALL;
+        ev->feasible = false;
+    } else {
+        s = ops->eval(veh, st, d, p_engine, ev);
+    }
     if (s == HEV_OK)
         hev_pt_classify(d, ev);
     return s;
+}
+
+hev_status hev_pt_shift_inputs(const hev_vehicle *veh, bool engine_on, hev_shift_def *sh,
+                               hev_shift_input *in)
+{
+    const hev_pt_ops *ops = veh ? hev_pt_ops_for(veh->arch) : NULL;
+    if (!ops || !sh || !in)
+        return HEV_ERR_ARG;
+    if (!ops->shift_inputs || !veh->has_gearbox)
+        return HEV_ERR_MODE;
+    return ops->shift_inputs(veh, engine_on, sh, in);
 }
 
 hev_status hev_pt_engine_power_range(const hev_vehicle *veh, const hev_pt_state *st,

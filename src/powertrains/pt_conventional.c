@@ -12,15 +12,13 @@
 **  - launch: below the speed at which gear 1 turns the engine at w_idle the
 **    clutch slips; the engine turns at w_idle and the slip power
 **    tau*(w_engine - w_gearbox_in) is a transmission loss;
-**  - gear choice, a quasi-static form of the shift controller of shift.h
-**    (Eqs. 3.80-3.82) using its parameters: load rate L = tau_engine /
-**    tau_max(w) at the speed a gear gives. From the previous gear g:
-**      up-shift to g+1 if time in gear >= t_min_gear, w_in(g+1) >= w_up_min
-**      and L(g+1) <= l_up_f, or if w_in(g) > w_in_max;
-**      else down-shift to g-1 if w_in(g) < w_dn_min, or L(g) > l_dn_f after
-**      t_min_gear in gear (a kick-down below covers an engine at full load);
-**    then, if the torque cannot be given in that gear, the highest lower
-**    gear that can; one shift per step (so no gear hunting within a step).
+**  - gear: the transmission controller of shift.h (Eqs. 3.77-3.84), its
+**    load rate L = tau_in / tau_max(w_in) against the engine torque at the
+**    gearbox input: the simulation's persistent controller commands it
+**    (st->gear_cmd, src/sim/shift_ctl.c); without one, its rules for one
+**    step from (st->gear, st->gear_time). Then, if the torque cannot be
+**    given in that gear, the highest lower gear that can (kick-down), or a
+**    higher one against over-speed.
 */
 #include <math.h>
 
@@ -60,33 +58,59 @@ static void gear_point(const hev_vehicle *veh, int g, double w_fd, double tau_fd
     }
 }
 
-/* The gear for the step; *sel gets its gear_point when that was computed
-** on the way (*have), so the caller need not compute it again. */
-static int select_gear(const hev_vehicle *veh, const hev_pt_state *st, double w_fd, double tau_fd,
-                       gear_pt *sel, bool *have)
+/* Engine torque available at the gearbox input at its speed w (at least
+** idle): the maximum less the engine's accessories and the alternator. */
+static double conv_tmax_in(const void *ctx, double w)
 {
-    const hev_shift_def *sh = &veh->shift;
-    int n = veh->gearbox.n_gears;
-    int g = st->gear < 1 ? 1 : (st->gear > n ? n : st->gear);
-    gear_pt cur, up;
-    *have = false;
-    gear_point(veh, g, w_fd, tau_fd, &cur);
-    if (g < n) {
-        gear_point(veh, g + 1, w_fd, tau_fd, &up);
-        bool up_ok = st->gear_time >= sh->t_min_gear && up.w_in >= sh->w_up_min &&
-                     (up.load <= sh->l_up_f || (cur.w_in >= 2.0 * sh->w_up_min && up.load <= sh->l_dn_f)) && up.ok;
-        if (up_ok || cur.w_in > sh->w_in_max) {
-            *sel = up;
-            *have = true;
-            return g + 1;
-        }
-    }
-    bool settled = st->gear_time >= sh->t_min_gear;
-    if (g > 1 && (cur.w_in < sh->w_dn_min || (settled && cur.load > sh->l_dn_f) || !cur.ok))
-        return g - 1;
-    *sel = cur;
-    *have = true;
-    return g;
+    const hev_vehicle *veh = ctx;
+    const hev_engine_def *eng = &veh->engine;
+    const double we = w > eng->w_idle ? w : eng->w_idle;
+    const double t = hev_engine_max_torque(eng, we) - hev_engine_access_torque(eng, we) -
+                     alt_torque(veh, we);
+    return t > 0.0 ? t : 0.0;
+}
+
+/* The controller's schedule and callbacks (hev_pt_shift_inputs): the load
+** rate against the engine. */
+static hev_status conv_shift_inputs(const hev_vehicle *veh, bool engine, hev_shift_def *sh,
+                                    hev_shift_input *in)
+{
+    (void)engine;
+    *sh = veh->shift;
+    memset(in, 0, sizeof *in);
+    in->source = HEV_SHIFT_ICE;
+    in->tc_locked = true;
+    in->s_r = 1.0;
+    in->eng_tmax = conv_tmax_in;
+    in->eng_ctx = veh;
+    return HEV_OK;
+}
+
+/* The gear for the step: the persistent controller's command
+** (st->gear_cmd), or without one the controller's rules (shift.h, Eqs.
+** 3.80-3.82) for one step from (st->gear, st->gear_time). */
+static int select_gear(const hev_vehicle *veh, const hev_pt_state *st, const hev_demand *d,
+                       double w_fd, double tau_fd)
+{
+    const int n = veh->gearbox.n_gears;
+    if (st->gear_cmd >= 1 && st->gear_cmd <= n)
+        return st->gear_cmd;
+    hev_shift_def sh;
+    hev_shift_input in;
+    conv_shift_inputs(veh, true, &sh, &in);
+    hev_shift_state ss;
+    hev_shift_state_init(&ss, st->gear < 1 ? 1 : (st->gear > n ? n : st->gear));
+    const double dt = d->dt > 0.0 ? d->dt : 1.0;
+    ss.steps_in_gear = (long)floor(st->gear_time / dt + 0.5);
+    double w_in = 0.0, tau_in = 0.0;
+    if (tau_fd > 0.0)
+        hev_gearbox_backward(&veh->gearbox, ss.gear, w_fd, tau_fd, &w_in, &tau_in);
+    in.w_out = w_fd;
+    in.tau_in = tau_in > 0.0 ? tau_in : 0.0;
+    hev_shift_output out;
+    if (hev_shift_step(&sh, &ss, &in, dt, &out) != HEV_OK)
+        return ss.gear;
+    return out.gear;
 }
 
 /* Idle with the clutch open: the friction brakes take any braking demand,
@@ -95,9 +119,7 @@ static hev_status conv_idle(const hev_vehicle *veh, const hev_pt_state *st, cons
                             double w_fd, hev_eval *ev)
 {
     const hev_engine_def *eng = &veh->engine;
-    gear_pt unused;
-    bool have_unused;
-    int g = d->v <= 0.0 ? 1 : select_gear(veh, st, w_fd, 0.0, &unused, &have_unused);
+    int g = d->v <= 0.0 ? 1 : select_gear(veh, st, d, w_fd, 0.0);
     ev->gear = g;
     double w = eng->w_idle;
     double ta = alt_torque(veh, w);
@@ -146,14 +168,12 @@ static int full_load_gear(const hev_vehicle *veh, double w_fd, double tau_fd, ge
 /* The gear that drives this step and its operating point: the shift
 ** logic's choice, then a kick-down, a higher gear against over-speed, or
 ** full load in the best gear (flagged as an engine limit). */
-static int drive_gear(const hev_vehicle *veh, const hev_pt_state *st, double w_fd, double tau_fd,
-                      gear_pt *gp, hev_eval *ev)
+static int drive_gear(const hev_vehicle *veh, const hev_pt_state *st, const hev_demand *d,
+                      double w_fd, double tau_fd, gear_pt *gp, hev_eval *ev)
 {
     const int n = veh->gearbox.n_gears;
-    bool have;
-    int g = select_gear(veh, st, w_fd, tau_fd, gp, &have);
-    if (!have)
-        gear_point(veh, g, w_fd, tau_fd, gp);
+    int g = select_gear(veh, st, d, w_fd, tau_fd);
+    gear_point(veh, g, w_fd, tau_fd, gp);
     for (int k = g - 1; !gp->ok && k >= 1; --k) { /* kick-down */
         gear_point(veh, k, w_fd, tau_fd, gp);
         g = k;
@@ -226,7 +246,7 @@ static hev_status conv_eval(const hev_vehicle *veh, const hev_pt_state *st, cons
 
     double tau_fd = hev_driveline_shaft_torque(dl, tw);
     gear_pt gp;
-    int g = drive_gear(veh, st, w_fd, tau_fd, &gp, ev);
+    int g = drive_gear(veh, st, d, w_fd, tau_fd, &gp, ev);
     ev->gear = g;
     hev_gearbox_output go;
     if (hev_gearbox_forward(&veh->gearbox, g, gp.w_in, gp.tau_in, 0.0, &go) != HEV_OK)
@@ -268,4 +288,4 @@ static hev_status conv_prepare(hev_vehicle *veh, hev_error *err)
 }
 
 const hev_pt_ops hev_pt_conventional_ops = {HEV_ARCH_CONVENTIONAL, conv_prepare, conv_eval,
-                                            NULL, NULL};
+                                            NULL, NULL, conv_shift_inputs};

@@ -25,6 +25,10 @@ typedef struct hev_pt_ops {
     hev_status (*range)(const hev_vehicle *veh, const hev_pt_state *st, const hev_demand *d,
                         double *pmin, double *pmax);
     double (*zero_store)(const hev_vehicle *veh, const hev_pt_state *st, const hev_demand *d);
+    /* Stepped gearbox: the controller's schedule and callbacks (powertrain.h,
+    ** hev_pt_shift_inputs); NULL without a gearbox. */
+    hev_status (*shift_inputs)(const hev_vehicle *veh, bool engine_on, hev_shift_def *sh,
+                               hev_shift_input *in);
 } hev_pt_ops;
 
 extern const hev_pt_ops hev_pt_conventional_ops; /* pt_conventional.c */

@@ -87,43 +87,62 @@ static double ev_tx_speed_max(const hev_vehicle *veh)
     return veh->motor.max_speed * veh->planetary.n_sun / veh->planetary.n_ring;
 }
 
+/* The controller's schedule and callbacks (hev_pt_shift_inputs): the load
+** rate against the engine (101) or, in EV, the motor (011) reflected to the
+** tx shaft, with a forced up-shift before the motor overspeeds. */
+static hev_status par_shift_inputs(const hev_vehicle *veh, bool engine, hev_shift_def *sh,
+                                   hev_shift_input *in)
+{
+    *sh = veh->shift;
+    if (!engine) {
+        /* EV: forced up-shift before the motor overspeeds (95 % of its limit) */
+        double wm = 0.95 * ev_tx_speed_max(veh);
+        if (wm < sh->w_in_max)
+            sh->w_in_max = wm;
+        if (sh->w_up_min > 0.9 * sh->w_in_max)
+            sh->w_up_min = 0.9 * sh->w_in_max;
+        if (sh->w_dn_min > 0.8 * sh->w_up_min)
+            sh->w_dn_min = 0.8 * sh->w_up_min;
+    }
+    memset(in, 0, sizeof *in);
+    in->source = engine ? HEV_SHIFT_ICE : HEV_SHIFT_EV;
+    in->tc_locked = true;
+    in->s_r = 1.0;
+    in->eng_tmax = tmax_eng_tx;
+    in->eng_ctx = veh;
+    in->mot_tmax = tmax_mot_tx;
+    in->mot_ctx = veh;
+    return HEV_OK;
+}
+
 /*
-** Quasi-static gear choice with the shift controller of shift.h: a local
-** controller state from (st->gear, st->gear_time), one step; pure.
+** The gear: the persistent controller's command (st->gear_cmd, the
+** simulation's), or without one the controller's rules for one step from
+** (st->gear, st->gear_time); then an up-shift against overspeed and a
+** kick-down when the gear cannot carry the torque.
 */
 static int par_gear(const hev_vehicle *veh, const hev_pt_state *st, const hev_demand *d,
                     double w_fd, double tau_fd, bool engine)
 {
     const hev_gearbox_def *gb = &veh->gearbox;
-    hev_shift_def sh = veh->shift;
-    if (!engine) {
-        /* EV: forced up-shift before the motor overspeeds (95 % of its limit) */
-        double wm = 0.95 * ev_tx_speed_max(veh);
-        if (wm < sh.w_in_max)
-            sh.w_in_max = wm;
-        if (sh.w_up_min > 0.9 * sh.w_in_max)
-            sh.w_up_min = 0.9 * sh.w_in_max;
-        if (sh.w_dn_min > 0.8 * sh.w_up_min)
-            sh.w_dn_min = 0.8 * sh.w_up_min;
+    hev_shift_def sh;
+    hev_shift_input in;
+    par_shift_inputs(veh, engine, &sh, &in);
+    int k;
+    if (st->gear_cmd >= 1 && st->gear_cmd <= gb->n_gears) {
+        k = st->gear_cmd;
+    } else {
+        hev_shift_state ss;
+        hev_shift_state_init(&ss, st->gear >= 1 && st->gear <= gb->n_gears ? st->gear : 1);
+        double dt = d->dt > 0.0 ? d->dt : 1.0;
+        ss.steps_in_gear = (long)floor(st->gear_time / dt + 0.5);
+        in.w_out = w_fd;
+        in.tau_in = tau_fd > 0.0 ? tau_fd / hev_gearbox_ratio(gb, ss.gear) : 0.0;
+        hev_shift_output out;
+        if (hev_shift_step(&sh, &ss, &in, dt, &out) != HEV_OK)
+            return ss.gear;
+        k = out.gear;
     }
-    hev_shift_state ss;
-    hev_shift_state_init(&ss, st->gear >= 1 && st->gear <= gb->n_gears ? st->gear : 1);
-    double dt = d->dt > 0.0 ? d->dt : 1.0;
-    ss.steps_in_gear = (long)floor(st->gear_time / dt + 0.5);
-    double g = hev_gearbox_ratio(gb, ss.gear);
-    hev_shift_input in = {engine ? HEV_SHIFT_ICE : HEV_SHIFT_EV,
-                          w_fd,
-                          tau_fd > 0.0 ? tau_fd / g : 0.0, /* ~ turbine torque, current gear */
-                          true,
-                          1.0,
-                          tmax_eng_tx,
-                          veh,
-                          tmax_mot_tx,
-                          veh};
-    hev_shift_output out;
-    if (hev_shift_step(&sh, &ss, &in, dt, &out) != HEV_OK)
-        return ss.gear;
-    int k = out.gear;
     /* overspeed: up-shift now, whatever the time in gear (the engine's or,
     ** in EV, the motor's limit) */
     while (k < gb->n_gears && hev_gearbox_ratio(gb, k) * w_fd > sh.w_in_max)
@@ -226,7 +245,8 @@ static void tc_machine_limit(const hev_vehicle *veh, double (*tmax)(const void *
 }
 
 /* Backward through final drive, gearbox and converter for gear g. */
-static hev_status par_backward(const hev_vehicle *veh, const hev_demand *d, int g, par_tx *x)
+static hev_status par_backward(const hev_vehicle *veh, const hev_pt_state *st,
+                               const hev_demand *d, int g, par_tx *x)
 {
     const hev_driveline_def *dl = &veh->driveline;
     const hev_tc_def *tc = &veh->torque_converter;
@@ -240,7 +260,8 @@ static hev_status par_backward(const hev_vehicle *veh, const hev_demand *d, int 
     x->open = false;
     x->s = 1.0;
     if (x->tau_t >= 0.0) {
-        x->locked = x->w_t >= veh->shift.w_lock_min;
+        /* the controller's lock-up command (Eq. 3.84), else its speed rule */
+        x->locked = st->gear_cmd > 0 ? st->tc_lockup : x->w_t >= veh->shift.w_lock_min;
         if (x->locked) {
             x->w_p = x->w_t;
             x->tau_p = x->tau_t / tc->eta_locked;
@@ -281,6 +302,9 @@ static void par_forward(const hev_vehicle *veh, const hev_demand *d, const par_t
     ev->wheel_force = hev_driveline_force_from_torque(dl, tw);
     ev->loss.final_drive = hev_driveline_loss(dl, tw, d->wheel_speed);
     ev->gear = x->gear;
+    ev->tc_locked = x->locked;
+    ev->tc_pump_speed = x->w_p;
+    ev->tc_turbine_speed = x->w_t;
     double excess = ev->wheel_force - d->wheel_force;
     double fb_max = hev_driveline_force_from_torque(dl, veh->brakes.max_torque);
     if (excess > 0.0) {
@@ -636,7 +660,7 @@ static hev_status par_eval(const hev_vehicle *veh, const hev_pt_state *st, const
             hev_driveline_shaft_torque(dl, hev_driveline_torque_from_force(dl, d->wheel_force));
         int g = par_gear(veh, st, d, w_fd, tau_fd, on);
         par_tx x;
-        if ((s = par_backward(veh, d, g, &x)) != HEV_OK)
+        if ((s = par_backward(veh, st, d, g, &x)) != HEV_OK)
             return s;
         if (on)
             tc_machine_limit(veh, tmax_eng_tx,
@@ -698,7 +722,7 @@ static hev_status par_range(const hev_vehicle *veh, const hev_pt_state *st, cons
     double tau_fd =
         hev_driveline_shaft_torque(dl, hev_driveline_torque_from_force(dl, d->wheel_force));
     par_tx x;
-    if (par_backward(veh, d, par_gear(veh, st, d, w_fd, tau_fd, true), &x) != HEV_OK ||
+    if (par_backward(veh, st, d, par_gear(veh, st, d, w_fd, tau_fd, true), &x) != HEV_OK ||
         x.tau_p <= 0.0 || x.open) {
         *pmax = 0.0; /* the engine can only idle */
         return HEV_OK;
@@ -731,7 +755,7 @@ static double par_zero_store(const hev_vehicle *veh, const hev_pt_state *st,
     double tau_fd =
         hev_driveline_shaft_torque(dl, hev_driveline_torque_from_force(dl, d->wheel_force));
     par_tx x;
-    if (par_backward(veh, d, par_gear(veh, st, d, w_fd, tau_fd, true), &x) != HEV_OK ||
+    if (par_backward(veh, st, d, par_gear(veh, st, d, w_fd, tau_fd, true), &x) != HEV_OK ||
         x.tau_p <= 0.0 || x.open)
         return 0.0;
     double p = x.tau_p * x.w_p + veh->accessory_power / 0.9;
@@ -760,4 +784,4 @@ static hev_status par_prepare(hev_vehicle *veh, hev_error *err)
 }
 
 const hev_pt_ops hev_pt_parallel_ops = {HEV_ARCH_PARALLEL, par_prepare, par_eval, par_range,
-                                        par_zero_store};
+                                        par_zero_store, par_shift_inputs};

@@ -454,4 +454,4 @@ static hev_status ps_prepare(hev_vehicle *veh, hev_error *err)
 }
 
 const hev_pt_ops hev_pt_power_split_ops = {HEV_ARCH_POWER_SPLIT, ps_prepare, ps_eval, ps_range,
-                                           ps_zero_store};
+                                           ps_zero_store, NULL};

@@ -24,6 +24,7 @@
 #include "hevsim/units.h"
 #include "hevsim/vehicle.h"
 #include "sim/engine_dyn.h"
+#include "sim/shift_ctl.h"
 
 #define FMAX_N 91      /* max-force table: 0..90 m/s */
 #define FMAX_DV 1.0    /* m/s */
@@ -589,6 +590,7 @@ typedef struct run_state {
     int starts;
     double st_max, i_min, i_max, u_min, u_max;
     int shifts;             /* gear changes */
+    shift_ctl sc;           /* the transmission controller (stepped gearboxes) */
 } run_state;
 
 /* One step's working values, handed from phase to phase. */
@@ -665,6 +667,7 @@ static hev_status run_begin(hev_sim *sim, run_state *rs, hev_results *res, hev_e
     res->cold_start = veh->has_engine && rs->t_cool < rs->t_hot;
     if (sim->opt.mode == HEV_SIM_DYNAMIC)
         dyn_engine_init(&sim->dyn, veh, rs->t_hot);
+    shift_ctl_init(&rs->sc, veh);
     res->engine_temp_initial = rs->t_cool;
     rs->f_brake_max = veh->brakes.max_torque / veh->driveline.wheel_radius;
     rs->soc_min = rs->soc_max = rs->soc_init;
@@ -739,7 +742,13 @@ static hev_status phase_ems(hev_sim *sim, run_state *rs, step_vals *st, hev_erro
     else
         hev_demand_from_speeds(veh, st->t, sim->opt.dt, rs->v, st->v1, st->grade, &st->d);
     st->p_eng = -1.0;
-    hev_status s = hev_ems_decide(veh, &veh->ems, &sim->ems, &rs->ps, &st->d, &st->p_eng);
+    /* the transmission controller samples the step (gear, lock-up, shift) */
+    hev_status s = shift_ctl_step(&rs->sc, veh, &st->d, rs->ps.engine_on,
+                                  sim->opt.mode == HEV_SIM_DYNAMIC, sim->opt.dt, &rs->ps);
+    if (s != HEV_OK)
+        return hev_error_set(err, s, NULL, 0, 0, "shift", "transmission controller failed at "
+                             "t = %g s", st->t);
+    s = hev_ems_decide(veh, &veh->ems, &sim->ems, &rs->ps, &st->d, &st->p_eng);
     if (s != HEV_OK)
         return hev_error_set(err, s, NULL, 0, 0, "ems", "energy management failed at t = %g s",
                              st->t);
@@ -810,6 +819,9 @@ static hev_status phase_powertrain(hev_sim *sim, run_state *rs, step_vals *st, h
     if (s != HEV_OK)
         return hev_error_set(err, s, NULL, 0, 0, "powertrain",
                              "powertrain evaluation failed at t = %g s", st->t);
+    const double sr = st->ev.tc_pump_speed > 0.0 ? st->ev.tc_turbine_speed / st->ev.tc_pump_speed
+                                                 : 1.0;
+    shift_ctl_after(&rs->sc, &st->ev, st->ev.tc_locked, sr);
     st->acc_shed = fit_store_limits(sim->veh, &rs->ps, &st->ev);
     return HEV_OK;
 }

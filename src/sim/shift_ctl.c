@@ -1,0 +1,73 @@
+/*
+** shift_ctl.c - the run's transmission controller (shift_ctl.h).
+*/
+#include "sim/shift_ctl.h"
+
+#include <string.h>
+
+#include "hevsim/driveline.h"
+#include "hevsim/gearbox.h"
+#include "hevsim/torque_converter.h"
+
+void shift_ctl_init(shift_ctl *sc, const hev_vehicle *veh)
+{
+    memset(sc, 0, sizeof *sc);
+    sc->active = veh->has_gearbox && (veh->arch == HEV_ARCH_CONVENTIONAL ||
+                                      veh->arch == HEV_ARCH_PARALLEL);
+    hev_shift_state_init(&sc->st, 1);
+    sc->s_r = 1.0;
+}
+
+/* Eqs. 3.77-3.79 backward: the torque at the converter input for the step's
+** demand in gear g (0 when not propelling). */
+static double input_torque(const shift_ctl *sc, const hev_vehicle *veh, const hev_demand *d,
+                           int g)
+{
+    if (!(d->wheel_force > 0.0))
+        return 0.0;
+    const hev_driveline_def *dl = &veh->driveline;
+    const double w_fd = hev_driveline_shaft_speed(dl, d->v);
+    const double tau_fd = hev_driveline_shaft_torque(dl, d->wheel_torque);
+    double w_in, tau_in;
+    if (hev_gearbox_backward(&veh->gearbox, g, w_fd, tau_fd, &w_in, &tau_in) != HEV_OK)
+        return 0.0;
+    if (!sc->locked && veh->has_torque_converter) {
+        const double tr = hev_tc_torque_ratio(&veh->torque_converter, sc->s_r);
+        if (tr > 0.0)
+            tau_in /= tr;
+    }
+    return tau_in > 0.0 ? tau_in : 0.0;
+}
+
+hev_status shift_ctl_step(shift_ctl *sc, const hev_vehicle *veh, const hev_demand *d,
+                          bool engine_on, bool interrupt, double dt, hev_pt_state *ps)
+{
+    if (!sc->active)
+        return HEV_OK;
+    hev_shift_def sh;
+    hev_shift_input in;
+    if (hev_pt_shift_inputs(veh, engine_on, &sh, &in) != HEV_OK)
+        return HEV_ERR_NUMERIC;
+    in.w_out = hev_driveline_shaft_speed(&veh->driveline, d->v);
+    in.tau_in = input_torque(sc, veh, d, sc->st.gear);
+    in.tc_locked = sc->locked || !veh->has_torque_converter;
+    in.s_r = sc->s_r > 0.0 ? sc->s_r : 1.0;
+    if (hev_shift_step(&sh, &sc->st, &in, dt, &sc->out) != HEV_OK)
+        return HEV_ERR_NUMERIC;
+    ps->gear_cmd = sc->out.gear;
+    ps->tc_lockup = sc->out.lockup;
+    ps->shifting = interrupt && sc->out.shifting;
+    return HEV_OK;
+}
+
+void shift_ctl_after(shift_ctl *sc, const hev_eval *ev, bool locked, double s_r)
+{
+    if (!sc->active)
+        return;
+    if (ev->gear >= 1 && ev->gear != sc->st.gear) {
+        sc->st.gear = ev->gear; /* the powertrain's kick-down / over-speed shift */
+        sc->st.steps_in_gear = 0;
+    }
+    sc->locked = locked;
+    sc->s_r = s_r;
+}
