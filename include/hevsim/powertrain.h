@@ -111,7 +111,9 @@ typedef struct hev_pt_state {
     ** gear_cmd 0 = none, the powertrain applies the controller's rules for one
     ** step from (gear, gear_time) itself. */
     int gear_cmd;                 /* commanded gear, 1-based (0: no controller) */
-    bool shifting;                /* a shift is in progress: no torque through the gearbox */
+    bool shifting;                /* a shift is in progress: the gearbox passes at most
+                                     shift_torque x its full-load force */
+    double shift_torque;          /* fraction of the full-load force while shifting, [0, 1] */
     bool tc_lockup;               /* lock-up command (Eq. 3.84), with gear_cmd > 0 */
 } hev_pt_state;
 

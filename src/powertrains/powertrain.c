@@ -53,6 +53,35 @@ static bool demand_ok(const hev_demand *d)
            isfinite(d->grade) && isfinite(d->dt) && d->v >= 0.0 && d->wheel_speed >= 0.0;
 }
 
+/*
+** A shift in progress (Eq. 3.83) with a positive demand: the gearbox passes
+** at most st->shift_torque times the force the powertrain gives at full load
+** at this speed (the torque dip of the shift, src/sim/shift_ctl.c); more is
+** a shortfall, evaluated at that cap.
+*/
+static hev_status eval_shifting(const hev_pt_ops *ops, const hev_vehicle *veh,
+                                const hev_pt_state *st, const hev_demand *d, double p_engine,
+                                hev_eval *ev)
+{
+    hev_demand dc = *d;
+    dc.wheel_force = 1e7;
+    dc.wheel_torque = hev_driveline_torque_from_force(&veh->driveline, dc.wheel_force);
+    hev_status s = ops->eval(veh, st, &dc, p_engine, ev);
+    if (s != HEV_OK)
+        return s;
+    const double cap = st->shift_torque * (ev->wheel_force > 0.0 ? ev->wheel_force : 0.0);
+    if (d->wheel_force <= cap)
+        return ops->eval(veh, st, d, p_engine, ev);
+    dc.wheel_force = cap;
+    dc.wheel_torque = hev_driveline_torque_from_force(&veh->driveline, cap);
+    if ((s = ops->eval(veh, st, &dc, p_engine, ev)) != HEV_OK)
+        return s;
+    ev->shortfall_force = d->wheel_force - (ev->wheel_force - ev->brake_force);
+    ev->flags |= HEV_PT_SHORTFALL;
+    ev->feasible = false;
+    return HEV_OK;
+}
+
 hev_status hev_pt_eval(const hev_vehicle *veh, const hev_pt_state *st, const hev_demand *d,
                        double p_engine, hev_eval *ev)
 {
@@ -61,20 +90,8 @@ hev_status hev_pt_eval(const hev_vehicle *veh, const hev_pt_state *st, const hev
     const hev_pt_ops *ops = hev_pt_ops_for(veh->arch);
     if (!ops)
         return HEV_ERR_MODE;
-    hev_status s;
-    if (st->shifting && d->wheel_force > 0.0) {
-        /* a shift in progress (Eq. 3.83): no torque through the gearbox, the
-        ** powertrain coasts and the request is a shortfall */
-        hev_demand dc = *d;
-        dc.wheel_force = 0.0;
-        dc.wheel_torque = 0.0;
-        s = ops->eval(veh, st, &dc, p_engine, ev);
-        ev->shortfall_force = d->wheel_force - (ev->wheel_force - ev->brake_force);
-        ev->flags |= HEV_PT_SHORTFALL;
-        ev->feasible = false;
-    } else {
-        s = ops->eval(veh, st, d, p_engine, ev);
-    }
+    hev_status s = st->shifting && d->wheel_force > 0.0 ? eval_shifting(ops, veh, st, d, p_engine, ev)
+                                                       : ops->eval(veh, st, d, p_engine, ev);
     if (s == HEV_OK)
         hev_pt_classify(d, ev);
     return s;

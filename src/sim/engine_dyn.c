@@ -232,12 +232,27 @@ static void run_on(dyn_engine *de, const hev_vehicle *veh, double dt, hev_eval *
     de->state_s[HEV_ENGINE_ON] += dt;
 }
 
-hev_status dyn_engine_apply(dyn_engine *de, const hev_vehicle *veh, bool want_on, double dt,
-                            hev_eval *ev, dyn_engine_book *bk)
+hev_status dyn_engine_apply(dyn_engine *de, const hev_vehicle *veh, bool want_on, double w_sync,
+                            double dt, hev_eval *ev, dyn_engine_book *bk)
 {
     memset(bk, 0, sizeof *bk);
     if (!de->active)
         return HEV_OK;
+    if (w_sync > 0.0 && ev->engine_on && (ev->flags & HEV_PT_ENGINE_IDLE) &&
+        de->st.mode == HEV_ENGINE_ON) {
+        /* shifting: the engine follows the new gear's speed, unloaded but for
+        ** what its idle point drives (the alternator); re-read at that speed */
+        const double load = ev->eng_torque, we = ev->eng_speed;
+        ev->loss.accessory -= hev_engine_access_torque(&veh->engine, we) * we;
+        ev->eng_speed = w_sync;
+        ev->eng_torque = load;
+        ev->p_engine = load * w_sync;
+        ev->loss.accessory += hev_engine_access_torque(&veh->engine, w_sync) * w_sync +
+                              load * (w_sync - we);
+        ev->flags &= ~(unsigned)HEV_PT_ENGINE_IDLE;
+        run_on(de, veh, dt, ev, bk);
+        return HEV_OK;
+    }
     if (ev->engine_on && !(ev->flags & HEV_PT_ENGINE_IDLE)) {
         run_on(de, veh, dt, ev, bk);
         return HEV_OK;

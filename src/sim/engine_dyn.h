@@ -65,12 +65,15 @@ double dyn_engine_gate(dyn_engine *de, const hev_vehicle *veh, double p_req);
 
 /*
 ** Advances the machine over the step whose evaluation is ev (engine point or
-** engine off), wanting it running when want_on: fills ev's engine fields,
+** engine off), wanting it running when want_on. w_sync > 0: a gear shift is
+** in progress and the clutches bring the engine to the new gear's input
+** speed w_sync, so an idle point runs on at that speed instead of under the
+** governor (its inertia pays or returns the difference). Fills ev's engine fields,
 ** fuel, emissions and losses from the machine, adds the crank machine's
 ** electrical power to ev->p_batt, and returns in bk what the audit needs
 ** beyond ev. HEV_ERR_NUMERIC if the engine step fails.
 */
-hev_status dyn_engine_apply(dyn_engine *de, const hev_vehicle *veh, bool want_on, double dt,
-                            hev_eval *ev, dyn_engine_book *bk);
+hev_status dyn_engine_apply(dyn_engine *de, const hev_vehicle *veh, bool want_on, double w_sync,
+                            double dt, hev_eval *ev, dyn_engine_book *bk);
 
 #endif /* HEVSIM_SIM_ENGINE_DYN_H */

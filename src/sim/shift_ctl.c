@@ -3,6 +3,7 @@
 */
 #include "sim/shift_ctl.h"
 
+#include <math.h>
 #include <string.h>
 
 #include "hevsim/driveline.h"
@@ -57,6 +58,11 @@ hev_status shift_ctl_step(shift_ctl *sc, const hev_vehicle *veh, const hev_deman
     ps->gear_cmd = sc->out.gear;
     ps->tc_lockup = sc->out.lockup;
     ps->shifting = interrupt && sc->out.shifting;
+    /* the torque dip of a shift (documented choice, docs/dynamic.md: the seed
+    ** gives its duration t_gsh, not its profile): down to nothing at mid-shift
+    ** and back, |1 - 2 s| with s the elapsed share of t_gsh */
+    const double s = sh.t_gsh > 0.0 ? (double)sc->st.steps_shifting * dt / sh.t_gsh : 1.0;
+    ps->shift_torque = ps->shifting ? fabs(1.0 - 2.0 * (s < 1.0 ? s : 1.0)) : 1.0;
     return HEV_OK;
 }
 

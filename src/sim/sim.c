@@ -806,6 +806,17 @@ static double fit_store_limits(const hev_vehicle *veh, const hev_pt_state *ps, h
     return cut;
 }
 
+/* A shift in progress (dynamic): the input speed of the gear being engaged,
+** at least idle, that the clutches bring the engine to; 0 otherwise. */
+static double sync_speed(const hev_vehicle *veh, const hev_pt_state *ps, const hev_demand *d)
+{
+    if (!ps->shifting || !veh->has_gearbox || veh->arch != HEV_ARCH_CONVENTIONAL)
+        return 0.0;
+    const double w = hev_gearbox_ratio(&veh->gearbox, ps->gear_cmd) *
+                     hev_driveline_shaft_speed(&veh->driveline, d->v);
+    return w > veh->engine.w_idle ? w : veh->engine.w_idle;
+}
+
 /* powertrain: what can be delivered (v1 lowered on a shortfall, eval_step;
 ** accessories shed when the store cannot feed them, fit_store_limits). */
 static hev_status phase_powertrain(hev_sim *sim, run_state *rs, step_vals *st, hev_error *err)
@@ -813,7 +824,8 @@ static hev_status phase_powertrain(hev_sim *sim, run_state *rs, step_vals *st, h
     const step_ctx c = {sim->veh, &rs->ps, st->t, sim->opt.dt, rs->v, st->grade, st->p_eng};
     hev_status s = eval_step(&c, &st->v1, &st->d, &sim->ems, &st->ev, &st->behind, &st->t_move);
     if (s == HEV_OK && sim->opt.mode == HEV_SIM_DYNAMIC)
-        s = dyn_engine_apply(&sim->dyn, sim->veh, st->want_on, sim->opt.dt, &st->ev, &st->dyn);
+        s = dyn_engine_apply(&sim->dyn, sim->veh, st->want_on, sync_speed(sim->veh, &rs->ps, &st->d),
+                             sim->opt.dt, &st->ev, &st->dyn);
     else
         memset(&st->dyn, 0, sizeof st->dyn);
     if (s != HEV_OK)
