@@ -102,6 +102,18 @@ hev_status hev_tc_speed_ratio_from_c(const hev_tc_def *def, double c_factor, dou
 ** tau_pump (> 0) with the turbine at w_turbine (>= 0): solves
 ** tau_pump = (w_p/K(w_t/w_p))^2 for w_p >= w_t. Returns the speed ratio too.
 */
+/* Turbine torque per pump torque when unlocked: tau_r(s) * eta_tc(s), -. */
+double hev_tc_gain(const hev_tc_def *def, double s_r);
+/*
+** Steady point of the unlocked converter delivering turbine torque tau_t
+** (> 0) at turbine speed w_t (>= 0) (Eqs. 3.65-3.69): the speed ratio s at
+** which gain(s) * (w_t/(s K(s)))^2 = tau_t (bisection; the turbine torque
+** falls with s), the pump speed w_t/s and torque tau_t/gain(s). At stall
+** (w_t = 0) s = 0. A torque the converter can pass at its coupling point
+** (the table's top ratio, at most 1) is passed there.
+*/
+void hev_tc_steady(const hev_tc_def *def, double w_t, double tau_t, double *w_p, double *tau_p,
+                   double *s);
 hev_status hev_tc_solve_pump_speed(const hev_tc_def *def, double w_turbine, double tau_pump,
                                    double *w_pump, double *s_r);
 

@@ -219,3 +219,56 @@ hev_status hev_tc_solve_pump_speed(const hev_tc_def *d, double w_turbine, double
     *s_r = w > 0.0 ? w_turbine / w : 0.0;
     return HEV_OK;
 }
+
+double hev_tc_gain(const hev_tc_def *tc, double s)
+{
+    return hev_tc_torque_ratio(tc, s) * hev_table1d_eval(&tc->eta, s);
+}
+
+/* K(s) and gain(s) = hev_tc_k_factor(tc, s), hev_tc_gain(tc, s), bit for
+** bit, with the speed-ratio axis located once when the tables share it. */
+static void tc_k_gain(const hev_tc_def *tc, double s, double *k, double *gain)
+{
+    const hev_table1d *ts[3] = {&tc->k_factor, &tc->torque_ratio, &tc->eta};
+    double v[3];
+    hev_table1d_eval_many(ts, 3, s, v);
+    *k = v[0];
+    *gain = v[1] * v[2];
+}
+
+void hev_tc_steady(const hev_tc_def *tc, double w_t, double tau_t, double *w_p, double *tau_p,
+                   double *s_out)
+{
+    double smax = tc->k_factor.x[tc->k_factor.n - 1];
+    if (smax > 1.0)
+        smax = 1.0;
+    if (w_t <= 0.0) { /* stall */
+        *s_out = 0.0;
+        *tau_p = tau_t / hev_tc_gain(tc, 0.0);
+        *w_p = hev_tc_k_factor(tc, 0.0) * sqrt(*tau_p);
+        return;
+    }
+    /* turbine torque at ratio s: gain(s) * (w_t/(s K(s)))^2, falling in s */
+    double k_s, g_s, s;
+    tc_k_gain(tc, smax, &k_s, &g_s);
+    double kt = w_t / (smax * k_s);
+    if (g_s * kt * kt >= tau_t) {
+        s = smax; /* lighter than the converter's coupling point can slip: coupled */
+    } else {
+        double lo = 1e-6, hi = smax;
+        for (int i = 0; i < 48; ++i) {
+            double mid = 0.5 * (lo + hi);
+            double k_m, g_m;
+            tc_k_gain(tc, mid, &k_m, &g_m);
+            double q = w_t / (mid * k_m);
+            if (g_m * q * q > tau_t)
+                lo = mid;
+            else
+                hi = mid;
+        }
+        s = 0.5 * (lo + hi);
+    }
+    *s_out = s;
+    *w_p = w_t / s;
+    *tau_p = tau_t / hev_tc_gain(tc, s);
+}

@@ -162,60 +162,6 @@ static int par_gear(const hev_vehicle *veh, const hev_pt_state *st, const hev_de
     return k;
 }
 
-/* Unlocked converter, steady: the speed ratio at which turbine torque tau_t
-** (> 0) flows at turbine speed w_t (>= 0). */
-static double tc_gain(const hev_tc_def *tc, double s)
-{
-    return hev_tc_torque_ratio(tc, s) * hev_table1d_eval(&tc->eta, s);
-}
-
-/* K(s) and gain(s) = hev_tc_k_factor(tc, s), tc_gain(tc, s), bit for bit,
-** with the speed-ratio axis located once when the tables share it. */
-static void tc_k_gain(const hev_tc_def *tc, double s, double *k, double *gain)
-{
-    const hev_table1d *ts[3] = {&tc->k_factor, &tc->torque_ratio, &tc->eta};
-    double v[3];
-    hev_table1d_eval_many(ts, 3, s, v);
-    *k = v[0];
-    *gain = v[1] * v[2];
-}
-
-static void tc_backward(const hev_tc_def *tc, double w_t, double tau_t, par_tx *x)
-{
-    double smax = tc->k_factor.x[tc->k_factor.n - 1];
-    if (smax > 1.0)
-        smax = 1.0;
-    if (w_t <= 0.0) { /* stall */
-        x->s = 0.0;
-        x->tau_p = tau_t / tc_gain(tc, 0.0);
-        x->w_p = hev_tc_k_factor(tc, 0.0) * sqrt(x->tau_p);
-        return;
-    }
-    /* turbine torque at ratio s: gain(s) * (w_t/(s K(s)))^2, falling in s */
-    double k_s, g_s;
-    tc_k_gain(tc, smax, &k_s, &g_s);
-    double kt = w_t / (smax * k_s);
-    if (g_s * kt * kt >= tau_t) {
-        /* lighter than the converter's coupling point can slip: coupled */
-        x->s = smax;
-    } else {
-        double lo = 1e-6, hi = smax;
-        for (int i = 0; i < 48; ++i) {
-            double mid = 0.5 * (lo + hi);
-            double k_m, g_m;
-            tc_k_gain(tc, mid, &k_m, &g_m);
-            double q = w_t / (mid * k_m);
-            if (g_m * q * q > tau_t)
-                lo = mid;
-            else
-                hi = mid;
-        }
-        x->s = 0.5 * (lo + hi);
-    }
-    x->w_p = w_t / x->s;
-    x->tau_p = tau_t / tc_gain(tc, x->s);
-}
-
 /*
 ** Unlocked converter driven by a machine that cannot give the pump torque
 ** the demand needs: the steady point on the machine's maximum, where the
@@ -266,7 +212,7 @@ static hev_status par_backward(const hev_vehicle *veh, const hev_pt_state *st,
             x->w_p = x->w_t;
             x->tau_p = x->tau_t / tc->eta_locked;
         } else if (x->tau_t > 0.0) {
-            tc_backward(tc, x->w_t, x->tau_t, x);
+            hev_tc_steady(tc, x->w_t, x->tau_t, &x->w_p, &x->tau_p, &x->s);
         } else {
             x->w_p = x->w_t;
             x->tau_p = 0.0;
@@ -293,7 +239,7 @@ static void par_forward(const hev_vehicle *veh, const hev_demand *d, const par_t
     else if (x->locked)
         tau_t = tau_tx >= 0.0 ? tau_tx * tc->eta_locked : tau_tx / tc->eta_locked;
     else
-        tau_t = tau_tx > 0.0 ? tau_tx * tc_gain(tc, x->s) : 0.0;
+        tau_t = tau_tx > 0.0 ? tau_tx * hev_tc_gain(tc, x->s) : 0.0;
     double p_tc = x->open ? 0.0 : tau_tx * x->w_p - tau_t * x->w_t;
     hev_gearbox_output go = {0.0, 0.0, 0.0, 0.0};
     hev_gearbox_forward(&veh->gearbox, x->gear, x->w_t, tau_t, 0.0, &go);
