@@ -142,7 +142,8 @@ typedef struct hev_losses {
     double engine;         /* fuel power (LHV) - engine brake (shaft) power, W */
     double generator;      /* generator (series) or MG1 (power split), W */
     double motor;          /* traction motor (series, BEV) or MG2 / planetary motor, W */
-    double transmission;   /* gearbox + torque converter + planetary mesh, W */
+    double transmission;   /* gearbox + planetary mesh + launch clutch slip, W */
+    double converter;      /* torque converter (slip and its efficiency factor), W */
     double final_drive;    /* final drive, W */
     double friction_brake; /* friction brakes (braking power they dissipate), W */
     double accessory;      /* accessory load (electrical or mechanical), W */

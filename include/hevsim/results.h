@@ -12,11 +12,14 @@
 
 /*
 ** Energy audit over the run, J. Every term is integrated per step from the
-** component that produces it (not derived as a remainder):
-**   fuel_j + store_j = aero_j + rolling_j + grade_j + kinetic_j
-**                      + loss_engine_j + loss_generator_j + loss_motor_j
-**                      + loss_transmission_j + loss_final_drive_j
-**                      + loss_brake_j + loss_store_j + accessory_j
+** component that produces it (not derived as a remainder; in a dynamic run
+** the engine's loss while it is not loaded is its fuel and crank work less
+** what its shaft stores and drives, docs/dynamic.md):
+**   fuel_j + store_j + starter_j = aero_j + rolling_j + grade_j + kinetic_j
+**                      + rotating_j + loss_engine_j + loss_generator_j
+**                      + loss_motor_j + loss_transmission_j + loss_converter_j
+**                      + loss_final_drive_j + loss_brake_j + loss_store_j
+**                      + accessory_j
 ** residual_j = left - right; residual_rel = |residual_j| / max(|left|, |right|,
 ** |grade_j|, |kinetic_j|, 1 J): relative to the largest energy that enters or
 ** leaves (a descent's potential energy and a slowing vehicle's kinetic energy
@@ -36,7 +39,8 @@ typedef struct hev_audit {
     double loss_engine_j;     /* J */
     double loss_generator_j;  /* J */
     double loss_motor_j;      /* J */
-    double loss_transmission_j; /* gearbox, torque converter, planetary, J */
+    double loss_transmission_j; /* gearbox, planetary, launch clutch, J */
+    double loss_converter_j;  /* torque converter, J */
     double loss_final_drive_j;/* J */
     double loss_brake_j;      /* friction brakes, J */
     double loss_store_j;      /* store internal: ohmic + RC heat + coulombic + RC energy change, J */

@@ -243,7 +243,8 @@ static void par_forward(const hev_vehicle *veh, const hev_demand *d, const par_t
     double p_tc = x->open ? 0.0 : tau_tx * x->w_p - tau_t * x->w_t;
     hev_gearbox_output go = {0.0, 0.0, 0.0, 0.0};
     hev_gearbox_forward(&veh->gearbox, x->gear, x->w_t, tau_t, 0.0, &go);
-    ev->loss.transmission = p_tc + go.p_loss + p_mesh_loss;
+    ev->loss.transmission = go.p_loss + p_mesh_loss;
+    ev->loss.converter = p_tc;
     double tw = hev_driveline_wheel_torque(dl, go.tau_out);
     ev->wheel_force = hev_driveline_force_from_torque(dl, tw);
     ev->loss.final_drive = hev_driveline_loss(dl, tw, d->wheel_speed);

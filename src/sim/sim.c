@@ -438,6 +438,7 @@ static void eval_mix_rest(hev_eval *mv, const hev_eval *rest, double w)
     MIX(loss.generator);
     MIX(loss.motor);
     MIX(loss.transmission);
+    MIX(loss.converter);
     MIX(loss.final_drive);
     MIX(loss.friction_brake);
     MIX(loss.accessory);
@@ -926,6 +927,7 @@ static void integrate_totals(const hev_sim *sim, run_state *rs, const step_vals 
     A->loss_generator_j += ev->loss.generator * dt;
     A->loss_motor_j += ev->loss.motor * dt;
     A->loss_transmission_j += ev->loss.transmission * dt;
+    A->loss_converter_j += ev->loss.converter * dt;
     A->loss_final_drive_j += ev->loss.final_drive * dt;
     A->loss_brake_j += ev->loss.friction_brake * dt;
     A->accessory_j += ev->loss.accessory * dt;
@@ -1183,7 +1185,7 @@ static hev_status results_audit(const hev_sim *sim, const run_state *rs, hev_res
     hev_audit A = rs->A;
     A.left_j = A.fuel_j + A.store_j + A.starter_j;
     A.right_j = A.aero_j + A.rolling_j + A.grade_j + A.kinetic_j + A.rotating_j + A.loss_engine_j +
-                A.loss_generator_j + A.loss_motor_j + A.loss_transmission_j +
+                A.loss_generator_j + A.loss_motor_j + A.loss_transmission_j + A.loss_converter_j +
                 A.loss_final_drive_j + A.loss_brake_j + A.loss_store_j + A.accessory_j;
     A.residual_j = A.left_j - A.right_j;
     /* relative to the largest energy that enters or leaves: the potential
