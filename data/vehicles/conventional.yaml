@@ -15,8 +15,11 @@ source: >-
   3.2 (documented choice: 6th gear at 120 km/h turns the engine at about
   2350 rpm), efficiency 0.97. Accessories 300 W through an alternator of
   efficiency 0.6 (documented assumption: claw-pole alternators run at about
-  50-65 %). No stop-start: the engine idles at stops (750 rpm), clutch open; braking is all friction (docs/vehicles.md). The torque
-  converter is not modelled here (launch by a slipping clutch). Why not the
+  50-65 %). No stop-start: the engine idles at stops (750 rpm), declutched; braking is
+  all friction (docs/vehicles.md). The 6-speed AT launches through the
+  generic three-element torque converter of
+  data/transmissions/tc_generic.yaml (Eqs. 3.65-3.73), locked on the shift
+  controller's command (Eq. 3.84). Why not the
   seed's diesel: Table 3.1 implies brake efficiencies of 50-58 % (see
   docs/vehicles.md), which would make a conventional car look like a hybrid
   (3.75 L/100 km on UDDS); a baseline must be a realistic car.
@@ -35,6 +38,7 @@ brakes:
   max_torque_nm: 6000
 engine: ../engines/si_2p0_conventional.yaml
 gearbox: ../transmissions/at6.yaml
+torque_converter: ../transmissions/tc_generic.yaml
 shift: ../transmissions/shift_at6.yaml
 accessory_power_w: 300
 alternator_efficiency: 0.6

@@ -115,6 +115,9 @@ typedef struct hev_pt_state {
                                      shift_torque x its full-load force */
     double shift_torque;          /* fraction of the full-load force while shifting, [0, 1] */
     bool tc_lockup;               /* lock-up command (Eq. 3.84), with gear_cmd > 0 */
+    double tc_slip_max;           /* rad/s: while locking up, the lock-up clutch still slips
+                                     by this (its slip shrinks at the converter's rate
+                                     k_omega, a dynamic run); 0: it locks at once */
 } hev_pt_state;
 
 /* Reasons a point is infeasible or limited (hev_eval.flags, bitwise OR). */

@@ -282,6 +282,7 @@ static hev_status read_components(hev_cfg *c, hev_node *root, hev_vehicle *v,
     static const char *const k_pg[] = {"planetary", NULL};
     static const char *const k_ecvt[] = {"ecvt", NULL};
     bool opt; /* an optional component: its presence is not checked */
+    bool tc_given;
     hev_status s;
     if ((s = read_component(c, root, "engine", k_engine, rd_engine, &v->engine,
                             &p->engine)) ||
@@ -293,11 +294,13 @@ static hev_status read_components(hev_cfg *c, hev_node *root, hev_vehicle *v,
                             &p->gearbox)) ||
         (s = read_component(c, root, "shift", k_shift, rd_shift, &v->shift, &opt)) ||
         (s = read_component(c, root, "torque_converter", k_tc, rd_tc, &v->torque_converter,
-                            &opt)) ||
+                            &tc_given)) ||
         (s = read_component(c, root, "planetary", k_pg, rd_planetary, &v->planetary,
                             &opt)) ||
         (s = read_component(c, root, "ecvt", k_ecvt, rd_ecvt, &v->ecvt, &opt)))
         return s;
+    if (v->arch == HEV_ARCH_CONVENTIONAL) /* optional there: a launch clutch without */
+        v->has_torque_converter = tc_given;
     return HEV_OK;
 }
 

@@ -1,24 +1,32 @@
 /*
-** pt_conventional.c - conventional vehicle: engine -> launch clutch ->
-** step-ratio gearbox -> final drive -> wheels; no traction store.
+** pt_conventional.c - conventional vehicle: engine -> torque converter (or
+** a launch clutch) -> step-ratio gearbox -> final drive -> wheels; no
+** traction store.
 **
 ** Documented choices (docs/vehicles.md):
 **  - accessories are driven by the engine through an alternator of
 **    efficiency alternator_eff (no 12 V battery buffering: the 12 V system
 **    is lumped into the accessory load);
 **  - the engine never stops (no stop-start): at rest and while braking it
-**    idles at w_idle with the clutch open, burning idle fuel; all braking is
-**    by the friction brakes (no fuel cut-off, no engine braking);
-**  - launch: below the speed at which gear 1 turns the engine at w_idle the
-**    clutch slips; the engine turns at w_idle and the slip power
-**    tau*(w_engine - w_gearbox_in) is a transmission loss;
+**    idles at w_idle declutched, burning idle fuel; all braking is by the
+**    friction brakes (no fuel cut-off, no engine braking);
+**  - torque converter (Eqs. 3.65-3.73), when the vehicle has one: locked on
+**    the transmission controller's lock-up command (Eq. 3.84; without a
+**    controller, above its lock-up speed), else the steady point
+**    tau_t = tau_r(s) eta_tc(s) tau_p, tau_p = (w_p/K(s))^2 (hev_tc_steady).
+**    Below idle the engine turns at w_idle and the converter passes what it
+**    passes there: a surplus over the demand (creep) is held by the brakes;
+**  - without a converter, a launch clutch: below the speed at which the gear
+**    turns the engine at w_idle the clutch slips, the engine turns at w_idle
+**    and the slip power tau*(w_engine - w_gearbox_in) is a transmission loss;
 **  - gear: the transmission controller of shift.h (Eqs. 3.77-3.84), its
 **    load rate L = tau_in / tau_max(w_in) against the engine torque at the
 **    gearbox input: the simulation's persistent controller commands it
 **    (st->gear_cmd, src/sim/shift_ctl.c); without one, its rules for one
 **    step from (st->gear, st->gear_time). Then, if the torque cannot be
 **    given in that gear, the highest lower gear that can (kick-down), or a
-**    higher one against over-speed.
+**    higher one against over-speed; if none can, the gear that delivers the
+**    most at full load.
 */
 #include <math.h>
 
@@ -26,11 +34,14 @@
 #include "powertrains/pt_internal.h"
 
 typedef struct gear_pt {
-    double w_in, tau_in; /* gearbox input, rad/s, N*m */
-    double w_e;          /* engine speed, rad/s */
-    double tau_e;        /* engine load torque (gearbox + alternator), N*m */
+    double w_in, tau_in; /* gearbox input (turbine), rad/s, N*m: what the demand needs */
+    double tau_t;        /* torque the converter / clutch gives the gearbox, N*m (>= tau_in) */
+    double w_e;          /* engine (= pump) speed, rad/s */
+    double tau_p;        /* torque into the converter pump / the clutch, N*m */
+    double tau_e;        /* engine load torque (pump + alternator), N*m */
     double load;         /* load rate, - */
-    bool ok;             /* torque within the engine's limit and speed range */
+    bool locked;         /* converter locked (or no converter) */
+    bool ok;             /* torque within the engine's limit and speed range, fuel defined */
 } gear_pt;
 
 static double alt_torque(const hev_vehicle *veh, double w)
@@ -38,24 +49,74 @@ static double alt_torque(const hev_vehicle *veh, double w)
     return w > 0.0 ? veh->accessory_power / (veh->alternator_eff * w) : 0.0;
 }
 
-static void gear_point(const hev_vehicle *veh, int g, double w_fd, double tau_fd, gear_pt *gp)
+/* The converter between the engine and the gearbox input (w_in, tau_in > 0):
+** pump speed and torque, the turbine torque it gives. */
+static void converter_point(const hev_vehicle *veh, const hev_pt_state *st, gear_pt *gp)
+{
+    const hev_tc_def *tc = &veh->torque_converter;
+    const double w_idle = veh->engine.w_idle;
+    gp->locked = st->gear_cmd > 0 ? st->tc_lockup : gp->w_in >= veh->shift.w_lock_min;
+    if (gp->locked) { /* still slipping while it locks up (tc_slip_max, dynamic) */
+        gp->w_e = gp->w_in + st->tc_slip_max;
+        gp->tau_p = gp->tau_in / tc->eta_locked;
+        gp->tau_t = gp->tau_in;
+        return;
+    }
+    double s;
+    hev_tc_steady(tc, gp->w_in, gp->tau_in, &gp->w_e, &gp->tau_p, &s);
+    gp->tau_t = gp->tau_in;
+    if (gp->w_e < w_idle) { /* the engine idles: the converter passes its creep */
+        const double sr = gp->w_in / w_idle;
+        gp->w_e = w_idle;
+        gp->tau_p = hev_tc_pump_torque(tc, w_idle, sr);
+        gp->tau_t = hev_tc_gain(tc, sr) * gp->tau_p;
+    }
+}
+
+/* The operating point of gear g for the final-drive input w_fd, tau_fd. */
+static void gear_point(const hev_vehicle *veh, const hev_pt_state *st, int g, double w_fd,
+                       double tau_fd, gear_pt *gp)
 {
     const hev_engine_def *eng = &veh->engine;
     gp->ok = false;
     gp->load = 1e9;
     if (hev_gearbox_backward(&veh->gearbox, g, w_fd, tau_fd, &gp->w_in, &gp->tau_in) != HEV_OK)
         return;
-    gp->w_e = gp->w_in > eng->w_idle ? gp->w_in : eng->w_idle;
-    gp->tau_e = gp->tau_in + alt_torque(veh, gp->w_e);
+    if (veh->has_torque_converter && gp->tau_in > 0.0) {
+        converter_point(veh, st, gp);
+    } else { /* launch clutch */
+        gp->locked = true;
+        gp->w_e = gp->w_in > eng->w_idle ? gp->w_in : eng->w_idle;
+        gp->tau_p = gp->tau_t = gp->tau_in;
+    }
+    gp->tau_e = gp->tau_p + alt_torque(veh, gp->w_e);
     const double t_acc = hev_engine_access_torque(eng, gp->w_e);
     double tmax = hev_engine_max_torque(eng, gp->w_e) - t_acc;
     gp->load = tmax > 0.0 ? gp->tau_e / tmax : 1e9;
-    gp->ok = gp->w_in <= eng->w_max && gp->tau_e <= tmax;
+    gp->ok = gp->w_in <= eng->w_max && gp->w_e <= eng->w_max && gp->tau_e <= tmax;
     if (gp->ok) { /* the fuel map must be defined there (Table 3.1 has holes) */
         double kg;
         unsigned f = hev_engine_fuel_rate(eng, gp->tau_e + t_acc, gp->w_e, &kg);
         gp->ok = !(f & HEV_LOOKUP_INFEASIBLE);
     }
+}
+
+/* The largest share f of tau_fd that gear g delivers (bisection on
+** gear_point's ok), with its point in *gp. */
+static double deliverable_share(const hev_vehicle *veh, const hev_pt_state *st, int g,
+                                double w_fd, double tau_fd, gear_pt *gp)
+{
+    double lo = 0.0, hi = 1.0;
+    for (int i = 0; i < 50; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        gear_point(veh, st, g, w_fd, mid * tau_fd, gp);
+        if (gp->ok)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    gear_point(veh, st, g, w_fd, lo * tau_fd, gp);
+    return lo;
 }
 
 /* Engine torque available at the gearbox input at its speed w (at least
@@ -135,84 +196,49 @@ static hev_status conv_idle(const hev_vehicle *veh, const hev_pt_state *st, cons
     return HEV_OK;
 }
 
-/* No gear can deliver: the gear with the most power at the wheels' speed,
-** at full load there (never more than the demand). */
-static int full_load_gear(const hev_vehicle *veh, double w_fd, double tau_fd, gear_pt *gp)
+/* No gear can deliver: the gear that delivers the most at full load at the
+** wheels' speed (never more than the demand). */
+static int full_load_gear(const hev_vehicle *veh, const hev_pt_state *st, double w_fd,
+                          double tau_fd, gear_pt *gp)
 {
-    const hev_engine_def *eng = &veh->engine;
     int best = 1;
-    double best_p = -1.0;
+    double best_f = -1.0;
     for (int k = 1; k <= veh->gearbox.n_gears; ++k) {
         gear_pt q;
-        gear_point(veh, k, w_fd, tau_fd, &q);
-        if (q.w_in > eng->w_max)
-            continue;
-        double tmax = hev_engine_max_torque(eng, q.w_e) - hev_engine_access_torque(eng, q.w_e);
-        double pw = (tmax - alt_torque(veh, q.w_e)) * q.w_in;
-        if (pw > best_p) {
-            best_p = pw;
+        double f = deliverable_share(veh, st, k, w_fd, tau_fd, &q);
+        if (f > best_f) {
+            best_f = f;
             best = k;
         }
     }
-    gear_point(veh, best, w_fd, tau_fd, gp);
-    double tmax = hev_engine_max_torque(eng, gp->w_e) - hev_engine_access_torque(eng, gp->w_e);
-    double t_full = tmax - alt_torque(veh, gp->w_e);
-    if (t_full < gp->tau_in) /* never more than the demand (gp.ok may fail on speed) */
-        gp->tau_in = t_full;
-    if (gp->tau_in < 0.0)
-        gp->tau_in = 0.0;
-    gp->tau_e = gp->tau_in + alt_torque(veh, gp->w_e);
+    deliverable_share(veh, st, best, w_fd, tau_fd, gp);
     return best;
 }
 
-/* The gear that drives this step and its operating point: the shift
-** logic's choice, then a kick-down, a higher gear against over-speed, or
-** full load in the best gear (flagged as an engine limit). */
+/* The gear that drives this step and its operating point: the controller's
+** choice, then a kick-down, a higher gear against over-speed, or full load
+** in the best gear (flagged as an engine limit). */
 static int drive_gear(const hev_vehicle *veh, const hev_pt_state *st, const hev_demand *d,
                       double w_fd, double tau_fd, gear_pt *gp, hev_eval *ev)
 {
     const int n = veh->gearbox.n_gears;
     int g = select_gear(veh, st, d, w_fd, tau_fd);
-    gear_point(veh, g, w_fd, tau_fd, gp);
+    gear_point(veh, st, g, w_fd, tau_fd, gp);
     for (int k = g - 1; !gp->ok && k >= 1; --k) { /* kick-down */
-        gear_point(veh, k, w_fd, tau_fd, gp);
+        gear_point(veh, st, k, w_fd, tau_fd, gp);
         g = k;
     }
     for (int k = g + 1; !gp->ok && k <= n; ++k) { /* over-speed: a higher gear */
-        gear_point(veh, k, w_fd, tau_fd, gp);
+        gear_point(veh, st, k, w_fd, tau_fd, gp);
         g = k;
     }
-    if (!gp->ok) { /* the best gear cannot deliver: full load in that gear */
-        g = full_load_gear(veh, w_fd, tau_fd, gp);
+    if (!gp->ok) { /* no gear can deliver: full load in the best one */
+        g = full_load_gear(veh, st, w_fd, tau_fd, gp);
         ev->flags |= HEV_PT_ENGINE_LIMIT;
     }
     return g;
 }
 
-/* The map has no fuel at the operating point (e.g. an unreachable Table 3.1
-** cell): the nearest feasible gearbox input torque below (bisection). */
-static double feasible_torque_below(const hev_vehicle *veh, const gear_pt *gp)
-{
-    double lo = 0.0, hi = gp->tau_in;
-    for (int i = 0; i < 50; ++i) {
-        double mid = 0.5 * (lo + hi);
-        hev_eval tmp;
-        hev_pt_eval_clear(&tmp);
-        if (hev_pt_engine_run(veh, gp->w_e, mid + alt_torque(veh, gp->w_e), &tmp) &
-            HEV_LOOKUP_INFEASIBLE)
-            hi = mid;
-        else
-            lo = mid;
-    }
-    return lo;
-}
-
-/*
-** The conventional car's evaluation: idle below a positive demand, else the
-** engine drives the wheels through the chosen gear (launch clutch slip and
-** gearbox loss as transmission loss); a delivered force below the demand is
-** a shortfall.
-*/
 /* The engine not running (it is being started: only a dynamic run asks for
 ** this): no traction, the friction brakes hold, the accessories are fed by
 ** the 12 V battery (booked by the caller); a positive demand is a shortfall. */
@@ -230,12 +256,19 @@ static hev_status conv_stopped(const hev_demand *d, const hev_vehicle *veh, hev_
     return HEV_OK;
 }
 
+/*
+** The conventional car's evaluation: idle below a positive demand, else the
+** engine drives the wheels through the converter (or launch clutch) and the
+** chosen gear; a delivered force below the demand is a shortfall, a creep
+** surplus is braked.
+*/
 static hev_status conv_eval(const hev_vehicle *veh, const hev_pt_state *st, const hev_demand *d,
                             double p_engine, hev_eval *ev)
 {
     /* the engine follows the demand; it is always on once started (p_engine
     ** >= 0 from every strategy; < 0 only while a dynamic run starts it) */
     hev_pt_eval_clear(ev);
+    ev->tc_locked = true;
     if (p_engine < 0.0)
         return conv_stopped(d, veh, ev);
     const hev_driveline_def *dl = &veh->driveline;
@@ -249,25 +282,27 @@ static hev_status conv_eval(const hev_vehicle *veh, const hev_pt_state *st, cons
     int g = drive_gear(veh, st, d, w_fd, tau_fd, &gp, ev);
     ev->gear = g;
     hev_gearbox_output go;
-    if (hev_gearbox_forward(&veh->gearbox, g, gp.w_in, gp.tau_in, 0.0, &go) != HEV_OK)
+    if (hev_gearbox_forward(&veh->gearbox, g, gp.w_in, gp.tau_t, 0.0, &go) != HEV_OK)
         return HEV_ERR_NUMERIC;
-    unsigned f = hev_pt_engine_run(veh, gp.w_e, gp.tau_e, ev);
-    if (f & HEV_LOOKUP_INFEASIBLE) {
-        gp.tau_in = feasible_torque_below(veh, &gp);
-        gp.tau_e = gp.tau_in + alt_torque(veh, gp.w_e);
-        hev_gearbox_forward(&veh->gearbox, g, gp.w_in, gp.tau_in, 0.0, &go);
-        hev_pt_engine_run(veh, gp.w_e, gp.tau_e, ev);
-        ev->flags |= HEV_PT_ENGINE_LIMIT;
+    hev_pt_engine_run(veh, gp.w_e, gp.tau_e, ev); /* gp.ok: the map has it */
+    ev->loss.accessory += alt_torque(veh, gp.w_e) * gp.w_e;
+    if (veh->has_torque_converter) {
+        ev->tc_locked = gp.locked;
+        ev->tc_pump_speed = gp.w_e;
+        ev->tc_turbine_speed = gp.w_in;
+        ev->loss.converter = gp.tau_p * gp.w_e - gp.tau_t * gp.w_in;
+        ev->loss.transmission = go.p_loss;
+    } else { /* launch clutch slip + gearbox loss */
+        ev->loss.transmission = gp.tau_p * (gp.w_e - gp.w_in) + go.p_loss;
     }
-    double ta = alt_torque(veh, gp.w_e);
-    ev->loss.accessory += ta * gp.w_e;
-    /* launch clutch slip + gearbox loss */
-    ev->loss.transmission = gp.tau_in * (gp.w_e - gp.w_in) + go.p_loss;
     double tw_del = hev_driveline_wheel_torque(dl, go.tau_out);
     ev->wheel_force = hev_driveline_force_from_torque(dl, tw_del);
     ev->loss.final_drive = hev_driveline_loss(dl, tw_del, d->wheel_speed);
     double miss = d->wheel_force - ev->wheel_force;
-    if (miss > 1e-9 * (fabs(d->wheel_force) + 1.0)) {
+    if (miss < 0.0) { /* creep beyond the demand: the brakes hold it */
+        ev->brake_force = -miss;
+        ev->loss.friction_brake = ev->brake_force * d->v;
+    } else if (miss > 1e-9 * (fabs(d->wheel_force) + 1.0)) {
         ev->shortfall_force = miss;
         ev->flags |= HEV_PT_SHORTFALL;
         ev->feasible = false;
@@ -284,6 +319,11 @@ static hev_status conv_prepare(hev_vehicle *veh, hev_error *err)
         return hev_error_set(err, HEV_ERR_VALUE, veh->path, 0, 0, "alternator_efficiency",
                              "must be in (0, 1]");
     hev_shift_def_set_gearbox(&veh->shift, &veh->gearbox);
+    hev_error e;
+    hev_error_clear(&e);
+    if (veh->has_torque_converter && hev_tc_def_validate(&veh->torque_converter, &e) != HEV_OK)
+        return hev_error_set(err, e.status, veh->path, 0, 0, "torque_converter", "%s: %s",
+                             e.key, e.message);
     return HEV_OK;
 }
 

@@ -208,8 +208,8 @@ static hev_status par_backward(const hev_vehicle *veh, const hev_pt_state *st,
     if (x->tau_t >= 0.0) {
         /* the controller's lock-up command (Eq. 3.84), else its speed rule */
         x->locked = st->gear_cmd > 0 ? st->tc_lockup : x->w_t >= veh->shift.w_lock_min;
-        if (x->locked) {
-            x->w_p = x->w_t;
+        if (x->locked) { /* still slipping while it locks up (tc_slip_max, dynamic) */
+            x->w_p = x->w_t + st->tc_slip_max;
             x->tau_p = x->tau_t / tc->eta_locked;
         } else if (x->tau_t > 0.0) {
             hev_tc_steady(tc, x->w_t, x->tau_t, &x->w_p, &x->tau_p, &x->s);

@@ -63,10 +63,13 @@ hev_status shift_ctl_step(shift_ctl *sc, const hev_vehicle *veh, const hev_deman
     ** and back, |1 - 2 s| with s the elapsed share of t_gsh */
     const double s = sh.t_gsh > 0.0 ? (double)sc->st.steps_shifting * dt / sh.t_gsh : 1.0;
     ps->shift_torque = ps->shifting ? fabs(1.0 - 2.0 * (s < 1.0 ? s : 1.0)) : 1.0;
+    /* locking up in a dynamic run: the slip shrinks at most at k_omega */
+    const double kw = veh->has_torque_converter ? veh->torque_converter.k_w : 0.0;
+    ps->tc_slip_max = interrupt && sc->out.lockup && kw > 0.0 ? fmax(sc->slip - kw * dt, 0.0) : 0.0;
     return HEV_OK;
 }
 
-void shift_ctl_after(shift_ctl *sc, const hev_eval *ev, bool locked, double s_r)
+void shift_ctl_after(shift_ctl *sc, const hev_eval *ev)
 {
     if (!sc->active)
         return;
@@ -74,6 +77,8 @@ void shift_ctl_after(shift_ctl *sc, const hev_eval *ev, bool locked, double s_r)
         sc->st.gear = ev->gear; /* the powertrain's kick-down / over-speed shift */
         sc->st.steps_in_gear = 0;
     }
-    sc->locked = locked;
-    sc->s_r = s_r;
+    sc->locked = ev->tc_locked;
+    const double wp = ev->tc_pump_speed, wt = ev->tc_turbine_speed;
+    sc->s_r = wp > 0.0 ? wt / wp : 1.0;
+    sc->slip = wp > wt ? wp - wt : 0.0;
 }

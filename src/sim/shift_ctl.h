@@ -28,18 +28,21 @@ typedef struct shift_ctl {
     hev_shift_output out; /* the last step's output */
     double s_r;           /* converter speed ratio of the last step (1 locked) */
     bool locked;          /* converter locked in the last step */
+    double slip;          /* its pump - turbine speed in the last step, rad/s (>= 0) */
 } shift_ctl;
 
 /* Gear 1, nothing shifting, converter unlocked. */
 void shift_ctl_init(shift_ctl *sc, const hev_vehicle *veh);
 
 /* One controller step on the demand d: fills ps->gear_cmd, ps->tc_lockup and
-** (interrupt: a dynamic run) ps->shifting. HEV_ERR_NUMERIC on failure. */
+** (dynamic: a dynamic run) ps->shifting, ps->shift_torque and the lock-up
+** clutch's slip ps->tc_slip_max (shrinking at k_omega, Eqs. 3.70-3.72).
+** HEV_ERR_NUMERIC on failure. */
 hev_status shift_ctl_step(shift_ctl *sc, const hev_vehicle *veh, const hev_demand *d,
                           bool engine_on, bool interrupt, double dt, hev_pt_state *ps);
 
 /* After the evaluation: a gear the powertrain had to change (kick-down, over-
 ** speed) becomes the controller's, and the converter's state is kept. */
-void shift_ctl_after(shift_ctl *sc, const hev_eval *ev, bool locked, double s_r);
+void shift_ctl_after(shift_ctl *sc, const hev_eval *ev);
 
 #endif /* HEVSIM_SIM_SHIFT_CTL_H */

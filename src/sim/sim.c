@@ -832,9 +832,7 @@ static hev_status phase_powertrain(hev_sim *sim, run_state *rs, step_vals *st, h
     if (s != HEV_OK)
         return hev_error_set(err, s, NULL, 0, 0, "powertrain",
                              "powertrain evaluation failed at t = %g s", st->t);
-    const double sr = st->ev.tc_pump_speed > 0.0 ? st->ev.tc_turbine_speed / st->ev.tc_pump_speed
-                                                 : 1.0;
-    shift_ctl_after(&rs->sc, &st->ev, st->ev.tc_locked, sr);
+    shift_ctl_after(&rs->sc, &st->ev);
     st->acc_shed = fit_store_limits(sim->veh, &rs->ps, &st->ev);
     return HEV_OK;
 }
