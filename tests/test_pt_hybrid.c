@@ -33,7 +33,7 @@ static hev_pt_state open_state(void)
 static double loss_sum(const hev_eval *ev)
 {
     const hev_losses *l = &ev->loss;
-    return l->engine + l->generator + l->motor + l->transmission + l->final_drive +
+    return l->engine + l->generator + l->motor + l->transmission + l->converter + l->final_drive +
            l->friction_brake + l->accessory;
 }
 
@@ -407,7 +407,8 @@ static void par_converter(void **state)
     double f = tau_t * gr * eta * veh->driveline.ratio * veh->driveline.eff_drive /
                veh->driveline.wheel_radius;
     assert_rel(f, d.wheel_force, 1e-6);
-    assert_true(ev.loss.transmission > tau_p * w_p - tau_t * w_t - 1e-6);
+    /* the converter's own audit entry: its slip power */
+    assert_rel(ev.loss.converter, tau_p * w_p - tau_t * w_t, 1e-6);
     check_chain(&d, &ev);
     /* at speed: locked */
     ps.gear = 3;

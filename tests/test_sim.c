@@ -118,10 +118,14 @@ static void backward_forward_agree(void **state)
     }
 }
 
-/* Results converge as dt halves (backward 0.5, 0.25, 0.125 s; forward 0.2,
-** 0.1, 0.05 s): successive changes shrink or are already below 0.1 %.
+/* Results converge as dt halves (backward 0.5, 0.25, 0.125 s; forward 0.1,
+** 0.05, 0.025 s): successive changes shrink or are already below 0.1 %.
 ** Backward starts at 0.5 s: from 1 s to 0.5 s the conventional car's gear
-** events are still pre-asymptotic (changes 0.07 % then 0.18 %, then 0.03 %). */
+** events are still pre-asymptotic (changes 0.07 % then 0.18 %, then 0.03 %).
+** Forward starts at 0.1 s: the transmission controller's 0.5 s shift and
+** its 1 s signal filter (shift.h) must span several steps, and at 0.2 s its
+** launch up-shift falls one step apart (0.2 -> 0.1 s 0.3 %, -> 0.05 s
+** 0.57 %, -> 0.025 s 0.05 % for the conventional car). */
 static void converges_with_dt(void **state)
 {
     (void)state;
@@ -132,7 +136,7 @@ static void converges_with_dt(void **state)
         hev_vehicle *v = hev_test_vehicle(vs[i]);
         for (int m = 0; m < 2; ++m) {
             hev_sim_mode mode = m ? HEV_SIM_FORWARD : HEV_SIM_BACKWARD;
-            double dts[3] = {m ? 0.2 : 0.5, m ? 0.1 : 0.25, m ? 0.05 : 0.125};
+            double dts[3] = {m ? 0.1 : 0.5, m ? 0.05 : 0.25, m ? 0.025 : 0.125};
             double y[3];
             for (int k = 0; k < 3; ++k) {
                 hev_results r = run(v, &c, mode, dts[k], NULL);

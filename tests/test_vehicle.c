@@ -206,7 +206,7 @@ static void conventional_eval_physics(void **state)
     assert_true(a.feasible);
     assert_true(a.gear >= 5);
     double bal = a.p_fuel - (a.loss.engine + a.loss.accessory + a.loss.transmission +
-                             a.loss.final_drive) - a.wheel_force * d.v;
+                             a.loss.converter + a.loss.final_drive) - a.wheel_force * d.v;
     assert_close(bal, 0.0, 1e-6 * a.p_fuel);
     hev_vehicle_free(v);
 }

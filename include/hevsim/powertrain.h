@@ -208,6 +208,23 @@ hev_status hev_pt_eval(const hev_vehicle *veh, const hev_pt_state *st,
 ** w_out, tau_in, tc_locked, s_r). engine_on: the engine drives (else EV).
 ** HEV_ERR_MODE for an architecture without a gearbox.
 */
+/*
+** The translational mass (kg) of the rotating parts that a stepped gearbox
+** ties to the wheels in state st beyond veh->m_eff (which holds the wheels,
+** final drive, gearbox output and machines geared to the wheels): the
+** converter turbine's inertia J_tc, and the conventional engine's while it
+** propels through a locked converter (or a launch clutch) unless
+** engine_external (a dynamic run books the engine's inertia itself), times
+** (g fd / r_w)^2 in the commanded gear (Eqs. 3.71, 3.76). 0 for other
+** architectures (the planetary's free speeds keep engine and motor inertia
+** out, docs/dynamic.md). propelling: the step's demand is positive.
+*/
+double hev_pt_rotating_mass(const hev_vehicle *veh, const hev_pt_state *st, bool propelling,
+                            bool engine_external);
+/* hev_demand_from_speeds with the equivalent mass m_eff (kg) of the step. */
+void hev_demand_from_speeds_m(const hev_vehicle *veh, double m_eff, double t, double dt,
+                              double v0, double v1, double grade, hev_demand *d);
+
 hev_status hev_pt_shift_inputs(const hev_vehicle *veh, bool engine_on, hev_shift_def *sh,
                                hev_shift_input *in);
 

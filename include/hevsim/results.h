@@ -48,8 +48,11 @@ typedef struct hev_audit {
     double starter_j;         /* drawn from a conventional car's 12 V starter battery (its
                                  starter, and the accessories while the engine is not
                                  running), dynamic runs, J; 0 otherwise */
-    double rotating_j;        /* change of the engine's rotating kinetic energy (with the
-                                 machine geared to it), dynamic runs, J; 0 otherwise */
+    double rotating_j;        /* work on rotating parts outside m_eff: the engine (with
+                                 the machine geared to it) in dynamic runs, and the parts a
+                                 stepped gearbox ties to the wheels (hev_pt_rotating_mass)
+                                 in the gear of each step; from rest to rest it is what the
+                                 shifts dissipated in the clutches, J */
     double left_j;            /* fuel_j + store_j + starter_j */
     double right_j;           /* sum of the other terms */
     double residual_j;        /* left_j - right_j */

@@ -75,12 +75,17 @@ hev_status hev_shift_def_validate(const hev_shift_def *def, hev_error *err);
 ** or file named in it, or the default gearbox). */
 hev_status hev_shift_def_load(const char *path, hev_shift_def *def, hev_error *err);
 
+/* Time constant of the output-acceleration filter of the lock-up decision,
+** s (documented choice, docs/transmission.md). */
+#define HEV_SHIFT_ACCEL_TAU 1.0
+
 typedef struct hev_shift_state {
     int gear;             /* engaged (target) gear, 1..n */
     bool shifting;        /* a shift is in progress */
     long steps_shifting;  /* steps since the shift started */
     long steps_in_gear;   /* steps since the last shift ended */
     double w_out_prev;    /* output speed of the previous step, rad/s */
+    double accel_filt;    /* output acceleration, low-pass filtered, rad/s^2 (Eq. 3.84) */
     bool has_prev;        /* w_out_prev valid */
 } hev_shift_state;
 

@@ -180,9 +180,15 @@ hev_status hev_shift_step(const hev_shift_def *d, hev_shift_state *st,
         }
     }
 
-    /* Eq. 3.84: lock up when not shifting and the output speed is steady */
+    /* Eq. 3.84: lock up when not shifting and the output speed is steady;
+    ** "steady" on the output acceleration low-pass filtered over
+    ** HEV_SHIFT_ACCEL_TAU (a raw step difference would make the lock-up
+    ** chatter with the step size; a step of at least the time constant
+    ** takes the raw difference) */
     double accel = st->has_prev ? (in->w_out - st->w_out_prev) / dt : 0.0;
-    out->lockup = !st->shifting && fabs(accel) <= d->a_lock_max && w_in >= d->w_lock_min;
+    const double kf = dt >= HEV_SHIFT_ACCEL_TAU ? 1.0 : dt / HEV_SHIFT_ACCEL_TAU;
+    st->accel_filt = st->has_prev ? st->accel_filt + kf * (accel - st->accel_filt) : 0.0;
+    out->lockup = !st->shifting && fabs(st->accel_filt) <= d->a_lock_max && w_in >= d->w_lock_min;
     st->w_out_prev = in->w_out;
     st->has_prev = true;
 

@@ -140,6 +140,30 @@ double hev_pt_engine_power_for_zero_store(const hev_vehicle *veh, const hev_pt_s
 void hev_demand_from_speeds(const hev_vehicle *veh, double t, double dt, double v0, double v1,
                             double grade, hev_demand *d)
 {
+    hev_demand_from_speeds_m(veh, veh->m_eff, t, dt, v0, v1, grade, d);
+}
+
+double hev_pt_rotating_mass(const hev_vehicle *veh, const hev_pt_state *st, bool propelling,
+                            bool engine_external)
+{
+    if (!veh->has_gearbox ||
+        (veh->arch != HEV_ARCH_CONVENTIONAL && veh->arch != HEV_ARCH_PARALLEL))
+        return 0.0;
+    const int n = veh->gearbox.n_gears;
+    int g = st->gear_cmd >= 1 ? st->gear_cmd : st->gear;
+    g = g < 1 ? 1 : (g > n ? n : g);
+    double j = veh->has_torque_converter ? veh->torque_converter.j_tc : 0.0;
+    const bool coupled = veh->has_torque_converter ? st->tc_lockup : true;
+    if (veh->arch == HEV_ARCH_CONVENTIONAL && propelling && coupled && !engine_external)
+        j += veh->engine.inertia;
+    const double k = hev_gearbox_ratio(&veh->gearbox, g) * veh->driveline.ratio /
+                     veh->driveline.wheel_radius;
+    return j * k * k;
+}
+
+void hev_demand_from_speeds_m(const hev_vehicle *veh, double m_eff, double t, double dt,
+                              double v0, double v1, double grade, hev_demand *d)
+{
     memset(d, 0, sizeof *d);
     d->t = t;
     d->dt = dt;
@@ -158,7 +182,7 @@ void hev_demand_from_speeds(const hev_vehicle *veh, double t, double dt, double 
         /* at rest the brakes hold the vehicle: no tractive demand */
         d->wheel_force = 0.0;
     } else {
-        d->wheel_force = hev_body_tractive_force(&veh->body, veh->m_eff, d->v, d->a, grade);
+        d->wheel_force = hev_body_tractive_force(&veh->body, m_eff, d->v, d->a, grade);
     }
     d->wheel_torque = hev_driveline_torque_from_force(&veh->driveline, d->wheel_force);
 }

@@ -132,16 +132,20 @@ static hev_status validate_vehicle_numbers(const hev_vehicle *veh, hev_error *er
 
 /*
 ** Rotating inertia at the wheels: wheels + final drive + (series, BEV)
-** the traction motor reflected through its reduction; the conventional
-** engine/gearbox inertia is gear dependent and lumped into
-** body.rotating_mass_factor if wanted (docs/vehicles.md). Then the
-** equivalent translational mass.
+** the traction motor reflected through its reduction + (stepped gearbox)
+** the gearbox's own inertia at its output (J_gr of Eq. 3.76). What turns
+** faster in a lower gear (converter turbine, a coupled engine) is gear
+** dependent: the simulation adds it per step (hev_pt_rotating_mass). Then
+** the equivalent translational mass.
 */
 static void prepare_inertia(hev_vehicle *veh)
 {
     double j_up = 0.0;
     if (veh->has_motor && (veh->arch == HEV_ARCH_SERIES || veh->arch == HEV_ARCH_BEV))
         j_up = veh->motor.inertia * veh->motor_ratio * veh->motor_ratio;
+    if (veh->has_gearbox &&
+        (veh->arch == HEV_ARCH_CONVENTIONAL || veh->arch == HEV_ARCH_PARALLEL))
+        j_up += veh->gearbox.j_gear;
     veh->j_wheels = hev_driveline_inertia_at_wheels(&veh->driveline, j_up);
     veh->m_eff = hev_body_equiv_mass(&veh->body, veh->j_wheels, veh->driveline.wheel_radius);
 }

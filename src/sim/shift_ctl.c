@@ -50,7 +50,15 @@ hev_status shift_ctl_step(shift_ctl *sc, const hev_vehicle *veh, const hev_deman
     if (hev_pt_shift_inputs(veh, engine_on, &sh, &in) != HEV_OK)
         return HEV_ERR_NUMERIC;
     in.w_out = hev_driveline_shaft_speed(&veh->driveline, d->v);
-    in.tau_in = input_torque(sc, veh, d, sc->st.gear);
+    /* the load rate on the torque request low-pass filtered over
+    ** HEV_SHIFT_ACCEL_TAU, as for the lock-up (a driver's step-to-step
+    ** corrections must not decide a shift; a step of at least the time
+    ** constant takes the raw value) */
+    const double tau = input_torque(sc, veh, d, sc->st.gear);
+    const double kf = dt >= HEV_SHIFT_ACCEL_TAU ? 1.0 : dt / HEV_SHIFT_ACCEL_TAU;
+    sc->tau_filt = sc->has_tau ? sc->tau_filt + kf * (tau - sc->tau_filt) : tau;
+    sc->has_tau = true;
+    in.tau_in = sc->tau_filt;
     in.tc_locked = sc->locked || !veh->has_torque_converter;
     in.s_r = sc->s_r > 0.0 ? sc->s_r : 1.0;
     if (hev_shift_step(&sh, &sc->st, &in, dt, &sc->out) != HEV_OK)

@@ -29,6 +29,8 @@ typedef struct shift_ctl {
     double s_r;           /* converter speed ratio of the last step (1 locked) */
     bool locked;          /* converter locked in the last step */
     double slip;          /* its pump - turbine speed in the last step, rad/s (>= 0) */
+    double tau_filt;      /* converter input torque, low-pass filtered, N*m */
+    bool has_tau;         /* tau_filt valid */
 } shift_ctl;
 
 /* Gear 1, nothing shifting, converter unlocked. */

@@ -124,11 +124,10 @@ static double max_force_at(const hev_vehicle *veh, const hev_pt_state *ps, doubl
 ** load) from v0: m_eff*2*(vm - v0)/dt = f - F_road(vm), road load
 ** A + B*vm + C*vm^2 (A: rolling at crr + grade, B: crr_speed, C: aero).
 ** Returns the end speed v1 = 2*vm - v0 (may be < 0: caller stops at 0). */
-static double end_speed_for_force(const hev_vehicle *veh, double v0, double f, double grade,
-                                  double dt)
+static double end_speed_for_force(const hev_vehicle *veh, double m, double v0, double f,
+                                  double grade, double dt)
 {
     const hev_body_def *b = &veh->body;
-    double m = veh->m_eff;
     double mg = b->mass * HEV_G0;
     double A = mg * (b->crr * cos(grade) + sin(grade));
     double B = mg * b->crr_speed * cos(grade);
@@ -410,6 +409,7 @@ typedef struct step_ctx {
     const hev_vehicle *veh;
     const hev_pt_state *ps;
     double t, dt, v0, grade, p_eng;
+    double m;               /* kg, the step's equivalent mass (hev_pt_rotating_mass) */
 } step_ctx;
 
 /*
@@ -467,7 +467,7 @@ static hev_status settle_behind(const step_ctx *c, hev_demand *d, hev_eval *ev, 
                                 double *t_move)
 {
     const hev_vehicle *veh = c->veh;
-    const double m = veh->m_eff, vm = d->v, dt = c->dt;
+    const double m = c->m, vm = d->v, dt = c->dt;
     const double f = ev->wheel_force - ev->brake_force;
     double ea, er, eg;
     road_energies(&veh->body, vm, c->grade, dt, &ea, &er, &eg);
@@ -532,13 +532,13 @@ static hev_status eval_step(const step_ctx *c, double *v1, hev_demand *d,
     ** cannot even feed the accessories, or the vehicle would stop (and roll
     ** back) within the step: then the coast point at rest (v1 = 0) still
     ** asks for a positive force (settle_behind stops it within the step) */
-    double vc = end_speed_for_force(veh, v0, 0.0, grade, dt);
+    double vc = end_speed_for_force(veh, c->m, v0, 0.0, grade, dt);
     if (vc < 0.0)
         vc = 0.0;
     double bad = *v1, good = vc;
     hev_demand dg;
     hev_eval eg;
-    hev_demand_from_speeds(veh, t, dt, v0, good, grade, &dg);
+    hev_demand_from_speeds_m(veh, c->m, t, dt, v0, good, grade, &dg);
     if ((s = hev_pt_eval(veh, c->ps, &dg, c->p_eng, &eg)) != HEV_OK)
         return s;
     /* unless nothing can be delivered (then the coast point is kept),
@@ -549,7 +549,7 @@ static hev_status eval_step(const step_ctx *c, double *v1, hev_demand *d,
         double mid = 0.5 * (bad + good);
         hev_demand dm;
         hev_eval em;
-        hev_demand_from_speeds(veh, t, dt, v0, mid, grade, &dm);
+        hev_demand_from_speeds_m(veh, c->m, t, dt, v0, mid, grade, &dm);
         if ((s = hev_pt_eval(veh, c->ps, &dm, c->p_eng, &em)) != HEV_OK)
             return s;
         if (em.flags & HEV_PT_SHORTFALL) {
@@ -607,6 +607,7 @@ typedef struct step_vals {
     hev_demand d;
     double p_eng;            /* W, the energy manager's engine power (< 0: its own choice) */
     bool want_on;            /* the energy manager wants the engine running (dynamic) */
+    double m;                /* kg, the step's equivalent mass: m_eff + the geared rotating parts */
     hev_eval ev;
     hev_store_out so;
     dyn_engine_book dyn;     /* the engine's states' energies (dynamic runs) */
@@ -724,7 +725,7 @@ static void phase_driver(const hev_sim *sim, run_state *rs, step_vals *st)
     hev_driver_out dout;
     hev_driver_step(&rs->drv_def, &rs->drv, &din, dt, &dout);
     double f = dout.accel > 0.0 ? dout.accel * fm : -dout.brake * rs->f_brake_max;
-    st->v1 = end_speed_for_force(sim->veh, rs->v, f, st->grade, dt);
+    st->v1 = end_speed_for_force(sim->veh, sim->veh->m_eff, rs->v, f, st->grade, dt);
     if (st->v1 < 0.0)
         st->v1 = 0.0;
     if (rs->v <= 0.0 && f <= 0.0)
@@ -749,6 +750,14 @@ static hev_status phase_ems(hev_sim *sim, run_state *rs, step_vals *st, hev_erro
     if (s != HEV_OK)
         return hev_error_set(err, s, NULL, 0, 0, "shift", "transmission controller failed at "
                              "t = %g s", st->t);
+    /* the parts the gear ties to the wheels join the step's mass */
+    const bool dyn = sim->opt.mode == HEV_SIM_DYNAMIC;
+    st->m = veh->m_eff + hev_pt_rotating_mass(veh, &rs->ps, st->d.wheel_force > 0.0, dyn);
+    if (st->m != veh->m_eff) {
+        st->pre = NULL;
+        hev_demand_from_speeds_m(veh, st->m, st->t, sim->opt.dt, rs->v, st->v1, st->grade,
+                                 &st->d);
+    }
     s = hev_ems_decide(veh, &veh->ems, &sim->ems, &rs->ps, &st->d, &st->p_eng);
     if (s != HEV_OK)
         return hev_error_set(err, s, NULL, 0, 0, "ems", "energy management failed at t = %g s",
@@ -822,7 +831,7 @@ static double sync_speed(const hev_vehicle *veh, const hev_pt_state *ps, const h
 ** accessories shed when the store cannot feed them, fit_store_limits). */
 static hev_status phase_powertrain(hev_sim *sim, run_state *rs, step_vals *st, hev_error *err)
 {
-    const step_ctx c = {sim->veh, &rs->ps, st->t, sim->opt.dt, rs->v, st->grade, st->p_eng};
+    const step_ctx c = {sim->veh, &rs->ps, st->t, sim->opt.dt, rs->v, st->grade, st->p_eng, st->m};
     hev_status s = eval_step(&c, &st->v1, &st->d, &sim->ems, &st->ev, &st->behind, &st->t_move);
     if (s == HEV_OK && sim->opt.mode == HEV_SIM_DYNAMIC)
         s = dyn_engine_apply(&sim->dyn, sim->veh, st->want_on, sync_speed(sim->veh, &rs->ps, &st->d),
@@ -905,7 +914,11 @@ static void phase_dynamics(const hev_sim *sim, run_state *rs, const step_vals *s
     rs->A.aero_j += ea;
     rs->A.rolling_j += er;
     rs->A.grade_j += eg;
-    rs->A.kinetic_j += 0.5 * veh->m_eff * (st->v1 * st->v1 - rs->v * rs->v);
+    const double dv2 = st->v1 * st->v1 - rs->v * rs->v;
+    rs->A.kinetic_j += 0.5 * veh->m_eff * dv2;
+    /* the work on the parts the gear ties to the wheels (their energy at the
+    ** speed the gear gives them; what a shift changes is the clutches') */
+    rs->A.rotating_j += 0.5 * (st->m - veh->m_eff) * dv2;
 }
 
 /* integration, 1/2: the step's energies, fuel, emissions and distance, and
@@ -1275,7 +1288,7 @@ hev_status hev_perf_run(const hev_vehicle *veh, double dt, double grade_speed_mp
         double vm = v, v1 = v;
         for (int it = 0; it < 3; ++it) {
             double f = max_force_at(veh, &ps, vm);
-            v1 = end_speed_for_force(veh, v, f, 0.0, dt);
+            v1 = end_speed_for_force(veh, veh->m_eff, v, f, 0.0, dt);
             if (v1 < v)
                 v1 = v;
             vm = 0.5 * (v + v1);
