@@ -1,12 +1,14 @@
 /* test_engine.c - engine model (seed Section 3.1): closed forms, the seed's
 ** examples, Table 3.1 look-ups, operating line, state machine, bad files. */
-#include "hev_test.h"
+#include "hev_sim_test.h"
 
 #include <string.h>
 
 #include "hevsim/engine.h"
 #include "hevsim/io.h"
+#include "hevsim/sim.h"
 #include "hevsim/units.h"
+#include "hevsim/vehicle.h"
 
 #define T_ROOM (20.0 + HEV_CELSIUS_K)
 #define RPM HEV_RPM_TO_RADS
@@ -577,6 +579,22 @@ static void expect_bad(const char *name, const char *text, const char *want)
     free(d);
 }
 
+/* Like expect_bad, for a message at line `line` of the file holding `what`
+** (the key and the complaint). */
+static void expect_bad_at(const char *name, const char *text, int line, const char *what)
+{
+    char path[512], buf[1600], at[600];
+    hev_test_write(name, text, path, sizeof path);
+    hev_engine_def *d = new_def();
+    hev_error err;
+    assert_int_not_equal(hev_engine_def_load(path, d, &err), HEV_OK);
+    hev_error_format(&err, buf, sizeof buf);
+    snprintf(at, sizeof at, "%s:%d:", path, line);
+    if (!strstr(buf, at) || !strstr(buf, what))
+        fail_msg("error '%s' does not hold '%s' and '%s'", buf, at, what);
+    free(d);
+}
+
 #define GOOD_HEAD                                                                  \
     "kind: engine\n"                                                               \
     "fuel: diesel\n"                                                               \
@@ -632,6 +650,287 @@ static void bad_files_rejected_with_location(void **state)
     expect_bad("eng_b5.yaml", "kind: engine\nfuel: kerosene\n", "2:7: fuel: unknown fuel");
 }
 
+
+/* ---- emission maps (Eqs. 3.16-3.19 with g_x_hot(tau, w) maps) ------------- */
+
+/* A small table engine: fuel map 0/5 kW x 1600/1800 rpm, CO/HC/PM by index,
+** NOx by a 2 x 2 torque map; NOx twice as high at 20 degC as when hot. */
+#define MAP_ENGINE                                                                 \
+    GOOD_HEAD "idle_speed_rpm: 770\nfiring_speed_rpm: 350\n" GOOD_TAIL              \
+    "emissions:\n"                                                                 \
+    "  index_g_per_kg: {co: 10, hc: 1, pm: 0.5}\n"                                 \
+    "  map:\n"                                                                     \
+    "    nox:\n"                                                                   \
+    "      torque_nm: [0, 20]\n"                                                   \
+    "      speed_rpm: [1600, 1800]\n"                                              \
+    "      g_s: [[0.001, 0.002], [0.003, 0.005]]\n"                                \
+    "  temp_factor: {temp_c: [20, 90], nox: [2.0, 1.0]}\n"
+
+static hev_engine_def *load_text(const char *name, const char *text)
+{
+    char path[512], buf[1600];
+    hev_test_write(name, text, path, sizeof path);
+    hev_engine_def *d = new_def();
+    hev_error err;
+    if (hev_engine_def_load(path, d, &err) != HEV_OK) {
+        hev_error_format(&err, buf, sizeof buf);
+        fail_msg("%s", buf);
+    }
+    return d;
+}
+
+/* The map's value at its nodes, bilinear between them (the fuel map's
+** convention), times lambda_x(T); the species without a map keep EI * fuel. */
+static void emission_map_values(void **state)
+{
+    (void)state;
+    hev_engine_def *d = load_text("eng_map.yaml", MAP_ENGINE);
+    assert_true(d->has_emission_map[HEV_SPECIES_NOX]);
+    assert_false(d->has_emission_map[HEV_SPECIES_CO]);
+    const double hot = d->t_thermostat;
+    double g[HEV_SPECIES_COUNT], kg;
+    /* a node: (20 N*m, 1800 rpm) -> 0.005 g/s; CO = 10 g/kg * fuel */
+    assert_int_equal(hev_engine_emission_rates(d, 20.0, 1800 * RPM, hot, g), HEV_LOOKUP_OK);
+    hev_engine_fuel_rate(d, 20.0, 1800 * RPM, &kg);
+    assert_close(g[HEV_SPECIES_NOX], 0.005, 1e-15);
+    assert_close(g[HEV_SPECIES_CO], 10.0 * kg, 1e-15);
+    assert_close(g[HEV_SPECIES_PM], 0.5 * kg, 1e-15);
+    assert_close(g[HEV_SPECIES_FUEL], 1e3 * kg, 1e-15);
+    /* another node and the cell centre: the mean of the four nodes */
+    hev_engine_emission_rates(d, 0.0, 1800 * RPM, hot, g);
+    assert_close(g[HEV_SPECIES_NOX], 0.002, 1e-15);
+    hev_engine_emission_rates(d, 10.0, 1700 * RPM, hot, g);
+    assert_close(g[HEV_SPECIES_NOX], (0.001 + 0.002 + 0.003 + 0.005) / 4, 1e-15);
+    /* cold: lambda_NOx(20 degC) = 2 multiplies the map */
+    hev_engine_emission_rates(d, 10.0, 1700 * RPM, T_ROOM, g);
+    assert_close(g[HEV_SPECIES_NOX], 2.0 * (0.001 + 0.002 + 0.003 + 0.005) / 4, 1e-15);
+    /* the _lam form is the same numbers */
+    double lam[HEV_SPECIES_COUNT], g2[HEV_SPECIES_COUNT];
+    for (int k = 0; k < HEV_SPECIES_COUNT; ++k)
+        lam[k] = hev_engine_temp_factor(d, (hev_species)k, T_ROOM);
+    hev_engine_emission_rates_lam(d, 10.0, 1700 * RPM, lam, g2);
+    for (int k = 0; k < HEV_SPECIES_COUNT; ++k)
+        assert_true(g2[k] == g[k]);
+    /* partly fuelled (tau_b = -tau_cct/2): the zero-torque value scaled as the
+    ** fuel is, by (tau_b + tau_cct)/tau_cct = 1/2; fuel cut (tau_b = -tau_cct): 0 */
+    const double w = 1700 * RPM, cct = hev_engine_cct(d, w, hot);
+    hev_engine_emission_rates(d, -0.5 * cct, w, hot, g);
+    assert_close(g[HEV_SPECIES_NOX], 0.5 * (0.001 + 0.002) / 2, 1e-15);
+    hev_engine_emission_rates(d, -cct, w, hot, g);
+    assert_close(g[HEV_SPECIES_NOX], 0.0, 0.0);
+    /* no fuel, no emissions: at rest and above the max-torque curve */
+    hev_engine_emission_rates(d, 10.0, 0.0, hot, g);
+    assert_close(g[HEV_SPECIES_NOX], 0.0, 0.0);
+    assert_true(hev_engine_emission_rates(d, 500.0, w, hot, g) & HEV_LOOKUP_INFEASIBLE);
+    assert_close(g[HEV_SPECIES_NOX], 0.0, 0.0);
+    /* the step reads the same map: clutched at a steady speed, ON */
+    hev_engine_state st;
+    hev_engine_state_init(d, &st, hot);
+    st.mode = HEV_ENGINE_ON;
+    st.speed = w;
+    hev_engine_inputs in = crank_inputs(0.0);
+    in.clutched = true;
+    in.shaft_speed = w;
+    in.torque_demand = 5.0;
+    in.ambient_temp = hot;
+    hev_engine_outputs out;
+    assert_int_equal(hev_engine_step(d, &st, &in, 1e-3, &out), HEV_OK);
+    const double tb = out.torque_gen - out.torque_cct;
+    hev_engine_emission_rates(d, tb, w, hot, g);
+    assert_rel(out.emissions_g_s[HEV_SPECIES_NOX], g[HEV_SPECIES_NOX], 1e-12);
+    assert_true(g[HEV_SPECIES_NOX] > 0.001);
+    free(d);
+}
+
+/* '~' in an emission map only where the fuel map has it, on its axes. */
+static void emission_map_infeasible_cells(void **state)
+{
+    (void)state;
+    static const char *head = GOOD_HEAD "idle_speed_rpm: 770\nfiring_speed_rpm: 350\n"
+                              "max_speed_rpm: 4500\n"
+                              "closed_throttle: {temp_c: [20], static_nm: [30], coulomb_nm: "
+                              "[17.27], viscous_nm: [28.99], compression_nm: [98.63]}\n"
+                              "max_torque: {speed_rpm: [600, 4500], torque_nm: [100, 150]}\n"
+                              "fuel_map:\n  power_kw: [0, 5]\n  speed_rpm: [1600, 1800]\n"
+                              "  fuel_ml_s: [[0.1, 0.2], [~, 0.4]]\n"
+                              "emissions:\n  index_g_per_kg: {co: 10, hc: 1, pm: 0.5}\n  map:\n"
+                              "    nox:\n";
+    char text[2000];
+    snprintf(text, sizeof text, "%s%s", head,
+             "      power_kw: [0, 5]\n      speed_rpm: [1600, 1800]\n"
+             "      g_s: [[0.001, 0.002], [~, 0.005]]\n");
+    hev_engine_def *d = load_text("eng_map_inf.yaml", text);
+    double g[HEV_SPECIES_COUNT];
+    /* the fuel look-up is infeasible first: every rate 0 */
+    assert_true(hev_engine_emission_rates(d, 4e3 / (1650 * RPM), 1650 * RPM, d->t_thermostat, g) &
+                HEV_LOOKUP_INFEASIBLE);
+    assert_close(g[HEV_SPECIES_NOX], 0.0, 0.0);
+    /* on the feasible column: the node value */
+    hev_engine_emission_rates(d, 5e3 / (1800 * RPM), 1800 * RPM, d->t_thermostat, g);
+    assert_close(g[HEV_SPECIES_NOX], 0.005, 1e-15);
+    free(d);
+    /* '~' where the fuel map is feasible */
+    snprintf(text, sizeof text, "%s%s", head,
+             "      power_kw: [0, 5]\n      speed_rpm: [1600, 1800]\n"
+             "      g_s: [[~, 0.002], [~, 0.005]]\n");
+    expect_bad_at("eng_map_b1.yaml", text, 20, "emissions.map.nox.g_s[0][0]: infeasible cell");
+    /* '~' on other axes than the fuel map's */
+    snprintf(text, sizeof text, "%s%s", head,
+             "      power_kw: [0, 6]\n      speed_rpm: [1600, 1800]\n"
+             "      g_s: [[0.001, 0.002], [~, 0.005]]\n");
+    expect_bad_at("eng_map_b2.yaml", text, 20, "emissions.map.nox.g_s[1][0]: infeasible cell");
+}
+
+/* Located errors: wrong shape, negative rate, axes not increasing, a
+** species given both ways, maps for some species and no index for the rest. */
+static void emission_map_bad_files(void **state)
+{
+    (void)state;
+    static const char *head =
+        GOOD_HEAD "idle_speed_rpm: 770\nfiring_speed_rpm: 350\n" GOOD_TAIL "emissions:\n";
+    /* the head is 14 lines; the body starts at line 15 */
+    static const struct {
+        const char *body;
+        int line;
+        const char *want;
+    } cases[] = {
+        {"  index_g_per_kg: {co: 10, hc: 1, pm: 0.5}\n  map:\n    nox:\n"
+         "      torque_nm: [0, 20]\n      speed_rpm: [1600, 1800]\n"
+         "      g_s: [[0.001, 0.002]]\n",
+         20, "emissions.map.nox.g_s: expected 2 rows"},
+        {"  index_g_per_kg: {co: 10, hc: 1, pm: 0.5}\n  map:\n    nox:\n"
+         "      torque_nm: [0, 20]\n      speed_rpm: [1600, 1800]\n"
+         "      g_s: [[0.001, 0.002], [0.003]]\n",
+         20, "emissions.map.nox.g_s[1]: row has 1 values"},
+        {"  index_g_per_kg: {co: 10, hc: 1, pm: 0.5}\n  map:\n    nox:\n"
+         "      torque_nm: [0, 20]\n      speed_rpm: [1600, 1800]\n"
+         "      g_s: [[0.001, -0.002], [0.003, 0.005]]\n",
+         20, "emissions.map.nox.g_s[0][1]: emission rate -0.002 g/s must be >= 0"},
+        {"  index_g_per_kg: {co: 10, hc: 1, pm: 0.5}\n  map:\n    nox:\n"
+         "      torque_nm: [0, 20]\n      speed_rpm: [1800, 1600]\n"
+         "      g_s: [[0.001, 0.002], [0.003, 0.005]]\n",
+         19, "emissions.map.nox.speed_rpm[1]: "},
+        {"  index_g_per_kg: {co: 10, hc: 1, nox: 2, pm: 0.5}\n  map:\n    nox:\n"
+         "      torque_nm: [0, 20]\n      speed_rpm: [1600, 1800]\n"
+         "      g_s: [[0.001, 0.002], [0.003, 0.005]]\n",
+         15, "emissions.index_g_per_kg.nox: nox has a map"},
+        {"  map:\n    nox:\n"
+         "      torque_nm: [0, 20]\n      speed_rpm: [1600, 1800]\n"
+         "      g_s: [[0.001, 0.002], [0.003, 0.005]]\n",
+         15, "emissions.map: 3 species have no map"},
+        {"  map:\n    nox:\n"
+         "      speed_rpm: [1600, 1800]\n"
+         "      g_s: [[0.001, 0.002], [0.003, 0.005]]\n",
+         16, "emissions.map.nox: the map needs a first axis"},
+        {"  map:\n    co2: {}\n", 16, "emissions.map.co2: unknown key"},
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; ++i) {
+        char name[64], text[2000];
+        snprintf(name, sizeof name, "eng_map_bad%zu.yaml", i);
+        snprintf(text, sizeof text, "%s%s", head, cases[i].body);
+        expect_bad_at(name, text, cases[i].line, cases[i].want);
+    }
+}
+
+/* The shipped mapped engine: the map's values at two nodes (the file's
+** numbers), the documented rule's trends, and the same engine otherwise as
+** si_2p0_conventional (the same fuel). */
+static void shipped_mapped_engine(void **state)
+{
+    (void)state;
+    hev_engine_def *d = new_def(), *ref = new_def();
+    hev_error err;
+    assert_int_equal(hev_engine_def_load("engines/si_2p0_mapped.yaml", d, &err), HEV_OK);
+    assert_int_equal(hev_engine_def_load("engines/si_2p0_conventional.yaml", ref, &err), HEV_OK);
+    const double hot = d->t_thermostat;
+    double g[HEV_SPECIES_COUNT];
+    /* NOx row 80 N*m, column 2500 rpm; row 40 N*m, column 1500 rpm of the file */
+    hev_engine_emission_rates(d, 80.0, 2500 * RPM, hot, g);
+    assert_close(g[HEV_SPECIES_NOX], 0.003469, 1e-15);
+    hev_engine_emission_rates(d, 40.0, 1500 * RPM, hot, g);
+    assert_close(g[HEV_SPECIES_NOX], 0.0006922, 1e-15);
+    /* between nodes: the mean of rows 80/100 N*m x columns 2500/3000 rpm */
+    hev_engine_emission_rates(d, 90.0, 2750 * RPM, hot, g);
+    assert_close(g[HEV_SPECIES_NOX], (0.003469 + 0.004419 + 0.004935 + 0.00625) / 4, 1e-15);
+    /* per kg fuel at 2500 rpm (tau_max 170 N*m): NOx rises with load up to
+    ** the enrichment zone (L > 0.85); HC falls with load; CO and PM rise in it */
+    double ei[3][HEV_SPECIES_COUNT];
+    const double tq[3] = {20.0, 120.0, 165.0}, w = 2500 * RPM;
+    for (int i = 0; i < 3; ++i) {
+        double kg;
+        hev_engine_emission_rates(d, tq[i], w, hot, g);
+        hev_engine_fuel_rate(d, tq[i], w, &kg);
+        for (int k = 1; k < HEV_SPECIES_COUNT; ++k)
+            ei[i][k] = g[k] / kg;
+        /* the same fuel as si_2p0_conventional */
+        double kg_ref;
+        hev_engine_fuel_rate(ref, tq[i], w, &kg_ref);
+        assert_true(kg == kg_ref);
+    }
+    assert_true(ei[1][HEV_SPECIES_NOX] > 2.0 * ei[0][HEV_SPECIES_NOX]);
+    assert_true(ei[0][HEV_SPECIES_HC] > 2.0 * ei[1][HEV_SPECIES_HC]);
+    assert_true(ei[2][HEV_SPECIES_CO] > 3.0 * ei[1][HEV_SPECIES_CO]);
+    assert_true(ei[2][HEV_SPECIES_PM] > 2.0 * ei[1][HEV_SPECIES_PM]);
+    free(d);
+    free(ref);
+}
+
+/*
+** The mapped engine in a vehicle (the conventional car with its engine file
+** replaced, as a vehicle file pointing at it would): the run's emissions
+** are the sum over the steps of the map rates at the recorded operating
+** points, they vary with the operating point, and the cycle average per kg
+** fuel is si_2p0_conventional's index (the documented scaling, UDDS).
+** Without maps the same car's emissions are exactly EI * fuel.
+*/
+static void mapped_engine_in_a_vehicle(void **state)
+{
+    (void)state;
+    const hev_override ov = {"engine", "../engines/si_2p0_mapped.yaml"};
+    hev_vehicle *v = NULL;
+    hev_error err;
+    assert_int_equal(hev_vehicle_load_with("conventional", &ov, 1, &v, &err), HEV_OK);
+    hev_vehicle *vi = hev_test_vehicle("conventional");
+    hev_cycle c;
+    hev_test_cycle("udds", &c);
+    hev_sim_options o = hev_sim_options_default();
+    hev_sim *sim = NULL;
+    hev_results r, ri;
+    assert_int_equal(hev_sim_create(v, &c, &o, &sim, &err), HEV_OK);
+    assert_int_equal(hev_sim_run(sim, &r, &err), HEV_OK);
+    assert_int_equal(hev_simulate(vi, &c, &o, &ri, &err), HEV_OK);
+    const hev_sim_series s = hev_sim_get_series(sim);
+    double sum[HEV_SPECIES_COUNT] = {0}, lo = 1e9, hi = 0.0;
+    for (int k = 1; k < s.n; ++k) {
+        const double w = s.eng_speed[k], dt = s.t[k] - s.t[k - 1];
+        if (!(w > 0.0))
+            continue;
+        double g[HEV_SPECIES_COUNT];
+        const double tb = s.eng_torque[k] + hev_engine_access_torque(&v->engine, w);
+        hev_engine_emission_rates_lam(&v->engine, tb, w, v->lambda_hot, g);
+        for (int i = 0; i < HEV_SPECIES_COUNT; ++i)
+            sum[i] += g[i] * dt;
+        if (g[HEV_SPECIES_FUEL] > 0.0) {
+            lo = fmin(lo, g[HEV_SPECIES_NOX] / g[HEV_SPECIES_FUEL]);
+            hi = fmax(hi, g[HEV_SPECIES_NOX] / g[HEV_SPECIES_FUEL]);
+        }
+    }
+    assert_rel(sum[HEV_SPECIES_FUEL], r.fuel_kg * 1e3, 1e-9);
+    for (int i = 1; i < HEV_SPECIES_COUNT; ++i) {
+        assert_rel(sum[i], r.emis_g[i], 1e-9);
+        /* documented scaling: within the 4-digit rounding of the file */
+        assert_rel(r.emis_g[i] / r.fuel_kg, vi->engine.emission_index[i], 1e-3);
+        /* the index car: g = EI * fuel, exactly the index path */
+        assert_rel(ri.emis_g[i], vi->engine.emission_index[i] * ri.fuel_kg, 1e-12);
+    }
+    assert_true(r.fuel_kg == ri.fuel_kg); /* same fuel model, same operating points */
+    assert_true(hi > 3.0 * lo);           /* NOx per kg fuel follows the operating point */
+    hev_sim_free(sim);
+    hev_cycle_free(&c);
+    hev_vehicle_free(v);
+    hev_vehicle_free(vi);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -651,6 +950,11 @@ int main(void)
         cmocka_unit_test(warmup_closed_form),
         cmocka_unit_test(state_transitions),
         cmocka_unit_test(bad_files_rejected_with_location),
+        cmocka_unit_test(emission_map_values),
+        cmocka_unit_test(emission_map_infeasible_cells),
+        cmocka_unit_test(emission_map_bad_files),
+        cmocka_unit_test(shipped_mapped_engine),
+        cmocka_unit_test(mapped_engine_in_a_vehicle),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -111,8 +111,17 @@ typedef struct hev_engine_def {
                                  ** Pa, with n = speed in krpm (Heywood Eq. 13.15 form) */
 
     /* Emissions: g per kg of (hot) fuel for CO, HC, NOx, PM (index by
-    ** hev_species; [HEV_SPECIES_FUEL] unused, 0). */
+    ** hev_species; [HEV_SPECIES_FUEL] unused, 0). Used for a species
+    ** without a map. */
     double emission_index[HEV_SPECIES_COUNT];
+    /* Hot emission maps g_x_hot(tau, w) of Eqs. 3.16-3.19, per species
+    ** (optional; [HEV_SPECIES_FUEL] never set): when has_emission_map[x],
+    ** the rate is emission_map[x] (x: brake power W or brake torque N*m as
+    ** emission_axis[x] says, y: speed rad/s, z: g/s, infeasible cells only
+    ** where the fuel map has them, same axes) instead of EI_x * hot fuel. */
+    bool has_emission_map[HEV_SPECIES_COUNT];
+    hev_fuel_map_axis emission_axis[HEV_SPECIES_COUNT];
+    hev_table2d emission_map[HEV_SPECIES_COUNT];
     /* Temperature factors lambda_x(T), Eqs. 3.15-3.19 (x: coolant K), 1 when hot. */
     hev_table1d temp_factor[HEV_SPECIES_COUNT];
 
@@ -166,8 +175,13 @@ unsigned hev_engine_fuel_rate(const hev_engine_def *def, double torque_nm, doubl
 /* lambda_x(T), Eqs. 3.15-3.19 (temp: coolant K). */
 double hev_engine_temp_factor(const hev_engine_def *def, hev_species s, double temp);
 /* Emission rates g/s at brake torque, speed and coolant temperature:
-** g_s[x] = lambda_x(T) * EI_x * hot fuel (Eqs. 3.16-3.19); g_s[FUEL] = fuel
-** rate g/s with lambda_fuel (Eq. 3.15). Returns the fuel map's flags. */
+** g_s[x] = lambda_x(T) * g_x_hot (Eqs. 3.16-3.19) with g_x_hot the species'
+** map at (torque or power, speed) when it has one, else EI_x * hot fuel;
+** g_s[FUEL] = fuel rate g/s with lambda_fuel (Eq. 3.15). No fuel, no
+** emissions: every rate is 0 where the hot fuel is 0 (infeasible, at rest,
+** fuel cut). Below zero brake torque (partly fuelled) a map is read at zero
+** torque and scaled like the fuel, hot(tau)/hot(0). Returns the fuel
+** look-up's flags (a map's own out-of-range rule is not flagged). */
 unsigned hev_engine_emission_rates(const hev_engine_def *def, double torque_nm, double w,
                                    double temp, double g_s[HEV_SPECIES_COUNT]);
 /* The same with the temperature factors given, lam[k] = hev_engine_temp_factor(def, k, T)

@@ -195,6 +195,61 @@ static hev_status table_nonneg(const hev_table1d *t, const char *key, hev_error 
     return HEV_OK;
 }
 
+/* Do two 2-D tables share their axes (breakpoints and out-of-range rules)? */
+static bool same_axes(const hev_table2d *a, const hev_table2d *b)
+{
+    if (a->nx != b->nx || a->ny != b->ny || a->x_rule != b->x_rule || a->y_rule != b->y_rule)
+        return false;
+    for (int i = 0; i < a->nx; ++i)
+        if (a->x[i] != b->x[i])
+            return false;
+    for (int j = 0; j < a->ny; ++j)
+        if (a->y[j] != b->y[j])
+            return false;
+    return true;
+}
+
+/*
+** Emission maps: each a valid 2-D table of rates >= 0 on a known axis; an
+** infeasible cell only where the fuel map has one, on the fuel map's axes
+** and rules (then a map's stencil touches an infeasible cell only where the
+** fuel look-up's does, and the emission path never meets an infeasible
+** cell the fuel path accepted). Key: emissions.map.<species>.
+*/
+static hev_status validate_emission_maps(const hev_engine_def *d, hev_error *err)
+{
+    if (d->has_emission_map[HEV_SPECIES_FUEL])
+        return hev_error_set(err, HEV_ERR_KEY, NULL, 0, 0, "emissions.map",
+                             "the fuel is mapped by fuel_map, not among the emission maps");
+    for (int k = 1; k < HEV_SPECIES_COUNT; ++k) {
+        if (!d->has_emission_map[k])
+            continue;
+        const hev_table2d *m = &d->emission_map[k];
+        char key[64];
+        snprintf(key, sizeof key, "emissions.map.%s", hev_species_name((hev_species)k));
+        hev_status s = hev_table2d_validate(m, key, err);
+        if (s != HEV_OK)
+            return s;
+        if (d->emission_axis[k] != HEV_FUEL_AXIS_POWER && d->emission_axis[k] != HEV_FUEL_AXIS_TORQUE)
+            return bad(err, key, "unknown first axis %g", (double)d->emission_axis[k]);
+        const bool shared = d->fuel_model == HEV_FUEL_MODEL_TABLE &&
+                            d->emission_axis[k] == d->fuel_axis && same_axes(m, &d->fuel_map);
+        for (int i = 0; i < m->nx; ++i)
+            for (int j = 0; j < m->ny; ++j) {
+                char ck[96];
+                snprintf(ck, sizeof ck, "%s.g_s[%d][%d]", key, i, j);
+                if (m->infeasible[i][j] && !(shared && d->fuel_map.infeasible[i][j]))
+                    return hev_error_set(err, HEV_ERR_TABLE, NULL, 0, 0, ck,
+                                         "infeasible cell where the fuel map is feasible ('~' "
+                                         "only at the fuel map's '~' cells, on its axes)");
+                if (!m->infeasible[i][j] && !(m->z[i][j] >= 0.0 && isfinite(m->z[i][j])))
+                    return hev_error_set(err, HEV_ERR_VALUE, NULL, 0, 0, ck,
+                                         "rate %g g/s must be >= 0", m->z[i][j]);
+            }
+    }
+    return HEV_OK;
+}
+
 hev_status hev_engine_def_validate(const hev_engine_def *d, hev_error *err)
 {
     hev_status s;
@@ -259,6 +314,8 @@ hev_status hev_engine_def_validate(const hev_engine_def *d, hev_error *err)
             return bad(err, key, "%g must be >= 0", d->emission_index[k]);
         }
     }
+    if ((s = validate_emission_maps(d, err)))
+        return s;
     if (!(d->thermal_capacity > 0.0 && isfinite(d->thermal_capacity)))
         return bad(err, "thermal.capacity_kj_per_k", "%g must be > 0", d->thermal_capacity * 1e-3);
     if (!(d->coolant_fraction >= 0.0 && d->coolant_fraction <= 1.0))
@@ -384,6 +441,46 @@ double hev_engine_coolant_step(const hev_engine_def *d, double temp, double fuel
     return t1;
 }
 
+/*
+** Hot map rate g_x_hot of species k, g/s, at brake torque tb and speed w
+** where the hot fuel is hot (kg/s): no fuel, no emissions (0); at tb >= 0
+** the map's bilinear value (its out-of-range rule applied); below zero
+** brake torque the engine is partly fuelled (hev_engine_fuel_rate), so the
+** zero-torque value is scaled as the fuel is, hot / hot(0). A stencil that
+** touches an infeasible cell gives 0: validation allows such cells only
+** where the fuel map has them on the same axes, so the fuel look-up is
+** infeasible there first and hot is 0 already.
+*/
+static double emis_map_rate(const hev_engine_def *d, int k, double tb, double w, double hot)
+{
+    if (!(hot > 0.0))
+        return 0.0;
+    double scale = 1.0;
+    if (tb < 0.0) {
+        double hot0 = 0.0;
+        unsigned f0 = hev_engine_fuel_rate(d, 0.0, w, &hot0);
+        scale = (!(f0 & HEV_LOOKUP_INFEASIBLE) && hot0 > 0.0) ? hev_clamp(hot / hot0, 0.0, 1.0)
+                                                               : 0.0;
+        tb = 0.0;
+    }
+    const hev_table2d *m = &d->emission_map[k];
+    const double x = d->emission_axis[k] == HEV_FUEL_AXIS_POWER ? tb * w : tb;
+    double z = 0.0;
+    if (hev_table2d_lookup(m, x, w, &z) & HEV_LOOKUP_INFEASIBLE)
+        return 0.0;
+    return z > 0.0 ? z * scale : 0.0;
+}
+
+/* g_x_hot * lam for CO..PM: the map where the species has one, else EI_x *
+** hot (this product, in this order, is the index path of before the maps). */
+static void species_rates(const hev_engine_def *d, double tb, double w, double hot,
+                          const double lam[HEV_SPECIES_COUNT], double g_s[HEV_SPECIES_COUNT])
+{
+    for (int k = 1; k < HEV_SPECIES_COUNT; ++k)
+        g_s[k] = d->has_emission_map[k] ? emis_map_rate(d, k, tb, w, hot) * lam[k]
+                                        : d->emission_index[k] * hot * lam[k];
+}
+
 unsigned hev_engine_emission_rates_lam(const hev_engine_def *d, double tb, double w,
                                        const double lam[HEV_SPECIES_COUNT],
                                        double g_s[HEV_SPECIES_COUNT])
@@ -392,21 +489,18 @@ unsigned hev_engine_emission_rates_lam(const hev_engine_def *d, double tb, doubl
     unsigned f = hev_engine_fuel_rate(d, tb, w, &hot);
     /* Eqs. 3.15-3.19, as hev_engine_emission_rates */
     g_s[HEV_SPECIES_FUEL] = 1e3 * hot * lam[HEV_SPECIES_FUEL];
-    for (int k = 1; k < HEV_SPECIES_COUNT; ++k)
-        g_s[k] = d->emission_index[k] * hot * lam[k];
+    species_rates(d, tb, w, hot, lam, g_s);
     return f;
 }
 
 unsigned hev_engine_emission_rates(const hev_engine_def *d, double tb, double w, double temp,
                                    double g_s[HEV_SPECIES_COUNT])
 {
-    double hot;
-    unsigned f = hev_engine_fuel_rate(d, tb, w, &hot);
+    double lam[HEV_SPECIES_COUNT];
+    for (int k = 0; k < HEV_SPECIES_COUNT; ++k)
+        lam[k] = hev_engine_temp_factor(d, (hev_species)k, temp);
     /* Eqs. 3.15-3.19: lambda_x(T) * g_x_hot(tau, w). */
-    g_s[HEV_SPECIES_FUEL] = 1e3 * hot * hev_engine_temp_factor(d, HEV_SPECIES_FUEL, temp);
-    for (int k = 1; k < HEV_SPECIES_COUNT; ++k)
-        g_s[k] = d->emission_index[k] * hot * hev_engine_temp_factor(d, (hev_species)k, temp);
-    return f;
+    return hev_engine_emission_rates_lam(d, tb, w, lam, g_s);
 }
 
 double hev_engine_brake_efficiency(const hev_engine_def *d, double tb, double w)
@@ -577,9 +671,12 @@ static double governor(const hev_engine_def *d, hev_engine_state *st, double w, 
 }
 
 /* Fuel at brake torque tb in the step: like hev_engine_fuel_rate, but at an
-** infeasible map cell the nearest feasible speed breakpoint above is used. */
-static unsigned step_fuel(const hev_engine_def *d, double tb, double w, double *kg_s)
+** infeasible map cell the nearest feasible speed breakpoint above is used
+** (*w_used: the speed the fuel, and so the emission maps, are read at). */
+static unsigned step_fuel(const hev_engine_def *d, double tb, double w, double *kg_s,
+                          double *w_used)
 {
+    *w_used = w;
     unsigned f = hev_engine_fuel_rate(d, tb, w, kg_s);
     if (!(f & HEV_LOOKUP_INFEASIBLE) || d->fuel_model != HEV_FUEL_MODEL_TABLE)
         return f;
@@ -591,6 +688,7 @@ static unsigned step_fuel(const hev_engine_def *d, double tb, double w, double *
         double z;
         if (!(hev_table2d_lookup(&d->fuel_map, x, wj, &z) & HEV_LOOKUP_INFEASIBLE)) {
             *kg_s = z > 0.0 ? z : 0.0;
+            *w_used = wj;
             return f;
         }
     }
@@ -684,17 +782,18 @@ static void shaft_on(const hev_engine_def *d, const hev_engine_inputs *in, doubl
 static void step_emissions(const hev_engine_def *d, double tau_gen, double w_eval, double temp,
                            hev_engine_outputs *out)
 {
-    double hot = 0.0;
+    double hot = 0.0, tb = 0.0, w_used = w_eval;
     unsigned flags = 0;
     if (tau_gen > 0.0) {
-        const double cct = hev_engine_cct(d, w_eval, temp);
-        flags = step_fuel(d, tau_gen - cct, w_eval, &hot);
+        tb = tau_gen - hev_engine_cct(d, w_eval, temp);
+        flags = step_fuel(d, tb, w_eval, &hot, &w_used);
     }
-    const double fuel = hot * hev_engine_temp_factor(d, HEV_SPECIES_FUEL, temp);
+    double lam[HEV_SPECIES_COUNT];
+    for (int k = 0; k < HEV_SPECIES_COUNT; ++k)
+        lam[k] = hev_engine_temp_factor(d, (hev_species)k, temp);
+    const double fuel = hot * lam[HEV_SPECIES_FUEL];
     out->emissions_g_s[HEV_SPECIES_FUEL] = 1e3 * fuel;
-    for (int k = 1; k < HEV_SPECIES_COUNT; ++k)
-        out->emissions_g_s[k] =
-            d->emission_index[k] * hot * hev_engine_temp_factor(d, (hev_species)k, temp);
+    species_rates(d, tb, w_used, hot, lam, out->emissions_g_s);
     out->co2_g_s = 1e3 * fuel * hev_fuel_co2_per_kg(&d->fuel);
     out->fuel_rate = fuel;
     out->fuel_power = fuel * d->fuel.lhv;

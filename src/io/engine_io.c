@@ -200,17 +200,65 @@ static hev_status read_willans(hev_cfg *c, hev_node *root, hev_engine_def *d)
 
 static const char *const species_keys[HEV_SPECIES_COUNT] = {"fuel", "co", "hc", "nox", "pm"};
 
-static hev_status read_emissions(hev_cfg *c, hev_node *root, hev_engine_def *d)
+/*
+** emissions.map: one 2-D hot map per species that has one (co, hc, nox,
+** pm), each with the fuel map's conventions: first axis power_kw or
+** torque_nm, speed_rpm, rates g_s (rows per first-axis breakpoint, `~` for
+** an infeasible cell). Rates must be >= 0; the rest (shapes, increasing
+** axes, where `~` may stand) is checked by hev_cfg_table2d and the
+** definition's validation, each located.
+*/
+static hev_status read_emission_maps(hev_cfg *c, hev_node *m, hev_engine_def *d)
 {
-    hev_node *m = hev_cfg_map(c, root, "emissions", false);
-    if (!m)
+    hev_node *mm = hev_cfg_map(c, m, "map", false);
+    if (!mm)
         return c->err && c->err->status ? c->err->status : HEV_OK;
-    static const char *const keys[] = {"index_g_per_kg", "limit_g_per_km",
-                                       "reference_fuel_l_per_100km", "temp_factor", "source",
-                                       "note", NULL};
-    hev_status s = hev_cfg_check_keys(c, m, keys);
+    static const char *const keys[] = {"co", "hc", "nox", "pm", "source", "note", NULL};
+    hev_status s = hev_cfg_check_keys(c, mm, keys);
     if (s != HEV_OK)
         return s;
+    int n = 0;
+    for (int k = 1; k < HEV_SPECIES_COUNT; ++k) {
+        d->has_emission_map[k] = false;
+        hev_node *t = hev_cfg_map(c, mm, species_keys[k], false);
+        if (!t) {
+            if (c->err && c->err->status)
+                return c->err->status;
+            continue;
+        }
+        const bool by_power = hev_cfg_get(c, t, "power_kw") != NULL;
+        if (!by_power && !hev_cfg_get(c, t, "torque_nm"))
+            return hev_cfg_error_at(c, t, HEV_ERR_KEY,
+                                    "the map needs a first axis 'power_kw' or 'torque_nm'");
+        if (by_power && hev_cfg_get(c, t, "torque_nm"))
+            return hev_cfg_error_at(c, hev_cfg_get(c, t, "torque_nm"), HEV_ERR_KEY,
+                                    "give one first axis, 'power_kw' or 'torque_nm'");
+        hev_table2d *tab = &d->emission_map[k];
+        if ((s = hev_cfg_table2d(c, mm, species_keys[k], by_power ? "power_kw" : "torque_nm",
+                                 by_power ? HEV_KW : 1.0, "speed_rpm", HEV_RPM_TO_RADS, "g_s",
+                                 1.0, true, tab)))
+            return s;
+        hev_node *z = hev_cfg_get(c, t, "g_s");
+        for (int i = 0; i < tab->nx; ++i)
+            for (int j = 0; j < tab->ny; ++j)
+                if (!tab->infeasible[i][j] && tab->z[i][j] < 0.0)
+                    return hev_cfg_error_at(c, hev_cfg_seq_at(hev_cfg_seq_at(z, i), j),
+                                            HEV_ERR_VALUE, "emission rate %g g/s must be >= 0",
+                                            tab->z[i][j]);
+        d->emission_axis[k] = by_power ? HEV_FUEL_AXIS_POWER : HEV_FUEL_AXIS_TORQUE;
+        d->has_emission_map[k] = true;
+        ++n;
+    }
+    if (n == 0)
+        return hev_cfg_error_at(c, mm, HEV_ERR_KEY, "no species mapped (co, hc, nox, pm)");
+    return HEV_OK;
+}
+
+/* index_g_per_kg / limit_g_per_km: the indices of the species WITHOUT a map
+** (all of them, when the block is there); a mapped species must not be
+** listed (one source per species). */
+static hev_status read_emission_index(hev_cfg *c, hev_node *m, hev_engine_def *d)
+{
     hev_node *ix = hev_cfg_map(c, m, "index_g_per_kg", false);
     hev_node *lim = hev_cfg_map(c, m, "limit_g_per_km", false);
     if (c->err && c->err->status)
@@ -218,23 +266,55 @@ static hev_status read_emissions(hev_cfg *c, hev_node *root, hev_engine_def *d)
     if (ix && lim)
         return hev_cfg_error_at(c, lim, HEV_ERR_KEY,
                                 "give index_g_per_kg or limit_g_per_km, not both");
-    static const char *const sk[] = {"co", "hc", "nox", "pm", "source", "note", NULL};
-    if (ix || lim) {
-        hev_node *src = ix ? ix : lim;
-        if ((s = hev_cfg_check_keys(c, src, sk)))
-            return s;
-        double scale = 1.0;
-        if (lim) { /* g/km divided by the reference fuel mass per km */
-            double l100 = 0.0;
-            if ((s = hev_cfg_num(c, m, "reference_fuel_l_per_100km", 1.0, 0.1, 100.0, true, &l100)))
-                return s;
-            scale = 1.0 / (l100 / 100.0 * d->fuel.density_kg_per_l);
-        }
-        for (int k = 1; k < HEV_SPECIES_COUNT; ++k)
-            if ((s = hev_cfg_num(c, src, species_keys[k], scale, 0.0, 1e4, true,
-                                 &d->emission_index[k])))
-                return s;
+    int unmapped = 0;
+    for (int k = 1; k < HEV_SPECIES_COUNT; ++k)
+        unmapped += d->has_emission_map[k] ? 0 : 1;
+    hev_node *src = ix ? ix : lim;
+    if (!src) {
+        if (unmapped > 0 && unmapped < HEV_SPECIES_COUNT - 1)
+            return hev_cfg_error_at(c, hev_cfg_get(c, m, "map"), HEV_ERR_KEY,
+                                    "%d species have no map: give their index_g_per_kg or "
+                                    "limit_g_per_km", unmapped);
+        return HEV_OK;
     }
+    static const char *const sk[] = {"co", "hc", "nox", "pm", "source", "note", NULL};
+    hev_status s = hev_cfg_check_keys(c, src, sk);
+    if (s != HEV_OK)
+        return s;
+    double scale = 1.0;
+    if (lim) { /* g/km divided by the reference fuel mass per km */
+        double l100 = 0.0;
+        if ((s = hev_cfg_num(c, m, "reference_fuel_l_per_100km", 1.0, 0.1, 100.0, true, &l100)))
+            return s;
+        scale = 1.0 / (l100 / 100.0 * d->fuel.density_kg_per_l);
+    }
+    for (int k = 1; k < HEV_SPECIES_COUNT; ++k) {
+        if (d->has_emission_map[k]) {
+            hev_node *dup = hev_cfg_get(c, src, species_keys[k]);
+            if (dup)
+                return hev_cfg_error_at(c, dup, HEV_ERR_KEY,
+                                        "%s has a map (emissions.map.%s): give it one way only",
+                                        species_keys[k], species_keys[k]);
+            continue;
+        }
+        if ((s = hev_cfg_num(c, src, species_keys[k], scale, 0.0, 1e4, true,
+                             &d->emission_index[k])))
+            return s;
+    }
+    return HEV_OK;
+}
+
+static hev_status read_emissions(hev_cfg *c, hev_node *root, hev_engine_def *d)
+{
+    hev_node *m = hev_cfg_map(c, root, "emissions", false);
+    if (!m)
+        return c->err && c->err->status ? c->err->status : HEV_OK;
+    static const char *const keys[] = {"index_g_per_kg", "limit_g_per_km",
+                                       "reference_fuel_l_per_100km", "map", "temp_factor",
+                                       "source", "note", NULL};
+    hev_status s = hev_cfg_check_keys(c, m, keys);
+    if (s || (s = read_emission_maps(c, m, d)) || (s = read_emission_index(c, m, d)))
+        return s;
     hev_node *tf = hev_cfg_map(c, m, "temp_factor", false);
     if (!tf)
         return c->err && c->err->status ? c->err->status : HEV_OK;
