@@ -240,8 +240,8 @@ static hev_status validate_emission_maps(const hev_engine_def *d, hev_error *err
                 snprintf(ck, sizeof ck, "%s.g_s[%d][%d]", key, i, j);
                 if (m->infeasible[i][j] && !(shared && d->fuel_map.infeasible[i][j]))
                     return hev_error_set(err, HEV_ERR_TABLE, NULL, 0, 0, ck,
-                                         "infeasible cell where the fuel map is feasible ('~' "
-                                         "only at the fuel map's '~' cells, on its axes)");
+                                         "infeasible cell: '~' is allowed only where "
+                                         "fuel_map has '~', on the same axes and rules");
                 if (!m->infeasible[i][j] && !(m->z[i][j] >= 0.0 && isfinite(m->z[i][j])))
                     return hev_error_set(err, HEV_ERR_VALUE, NULL, 0, 0, ck,
                                          "rate %g g/s must be >= 0", m->z[i][j]);
