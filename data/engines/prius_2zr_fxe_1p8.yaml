@@ -21,9 +21,16 @@ firing_speed_rpm: 400        # documented choice: MG1 spins the engine well past
 stall_speed_rpm: 300
 max_speed_rpm: 5500          # documented choice: a little above the 5200 rpm rated speed
 
-accessories:                 # same shape as the seed's Fig. 3.6(a)
-  speed_rpm: [0, 800]
-  power_w: [0, 500]
+accessories:
+  # None driven by the engine: "The 1.8-liter Prius engine is the first Toyota
+  # power plant that requires no belts under the hood" (Toyota's 2010 Prius press
+  # release, as quoted at https://www.carstuffshow.com/blogs/a-beltless-engine.htm):
+  # water pump, A/C compressor and steering are electric. Every accessory is an
+  # electrical load on the bus, the vehicle file's accessory_power_w (FASTSim's
+  # aux_kw 1.05 kW, which covers all accessories). Before, 500 W here (the seed's
+  # Fig. 3.6(a) shape) counted them a second time.
+  speed_rpm: [0]
+  power_w: [0]
 
 max_torque:
   source: >

@@ -10,7 +10,11 @@ source: >-
   0.0064; driveline.wheel_radius_m = wheel_radius_m 0.3175;
   driveline.wheel_inertia_kgm2 = wheel_inertia_kg_m2 0.815 x num_wheels 4 =
   3.26; driveline.efficiency = trans_eff 0.98; accessory_power_w = aux_kw
-  1.05 kW; air density 1.2 kg/m^3 = FASTSim's constant (README there).
+  1.05 kW, FASTSim's load for ALL accessories, drawn here from the bus; the
+  engine drives none (the 2ZR-FXE in the Prius has no belts: electric water
+  pump, A/C compressor and steering), so its file's engine-driven accessory
+  power is 0 (it was 500 W, a double count; fixed, docs/powertrains.md);
+  air density 1.2 kg/m^3 = FASTSim's constant (README there).
   soc_min/soc_max: a narrower window (0.40-0.80) than the row's 0.25/0.95,
   a documented choice for the seed's Li-ion cells. Driveline ratio 3.267 =
   the ECVT file's ring-to-wheel ratio (counter gears + final drive,
@@ -25,10 +29,15 @@ source: >-
   (1.31 kWh, 201.6 V, Toyota); the Prius boosts its bus to 500-650 V, which
   is not modelled (the machines' maps are system-level). Brakes: series
   blending (regen first) fading below 8 km/h (documented choice).
-  Energy management (documented choice, docs/powertrains.md): rule-based,
-  electric below 40 km/h and 6 kW demand while SOC > 0.50; otherwise the
-  engine follows the demand + 1 kW per 1 % SOC below 0.60, at least 8 kW
-  when on (the Atkinson engine's efficient region), minimum on time 5 s.
+  Energy management (documented choice, docs/powertrains.md), the ems keys
+  below: rule-based, electric below 60 km/h (v_engine_on_kmh) while the
+  demand is below 6 kW (p_on_threshold_kw; once the engine runs, below 3 kW,
+  p_off_threshold_kw) and SOC > 0.50 (soc_ev_min); otherwise the engine
+  follows the demand + 2 kW per 1 % SOC below 0.60 (k_soc_kw 200 per unit
+  SOC, soc_target), at least 4 kW when on (p_min_kw), minimum on time 5 s
+  (t_min_on_s). soc_low 0.50 / soc_high 0.75 are read by no strategy a
+  power-split car can run (rule, ecms, dp: thermostat and power follower are
+  series only); they are kept as the file's stated band.
 body:
   mass_kg: 1635
   cd: 0.306
