@@ -149,31 +149,71 @@ static void converges_with_dt(void **state)
     hev_cycle_free(&c);
 }
 
-/* Example 3.3: the series HEV on UDDS within +-15 % of the seed's 8.85 L/100 km;
-** the engine-shaft demand spans about -20...+40 kW (Fig. 3.9). */
+/* The bookkeeping of a run that holds whatever the operating line: fuel =
+** fuel energy / LHV, litres = kg / density, mpg x L/100 km = 235.21, CO2 from
+** the fuel's carbon, the audit closed. */
+static void check_3_3_balance(const hev_vehicle *v, const hev_results *r)
+{
+    assert_rel(r->fuel_kg, r->audit.fuel_j / v->engine.fuel.lhv, 1e-9);
+    assert_rel(r->fuel_l, r->fuel_kg / v->engine.fuel.density_kg_per_l, 1e-12);
+    assert_rel(r->mpg_us, 235.214583 / r->fuel_l_per_100km, 1e-6);
+    assert_rel(r->co2_g_per_km * r->distance_m / 1e3,
+               r->fuel_kg * 1e3 * v->engine.fuel.carbon_fraction * 44.01 / 12.011, 1e-9);
+    assert_true(fabs(r->audit.residual_rel) < 1e-9);
+    assert_close(r->soc_final, r->soc_initial, 0.05); /* charge-sustaining within a few % */
+}
+
+/*
+** Example 3.3, the series HEV on UDDS. Its operating line is a calibration
+** toward the seed's 8.85 L/100 km (seed-series.yaml), so the fuel figure is
+** not asserted; what is independent of it is: the trace's 11.99 km; the
+** engine-shaft demand, which in a series car is the motor's electrical power
+** plus accessories and does not depend on the engine's line at all (same
+** for the best-BSFC line, within Fig. 3.9's -20...+40 kW); the bookkeeping;
+** and the best-BSFC line, the fuel-optimal speed for each power, burning no
+** more at any of its powers than the calibrated line and less over the cycle.
+*/
 static void example_3_3(void **state)
 {
     (void)state;
     hev_vehicle *v = hev_test_vehicle("seed-series");
+    hev_vehicle *vb = hev_test_vehicle("seed-series");
+    assert_true(v->op_line_given); /* the calibration */
+    vb->op_line_given = false;     /* the best-BSFC line of Table 3.1 */
+    hev_error err;
+    assert_int_equal(hev_vehicle_prepare(vb, &err), HEV_OK);
     hev_cycle c;
     hev_test_cycle("udds", &c);
     hev_results r = run(v, &c, HEV_SIM_BACKWARD, 1.0, NULL);
-    assert_close(r.fuel_l_per_100km, 8.85, 0.15 * 8.85);
-    assert_close(r.fuel_l_per_100km_soc_corrected, 8.85, 0.15 * 8.85);
+    hev_results b = run(vb, &c, HEV_SIM_BACKWARD, 1.0, NULL);
     assert_close(r.distance_m, 11990.2, 1.0); /* PROVENANCE.md: 11.9902 km */
     assert_false(r.trace_miss);
     assert_true(r.engine_power_min_w < -15e3 && r.engine_power_min_w > -30e3);
     assert_true(r.engine_power_max_w > 30e3 && r.engine_power_max_w < 50e3);
-    /* charge-sustaining within a few % SOC */
-    assert_close(r.soc_final, r.soc_initial, 0.05);
-    /* fuel = fuel energy / LHV, and L = kg / density */
-    assert_rel(r.fuel_kg, r.audit.fuel_j / v->engine.fuel.lhv, 1e-9);
-    assert_rel(r.fuel_l, r.fuel_kg / v->engine.fuel.density_kg_per_l, 1e-12);
-    assert_rel(r.mpg_us, 235.214583 / r.fuel_l_per_100km, 1e-6); /* mpg x L/100km = 235.21 */
-    assert_rel(r.co2_g_per_km * r.distance_m / 1e3,
-               r.fuel_kg * 1e3 * v->engine.fuel.carbon_fraction * 44.01 / 12.011, 1e-9);
+    assert_rel(b.engine_power_min_w, r.engine_power_min_w, 1e-12);
+    assert_rel(b.engine_power_max_w, r.engine_power_max_w, 1e-12);
+    check_3_3_balance(v, &r);
+    check_3_3_balance(vb, &b);
+    /* at each breakpoint power of the best line: no more fuel than at the
+    ** calibrated line's speed for that power */
+    const hev_table1d *bl = &vb->op_line;
+    for (int i = 0; i < bl->n; ++i) {
+        const double p = bl->x[i], wb = bl->y[i], wc = hev_table1d_eval(&v->op_line, p);
+        double mb, mc;
+        if (p > v->p_engine_max)
+            break;
+        assert_false(hev_engine_fuel_rate(&v->engine, p / wb, wb, &mb) & HEV_LOOKUP_INFEASIBLE);
+        if (hev_engine_fuel_rate(&v->engine, p / wc, wc, &mc) & HEV_LOOKUP_INFEASIBLE)
+            continue;
+        if (!(mb <= mc * (1.0 + 1e-12)))
+            fail_msg("%g kW: best line %g rpm burns %g kg/s > calibrated %g rpm %g kg/s",
+                     p / 1e3, wb * HEV_RADS_TO_RPM, mb, wc * HEV_RADS_TO_RPM, mc);
+    }
+    assert_true(b.fuel_l_per_100km_soc_corrected < r.fuel_l_per_100km_soc_corrected);
+    assert_true(b.fuel_kg < r.fuel_kg);
     hev_cycle_free(&c);
     hev_vehicle_free(v);
+    hev_vehicle_free(vb);
 }
 
 /* Example 3.4: bus current over US06 at 375 V (Eqs. 3.35-3.36). Tolerance:

@@ -28,12 +28,15 @@ source: >-
   1 % SOC, engine at zero power while the demand is negative). Fig. 3.10's
   curve did not survive the text extraction (only its axes, 700-2700 rpm
   over 0-45 kW), so the operating line is a CALIBRATION, not a reading: a
-  straight line from 2500 rpm at zero power to 2700 rpm at 45 kW, which with
-  Table 3.1 gives 9.23 L/100 km on UDDS (+4 % vs the seed's 8.85; 9.14
-  charge-balanced).
-  With the best-BSFC line derived from Table 3.1 and the thermostat the same
-  vehicle needs about 2 L/100 km, because Table 3.1 implies brake
-  efficiencies up to 58 % (no real diesel exceeds about 45 %).
+  straight line from 2500 rpm at zero power to 2700 rpm at 45 kW, chosen so
+  that the result lands near the seed's figure; with Table 3.1 it gives
+  9.23 L/100 km on UDDS (+4 % vs the seed's 8.85; 9.13 charge-balanced).
+  That fuel figure is therefore the calibration's, not a prediction, and no
+  test asserts it. With the best-BSFC line derived from Table 3.1 (the
+  fuel-optimal speed for each power; `hevsim example 3.3` runs it too) the
+  same strategy gives 2.96 L/100 km (2.89 SOC-corrected) and the
+  thermostat 2.22 (1.97), because Table 3.1 implies brake efficiencies up
+  to 58 % (no real diesel exceeds about 45 %).
 body:
   mass_kg: 1500
   cd: 0.30

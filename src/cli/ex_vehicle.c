@@ -2,7 +2,9 @@
 ** ex_vehicle.c - the seed's whole-vehicle examples:
 **   3.3  the series HEV (data/vehicles/seed-series.yaml) on UDDS: fuel
 **        economy, engine-shaft demand range (Fig. 3.9), operating line
-**        (Fig. 3.10); the seed's 1.06 L / 12 km = 8.85 L/100 km;
+**        (Fig. 3.10); the seed's 1.06 L / 12 km = 8.85 L/100 km. The file's
+**        line is a calibration toward 8.85; the best-BSFC line's result is
+**        reported beside it;
 **   3.4  the traction motor's bus current over US06 at 375 V with Table 3.2
 **        efficiencies (Eqs. 3.35-3.36), from the series vehicle's motor
 **        speed and demand-torque trace (Figs 3.14-3.15); Fig. 3.17 shows
@@ -36,6 +38,123 @@ static int load_vc(const char *vname, const char *cname, hev_vehicle **veh, hev_
     return -1;
 }
 
+/* One UDDS run of the series HEV with its current operating line (ems: a
+** strategy name, NULL = the vehicle's own): results
+** SOC-corrected, the line sampled at 0, 5, ..., 45 kW (rpm); the series CSV
+** written to out when given. Returns CLI_EXIT_OK or the exit status
+** (message printed). */
+static int run_line(hev_vehicle *veh, const hev_cycle *cyc, const char *ems, const char *out,
+                    hev_results *r, double line_rpm[10])
+{
+    hev_sim_options opt = hev_sim_options_default();
+    opt.ems = ems;
+    hev_sim *sim = NULL;
+    hev_error err;
+    int rc = cli_run_sim(veh, cyc, &opt, &sim, r);
+    if (rc == CLI_EXIT_OK && out && hev_sim_write_csv(sim, out, &err) != HEV_OK)
+        rc = cli_fail(&err);
+    if (rc == CLI_EXIT_OK)
+        cli_soc_correct(veh, sim, r);
+    hev_sim_free(sim);
+    for (int i = 0; i <= 9; ++i)
+        line_rpm[i] = hev_table1d_eval(&veh->op_line, 5e3 * i) * HEV_RADS_TO_RPM;
+    return rc;
+}
+
+static cJSON *json_line(cJSON *j, const char *key, const double rpm[10])
+{
+    cJSON *ol = cJSON_AddArrayToObject(j, key);
+    for (int i = 0; i <= 9; ++i) {
+        cJSON *pt = cJSON_CreateObject();
+        cli_json_num(pt, "power_w", 5e3 * i);
+        cli_json_num(pt, "speed_rpm", rpm[i]);
+        cJSON_AddItemToArray(ol, pt);
+    }
+    return ol;
+}
+
+static void print_line(const char *label, const double rpm[10])
+{
+    printf("  %s:\n    power kW :", label);
+    for (int i = 0; i <= 9; ++i)
+        printf(" %5.0f", 5.0 * i);
+    printf("\n    speed rpm:");
+    for (int i = 0; i <= 9; ++i)
+        printf(" %5.0f", rpm[i]);
+    printf("\n");
+}
+
+/* Example 3.3's results: r with the vehicle file's line (a calibration
+** when given there), b with the best-BSFC line of the map, same strategy;
+** t with that line and the thermostat (engine only at its best point). */
+static void print_3_3(const hev_vehicle *veh, bool calibrated, const hev_results *r,
+                      const double *rl, const hev_results *b, const double *bl,
+                      const hev_results *t, bool json)
+{
+    double dev = r->fuel_l_per_100km / SEED_3_3_L_PER_100KM - 1.0;
+    if (json) {
+        cJSON *j = cJSON_CreateObject();
+        cli_json_num(j, "fuel_l_per_100km", r->fuel_l_per_100km);
+        cli_json_num(j, "fuel_l_per_100km_soc_corrected", r->fuel_l_per_100km_soc_corrected);
+        cli_json_num(j, "fuel_l", r->fuel_l);
+        cli_json_num(j, "distance_km", r->distance_m / 1e3);
+        cli_json_num(j, "engine_power_min_w", r->engine_power_min_w);
+        cli_json_num(j, "engine_power_max_w", r->engine_power_max_w);
+        cli_json_num(j, "soc_initial", r->soc_initial);
+        cli_json_num(j, "soc_final", r->soc_final);
+        cli_json_num(j, "seed_fuel_l_per_100km", SEED_3_3_L_PER_100KM);
+        cli_json_num(j, "deviation_rel", dev);
+        cli_json_num(j, "audit_residual_rel", r->audit.residual_rel);
+        cJSON_AddBoolToObject(j, "operating_line_calibrated", calibrated);
+        json_line(j, "operating_line", rl);
+        cJSON *bj = cJSON_AddObjectToObject(j, "best_bsfc_line");
+        cli_json_num(bj, "fuel_l_per_100km", b->fuel_l_per_100km);
+        cli_json_num(bj, "fuel_l_per_100km_soc_corrected", b->fuel_l_per_100km_soc_corrected);
+        cli_json_num(bj, "fuel_l", b->fuel_l);
+        cli_json_num(bj, "soc_final", b->soc_final);
+        cli_json_num(bj, "engine_power_min_w", b->engine_power_min_w);
+        cli_json_num(bj, "engine_power_max_w", b->engine_power_max_w);
+        cli_json_num(bj, "audit_residual_rel", b->audit.residual_rel);
+        json_line(bj, "operating_line", bl);
+        cJSON *tj = cJSON_AddObjectToObject(bj, "thermostat");
+        cli_json_num(tj, "fuel_l_per_100km", t->fuel_l_per_100km);
+        cli_json_num(tj, "fuel_l_per_100km_soc_corrected", t->fuel_l_per_100km_soc_corrected);
+        cli_json_num(tj, "soc_final", t->soc_final);
+        cli_print_json(j);
+        return;
+    }
+    printf("Series HEV (%s) on UDDS, backward-looking, %s\n", veh->name,
+           hev_ems_kind_name(veh->ems.kind));
+    printf("  %s line: fuel %.3f L over %.2f km = %.2f L/100 km (%+.1f %% vs the seed's 8.85); "
+           "SOC %.3f -> %.3f, SOC-corrected %.2f L/100 km\n",
+           calibrated ? "calibrated" : "best-BSFC", r->fuel_l, r->distance_m / 1e3,
+           r->fuel_l_per_100km, 100.0 * dev, r->soc_initial, r->soc_final,
+           r->fuel_l_per_100km_soc_corrected);
+    printf("  best-BSFC line of Table 3.1, same strategy: fuel %.3f L = %.2f L/100 km; "
+           "SOC %.3f -> %.3f, SOC-corrected %.2f L/100 km\n",
+           b->fuel_l, b->fuel_l_per_100km, b->soc_initial, b->soc_final,
+           b->fuel_l_per_100km_soc_corrected);
+    printf("  best-BSFC line with the thermostat (engine only at its best point): "
+           "%.2f L/100 km, SOC-corrected %.2f L/100 km\n",
+           t->fuel_l_per_100km, t->fuel_l_per_100km_soc_corrected);
+    printf("  engine-shaft power demand (motor + accessories, Fig. 3.9): %.1f ... %.1f kW\n",
+           r->engine_power_min_w / 1e3, r->engine_power_max_w / 1e3);
+    print_line(calibrated ? "operating line used (Fig. 3.10, a CALIBRATION given in the vehicle "
+                            "file: set to land near the seed's 8.85)"
+                          : "operating line used (Fig. 3.10, best BSFC of the map)",
+               rl);
+    print_line("best-BSFC operating line of the map", bl);
+    printf("  energy audit residual %.2e / %.2e (relative)\n", r->audit.residual_rel,
+           b->audit.residual_rel);
+}
+
+/*
+** Example 3.3: the vehicle file's operating line is a calibration (Fig.
+** 3.10's curve did not survive the extraction; docs/vehicles.md); the run
+** is repeated with the best-BSFC line the map implies (the file's line
+** dropped, the vehicle re-prepared), which for the same shaft powers is the
+** fuel-optimal line, and both are reported. --out: the calibrated run's series.
+*/
 int ex_series_udds(const cli_opts *o)
 {
     hev_vehicle *veh = NULL;
@@ -43,62 +162,23 @@ int ex_series_udds(const cli_opts *o)
     int rc = load_vc("seed-series", "udds", &veh, &cyc);
     if (rc >= 0)
         return rc;
-    hev_sim_options opt = hev_sim_options_default();
-    hev_sim *sim = NULL;
-    hev_results r;
+    hev_results r, b, t;
+    double rl[10], bl[10], tl[10];
     hev_error err;
-    if ((rc = cli_run_sim(veh, &cyc, &opt, &sim, &r)) != CLI_EXIT_OK)
+    const bool calibrated = veh->op_line_given;
+    if ((rc = run_line(veh, &cyc, NULL, o->out, &r, rl)) != CLI_EXIT_OK)
         goto done;
-    if (o->out && hev_sim_write_csv(sim, o->out, &err) != HEV_OK) {
+    veh->op_line_given = false;
+    if (hev_vehicle_prepare(veh, &err) != HEV_OK) {
         rc = cli_fail(&err);
         goto done;
     }
-    cli_soc_correct(veh, sim, &r);
-    double dev = r.fuel_l_per_100km / SEED_3_3_L_PER_100KM - 1.0;
-    if (o->json) {
-        cJSON *j = cJSON_CreateObject();
-        cli_json_num(j, "fuel_l_per_100km", r.fuel_l_per_100km);
-        cli_json_num(j, "fuel_l_per_100km_soc_corrected", r.fuel_l_per_100km_soc_corrected);
-        cli_json_num(j, "fuel_l", r.fuel_l);
-        cli_json_num(j, "distance_km", r.distance_m / 1e3);
-        cli_json_num(j, "engine_power_min_w", r.engine_power_min_w);
-        cli_json_num(j, "engine_power_max_w", r.engine_power_max_w);
-        cli_json_num(j, "soc_initial", r.soc_initial);
-        cli_json_num(j, "soc_final", r.soc_final);
-        cli_json_num(j, "seed_fuel_l_per_100km", SEED_3_3_L_PER_100KM);
-        cli_json_num(j, "deviation_rel", dev);
-        cli_json_num(j, "audit_residual_rel", r.audit.residual_rel);
-        cJSON *ol = cJSON_AddArrayToObject(j, "operating_line");
-        for (int i = 0; i <= 9; ++i) {
-            double p = 5e3 * i;
-            cJSON *pt = cJSON_CreateObject();
-            cli_json_num(pt, "power_w", p);
-            cli_json_num(pt, "speed_rpm", hev_table1d_eval(&veh->op_line, p) * HEV_RADS_TO_RPM);
-            cJSON_AddItemToArray(ol, pt);
-        }
-        cli_print_json(j);
-    } else {
-        printf("Series HEV (%s) on UDDS, backward-looking, %s\n", veh->name,
-               hev_ems_kind_name(veh->ems.kind));
-        printf("  fuel %.3f L over %.2f km = %.2f L/100 km (%+.1f %% vs the seed's 8.85); "
-               "SOC %.3f -> %.3f, SOC-corrected %.2f L/100 km\n",
-               r.fuel_l, r.distance_m / 1e3, r.fuel_l_per_100km, 100.0 * dev, r.soc_initial,
-               r.soc_final, r.fuel_l_per_100km_soc_corrected);
-        printf("  engine-shaft power demand (motor + accessories, Fig. 3.9): %.1f ... %.1f kW\n",
-               r.engine_power_min_w / 1e3, r.engine_power_max_w / 1e3);
-        printf("  operating line used (Fig. 3.10%s):\n",
-               veh->op_line_given ? ", as given in the vehicle file" : ", best BSFC of the map");
-        printf("    power kW :");
-        for (int i = 0; i <= 9; ++i)
-            printf(" %5.0f", 5.0 * i);
-        printf("\n    speed rpm:");
-        for (int i = 0; i <= 9; ++i)
-            printf(" %5.0f", hev_table1d_eval(&veh->op_line, 5e3 * i) * HEV_RADS_TO_RPM);
-        printf("\n  energy audit residual %.2e (relative)\n", r.audit.residual_rel);
-    }
+    if ((rc = run_line(veh, &cyc, NULL, NULL, &b, bl)) != CLI_EXIT_OK ||
+        (rc = run_line(veh, &cyc, "thermostat", NULL, &t, tl)) != CLI_EXIT_OK)
+        goto done;
+    print_3_3(veh, calibrated, &r, rl, &b, bl, &t, o->json);
     rc = CLI_EXIT_OK;
 done:
-    hev_sim_free(sim);
     hev_cycle_free(&cyc);
     hev_vehicle_free(veh);
     return rc;
