@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.18)
-project(hevsim VERSION 0.1.0 LANGUAGES C)
+project(hevsim VERSION 0.9.0 LANGUAGES C)
 
 set(CMAKE_C_STANDARD 11)
 set(CMAKE_C_STANDARD_REQUIRED ON)
@@ -11,13 +11,37 @@ endif()
 option(HEV_WERROR "Treat warnings as errors (CI)" OFF)
 option(HEV_SANITIZE "Build with AddressSanitizer + UBSan" OFF)
 option(HEV_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang only)" OFF)
+# What to build (docs/install.md): the library alone needs libfyaml and libm.
+option(HEV_BUILD_CLI "Build the hevsim command (needs cJSON)" ON)
+option(HEV_BUILD_TESTS "Build the tests (needs cmocka and the command)" ON)
+option(HEV_WITH_PLPLOT "hevsim plot and run --plot with PLplot" ON)
+option(HEV_BUILD_SHARED "Build the shared library besides the static one" ON)
+if(HEV_BUILD_TESTS AND NOT HEV_BUILD_CLI)
+  message(FATAL_ERROR "HEV_BUILD_TESTS needs HEV_BUILD_CLI (the shell tests run hevsim)")
+endif()
 
+include(GNUInstallDirs)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(FYAML REQUIRED IMPORTED_TARGET libfyaml)
-pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
-pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
-# PLplot draws `hevsim plot` figures: the command line only, not the library.
-pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
+# pkg-config modules the library itself links, privately (its public headers
+# include none of them): one list, used for the link, hevsim.pc's
+# Requires.private and the CMake package's dependencies. A module added here
+# (e.g. libcjson) is carried to all three.
+set(HEV_LIB_PKGS libfyaml)
+set(HEV_LIB_PKG_TARGETS "")
+foreach(pkg ${HEV_LIB_PKGS})
+  pkg_check_modules(HEV_${pkg} REQUIRED IMPORTED_TARGET ${pkg})
+  list(APPEND HEV_LIB_PKG_TARGETS PkgConfig::HEV_${pkg})
+endforeach()
+if(HEV_BUILD_CLI)
+  pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
+  if(HEV_WITH_PLPLOT)
+    # PLplot draws `hevsim plot` figures: the command line only, not the library.
+    pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
+  endif()
+endif()
+if(HEV_BUILD_TESTS)
+  pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
+endif()
 
 set(HEV_WARN -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wmissing-prototypes
     -Wstrict-prototypes)
@@ -40,13 +64,20 @@ if(HEV_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# Where the repository's data and the shared reference data live, so that the
-# built program finds them without installation (overridable at run time by
-# HEVSIM_DATA_PATH / HEVSIM_CYCLE_PATH).
-add_compile_definitions(
-  HEV_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
-  HEV_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  HEV_SHARED_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../shared")
+# ---- where the data are found at run time (docs/install.md) ---------------
+# Nothing of the source tree is compiled in. The library finds data/ beside
+# itself or its program: <bindir or libdir>/<relative path below>, the
+# installed layout; in a build tree, through the marker file written here
+# (next to the programs and the library), which names the source tree.
+file(RELATIVE_PATH HEV_REL_BIN_DATA "/p/${CMAKE_INSTALL_BINDIR}"
+     "/p/${CMAKE_INSTALL_DATADIR}/hevsim/data")
+file(RELATIVE_PATH HEV_REL_LIB_DATA "/p/${CMAKE_INSTALL_LIBDIR}"
+     "/p/${CMAKE_INSTALL_DATADIR}/hevsim/data")
+file(WRITE ${CMAKE_BINARY_DIR}/hevsim-build-tree.txt "${CMAKE_CURRENT_SOURCE_DIR}\n")
+
+# ---- version: include/hevsim/version.h from project(VERSION) ---------------
+set(HEV_GEN_INCLUDE ${CMAKE_CURRENT_BINARY_DIR}/include)
+configure_file(include/hevsim/version.h.in ${HEV_GEN_INCLUDE}/hevsim/version.h @ONLY)
 
 # ---- library: one folder per layer (docs/architecture.md), one .c per concept
 set(HEV_LAYERS numerics components driveline powertrains control sim io)
@@ -55,28 +86,112 @@ foreach(layer ${HEV_LAYERS})
   file(GLOB layer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${layer}/*.c)
   list(APPEND HEV_LIB_SOURCES ${layer_sources})
 endforeach()
+file(GLOB HEV_PUBLIC_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/include/hevsim/*.h)
+set(HEV_INCLUDE_DIRS $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<BUILD_INTERFACE:${HEV_GEN_INCLUDE}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 add_library(hevsim_obj OBJECT ${HEV_LIB_SOURCES})
-target_include_directories(hevsim_obj PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+target_include_directories(hevsim_obj PUBLIC ${HEV_INCLUDE_DIRS}
                                       PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(hevsim_obj PUBLIC PkgConfig::FYAML PkgConfig::CJSON)
+target_link_libraries(hevsim_obj PRIVATE ${HEV_LIB_PKG_TARGETS})
+target_compile_definitions(hevsim_obj PRIVATE HEV_REL_BIN_DATA="${HEV_REL_BIN_DATA}"
+                                              HEV_REL_LIB_DATA="${HEV_REL_LIB_DATA}")
 set_target_properties(hevsim_obj PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+# The static library (the command and the tests link it: they use private
+# functions too) and the shared one, which exports the public API only.
 add_library(hevsim_static STATIC $<TARGET_OBJECTS:hevsim_obj>)
 set_target_properties(hevsim_static PROPERTIES OUTPUT_NAME hevsim)
-target_include_directories(hevsim_static PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(hevsim_static PUBLIC PkgConfig::FYAML PkgConfig::CJSON m)
-
-add_library(hevsim_shared SHARED $<TARGET_OBJECTS:hevsim_obj>)
-set_target_properties(hevsim_shared PROPERTIES OUTPUT_NAME hevsim
-                      VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
-target_link_libraries(hevsim_shared PUBLIC PkgConfig::FYAML PkgConfig::CJSON m)
+target_include_directories(hevsim_static PUBLIC ${HEV_INCLUDE_DIRS})
+target_link_libraries(hevsim_static PRIVATE ${HEV_LIB_PKG_TARGETS} m)
+set(HEV_INSTALL_TARGETS hevsim_static)
+if(HEV_BUILD_SHARED)
+  # hevsim.map: a version script of the functions and objects declared in
+  # include/hevsim/*.h (cmake/exports.cmake), remade when a header changes.
+  set(HEV_MAP ${CMAKE_CURRENT_BINARY_DIR}/hevsim.map)
+  add_custom_command(OUTPUT ${HEV_MAP}
+    COMMAND ${CMAKE_COMMAND} -DOUT=${HEV_MAP} -DVERSION=${PROJECT_VERSION_MAJOR}
+            -DINCLUDE_DIRS=${CMAKE_CURRENT_SOURCE_DIR}/include/hevsim:${HEV_GEN_INCLUDE}/hevsim
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/exports.cmake
+    DEPENDS ${HEV_PUBLIC_HEADERS} ${HEV_GEN_INCLUDE}/hevsim/version.h
+            ${CMAKE_CURRENT_SOURCE_DIR}/cmake/exports.cmake
+    COMMENT "hevsim.map: the public API of libhevsim.so")
+  add_custom_target(hevsim_map DEPENDS ${HEV_MAP})
+  add_library(hevsim_shared SHARED $<TARGET_OBJECTS:hevsim_obj>)
+  add_dependencies(hevsim_shared hevsim_map)
+  set_target_properties(hevsim_shared PROPERTIES OUTPUT_NAME hevsim EXPORT_NAME hevsim
+                        VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+                        LINK_DEPENDS ${HEV_MAP})
+  target_include_directories(hevsim_shared PUBLIC ${HEV_INCLUDE_DIRS})
+  target_link_options(hevsim_shared PRIVATE -Wl,--version-script=${HEV_MAP} -Wl,--no-undefined)
+  target_link_libraries(hevsim_shared PRIVATE ${HEV_LIB_PKG_TARGETS} m)
+  list(APPEND HEV_INSTALL_TARGETS hevsim_shared)
+  set_target_properties(hevsim_static PROPERTIES EXPORT_NAME hevsim_static)
+else()
+  set_target_properties(hevsim_static PROPERTIES EXPORT_NAME hevsim)
+endif()
 
 # ---- command line ----------------------------------------------------------
-file(GLOB HEV_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.c)
-add_executable(hevsim ${HEV_CLI_SOURCES})
-target_include_directories(hevsim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src
-                                          ${CMAKE_CURRENT_SOURCE_DIR}/src/cli)
-target_link_libraries(hevsim PRIVATE hevsim_static PkgConfig::PLPLOT)
+if(HEV_BUILD_CLI)
+  file(GLOB HEV_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.c)
+  if(HEV_WITH_PLPLOT)
+    list(FILTER HEV_CLI_SOURCES EXCLUDE REGEX "/plot_none\\.c$")
+  else()
+    list(FILTER HEV_CLI_SOURCES EXCLUDE REGEX "/cmd_plot\\.c$")
+  endif()
+  add_executable(hevsim ${HEV_CLI_SOURCES})
+  target_include_directories(hevsim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src
+                                            ${CMAKE_CURRENT_SOURCE_DIR}/src/cli)
+  target_link_libraries(hevsim PRIVATE hevsim_static PkgConfig::CJSON
+                        $<$<BOOL:${HEV_WITH_PLPLOT}>:PkgConfig::PLPLOT>)
+  list(APPEND HEV_INSTALL_TARGETS hevsim)
+endif()
+
+# ---- install (docs/install.md) --------------------------------------------
+include(CMakePackageConfigHelpers)
+set(HEV_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/hevsim)
+install(TARGETS ${HEV_INSTALL_TARGETS} EXPORT hevsimTargets
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${HEV_PUBLIC_HEADERS} ${HEV_GEN_INCLUDE}/hevsim/version.h
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hevsim)
+install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/hevsim/data)
+# The shared reference cycles (../shared/cycles, EPA and UN/ECE schedules with
+# their provenance) go to data/cycles, so that an installed hevsim runs
+# `--cycle udds` without the source tree.
+set(HEV_SHARED_CYCLES_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../shared/cycles)
+if(EXISTS ${HEV_SHARED_CYCLES_DIR})
+  option(HEV_INSTALL_CYCLES "Install ../shared/cycles as share/hevsim/data/cycles" ON)
+  if(HEV_INSTALL_CYCLES)
+    install(DIRECTORY ${HEV_SHARED_CYCLES_DIR}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/hevsim/data/cycles)
+  endif()
+endif()
+if(HEV_BUILD_CLI)
+  install(FILES man/hevsim.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+endif()
+# pkg-config: relocatable (prefix from the .pc file's own place)
+file(RELATIVE_PATH HEV_PC_TO_PREFIX "/p/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/p")
+string(REPLACE ";" ", " HEV_PC_REQUIRES_PRIVATE "${HEV_LIB_PKGS}")
+configure_file(cmake/hevsim.pc.in ${CMAKE_CURRENT_BINARY_DIR}/hevsim.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hevsim.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+# CMake package: find_package(hevsim) gives hevsim::hevsim
+install(EXPORT hevsimTargets NAMESPACE hevsim:: DESTINATION ${HEV_CMAKE_DIR})
+configure_package_config_file(cmake/hevsimConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/hevsimConfig.cmake INSTALL_DESTINATION ${HEV_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/hevsimConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hevsimConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/hevsimConfigVersion.cmake DESTINATION ${HEV_CMAKE_DIR})
+
+if(NOT HEV_BUILD_TESTS)
+  return()
+endif()
+# The tests read the source tree's files in place (compiled in for the tests
+# only; the library and the command never see these).
+set(HEV_TEST_DEFS HEV_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+    HEV_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    HEV_SHARED_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../shared")
 
 # ---- tests: one cmocka binary per tests/test_*.c ---------------------------
 enable_testing()
@@ -87,6 +202,7 @@ foreach(src ${HEV_TESTS})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src
                                              ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   target_link_libraries(${name} PRIVATE hevsim_static PkgConfig::CMOCKA)
+  target_compile_definitions(${name} PRIVATE ${HEV_TEST_DEFS})
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES
     ENVIRONMENT "HEVSIM_BIN=$<TARGET_FILE:hevsim>;HEV_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/test-tmp"
@@ -118,6 +234,7 @@ if(HEV_FUZZ)
     add_executable(fuzz_${h} tests/fuzz/fuzz_${h}.c)
     target_include_directories(fuzz_${h} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
     target_link_libraries(fuzz_${h} PRIVATE hevsim_static)
+    target_compile_definitions(fuzz_${h} PRIVATE ${HEV_TEST_DEFS})
     target_link_options(fuzz_${h} PRIVATE -fsanitize=fuzzer)
     add_test(NAME fuzz_${h}_smoke
              COMMAND bash ${F}/smoke.sh $<TARGET_FILE:fuzz_${h}> ${F}/${h}.dict ${HEV_FUZZ_RUNS}
@@ -134,4 +251,5 @@ foreach(src ${HEV_BENCH})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src
                                              ${CMAKE_CURRENT_SOURCE_DIR}/bench)
   target_link_libraries(${name} PRIVATE hevsim_static)
+  target_compile_definitions(${name} PRIVATE ${HEV_TEST_DEFS})
 endforeach()

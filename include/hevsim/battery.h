@@ -35,6 +35,10 @@
 #include "hevsim/store_out.h"
 #include "hevsim/table.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct hev_battery_def {
     char name[64];
     /* cell parameters over (x = SOC [0..1], y = temperature K) */
@@ -236,5 +240,9 @@ hev_status hev_battery_summarize(const hev_battery_def *def, double soc, double 
 double hev_battery_example35_current(double t);
 #define HEV_EXAMPLE35_DURATION 2500.0 /* s */
 #define HEV_EXAMPLE35_SOC0 0.76       /* initial SOC */
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* HEVSIM_BATTERY_H */

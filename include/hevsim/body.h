@@ -18,6 +18,10 @@
 
 #include "hevsim/status.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct hev_body_def {
     double mass;          /* test mass incl. driver/cargo, kg (> 0) */
     double crr;           /* rolling-resistance coefficient, - (>= 0) */
@@ -81,5 +85,9 @@ double hev_body_step(const hev_body_def *b, double m_eff, double v, double f_dri
 ** a -> 0 (v0/(1 + c*v0*t)) or c -> 0 (v0 - a*t). m/s.
 */
 double hev_body_coastdown_speed(const hev_body_def *b, double m_eff, double v0, double t);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* HEVSIM_BODY_H */

@@ -24,6 +24,10 @@
 
 #include "hevsim/status.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef enum hev_blend_rule {
     HEV_BLEND_SERIES = 0,   /* regen first, friction the rest */
     HEV_BLEND_PARALLEL = 1  /* fixed regen share of every braking demand */
@@ -68,5 +72,9 @@ double hev_brake_pedal_torque(const hev_brake_def *d, double pedal);
 
 /* Regen fraction fade(v) in [0, 1] for vehicle speed v (m/s). */
 double hev_brake_regen_fade(const hev_brake_def *d, double v);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* HEVSIM_BRAKES_H */

@@ -8,6 +8,10 @@
 
 #include "hevsim/status.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* Parses `path`, dispatches on its `kind:` key and validates every field.
 ** Returns HEV_OK or the first error, located in err. */
 hev_status hev_check_file(const char *path, hev_error *err);
@@ -19,5 +23,9 @@ hev_status hev_check_text(const char *name, const char *text, size_t len, hev_er
 
 /* Writes the comma-separated list of known kinds into buf. */
 void hev_check_kinds(char *buf, size_t size);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* HEVSIM_CHECK_H */

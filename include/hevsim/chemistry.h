@@ -20,6 +20,10 @@
 #include "hevsim/status.h"
 #include "hevsim/table.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* A range of the seed's tables; min == max for single values ("~2.1 V"). */
 typedef struct hev_range {
     double min;
@@ -132,5 +136,9 @@ typedef struct hev_sizing {
 */
 hev_status hev_chemistry_size_pack(const hev_chemistry *chem, const hev_sizing_req *req,
                                    hev_sizing *out, hev_battery_def *def, hev_error *err);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* HEVSIM_CHEMISTRY_H */

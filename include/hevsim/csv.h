@@ -25,6 +25,10 @@
 
 #include "hevsim/status.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* ---- a file's bytes ------------------------------------------------------ */
 
 typedef struct hev_csv_text {
@@ -163,5 +167,9 @@ hev_status hev_csv_table_parse(const char *file, const char *text, size_t len,
 void hev_csv_table_free(hev_csv_table *t);
 /* Index of the column called name, or -1. */
 int hev_csv_table_find(const hev_csv_table *t, const char *name);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* HEVSIM_CSV_H */

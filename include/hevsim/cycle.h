@@ -29,6 +29,10 @@
 
 #include "hevsim/status.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* Name of the environment variable holding extra cycle directories. */
 #define HEV_CYCLE_PATH_ENV "HEVSIM_CYCLE_PATH"
 /* Where the EPA publishes its dynamometer driving schedules. */
@@ -70,7 +74,7 @@ hev_status hev_cycle_read_file(const char *path, hev_cycle *out, hev_error *err)
 /*
 ** Finds a cycle by name: NAME.csv then NAME.txt in each directory of
 ** HEVSIM_CYCLE_PATH (colon-separated), then in the built-in directories
-** (data/cycles of the source tree, then hev_shared_dir()/cycles). Writes the
+** (hev_data_dir()/cycles, then hev_shared_dir()/cycles: io.h). Writes the
 ** file path into out. On failure (HEV_ERR_NOT_FOUND) err's message lists
 ** every place looked and where the EPA publishes its schedules.
 */
@@ -171,5 +175,9 @@ typedef struct hev_trace_check {
 */
 hev_status hev_cycle_trace_check(const hev_cycle *trace, const double *t,
                                  const double *v, int n, hev_trace_check *out);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* HEVSIM_CYCLE_H */

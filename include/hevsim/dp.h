@@ -52,6 +52,10 @@
 
 #include "hevsim/status.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* Result of one stage evaluation. */
 typedef struct hev_dp_stage {
     int feasible;    /* 0: control not admissible here (cost/soc_next ignored) */
@@ -137,5 +141,9 @@ int hev_dp_decide(const hev_dp *dp, int k, double soc, hev_dp_stage_fn stage,
 hev_status hev_dp_forward(const hev_dp *dp, double soc0, hev_dp_stage_fn stage,
                           void *ctx, int *u_seq, double *soc_seq,
                           double *stage_cost, double *terminal);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* HEVSIM_DP_H */

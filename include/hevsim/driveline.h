@@ -15,6 +15,10 @@
 
 #include "hevsim/status.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct hev_driveline_def {
     double ratio;          /* final drive ratio w_shaft / w_wheel, - (> 0) */
     double eff_drive;      /* efficiency shaft -> wheels, - (0, 1] */
@@ -59,5 +63,9 @@ double hev_driveline_loss(const hev_driveline_def *d, double wheel_torque, doubl
 ** equivalent mass (hev_body_equiv_mass).
 */
 double hev_driveline_inertia_at_wheels(const hev_driveline_def *d, double j_upstream);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* HEVSIM_DRIVELINE_H */

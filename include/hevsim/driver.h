@@ -30,6 +30,10 @@
 
 #include "hevsim/status.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef enum hev_antiwindup {
     HEV_AW_CLAMP = 0,
     HEV_AW_BACKCALC = 1,
@@ -89,5 +93,9 @@ void hev_driver_reset(hev_driver_state *s);
 /* One step over dt (> 0) s. No allocation, no globals. */
 void hev_driver_step(const hev_driver_def *d, hev_driver_state *s,
                      const hev_driver_in *in, double dt, hev_driver_out *out);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* HEVSIM_DRIVER_H */

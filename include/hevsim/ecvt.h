@@ -31,6 +31,10 @@
 
 #include "hevsim/status.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* Electrical power (W, > 0 drawn from the bus) of a machine at shaft torque
 ** tau (N*m) and speed w (rad/s), e.g. a wrapper of hev_motor_elec_power. */
 typedef double (*hev_elec_power_fn)(const void *ctx, double tau, double w);
@@ -109,5 +113,9 @@ typedef struct hev_ecvt_result {
 */
 hev_status hev_ecvt_solve(const hev_ecvt_def *def, const hev_ecvt_machines *mach,
                           const hev_ecvt_input *in, hev_ecvt_result *out);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* HEVSIM_ECVT_H */

@@ -23,6 +23,10 @@
 #include "hevsim/powertrain.h"
 #include "hevsim/status.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* Per-run state of a strategy. Zeroed by hev_ems_init(). */
 typedef struct hev_ems_state {
     const struct hev_ems_strategy *strategy; /* selected entry */
@@ -104,5 +108,9 @@ hev_status hev_ems_decide(const hev_vehicle *veh, const hev_ems_params *p,
                           const hev_demand *d, double *p_engine);
 /* Releases strategy-owned memory (safe to call twice). */
 void hev_ems_release(hev_ems_state *st);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* HEVSIM_EMS_H */

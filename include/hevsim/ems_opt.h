@@ -35,6 +35,10 @@
 #include "hevsim/ems.h"
 #include "hevsim/status.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 struct hev_cycle;
 
 #define HEV_ECMS_LEVELS 40 /* engine-on power levels per step besides "off" */
@@ -77,5 +81,9 @@ typedef struct hev_dp_info {
 
 /* Info of a "dp" strategy state after hev_ems_init; HEV_ERR_ARG if st is not dp. */
 hev_status hev_ems_dp_info(const hev_ems_state *st, hev_dp_info *out);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* HEVSIM_EMS_OPT_H */

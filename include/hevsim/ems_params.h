@@ -14,6 +14,10 @@
 
 #include "hevsim/status.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef enum hev_ems_kind {
     HEV_EMS_THERMOSTAT = 0,     /* series: on at soc_low, off at soc_high, fixed power */
     HEV_EMS_POWER_FOLLOWER = 1, /* series: follows demand + SOC feedback in [p_min, p_max] */
@@ -59,5 +63,9 @@ typedef struct hev_ems_params {
 hev_ems_params hev_ems_params_default(void);
 /* Checks ranges (soc_low < soc_high, powers finite, ...); names the field. */
 hev_status hev_ems_params_validate(const hev_ems_params *p, hev_error *err);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* HEVSIM_EMS_PARAMS_H */

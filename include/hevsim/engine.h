@@ -32,6 +32,10 @@
 #include "hevsim/status.h"
 #include "hevsim/table.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* Molar masses for CO2 from fuel carbon (IUPAC standard atomic weights). */
 #define HEV_M_CO2_G_MOL 44.01  /* g/mol CO2 */
 #define HEV_M_C_G_MOL 12.011   /* g/mol C */
@@ -263,5 +267,9 @@ typedef struct hev_engine_outputs {
 */
 hev_status hev_engine_step(const hev_engine_def *def, hev_engine_state *st,
                            const hev_engine_inputs *in, double dt, hev_engine_outputs *out);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* HEVSIM_ENGINE_H */

@@ -17,6 +17,10 @@
 
 #include "hevsim/status.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 #define HEV_GEARBOX_MAX_GEARS 12
 
 typedef struct hev_gearbox_def {
@@ -56,5 +60,9 @@ hev_status hev_gearbox_forward(const hev_gearbox_def *def, int gear, double w_in
 ** output (same power-direction rule). Neutral: HEV_ERR_MODE. */
 hev_status hev_gearbox_backward(const hev_gearbox_def *def, int gear, double w_out,
                                 double tau_out, double *w_in, double *tau_in);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* HEVSIM_GEARBOX_H */

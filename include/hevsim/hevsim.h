@@ -7,7 +7,8 @@
 #ifndef HEVSIM_HEVSIM_H
 #define HEVSIM_HEVSIM_H
 
-/* numerics: status, units, root finding, tables, the DP grid, drive cycles */
+/* numerics: version, status, units, root finding, tables, the DP grid, drive cycles */
+#include "hevsim/version.h"
 #include "hevsim/status.h"
 #include "hevsim/units.h"
 #include "hevsim/numerics.h"

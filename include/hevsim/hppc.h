@@ -28,6 +28,10 @@
 #include "hevsim/battery.h"
 #include "hevsim/status.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* Phase marker of each profile step. */
 typedef enum hev_hppc_phase {
     HEV_HPPC_INITIAL_REST = 0, /* rest after full charge */
@@ -207,5 +211,9 @@ hev_hppc_yaml_opts hev_hppc_yaml_opts_default(void);
 hev_status hev_hppc_write_battery_yaml(const hev_hppc_result *res,
                                        const hev_hppc_yaml_opts *opts, FILE *f,
                                        hev_error *err);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* HEVSIM_HPPC_H */

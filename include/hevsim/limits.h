@@ -25,6 +25,10 @@
 
 #include "hevsim/status.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 #define HEV_LIMITS_ENV_STEPS "HEVSIM_MAX_STEPS"
 #define HEV_LIMITS_ENV_DP_POINTS "HEVSIM_MAX_DP_POINTS"
 #define HEV_LIMITS_ENV_DP_CELLS "HEVSIM_MAX_DP_CELLS"
@@ -53,5 +57,9 @@ hev_status hev_limits_from_env(hev_limits *out, hev_error *err);
 
 /* Checks the fields' ranges; names the wrong one in err. */
 hev_status hev_limits_validate(const hev_limits *l, hev_error *err);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* HEVSIM_LIMITS_H */

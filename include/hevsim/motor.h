@@ -50,6 +50,10 @@
 #include "hevsim/status.h"
 #include "hevsim/table.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* Loss model fitted to an efficiency map (see the comment above). */
 typedef struct hev_motor_loss_fit {
     double k_c;       /* copper-loss coefficient, W/(N*m)^2 */
@@ -179,5 +183,9 @@ hev_status hev_motor_bus_current_trace(const hev_motor_def *def, int n, const do
                                        const double *torque_demand, double v_bus,
                                        double *current, double *p_elec, double *torque,
                                        unsigned char *limited);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* HEVSIM_MOTOR_H */

@@ -6,6 +6,10 @@
 
 #include "hevsim/status.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 static inline double hev_clamp(double v, double lo, double hi)
 {
     return v < lo ? lo : (v > hi ? hi : v);
@@ -33,5 +37,9 @@ hev_status hev_root_brent(hev_scalar_fn f, void *ctx, double a, double b,
 ** tau <= 0 means no lag (returns gain*u).
 */
 double hev_lag_step(double x, double u_gain, double tau, double dt);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* HEVSIM_NUMERICS_H */

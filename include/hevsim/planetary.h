@@ -42,6 +42,10 @@
 
 #include "hevsim/status.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct hev_planetary_def {
     double n_sun;       /* sun teeth N_S (or radius r_S, any unit), > 0 */
     double n_ring;      /* ring teeth N_R (or radius r_R, same unit), > n_sun */
@@ -181,5 +185,9 @@ hev_status hev_pg_hybrid_split(const hev_planetary_def *def, double w_tx, double
 */
 hev_status hev_pg_hybrid_static(const hev_planetary_def *def, double w_tx, double tau_tx,
                                 double w_eng, hev_pg_result *out);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* HEVSIM_PLANETARY_H */

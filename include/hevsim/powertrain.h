@@ -27,6 +27,10 @@
 #include "hevsim/engine.h" /* hev_species */
 #include "hevsim/status.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct hev_vehicle hev_vehicle; /* vehicle.h */
 
 /* Vehicle architectures. */
@@ -205,5 +209,9 @@ double hev_pt_engine_power_for_zero_store(const hev_vehicle *veh, const hev_pt_s
 ** midpoint speed plus inertia (m_eff * a). */
 void hev_demand_from_speeds(const hev_vehicle *veh, double t, double dt, double v0,
                             double v1, double grade, hev_demand *d);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* HEVSIM_POWERTRAIN_H */

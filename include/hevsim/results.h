@@ -10,6 +10,10 @@
 
 #include "hevsim/powertrain.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /*
 ** Energy audit over the run, J. Every term is integrated per step from the
 ** component that produces it (not derived as a remainder):
@@ -120,5 +124,9 @@ typedef struct hev_results {
 
     hev_audit audit;
 } hev_results;
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* HEVSIM_RESULTS_H */

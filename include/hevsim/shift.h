@@ -39,6 +39,10 @@
 #include "hevsim/gearbox.h"
 #include "hevsim/status.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* Maximum torque available at the tx input at speed w (rad/s), N*m, >= 0. */
 typedef double (*hev_tmax_fn)(const void *ctx, double w);
 
@@ -115,5 +119,9 @@ hev_status hev_shift_step(const hev_shift_def *def, hev_shift_state *st,
 
 /* Eqs. 3.77-3.78: input speed from output speed, gear ratio and converter state. */
 double hev_shift_input_speed(double ratio, double w_out, bool locked, double s_r);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* HEVSIM_SHIFT_H */

@@ -26,6 +26,10 @@
 #include "hevsim/results.h"
 #include "hevsim/status.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 struct hev_cycle;
 
 typedef enum hev_sim_mode {
@@ -152,5 +156,9 @@ typedef struct hev_perf {
 ** grade_speed_mps e.g. 50 km/h). */
 hev_status hev_perf_run(const hev_vehicle *veh, double dt, double grade_speed_mps,
                         hev_perf *out, hev_error *err);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* HEVSIM_SIM_H */

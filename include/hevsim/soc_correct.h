@@ -40,6 +40,10 @@
 #include "hevsim/sim.h"
 #include "hevsim/status.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct hev_soc_corr_options {
     double tol_soc;   /* (a) |SOC_final - SOC_initial| accepted, - (default 1e-4) */
     int max_runs;     /* (a) full runs at most (default 12) */
@@ -90,5 +94,9 @@ typedef struct hev_soc_corrected {
 hev_status hev_sim_soc_corrected(hev_sim *sim, const hev_soc_corr_options *opt,
                                  const hev_results *nominal, hev_soc_corrected *out, hev_results *balanced,
                                  hev_error *err);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* HEVSIM_SOC_CORRECT_H */

@@ -11,6 +11,10 @@
 
 #include <stddef.h>
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 #define HEV_STATUS_LIST(X)                                                   \
     X(HEV_OK, "ok")                                                          \
     X(HEV_ERR_ARG, "invalid argument")                                       \
@@ -62,5 +66,9 @@ hev_status hev_error_set(hev_error *err, hev_status status, const char *file,
 
 /* Formats "file:line:col: key: message" (parts omitted when unknown). */
 void hev_error_format(const hev_error *err, char *buf, size_t size);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* HEVSIM_STATUS_H */

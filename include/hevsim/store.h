@@ -16,6 +16,10 @@
 #include "hevsim/store_out.h"
 #include "hevsim/ultracap.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef enum hev_store_kind {
     HEV_STORE_BATTERY = 0,
     HEV_STORE_ULTRACAP = 1
@@ -77,5 +81,9 @@ double hev_store_mass(const hev_store *s);        /* kg */
 /* Energy between SOC 0 and 1, J (battery: nominal at the present temperature;
 ** ultracap: usable energy). */
 double hev_store_energy_capacity(const hev_store *s);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* HEVSIM_STORE_H */

@@ -16,6 +16,10 @@
 #ifndef HEVSIM_STORE_OUT_H
 #define HEVSIM_STORE_OUT_H
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* Bits of hev_store_out.limit_flags: which limit a step touched or a request
 ** would have crossed. */
 enum {
@@ -53,5 +57,9 @@ typedef struct hev_store_out {
                               direction (signed); otherwise the same-direction limit */
     unsigned limit_flags;  /* HEV_STORE_LIM_* bits */
 } hev_store_out;
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* HEVSIM_STORE_OUT_H */

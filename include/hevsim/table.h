@@ -20,6 +20,10 @@
 
 #include "hevsim/status.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 #define HEV_TABLE1D_MAX 64 /* breakpoints of a 1-D table */
 #define HEV_TABLE2D_MAX 32 /* breakpoints per axis of a 2-D table */
 
@@ -96,5 +100,9 @@ double hev_table2d_eval(const hev_table2d *t, double x, double y, double fallbac
 
 /* Lowest and highest z over feasible cells. */
 void hev_table2d_range(const hev_table2d *t, double *zmin, double *zmax);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* HEVSIM_TABLE_H */

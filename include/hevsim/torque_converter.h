@@ -34,6 +34,10 @@
 #include "hevsim/status.h"
 #include "hevsim/table.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct hev_tc_def {
     hev_table1d torque_ratio; /* tau_r vs s_r (x: -, y: -), x in [0, ~1] */
     hev_table1d k_factor;     /* K vs s_r, y in rad/s/sqrt(N*m) (= C-factor;
@@ -104,5 +108,9 @@ hev_status hev_tc_speed_ratio_from_c(const hev_tc_def *def, double c_factor, dou
 */
 hev_status hev_tc_solve_pump_speed(const hev_tc_def *def, double w_turbine, double tau_pump,
                                    double *w_pump, double *s_r);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* HEVSIM_TORQUE_CONVERTER_H */

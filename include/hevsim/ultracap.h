@@ -25,6 +25,10 @@
 #include "hevsim/status.h"
 #include "hevsim/store_out.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct hev_ultracap_def {
     char name[64];
     double capacitance;   /* F per cell (> 0) */
@@ -85,5 +89,9 @@ hev_status hev_ultracap_current_limits(const hev_ultracap_def *def,
                                        double *i_chg_max, double *i_dis_max);
 hev_status hev_ultracap_power_limits(const hev_ultracap_def *def, const hev_ultracap_state *st,
                                      double dt, double *p_chg_max, double *p_dis_max);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* HEVSIM_ULTRACAP_H */

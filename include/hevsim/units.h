@@ -7,6 +7,10 @@
 #ifndef HEVSIM_UNITS_H
 #define HEVSIM_UNITS_H
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 #define HEV_PI 3.14159265358979323846
 
 #define HEV_RPM_TO_RADS (HEV_PI / 30.0)   /* rpm -> rad/s */
@@ -23,5 +27,9 @@
 #define HEV_G0 9.80665                    /* standard gravity, m/s^2 */
 #define HEV_FARADAY_SEED 96487.0          /* C/mol, the seed's value (Eq. 3.48) */
 #define HEV_FARADAY_CODATA 96485.33212    /* C/mol, CODATA 2018 */
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* HEVSIM_UNITS_H */

@@ -40,6 +40,10 @@
 #include "hevsim/table.h"
 #include "hevsim/torque_converter.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 struct hev_vehicle {
     char name[64];         /* e.g. "seed-series" */
     char path[512];        /* file it was read from ("" if built in code) */
@@ -131,9 +135,15 @@ hev_vehicle *hev_vehicle_new(hev_arch arch);
 ** changing fields by hand. */
 hev_status hev_vehicle_prepare(hev_vehicle *veh, hev_error *err);
 
-/* Lists the shipped vehicles (data/vehicles/NAME.yaml): fn(name, path, ctx) in
-** name order. Returns the count (-1 on error). */
+/* Lists the shipped vehicles (vehicles/NAME.yaml in each data search
+** directory, io.h: HEVSIM_DATA_PATH first, then the data directory; the first
+** holding a name wins): fn(name, path, ctx) in name order. Returns the count
+** (-1 on error). */
 typedef void (*hev_vehicle_list_fn)(const char *name, const char *path, void *ctx);
 int hev_vehicle_list(hev_vehicle_list_fn fn, void *ctx);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* HEVSIM_VEHICLE_H */

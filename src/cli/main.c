@@ -6,6 +6,18 @@
 #include <string.h>
 
 #include "cli.h"
+#include "hevsim/version.h"
+
+/* `hevsim version` and `hevsim --version`: "hevsim X.Y.Z", the library's
+** version (hev_version), which the command is built with. */
+static int cmd_version(int argc, char **argv)
+{
+    (void)argv;
+    if (argc > 1)
+        return cli_usage_error("version: takes no arguments");
+    printf("hevsim %s\n", hev_version());
+    return CLI_EXIT_OK;
+}
 
 static const cli_command commands[] = {
     {"check", cmd_check, "FILE...", "validate component and vehicle files"},
@@ -25,6 +37,7 @@ static const cli_command commands[] = {
     {"cycle", cmd_cycle, "NAME|FILE [--json] [--dt S] [--out FILE]", "drive-cycle statistics (and resampled CSV)"},
     {"hppc", cmd_hppc, "generate [--pack FILE] [--dt S] --out FILE.csv | identify FILE.csv [--capacity-ah X] [--series N] [--out FILE.yaml] [--json]", "HPPC test (Fig. 3.20): generate on a pack, identify parameters"},
     {"chemistry", cmd_chemistry, "[NAME] [--energy-kwh E --power-kw P --voltage V] [--cell-ah A] [--json]", "chemistry presets (Tables 2.1-2.5) and pack sizing"},
+    {"version", cmd_version, "", "print the version (also hevsim --version)"},
     {"plot", cmd_plot, "CSV [--out FIG.svg|FIG.png] [--x COLUMN] [--y COL1,COL2+COL3,...] [--title T]", "draw a hevsim CSV as stacked panels (PLplot)"},
 };
 static const int n_commands = (int)(sizeof commands / sizeof commands[0]);
@@ -64,6 +77,8 @@ int main(int argc, char **argv)
         usage(stdout);
         return CLI_EXIT_OK;
     }
+    if (!strcmp(argv[1], "--version"))
+        return cmd_version(argc - 1, argv + 1);
     for (int i = 0; i < n_commands; ++i)
         if (!strcmp(argv[1], commands[i].name))
             return commands[i].run(argc - 1, argv + 1);

@@ -415,12 +415,16 @@ bool hev_cycle_search_dir(int i, char *out, size_t size)
             p += len + (e ? 1 : 0);
         }
     }
-    if (i == k) {
-        snprintf(out, size, "%s/cycles", HEV_DATA_DIR);
+    /* then the built-in data directory's cycles/ and the shared reference
+    ** cycles, each when there is one (data_dir.c) */
+    char data[1024];
+    if (hev_data_dir(data, sizeof data) == HEV_OK && i == k++) {
+        snprintf(out, size, "%s/cycles", data);
         return true;
     }
-    if (i == k + 1) {
-        snprintf(out, size, "%s/cycles", hev_shared_dir());
+    const char *shared = hev_shared_dir();
+    if (shared[0] && i == k) {
+        snprintf(out, size, "%s/cycles", shared);
         return true;
     }
     return false;

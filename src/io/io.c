@@ -27,6 +27,29 @@ hev_status hev_find_data(const char *name, char *out, size_t size)
     return hev_find_shipped(name, out, size);
 }
 
+/*
+** The i-th directory searched for shipped data: each entry of
+** HEVSIM_DATA_PATH (colon-separated, empty entries skipped), then the
+** built-in data directory when there is one (hev_data_dir, data_dir.c).
+*/
+bool hev_data_search_dir(int i, char *out, size_t size)
+{
+    if (i < 0 || !out || size == 0)
+        return false;
+    const char *env = getenv("HEVSIM_DATA_PATH");
+    int k = 0;
+    for (const char *p = env ? env : ""; *p;) {
+        const char *e = strchr(p, ':');
+        size_t len = e ? (size_t)(e - p) : strlen(p);
+        if (len > 0 && k++ == i) {
+            snprintf(out, size, "%.*s", (int)len, p);
+            return true;
+        }
+        p += len + (e ? 1 : 0);
+    }
+    return i == k && hev_data_dir(out, size) == HEV_OK;
+}
+
 hev_status hev_find_shipped(const char *name, char *out, size_t size)
 {
     if (!name || !out || size == 0)
@@ -35,31 +58,14 @@ hev_status hev_find_shipped(const char *name, char *out, size_t size)
         out[0] = '\0';
         return HEV_ERR_NOT_FOUND;
     }
-    const char *env = getenv("HEVSIM_DATA_PATH");
-    if (env && *env) {
-        const char *p = env;
-        while (*p) {
-            const char *e = strchr(p, ':');
-            size_t len = e ? (size_t)(e - p) : strlen(p);
-            if (len > 0) {
-                snprintf(out, size, "%.*s/%s", (int)len, p, name);
-                if (exists(out))
-                    return HEV_OK;
-            }
-            p += len + (e ? 1 : 0);
-        }
+    char dir[1024];
+    for (int i = 0; hev_data_search_dir(i, dir, sizeof dir); ++i) {
+        snprintf(out, size, "%s/%s", dir, name);
+        if (exists(out))
+            return HEV_OK;
     }
-    snprintf(out, size, "%s/%s", HEV_DATA_DIR, name);
-    if (exists(out))
-        return HEV_OK;
     out[0] = '\0';
     return HEV_ERR_NOT_FOUND;
-}
-
-const char *hev_shared_dir(void)
-{
-    const char *env = getenv("HEVSIM_SHARED_DIR");
-    return env && *env ? env : HEV_SHARED_DIR;
 }
 
 hev_status hev_outfile_open(hev_outfile *o, const char *path, hev_error *err)

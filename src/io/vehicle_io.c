@@ -476,24 +476,77 @@ static size_t yaml_stem_len(const char *file)
     return len > 5 && strcmp(file + len - 5, ".yaml") == 0 ? len - 5 : 0;
 }
 
-/* The shipped vehicles' names, comma separated, in directory order (for a
-** message; names that would not fit are left out). */
+/* The shipped vehicles: the names of the vehicles/NAME.yaml files in the
+** data search directories (hev_data_search_dir), the first directory holding
+** a name wins, as hev_find_shipped finds it; in name order, at most max.
+** names[i] and paths[i] are allocated (free both). Returns the count. */
+typedef struct shipped_vehicle {
+    char *name;
+    char *path;
+} shipped_vehicle;
+
+static int cmp_shipped(const void *a, const void *b)
+{
+    return strcmp(((const shipped_vehicle *)a)->name, ((const shipped_vehicle *)b)->name);
+}
+
+static int shipped_collect(shipped_vehicle *v, int max)
+{
+    int n = 0;
+    char dir[1024], vdir[1100];
+    for (int i = 0; n < max && hev_data_search_dir(i, dir, sizeof dir); ++i) {
+        snprintf(vdir, sizeof vdir, "%s/vehicles", dir);
+        DIR *d = opendir(vdir);
+        struct dirent *de;
+        while (d && n < max && (de = readdir(d)) != NULL) {
+            size_t len = yaml_stem_len(de->d_name);
+            int dup = len == 0 || de->d_name[0] == '.';
+            for (int k = 0; k < n && !dup; ++k)
+                dup = strlen(v[k].name) == len && !strncmp(v[k].name, de->d_name, len);
+            if (dup)
+                continue;
+            v[n].name = strndup(de->d_name, len);
+            size_t plen = strlen(vdir) + strlen(de->d_name) + 2;
+            v[n].path = malloc(plen);
+            if (!v[n].name || !v[n].path) {
+                free(v[n].name);
+                free(v[n].path);
+                continue;
+            }
+            snprintf(v[n].path, plen, "%s/%s", vdir, de->d_name);
+            ++n;
+        }
+        if (d)
+            closedir(d);
+    }
+    qsort(v, (size_t)n, sizeof v[0], cmp_shipped);
+    return n;
+}
+
+static void shipped_free(shipped_vehicle *v, int n)
+{
+    for (int i = 0; i < n; ++i) {
+        free(v[i].name);
+        free(v[i].path);
+    }
+}
+
+/* The shipped vehicles' names, comma separated, in name order (for a
+** message; names that would not fit are left out); "" when there are none. */
 static void shipped_list(char *list, size_t size)
 {
-    size_t n = 0;
+    shipped_vehicle v[256];
+    int n = shipped_collect(v, 256);
+    size_t len = 0;
     list[0] = '\0';
-    DIR *d = opendir(HEV_DATA_DIR "/vehicles");
-    struct dirent *de;
-    while (d && (de = readdir(d)) != NULL) {
-        size_t len = yaml_stem_len(de->d_name);
-        if (len > 0 && n < size - 80) {
-            int w = snprintf(list + n, size - n, "%s%.*s", n ? ", " : "", (int)len, de->d_name);
+    for (int i = 0; i < n; ++i) {
+        if (len + strlen(v[i].name) + 3 < size) {
+            int w = snprintf(list + len, size - len, "%s%s", len ? ", " : "", v[i].name);
             if (w > 0)
-                n += (size_t)w;
+                len += (size_t)w;
         }
     }
-    if (d)
-        closedir(d);
+    shipped_free(v, n);
 }
 
 /* A path names a file: it holds a '/' or its name has an extension (a '.'
@@ -522,6 +575,12 @@ hev_status hev_vehicle_load_with(const char *name, const hev_override *ov, int n
     if (hev_find_shipped(rel, full, sizeof full) != HEV_OK) {
         char list[1024];
         shipped_list(list, sizeof list);
+        if (!list[0])
+            return hev_error_set(err, HEV_ERR_NOT_FOUND, name, 0, 0, NULL,
+                                 "no shipped vehicle of that name (no vehicles/ found in "
+                                 "HEVSIM_DATA_PATH or the data directory; a vehicle file is "
+                                 "given by a path with a '/' or an extension, e.g. ./%s.yaml)",
+                                 name);
         return hev_error_set(err, HEV_ERR_NOT_FOUND, name, 0, 0, NULL,
                              "no shipped vehicle of that name (shipped: %s; a vehicle file is "
                              "given by a path with a '/' or an extension, e.g. ./%s.yaml)",
@@ -535,37 +594,16 @@ hev_status hev_vehicle_load_by_name(const char *name, hev_vehicle **out, hev_err
     return hev_vehicle_load_with(name, NULL, 0, out, err);
 }
 
-static int cmp_str(const void *a, const void *b)
-{
-    return strcmp(*(const char *const *)a, *(const char *const *)b);
-}
-
-/* The shipped vehicles in name order (at most 256), each with its path. */
+/* The shipped vehicles in name order (at most 256), each with its path:
+** every data search directory's vehicles/, the first holding a name wins. */
 int hev_vehicle_list(hev_vehicle_list_fn fn, void *ctx)
 {
-    DIR *d = opendir(HEV_DATA_DIR "/vehicles");
-    if (!d)
-        return 0;
-    char *names[256];
-    int n = 0;
-    struct dirent *de;
-    while ((de = readdir(d)) != NULL && n < 256) {
-        size_t len = yaml_stem_len(de->d_name);
-        if (len > 0) {
-            names[n] = strndup(de->d_name, len);
-            if (names[n])
-                ++n;
-        }
-    }
-    closedir(d);
-    qsort(names, (size_t)n, sizeof names[0], cmp_str);
-    for (int i = 0; i < n; ++i) {
-        char path[1024];
-        snprintf(path, sizeof path, "%s/vehicles/%s.yaml", HEV_DATA_DIR, names[i]);
+    shipped_vehicle v[256];
+    int n = shipped_collect(v, 256);
+    for (int i = 0; i < n; ++i)
         if (fn)
-            fn(names[i], path, ctx);
-        free(names[i]);
-    }
+            fn(v[i].name, v[i].path, ctx);
+    shipped_free(v, n);
     return n;
 }
 
