@@ -143,17 +143,18 @@ if(HEV_BUILD_CLI)
                                             ${CMAKE_CURRENT_SOURCE_DIR}/src/cli)
   target_link_libraries(hevsim PRIVATE hevsim_static PkgConfig::CJSON
                         $<$<BOOL:${HEV_WITH_PLPLOT}>:PkgConfig::PLPLOT>)
-  list(APPEND HEV_INSTALL_TARGETS hevsim)
 endif()
 
 # ---- install (docs/install.md) --------------------------------------------
 include(CMakePackageConfigHelpers)
 set(HEV_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/hevsim)
 install(TARGETS ${HEV_INSTALL_TARGETS} EXPORT hevsimTargets
-        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+if(HEV_BUILD_CLI)
+  install(TARGETS hevsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
 install(FILES ${HEV_PUBLIC_HEADERS} ${HEV_GEN_INCLUDE}/hevsim/version.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hevsim)
 install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/hevsim/data)
@@ -172,6 +173,7 @@ if(HEV_BUILD_CLI)
 endif()
 # pkg-config: relocatable (prefix from the .pc file's own place)
 file(RELATIVE_PATH HEV_PC_TO_PREFIX "/p/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/p")
+string(REGEX REPLACE "/$" "" HEV_PC_TO_PREFIX "${HEV_PC_TO_PREFIX}")
 string(REPLACE ";" ", " HEV_PC_REQUIRES_PRIVATE "${HEV_LIB_PKGS}")
 configure_file(cmake/hevsim.pc.in ${CMAKE_CURRENT_BINARY_DIR}/hevsim.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hevsim.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

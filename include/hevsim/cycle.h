@@ -74,7 +74,8 @@ hev_status hev_cycle_read_file(const char *path, hev_cycle *out, hev_error *err)
 /*
 ** Finds a cycle by name: NAME.csv then NAME.txt in each directory of
 ** HEVSIM_CYCLE_PATH (colon-separated), then in the built-in directories
-** (hev_data_dir()/cycles, then hev_shared_dir()/cycles: io.h). Writes the
+** (cycles/ of each data search directory, hev_data_search_dir, then
+** hev_shared_dir()/cycles: io.h). Writes the
 ** file path into out. On failure (HEV_ERR_NOT_FOUND) err's message lists
 ** every place looked and where the EPA publishes its schedules.
 */

@@ -415,13 +415,14 @@ bool hev_cycle_search_dir(int i, char *out, size_t size)
             p += len + (e ? 1 : 0);
         }
     }
-    /* then the built-in data directory's cycles/ and the shared reference
-    ** cycles, each when there is one (data_dir.c) */
+    /* then cycles/ of each data search directory (HEVSIM_DATA_PATH, the
+    ** data directory: io.h) and the shared reference cycles when known */
     char data[1024];
-    if (hev_data_dir(data, sizeof data) == HEV_OK && i == k++) {
-        snprintf(out, size, "%s/cycles", data);
-        return true;
-    }
+    for (int j = 0; hev_data_search_dir(j, data, sizeof data); ++j)
+        if (i == k++) {
+            snprintf(out, size, "%s/cycles", data);
+            return true;
+        }
     const char *shared = hev_shared_dir();
     if (shared[0] && i == k) {
         snprintf(out, size, "%s/cycles", shared);

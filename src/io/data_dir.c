@@ -61,6 +61,16 @@ static int build_tree_source(const char *dir, char *src, size_t size)
     return ok && src[0] == '/';
 }
 
+/* dir is a directory: out = dir without "." or "..", true; else false. */
+static int found(const char *dir, char *out, size_t size)
+{
+    char real[PATH_MAX];
+    if (!is_dir(dir) || !realpath(dir, real))
+        return 0;
+    snprintf(out, size, "%s", real);
+    return 1;
+}
+
 /*
 ** The data (shared == 0) or shared reference (shared == 1) directory beside
 ** the module file `file` (an absolute path: a relative one, such as a
@@ -75,14 +85,16 @@ static int look_beside(const char *file, const char *rel, int shared, char *out,
     char *slash = strrchr(dir, '/');
     if (slash)
         *slash = '\0';
+    char p[2 * PATH_MAX + 2];
     if (build_tree_source(dir, src, sizeof src)) {
+        /* as the marker names it (the paths a build tree's messages show) */
         snprintf(out, size, "%s/%s", src, shared ? "../shared" : "data");
         return is_dir(out);
     }
     if (shared)
         return 0;
-    snprintf(out, size, "%s/%s", dir, rel);
-    return is_dir(out);
+    snprintf(p, sizeof p, "%s/%s", dir, rel);
+    return found(p, out, size);
 }
 
 /* Steps 2 and 3 of the lookup: beside the library's module, then beside the
