@@ -10,6 +10,8 @@ PKGS="build-essential cmake pkg-config libfyaml-dev libcjson-dev libcmocka-dev"
 PKGS="$PKGS libplplot-dev plplot-driver-cairo"
 # graphviz: dot draws docs/img/layers.svg (scripts/layers.sh draw)
 PKGS="$PKGS graphviz"
+# jq: the shell tests (tests/cli_*.sh) read --json output
+PKGS="$PKGS jq"
 # clang + libclang-rt-14-dev: libFuzzer and the sanitizers' runtime, for the
 # fuzz harnesses (tests/fuzz, scripts/fuzz.sh, the third stage of scripts/test.sh)
 PKGS="$PKGS clang libclang-rt-14-dev"

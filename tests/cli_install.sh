@@ -114,6 +114,18 @@ if T cmake -S "$C" -B "$TMP/cm" -DCMAKE_PREFIX_PATH="$Q" > "$TMP/cm.log" 2>&1 &&
 else
     cat "$TMP/cm.log"; fail "find_package(hevsim) consumer did not build"
 fi
+if [ -e "$Q/lib/libhevsim.so" ]; then # both libraries: the static one by its own name
+    if T cmake -S "$C" -B "$TMP/cms" -DCMAKE_PREFIX_PATH="$Q" -DHEVSIM_TARGET=hevsim::hevsim_static \
+           > "$TMP/cm.log" 2>&1 && T cmake --build "$TMP/cms" >> "$TMP/cm.log" 2>&1; then
+        ldd "$TMP/cms/consumer" | grep -q libhevsim && fail "hevsim::hevsim_static links libhevsim.so"
+        out=$(T "$TMP/cms/consumer" power-split udds "$Q/share/hevsim/data") ||
+            fail "find_package static consumer: exit $?"
+        f=$(echo "$out" | sed -n 's/^fuel_l_per_100km //p')
+        same "$f" "$fuel" || fail "find_package static consumer: fuel '$f', hevsim run --json '$fuel'"
+    else
+        cat "$TMP/cm.log"; fail "find_package(hevsim) consumer of hevsim::hevsim_static did not build"
+    fi
+fi
 
 # ---- 4. data moved away: HEVSIM_DATA_PATH ----------------------------------
 mv "$Q/share/hevsim/data" "$TMP/moved"
