@@ -49,12 +49,15 @@ if [ -e "$BUILD/libhevsim.so" ]; then
     objdump -p "$P/lib/libhevsim.so" | grep -q 'NEEDED.*cjson' && fail "libhevsim.so needs cJSON"
 fi
 grep -q "\"hevsim $ver\"" "$P/share/man/man1/hevsim.1" || fail "man page .TH is not version $ver"
-# no source-tree path compiled in (debug information aside: the read-only data)
+# no data or shared folder of the source tree compiled in (the read-only data;
+# source file names, which a Debug or sanitizer build keeps for its messages,
+# are no dependency)
 for f in "$P/bin/hevsim" "$P"/lib/libhevsim.so.*.*; do
     [ -f "$f" ] || continue
     objcopy --dump-section .rodata="$TMP/rodata" "$f" /dev/null 2> /dev/null ||
         { fail "objcopy: $f"; continue; }
-    grep -qa "$SRC" "$TMP/rodata" && fail "$f: its read-only data hold the source tree's path $SRC"
+    grep -qaE "$SRC/(data|\.\./shared)|$BUILD" "$TMP/rodata" &&
+        fail "$f: its read-only data name $SRC/data, $SRC/../shared or $BUILD"
 done
 grep -rqs "$SRC" "$P/lib/pkgconfig" "$P/lib/cmake" && fail "hevsim.pc or the CMake package names $SRC"
 
@@ -84,9 +87,13 @@ export PKG_CONFIG_PATH=$Q/lib/pkgconfig
 pkg-config --static --libs hevsim | grep -q -- '-lfyaml' || fail "pkg-config --static lacks libfyaml"
 pkg-config --static --libs hevsim | grep -q -- '-lm' || fail "pkg-config --static lacks -lm"
 C=$SRC/tests/consumer
+# a sanitizer build (HEV_SANITIZE=ON): its library needs the sanitizers'
+# runtime, so the consumers are built with the same flags
+SAN=""
+objdump -p "$Q/bin/hevsim" | grep -q 'NEEDED.*libasan' && SAN="-fsanitize=address,undefined"
 if [ -e "$Q/lib/libhevsim.so" ]; then
-    T cc -o "$TMP/c" "$C/consumer.c" $(pkg-config --cflags --libs hevsim) || fail "cc consumer.c"
-    T c++ -o "$TMP/cpp" "$C/consumer.cpp" $(pkg-config --cflags --libs hevsim) || fail "c++ consumer.cpp"
+    T cc $SAN -o "$TMP/c" "$C/consumer.c" $(pkg-config --cflags --libs hevsim) || fail "cc consumer.c"
+    T c++ $SAN -o "$TMP/cpp" "$C/consumer.cpp" $(pkg-config --cflags --libs hevsim) || fail "c++ consumer.cpp"
     for prog in c cpp; do
         out=$(LD_LIBRARY_PATH=$Q/lib T "$TMP/$prog" power-split udds) || fail "$prog: exit $?"
         f=$(echo "$out" | sed -n 's/^fuel_l_per_100km //p')
@@ -96,7 +103,7 @@ if [ -e "$Q/lib/libhevsim.so" ]; then
 fi
 # static: a prefix without the shared library, so -lhevsim is the archive
 cp -a "$Q" "$TMP/s" && rm -f "$TMP"/s/lib/libhevsim.so*
-T cc -o "$TMP/cs" "$C/consumer.c" \
+T cc $SAN -o "$TMP/cs" "$C/consumer.c" \
     $(PKG_CONFIG_PATH=$TMP/s/lib/pkgconfig pkg-config --static --cflags --libs hevsim) ||
     fail "cc consumer.c with pkg-config --static"
 ldd "$TMP/cs" | grep -q libhevsim && fail "static consumer links libhevsim.so"
@@ -106,7 +113,7 @@ out=$(HEVSIM_CYCLE_PATH=$SRC/../shared/cycles T "$TMP/cs" power-split udds \
 f=$(echo "$out" | sed -n 's/^fuel_l_per_100km //p')
 same "$f" "$fuel" || fail "static consumer: fuel '$f', hevsim run --json '$fuel'"
 # find_package(hevsim)
-if T cmake -S "$C" -B "$TMP/cm" -DCMAKE_PREFIX_PATH="$Q" > "$TMP/cm.log" 2>&1 &&
+if T cmake -S "$C" -B "$TMP/cm" -DCMAKE_PREFIX_PATH="$Q" -DCMAKE_C_FLAGS="$SAN" > "$TMP/cm.log" 2>&1 &&
    T cmake --build "$TMP/cm" >> "$TMP/cm.log" 2>&1; then
     out=$(LD_LIBRARY_PATH=$Q/lib T "$TMP/cm/consumer") || fail "find_package consumer: exit $?"
     f=$(echo "$out" | sed -n 's/^fuel_l_per_100km //p')
@@ -115,7 +122,7 @@ else
     cat "$TMP/cm.log"; fail "find_package(hevsim) consumer did not build"
 fi
 if [ -e "$Q/lib/libhevsim.so" ]; then # both libraries: the static one by its own name
-    if T cmake -S "$C" -B "$TMP/cms" -DCMAKE_PREFIX_PATH="$Q" -DHEVSIM_TARGET=hevsim::hevsim_static \
+    if T cmake -S "$C" -B "$TMP/cms" -DCMAKE_PREFIX_PATH="$Q" -DHEVSIM_TARGET=hevsim::hevsim_static -DCMAKE_C_FLAGS="$SAN" \
            > "$TMP/cm.log" 2>&1 && T cmake --build "$TMP/cms" >> "$TMP/cm.log" 2>&1; then
         ldd "$TMP/cms/consumer" | grep -q libhevsim && fail "hevsim::hevsim_static links libhevsim.so"
         out=$(T "$TMP/cms/consumer" power-split udds "$Q/share/hevsim/data") ||

@@ -12,7 +12,11 @@
 ** version (hev_version), which the command is built with. */
 static int cmd_version(int argc, char **argv)
 {
-    (void)argv;
+    if (argc == 2 && (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h"))) {
+        printf("usage: hevsim version (or hevsim --version)\n"
+               "  prints \"hevsim X.Y.Z\", the version of libhevsim it runs on\n");
+        return CLI_EXIT_OK;
+    }
     if (argc > 1)
         return cli_usage_error("version: takes no arguments");
     printf("hevsim %s\n", hev_version());
@@ -37,7 +41,7 @@ static const cli_command commands[] = {
     {"cycle", cmd_cycle, "NAME|FILE [--json] [--dt S] [--out FILE]", "drive-cycle statistics (and resampled CSV)"},
     {"hppc", cmd_hppc, "generate [--pack FILE] [--dt S] --out FILE.csv | identify FILE.csv [--capacity-ah X] [--series N] [--out FILE.yaml] [--json]", "HPPC test (Fig. 3.20): generate on a pack, identify parameters"},
     {"chemistry", cmd_chemistry, "[NAME] [--energy-kwh E --power-kw P --voltage V] [--cell-ah A] [--json]", "chemistry presets (Tables 2.1-2.5) and pack sizing"},
-    {"version", cmd_version, "", "print the version (also hevsim --version)"},
+    {"version", cmd_version, "(or hevsim --version)", "print the version: hevsim X.Y.Z"},
     {"plot", cmd_plot, "CSV [--out FIG.svg|FIG.png] [--x COLUMN] [--y COL1,COL2+COL3,...] [--title T]", "draw a hevsim CSV as stacked panels (PLplot)"},
 };
 static const int n_commands = (int)(sizeof commands / sizeof commands[0]);
