@@ -415,12 +415,17 @@ bool hev_cycle_search_dir(int i, char *out, size_t size)
             p += len + (e ? 1 : 0);
         }
     }
-    if (i == k) {
-        snprintf(out, size, "%s/cycles", HEV_DATA_DIR);
-        return true;
-    }
-    if (i == k + 1) {
-        snprintf(out, size, "%s/cycles", hev_shared_dir());
+    /* then cycles/ of each data search directory (HEVSIM_DATA_PATH, the
+    ** data directory: io.h) and the shared reference cycles when known */
+    char data[1024];
+    for (int j = 0; hev_data_search_dir(j, data, sizeof data); ++j)
+        if (i == k++) {
+            snprintf(out, size, "%s/cycles", data);
+            return true;
+        }
+    const char *shared = hev_shared_dir();
+    if (shared[0] && i == k) {
+        snprintf(out, size, "%s/cycles", shared);
         return true;
     }
     return false;
