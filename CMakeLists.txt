@@ -77,6 +77,7 @@ add_executable(hevsim ${HEV_CLI_SOURCES})
 target_include_directories(hevsim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src
                                           ${CMAKE_CURRENT_SOURCE_DIR}/src/cli)
 target_link_libraries(hevsim PRIVATE hevsim_static PkgConfig::PLPLOT)
+include(cmake/study.cmake) # sweep --jobs (threads), MPI, NLopt: docs/sweep.md
 
 # ---- tests: one cmocka binary per tests/test_*.c ---------------------------
 enable_testing()

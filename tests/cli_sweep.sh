@@ -12,10 +12,10 @@ out=$("$BIN" sweep seed-series --cycle udds,hwfet --set body.mass_kg=1300,1700 \
 rows=$(echo "$out" | grep -cE '^(udds|hwfet) ')
 [ "$rows" -eq 8 ] || fail "expected 8 table rows (2 cycles x 2 x 2), got $rows"
 [ "$(wc -l < "$TMP/s.csv")" -eq 9 ] || fail "CSV: header + 8 rows expected"
-head -1 "$TMP/s.csv" | grep -q '^cycle,ems,body.mass_kg,driveline.ratio,distance_km,fuel_l_per_100km,' ||
+head -1 "$TMP/s.csv" | grep -q '^variant,cycle,ems,body.mass_kg,driveline.ratio,mass_kg,distance_km,fuel_l_per_100km,' ||
   fail "CSV header: $(head -1 "$TMP/s.csv")"
 # the heavier car burns more on the same cycle and ratio (physics, not echo)
-awk -F, 'NR > 1 { f[$1 "," $4 "," $3] = $6 }
+awk -F, 'NR > 1 { f[$2 "," $5 "," $4] = $8 }
   END { n = 0
         for (k in f) { split(k, p, ","); if (p[3] == "1300") {
             h = p[1] "," p[2] ",1700"; n++
@@ -28,7 +28,7 @@ json=$("$BIN" sweep power-split --ems rule,ecms --set ems.soc_target=0.55,0.6 --
 [ "$(echo "$json" | grep -o '"ems":"ecms"' | wc -l)" -eq 2 ] || fail "json: 2 ecms rows expected"
 [ "$(echo "$json" | grep -o '"set":{"ems.soc_target":"0.5*[0-9]*"}' | wc -l)" -eq 4 ] ||
   fail "json: a set object per row expected"
-echo "$json" | grep -q '^\[{' || fail "json: an array of objects expected"
+[ "$(echo "$json" | grep -c '^{"variant":[0-3],.*}$')" -eq 4 ] || fail "json: 4 JSON Lines objects expected"
 
 err=$("$BIN" sweep seed-series --set body.mass_kg=1500,heavy --out "$TMP/bad.csv" 2>&1 >/dev/null); rc=$?
 [ $rc -eq 2 ] || fail "bad value: exit $rc"
@@ -36,9 +36,11 @@ echo "$err" | grep -q -- "--set body.mass_kg=heavy: body.mass_kg: 'heavy' is not
 [ ! -e "$TMP/bad.csv" ] || fail "CSV left behind"
 ls "$TMP" | grep -q tmp && fail "temporary file left behind"
 
-err=$("$BIN" sweep seed-series --set engine.max_speed_rpm=4000 2>&1 >/dev/null); rc=$?
-[ $rc -eq 2 ] || fail "file component: exit $rc"
-echo "$err" | grep -q "cannot be changed key by key" || fail "message: $err"
+# a key of a component the vehicle names by file: reaches that file
+"$BIN" sweep seed-series --set engine.max_speed_rpm=4000 >/dev/null || fail "file component: exit $?"
+err=$("$BIN" sweep seed-series --set engine.max_speed_rpm=fast 2>&1 >/dev/null); rc=$?
+[ $rc -eq 2 ] || fail "file component bad value: exit $rc"
+echo "$err" | grep -q -- "--set engine.max_speed_rpm=fast: max_speed_rpm: 'fast' is not a number" || fail "message: $err"
 err=$("$BIN" sweep seed-series --set nokey 2>&1 >/dev/null); rc=$?
 [ $rc -eq 2 ] || fail "usage: exit $rc"
 err=$("$BIN" sweep seed-series --ems nosuch 2>&1 >/dev/null); rc=$?

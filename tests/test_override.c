@@ -54,7 +54,11 @@ static void bad_overrides_are_reported(void **state)
         {{"body.mass_kg", "heavy"}, HEV_ERR_VALUE, "--set body.mass_kg=heavy: body.mass_kg: 'heavy' is not a number"},
         {{"body.mass_kg", "-5"}, HEV_ERR_VALUE, "--set body.mass_kg=-5: body.mass_kg: -5 is outside"},
         {{"body.mas_kg", "1500"}, HEV_ERR_KEY, "body.mas_kg: unknown key 'mas_kg'"},
-        {{"engine.max_speed_rpm", "4000"}, HEV_ERR_KEY, "cannot be changed key by key"},
+        /* a key of the component file the vehicle names: that file's checks, the override's name */
+        {{"engine.max_speed_rpm", "fast"}, HEV_ERR_VALUE, "--set engine.max_speed_rpm=fast: max_speed_rpm: 'fast' is not a number"},
+        {{"engine.no_such_key", "1"}, HEV_ERR_KEY, "--set engine.no_such_key=1: no_such_key: unknown key"},
+        {{"scale.engine_power_kw", "0"}, HEV_ERR_VALUE, "--set scale.engine_power_kw=0: scale.engine_power_kw:"},
+        {{"scale.cells", "3"}, HEV_ERR_KEY, "--set scale.cells=3: scale.cells: unknown key 'cells'"},
         {{"nosuch.key", "1"}, HEV_ERR_KEY, "'nosuch' is not a mapping"},
     };
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; ++i) {

@@ -1,143 +1,96 @@
 #define _POSIX_C_SOURCE 200809L
 /*
-** cmd_sweep.c - `hevsim sweep VEHICLE --cycle C[,C2...] --set KEY=V1,V2,...
-** [--set ...] [--ems E[,E2...]] [--forward] [--dt S] [--out sweep.csv]
-** [--json]`: a design study. Every combination of the listed cycles,
-** strategies and override values is run (the overrides change the vehicle
-** file's document before it is read, hev_vehicle_load_with), one results
-** row each: a table on stdout, a CSV with --out, a JSON array with --json.
-** All combinations are checked (loaded) before the first is simulated, so a
-** bad value fails at once with nothing written.
+** cmd_sweep.c - `hevsim sweep VEHICLE [--cycle C1,C2] [--ems E1,E2]
+** [--set KEY=V1,V2,...]... [--design lhs:N|random:N --range KEY=LO:HI...
+** [--seed S]] [--perf] [--forward] [--dt S] [--jobs N] [--quiet]
+** [--out FILE.csv|FILE.jsonl | --resume FILE] [--json]`: a design study
+** (docs/sweep.md). Every variant - a cycle, a strategy and a point of the
+** design - is run on a pool of threads (and MPI ranks under mpirun) and
+** its row streams out as soon as it and all before it are done, in variant
+** order: the output is the same bytes whatever --jobs or the number of
+** ranks. The variables are checked before the first run, so a bad value
+** fails at once with nothing written; a variant that fails while running
+** is a row with its error, counted at the end.
 */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
+#include <unistd.h>
 
+#include "cli_opt.h"
 #include "cli_out.h"
 #include "hevsim/io.h"
 #include "run_util.h"
-
-#define SWEEP_MAX_SETS 8
-#define SWEEP_MAX_VALUES 64
-#define SWEEP_MAX_LIST 16
-
-typedef struct sweep_set {
-    char key[128];
-    int n;
-    char *value[SWEEP_MAX_VALUES];
-} sweep_set;
+#include "sweep.h"
 
 typedef struct sweep_args {
-    const char *vehicle;
-    char *cycles[SWEEP_MAX_LIST];
-    int n_cycles;
-    char *ems[SWEEP_MAX_LIST];
-    int n_ems;
-    sweep_set set[SWEEP_MAX_SETS];
-    int n_sets;
+    study st;
     cli_opts o; /* --json, --out */
-    bool forward;
-    double dt;
-    char *buffers[2 + SWEEP_MAX_SETS]; /* strdup'd option texts split in place */
-    int n_buffers;
+    const char *resume;
+    int jobs;   /* 0: default */
+    bool quiet;
+    sweep_fmt out_fmt, file_fmt;
 } sweep_args;
 
-/*
-** Splits a comma-separated list in place into items[] (at most max).
-** Returns the count, -1 for too many, 0 when an item is empty ("a,,b",
-** "a,", "" itself): every value given is meant, none is dropped.
-*/
-static int split_list(char *text, char **items, int max)
-{
-    int n = 0;
-    for (char *p = text;; ++n) {
-        char *comma = strchr(p, ',');
-        if (comma)
-            *comma = '\0';
-        if (!*p)
-            return 0;
-        if (n == max)
-            return -1;
-        items[n] = p;
-        if (!comma)
-            return n + 1;
-        p = comma + 1;
-    }
-}
-
-static char *keep(sweep_args *a, const char *text)
-{
-    char *s = strdup(text);
-    if (s)
-        a->buffers[a->n_buffers++] = s;
-    return s;
-}
-
-static void free_args(sweep_args *a)
-{
-    for (int i = 0; i < a->n_buffers; ++i)
-        free(a->buffers[i]);
-}
-
-/* --cycle C1,C2 / --ems E1,E2: one comma-separated list each, given once. */
 static int list_opt(const cli_opt *opt, const char *value)
 {
-    sweep_args *a = opt->ctx;
-    const bool cyc = !strcmp(opt->name, "cycle");
-    if (cyc ? a->n_cycles : a->n_ems)
-        return cli_usage_error("sweep: give --%s once, with a comma-separated list", opt->name);
-    char *t = keep(a, value);
-    if (!t)
-        return cli_nomem("sweep", opt->name);
-    int n = split_list(t, cyc ? a->cycles : a->ems, SWEEP_MAX_LIST);
-    if (n == 0)
-        return cli_usage_error("sweep: --%s '%s': an empty name in the list", opt->name, value);
-    if (n < 0)
-        return cli_usage_error("sweep: --%s: 1 to %d comma-separated names", opt->name,
-                               SWEEP_MAX_LIST);
-    *(cyc ? &a->n_cycles : &a->n_ems) = n;
-    return CLI_EXIT_OK;
+    return study_add_list(opt->ctx, opt->name, value);
 }
-
-/* --set KEY=V1,V2,...: repeated, each one a further dimension, in order. */
 static int set_opt(const cli_opt *opt, const char *kv)
 {
-    sweep_args *a = opt->ctx;
-    const char *eq = strchr(kv, '=');
-    if (a->n_sets == SWEEP_MAX_SETS)
-        return cli_usage_error("sweep: at most %d --set options", SWEEP_MAX_SETS);
-    sweep_set *s = &a->set[a->n_sets];
-    if (!eq || eq == kv || (size_t)(eq - kv) >= sizeof s->key)
-        return cli_usage_error("sweep: --set needs KEY=VALUE[,VALUE...], got '%s'", kv);
-    snprintf(s->key, sizeof s->key, "%.*s", (int)(eq - kv), kv);
-    char *t = keep(a, eq + 1);
-    if (!t)
-        return cli_nomem("sweep", "--set");
-    s->n = split_list(t, s->value, SWEEP_MAX_VALUES);
-    if (s->n == 0)
-        return cli_usage_error("sweep: --set %s: an empty value in '%s'", s->key, eq + 1);
-    if (s->n < 0)
-        return cli_usage_error("sweep: --set %s: 1 to %d comma-separated values", s->key,
-                               SWEEP_MAX_VALUES);
-    ++a->n_sets;
-    return CLI_EXIT_OK;
+    return study_add_set(opt->ctx, "sweep", kv);
+}
+static int range_opt(const cli_opt *opt, const char *kv)
+{
+    return study_add_range(opt->ctx, "sweep", "range", kv);
+}
+static int design_opt(const cli_opt *opt, const char *v)
+{
+    return study_set_design(opt->ctx, "sweep", v);
+}
+static int seed_opt(const cli_opt *opt, const char *v)
+{
+    return study_set_seed(opt->ctx, "sweep", v);
+}
+
+/* A file's format by its ending: .jsonl / .json are JSON Lines, else CSV. */
+static sweep_fmt file_format(const char *path)
+{
+    size_t n = strlen(path);
+    bool jl = (n > 6 && !strcmp(path + n - 6, ".jsonl")) || (n > 5 && !strcmp(path + n - 5, ".json"));
+    return jl ? SWEEP_JSONL : SWEEP_CSV;
 }
 
 /* Returns -1 when parsed, else the exit code (message printed). */
 static int parse(int argc, char **argv, sweep_args *a)
 {
-    memset(a, 0, sizeof *a);
-    a->dt = -1.0;
+    study *st = &a->st;
     const cli_opt opts[] = {
         CLI_OPT_JSON_OUT(&a->o),
-        {.name = "forward", .kind = CLI_OPT_FLAG, .b = &a->forward,
+        {.name = "forward", .kind = CLI_OPT_FLAG, .b = &st->forward,
          .help = "forward-looking simulation (driver model) instead of backward"},
-        cli_run_dt_opt(&a->dt),
-        {.name = "cycle", .kind = CLI_OPT_CALL, .ctx = a, .call = list_opt, .unit = "C1,C2,...",
+        cli_run_dt_opt(&st->dt),
+        {.name = "cycle", .kind = CLI_OPT_CALL, .ctx = st, .call = list_opt, .unit = "C1,C2,...",
          .def = "udds", .help = "drive cycles"},
-        {.name = "ems", .kind = CLI_OPT_CALL, .ctx = a, .call = list_opt, .unit = "E1,E2,...",
+        {.name = "ems", .kind = CLI_OPT_CALL, .ctx = st, .call = list_opt, .unit = "E1,E2,...",
          .def = "the vehicle's", .help = "energy management strategies"},
-        {.name = "set", .kind = CLI_OPT_CALL, .ctx = a, .call = set_opt,
+        {.name = "set", .kind = CLI_OPT_CALL, .ctx = st, .call = set_opt,
          .unit = "KEY=V1,V2,...", .help = "vehicle-file values to sweep (repeatable)"},
+        {.name = "range", .kind = CLI_OPT_CALL, .ctx = st, .call = range_opt,
+         .unit = "KEY=LO:HI", .help = "an interval sampled by --design (repeatable)"},
+        {.name = "design", .kind = CLI_OPT_CALL, .ctx = st, .call = design_opt,
+         .unit = "grid|lhs:N|random:N", .def = "grid", .help = "how the ranges are sampled"},
+        {.name = "seed", .kind = CLI_OPT_CALL, .ctx = st, .call = seed_opt, .unit = "S",
+         .def = "1", .help = "seed of the sampled designs"},
+        {.name = "perf", .kind = CLI_OPT_FLAG, .b = &st->perf,
+         .help = "also the performance tests (0-60 mph, top speed, gradeability)"},
+        {.name = "jobs", .kind = CLI_OPT_INT, .i = &a->jobs, .lo = 1, .hi = 1024,
+         .unit = "N", .def = "all cores", .help = "variants run at once"},
+        {.name = "quiet", .kind = CLI_OPT_FLAG, .b = &a->quiet,
+         .help = "no progress line on stderr"},
+        {.name = "resume", .kind = CLI_OPT_STRING, .s = &a->resume, .unit = "FILE",
+         .help = "write FILE in place, skipping the variants it already holds"},
         {.name = NULL},
     };
     const cli_optspec spec = {.cmd = "sweep", .opts = opts, .min_pos = 1,
@@ -147,167 +100,259 @@ static int parse(int argc, char **argv, sweep_args *a)
     int rc = cli_opt_parse(&spec, argc, argv, &pos);
     if (rc >= 0)
         return rc;
-    a->vehicle = pos.v[0];
-    if (a->o.out && (rc = cli_out_check("sweep", "out", a->o.out, NULL)) != CLI_EXIT_OK)
+    st->vehicle = pos.v[0];
+    if (a->o.out && a->resume)
+        return cli_usage_error("sweep: give --out or --resume, not both");
+    const char *file = a->o.out ? a->o.out : a->resume;
+    if (file && (rc = cli_out_check("sweep", a->o.out ? "out" : "resume", file, NULL)) !=
+                    CLI_EXIT_OK)
         return rc;
-    if (!a->n_cycles) {
-        a->cycles[0] = "udds";
-        a->n_cycles = 1;
-    }
-    if (!a->n_ems) {
-        a->ems[0] = NULL; /* the vehicle's own strategy */
-        a->n_ems = 1;
-    }
-    return -1;
+    a->out_fmt = a->o.json ? SWEEP_JSONL : SWEEP_TABLE;
+    a->file_fmt = file ? file_format(file) : SWEEP_NONE;
+    return study_finish(st, "sweep") == CLI_EXIT_OK ? -1 : CLI_EXIT_INPUT;
 }
 
-/* Combination index -> override values (mixed radix over the sets). */
-static void combination(const sweep_args *a, long k, hev_override *ov)
-{
-    for (int i = a->n_sets - 1; i >= 0; --i) {
-        ov[i].key = a->set[i].key;
-        ov[i].value = a->set[i].value[k % a->set[i].n];
-        k /= a->set[i].n;
-    }
-}
-
-static void csv_header(FILE *f, const sweep_args *a)
-{
-    fprintf(f, "cycle,ems");
-    for (int i = 0; i < a->n_sets; ++i)
-        fprintf(f, ",%s", a->set[i].key);
-    fprintf(f, ",distance_km,fuel_l_per_100km,fuel_l_per_100km_soc_corrected,mpg_us,"
-               "co2_g_per_km,elec_wh_per_km,soc_initial,soc_final,trace_miss,"
-               "max_speed_shortfall_mps,audit_residual_rel\n");
-}
-
-static void csv_row(FILE *f, const sweep_args *a, const char *cycle, const char *ems,
-                    const hev_override *ov, const hev_results *r)
-{
-    fprintf(f, "%s,%s", cycle, ems);
-    for (int i = 0; i < a->n_sets; ++i)
-        fprintf(f, ",%s", ov[i].value);
-    fprintf(f, ",%.6f,%.6f,%.6f,%.4f,%.4f,%.4f,%.6f,%.6f,%d,%.4f,%.3e\n",
-            r->distance_m / 1000.0, r->fuel_l_per_100km, r->fuel_l_per_100km_soc_corrected,
-            r->mpg_us, r->co2_g_per_km, r->elec_wh_per_km, r->soc_initial, r->soc_final,
-            r->trace_miss ? 1 : 0, r->max_speed_shortfall_mps, r->audit.residual_rel);
-}
-
-/* Runs one combination; returns an exit code (CLI_EXIT_OK on success). */
-static int run_one(const sweep_args *a, const hev_override *ov, const hev_cycle *cyc,
-                   const char *ems, hev_results *res, hev_vehicle **veh_out)
+/* Loads (and creates a simulation of) the vehicle with overrides ov on the
+** first cycle with every strategy: the checks a run would make first. */
+static int check_point(const study *st, const hev_override *ov, int n, bool create)
 {
     hev_error err;
-    hev_vehicle *veh = NULL;
-    if (hev_vehicle_load_with(a->vehicle, ov, a->n_sets, &veh, &err) != HEV_OK)
+    hev_vehicle *v = NULL;
+    if (hev_vehicle_load_with(st->vehicle, ov, n, &v, &err) != HEV_OK)
         return cli_fail(&err);
-    hev_sim_options opt = hev_sim_options_default();
-    opt.mode = a->forward ? HEV_SIM_FORWARD : HEV_SIM_BACKWARD;
-    opt.dt = a->dt > 0.0 ? a->dt : (a->forward ? 0.1 : 1.0);
-    opt.ems = ems;
-    hev_sim *sim = NULL;
-    hev_status s = hev_sim_create(veh, cyc, &opt, &sim, &err);
     int rc = CLI_EXIT_OK;
-    if (s != HEV_OK) {
-        rc = cli_fail(&err);
-    } else if ((s = hev_sim_run(sim, res, &err)) != HEV_OK) {
-        rc = cli_fail_run(&err);
-    } else {
-        cli_soc_correct(veh, sim, res);
+    for (int e = 0; e < st->n_ems && rc == CLI_EXIT_OK; ++e) {
+        if (st->ems[e] && !hev_ems_find(st->ems[e])) {
+            rc = cli_usage_error("sweep: unknown energy management '%s'", st->ems[e]);
+            break;
+        }
+        hev_sim_options opt = hev_sim_options_default();
+        opt.mode = st->forward ? HEV_SIM_FORWARD : HEV_SIM_BACKWARD;
+        opt.dt = st->dt > 0.0 ? st->dt : (st->forward ? 0.1 : 1.0);
+        opt.ems = st->ems[e];
+        hev_sim *sim = NULL;
+        if (create && hev_sim_create(v, &st->cycle[0], &opt, &sim, &err) != HEV_OK)
+            rc = cli_fail(&err);
+        hev_sim_free(sim);
     }
-    hev_sim_free(sim);
-    if (rc == CLI_EXIT_OK && veh_out)
-        *veh_out = veh;
-    else
-        hev_vehicle_free(veh);
+    hev_vehicle_free(v);
+    return rc;
+}
+
+/*
+** Before any run: every value of every list and both ends of every range,
+** each alone (so a bad one is named by its own --set / --range), then the
+** first design point whole, with a simulation created for each strategy
+** (limits, strategies the architecture cannot use). A grid of at most 64
+** points is checked point by point, as the file reader would.
+*/
+static int precheck(const study *st)
+{
+    int rc = CLI_EXIT_OK;
+    for (int i = 0; i < st->n_keys && rc == CLI_EXIT_OK; ++i) {
+        const study_key *k = &st->key[i];
+        char t[2][STUDY_VALUE_LEN];
+        snprintf(t[0], sizeof t[0], k->integer ? "%.0f" : "%.10g", k->lo);
+        snprintf(t[1], sizeof t[1], k->integer ? "%.0f" : "%.10g", k->hi);
+        int n = k->is_range ? 2 : k->n;
+        for (int j = 0; j < n && rc == CLI_EXIT_OK; ++j) {
+            hev_override ov = {k->key, k->is_range ? t[j] : k->value[j]};
+            rc = check_point(st, &ov, 1, false);
+        }
+    }
+    long n_check = st->design == STUDY_GRID && st->n_points <= 64 ? st->n_points : 1;
+    for (long p = 0; p < n_check && rc == CLI_EXIT_OK; ++p) {
+        study_values v;
+        study_point_values(st, p, &v);
+        rc = check_point(st, v.ov, v.n, p == 0);
+    }
+    return rc;
+}
+
+typedef struct sweep_out {
+    hev_outfile of;   /* --out: written under a temporary name */
+    FILE *f;          /* where file rows go (of.f or the --resume file) */
+    bool resume;
+    long done, total, failed;
+    bool progress;
+    struct timespec t0, last;
+} sweep_out;
+
+static double seconds_since(const struct timespec *t)
+{
+    struct timespec now;
+    clock_gettime(CLOCK_MONOTONIC, &now);
+    return (double)(now.tv_sec - t->tv_sec) + 1e-9 * (double)(now.tv_nsec - t->tv_nsec);
+}
+
+/* "sweep: 120/1000 runs  35.2 runs/s  ETA 25 s" at most 4 times a second. */
+static void progress(sweep_out *w, long done_now, bool last)
+{
+    if (!w->progress || (!last && seconds_since(&w->last) < 0.25))
+        return;
+    clock_gettime(CLOCK_MONOTONIC, &w->last);
+    double dt = seconds_since(&w->t0), rate = dt > 0.0 ? (double)done_now / dt : 0.0;
+    double eta = rate > 0.0 ? (double)(w->total - done_now) / rate : 0.0;
+    fprintf(stderr, "\rsweep: %ld/%ld runs  %.1f runs/s  ETA %.0f s   %s", w->done + done_now,
+            w->done + w->total, rate, eta, last ? "\n" : "");
+    fflush(stderr);
+}
+
+/* Writes one row where it goes. Returns CLI_EXIT_OK or an exit status. */
+static int put_row(sweep_out *w, const sweep_row *r)
+{
+    if (r->fatal) {
+        if (w->progress)
+            fputc('\n', stderr);
+        fprintf(stderr, "hevsim: sweep: %s\n", r->msg ? r->msg : "a run failed");
+        return r->fatal;
+    }
+    w->failed += r->failed;
+    if (r->out) {
+        fputs(r->out, stdout);
+        fflush(stdout); /* rows stream, also into a pipe */
+    }
+    if (w->f && r->file) {
+        fputs(r->file, w->f);
+        if (w->resume && fflush(w->f) != 0) /* complete rows on disk, for a later resume */
+            return cli_usage_error("sweep: --resume: cannot write the file");
+    }
+    return ferror(stdout) || (w->f && ferror(w->f)) ? CLI_EXIT_FAIL : CLI_EXIT_OK;
+}
+
+/* Opens the file output (rank 0) and writes the headers. */
+static int open_outputs(const sweep_args *a, sweep_out *w)
+{
+    hev_error err;
+    if (a->resume) {
+        w->f = fopen(a->resume, "a");
+        if (!w->f)
+            return cli_usage_error("sweep: --resume %s: cannot open the file for appending",
+                                   a->resume);
+        w->resume = true;
+    } else if (a->o.out) {
+        if (hev_outfile_open(&w->of, a->o.out, &err) != HEV_OK)
+            return cli_fail(&err);
+        w->f = w->of.f;
+    }
+    char *h = sweep_header(&a->st, a->file_fmt);
+    if (h && w->f && (!w->resume || ftell(w->f) == 0))
+        fputs(h, w->f);
+    free(h);
+    if (a->out_fmt == SWEEP_TABLE && (h = sweep_header(&a->st, SWEEP_TABLE)) != NULL) {
+        fputs(h, stdout);
+        free(h);
+    }
+    return CLI_EXIT_OK;
+}
+
+static int close_outputs(sweep_out *w, int rc)
+{
+    hev_error err;
+    if (w->resume) {
+        if (w->f && fclose(w->f) != 0 && rc == CLI_EXIT_OK)
+            rc = cli_usage_error("sweep: --resume: cannot write the file");
+    } else if (w->of.f) {
+        if (rc == CLI_EXIT_OK && hev_outfile_commit(&w->of, &err) != HEV_OK)
+            rc = cli_fail(&err);
+        if (rc != CLI_EXIT_OK)
+            hev_outfile_abort(&w->of);
+    }
+    return rc;
+}
+
+/* This rank's variants: start + rank, start + rank + size, ... below n. */
+static long rank_count(long n, long start, int rank, int size)
+{
+    long left = n - start - rank;
+    return left > 0 ? (left + size - 1) / size : 0;
+}
+
+/* Rank 0: every row in variant order, its own from the pool, the others'
+** received from their ranks. */
+static int write_rows(const sweep_args *a, sweep_pool *pool, sweep_out *w, long start,
+                      int size)
+{
+    int rc = CLI_EXIT_OK;
+    for (long k = start; k < a->st.n_variants && rc == CLI_EXIT_OK; ++k) {
+        int owner = (int)((k - start) % size);
+        sweep_row r;
+        if (owner == 0 ? !sweep_pool_next(pool, &r) : sweep_mpi_recv(owner, &r) != CLI_EXIT_OK)
+            return cli_nomem("sweep", "a row");
+        rc = put_row(w, &r);
+        sweep_row_free(&r);
+        progress(w, k - start + 1, k + 1 == a->st.n_variants);
+    }
+    return rc;
+}
+
+/* Runs the checked study: rank 0 writes, the other ranks send their rows. */
+static int run_study(sweep_args *a, int rank, int size, int local)
+{
+    sweep_out w;
+    memset(&w, 0, sizeof w);
+    int rc = CLI_EXIT_OK;
+    if (rank == 0 && a->resume)
+        rc = sweep_resume_scan(&a->st, a->resume, a->file_fmt, &w.done);
+    if (rank == 0 && rc == CLI_EXIT_OK)
+        rc = open_outputs(a, &w);
+    if ((rc = sweep_mpi_agree(rc)) != CLI_EXIT_OK)
+        return rank == 0 ? close_outputs(&w, rc) : rc;
+    const long start = sweep_mpi_bcast(w.done);
+    w.total = a->st.n_variants - start;
+    w.progress = rank == 0 && !a->quiet && isatty(STDERR_FILENO) && w.total > 0;
+    clock_gettime(CLOCK_MONOTONIC, &w.t0);
+    w.last = w.t0;
+    int jobs = a->jobs ? a->jobs : (sweep_cores() / local > 1 ? sweep_cores() / local : 1);
+    long count = rank_count(a->st.n_variants, start, rank, size);
+    sweep_pool *pool = sweep_pool_start(&a->st, a->out_fmt, a->file_fmt, start + rank, size,
+                                        count, jobs);
+    if (!pool && count > 0)
+        rc = cli_nomem("sweep", "threads");
+    else if (rank == 0)
+        rc = write_rows(a, pool, &w, start, size);
+    else {
+        sweep_row r;
+        while (rc == CLI_EXIT_OK && sweep_pool_next(pool, &r)) {
+            rc = sweep_mpi_send(&r);
+            sweep_row_free(&r);
+        }
+    }
+    sweep_pool_stop(pool);
+    if (rank != 0)
+        return rc;
+    if (rc != CLI_EXIT_OK && size > 1) { /* the other ranks are still sending */
+        close_outputs(&w, rc);
+        sweep_mpi_abort(rc);
+    }
+    rc = close_outputs(&w, rc);
+    if (rc == CLI_EXIT_OK && w.failed)
+        fprintf(stderr, "hevsim: sweep: %ld of %ld runs failed (rows with an error)\n", w.failed,
+                w.total);
     return rc;
 }
 
 int cmd_sweep(int argc, char **argv)
 {
+    int rank, size, local;
+    sweep_mpi_begin(&rank, &size, &local);
+    if (rank > 0) { /* rank 0 speaks for the job */
+        FILE *quiet = freopen("/dev/null", "w", stderr);
+        (void)quiet;
+    }
     sweep_args a;
+    memset(&a, 0, sizeof a);
+    study_init(&a.st);
     int rc = parse(argc, argv, &a);
-    if (rc >= 0) {
-        free_args(&a);
-        return rc;
-    }
-    long n_comb = 1;
-    for (int i = 0; i < a.n_sets; ++i)
-        n_comb *= a.set[i].n;
-    hev_override ov[SWEEP_MAX_SETS];
-    hev_cycle cycles[SWEEP_MAX_LIST];
-    memset(cycles, 0, sizeof cycles);
-    hev_error err;
-    hev_outfile of = {0};
-    cJSON *arr = a.o.json ? cJSON_CreateArray() : NULL;
-    rc = CLI_EXIT_OK;
-    /* check everything that can be checked before running anything */
-    for (int c = 0; c < a.n_cycles && rc == CLI_EXIT_OK; ++c)
-        if (hev_cycle_load(a.cycles[c], &cycles[c], &err) != HEV_OK)
-            rc = cli_fail(&err);
-    for (long k = 0; k < n_comb && rc == CLI_EXIT_OK; ++k) {
-        hev_vehicle *v = NULL;
-        combination(&a, k, ov);
-        if (hev_vehicle_load_with(a.vehicle, ov, a.n_sets, &v, &err) != HEV_OK)
-            rc = cli_fail(&err);
-        for (int e = 0; e < a.n_ems && rc == CLI_EXIT_OK; ++e)
-            if (a.ems[e] && !hev_ems_find(a.ems[e]))
-                rc = cli_usage_error("sweep: unknown energy management '%s'", a.ems[e]);
-        hev_vehicle_free(v);
-    }
-    if (rc == CLI_EXIT_OK && a.o.out && hev_outfile_open(&of, a.o.out, &err) != HEV_OK)
-        rc = cli_fail(&err);
-    if (rc == CLI_EXIT_OK) {
-        if (of.f)
-            csv_header(of.f, &a);
-        if (!a.o.json) {
-            printf("%-12s %-14s", "cycle", "ems");
-            for (int i = 0; i < a.n_sets; ++i)
-                printf(" %14.14s", a.set[i].key);
-            printf(" %10s %10s %9s %9s %8s %6s\n", "L/100km", "SOC-corr.", "g CO2/km", "Wh/km",
-                   "SOC end", "miss");
-        }
-    }
-    for (int c = 0; c < a.n_cycles && rc == CLI_EXIT_OK; ++c)
-        for (int e = 0; e < a.n_ems && rc == CLI_EXIT_OK; ++e)
-            for (long k = 0; k < n_comb && rc == CLI_EXIT_OK; ++k) {
-                combination(&a, k, ov);
-                hev_results r;
-                hev_vehicle *veh = NULL;
-                if ((rc = run_one(&a, ov, &cycles[c], a.ems[e], &r, &veh)) != CLI_EXIT_OK)
-                    break;
-                const char *ems = cli_ems_name(veh, a.ems[e]);
-                if (of.f)
-                    csv_row(of.f, &a, cycles[c].name, ems, ov, &r);
-                if (arr) {
-                    cJSON *o = cli_results_json(veh, cycles[c].name, ems, a.forward, &r);
-                    cJSON *set = cJSON_CreateObject();
-                    for (int i = 0; i < a.n_sets; ++i)
-                        cJSON_AddStringToObject(set, ov[i].key, ov[i].value);
-                    cJSON_AddItemToObject(o, "set", set);
-                    cJSON_AddItemToArray(arr, o);
-                } else {
-                    printf("%-12s %-14s", cycles[c].name, ems);
-                    for (int i = 0; i < a.n_sets; ++i)
-                        printf(" %14.14s", ov[i].value);
-                    printf(" %10.3f %10.3f %9.1f %9.1f %8.4f %6s\n", r.fuel_l_per_100km,
-                           r.fuel_l_per_100km_soc_corrected, r.co2_g_per_km, r.elec_wh_per_km,
-                           r.soc_final, r.trace_miss ? "yes" : "no");
-                }
-                hev_vehicle_free(veh);
-            }
-    if (rc == CLI_EXIT_OK && of.f && hev_outfile_commit(&of, &err) != HEV_OK)
-        rc = cli_fail(&err);
-    if (rc != CLI_EXIT_OK)
-        hev_outfile_abort(&of);
-    if (arr) {
-        if (rc == CLI_EXIT_OK)
-            cli_print_json(arr);
-        else
-            cJSON_Delete(arr);
-    }
-    for (int c = 0; c < a.n_cycles; ++c)
-        hev_cycle_free(&cycles[c]);
-    free_args(&a);
+    const bool parsed = rc < 0;
+    if (parsed)
+        rc = study_load_cycles(&a.st);
+    if (parsed && rc == CLI_EXIT_OK)
+        rc = precheck(&a.st);
+    rc = sweep_mpi_agree(rc);
+    if (parsed && rc == CLI_EXIT_OK)
+        rc = run_study(&a, rank, size, local);
+    study_free(&a.st);
+    sweep_mpi_end();
     return rc;
 }

@@ -1,4 +1,5 @@
 /* cfg.c - YAML reading with located errors (see cfg.h). */
+#define _POSIX_C_SOURCE 200809L /* strtok_r */
 #include "io/cfg.h"
 
 #include <errno.h>
@@ -66,7 +67,8 @@ void hev_cfg_key_path(hev_node *n, char *buf, size_t size)
     if (!p)
         return;
     size_t len = 0;
-    for (char *seg = strtok(p, "/"); seg; seg = strtok(NULL, "/")) {
+    char *save = NULL; /* strtok_r: the library is used from several threads */
+    for (char *seg = strtok_r(p, "/", &save); seg; seg = strtok_r(NULL, "/", &save)) {
         char *end;
         strtol(seg, &end, 10);
         int w = (*end == '\0' && end != seg)
@@ -578,11 +580,18 @@ static hev_status set_target(hev_cfg *c, char *path, const char *label, const ch
 
 hev_status hev_cfg_set(hev_cfg *c, const char *key_path, const char *yaml_value)
 {
+    return hev_cfg_set_as(c, key_path, yaml_value, key_path);
+}
+
+hev_status hev_cfg_set_as(hev_cfg *c, const char *key_path, const char *yaml_value,
+                          const char *shown_key)
+{
     char path[256], label[320], vshown[100], key[200];
-    if (!key_path || !yaml_value || snprintf(path, sizeof path, "%s", key_path) >= (int)sizeof path)
+    if (!key_path || !yaml_value || !shown_key ||
+        snprintf(path, sizeof path, "%s", key_path) >= (int)sizeof path)
         return hev_error_set(c->err, HEV_ERR_ARG, NULL, 0, 0, NULL, "bad key path");
     hev_printable(yaml_value, vshown, sizeof vshown);
-    hev_printable(key_path, key, sizeof key);
+    hev_printable(shown_key, key, sizeof key);
     snprintf(label, sizeof label, "--set %s=%s", key, vshown);
     hev_node *map = NULL;
     char *seg = NULL;
@@ -619,6 +628,22 @@ hev_status hev_cfg_set(hev_cfg *c, const char *key_path, const char *yaml_value)
     snprintf(c->set_key[c->n_set], sizeof c->set_key[0], "%s", key_path);
     ++c->n_set;
     return HEV_OK;
+}
+
+hev_node *hev_cfg_add_map(hev_cfg *c, hev_node *map, const char *key)
+{
+    hev_node *have = child_named(map, key);
+    if (have || !c->doc || !hev_cfg_is_map(map))
+        return hev_cfg_is_map(have) ? have : NULL;
+    hev_node *k = fy_node_create_scalar_copy(c->doc, key, FY_NT);
+    hev_node *m = fy_node_create_mapping(c->doc);
+    if (k && m && fy_node_mapping_append(map, k, m) == 0)
+        return m;
+    if (k)
+        fy_node_free(k);
+    if (m)
+        fy_node_free(m);
+    return NULL;
 }
 
 /* --- scalars ------------------------------------------------------------- */

@@ -34,6 +34,10 @@ typedef struct hev_cfg {
     hev_node *set_node[HEV_CFG_MAX_SETS];
     char set_label[HEV_CFG_MAX_SETS][320]; /* "--set key=value" */
     char set_key[HEV_CFG_MAX_SETS][256];   /* its key path */
+    /* overrides of the component files a vehicle file names ("engine.x"
+    ** with `engine: FILE`), applied as each file is read (vehicle_io.c) */
+    const struct hev_override *sub_ov;
+    int n_sub_ov;
 } hev_cfg;
 
 /*
@@ -125,6 +129,14 @@ hev_status hev_cfg_table2d(hev_cfg *c, hev_node *map, const char *key,
 ** the new value (or inside it) is reported the same way, not in the file.
 */
 hev_status hev_cfg_set(hev_cfg *c, const char *key_path, const char *yaml_value);
+/* The same, the override shown in messages as "--set shown_key=value" (an
+** override of a component file the vehicle names: key_path inside the
+** component file, shown_key as the user wrote it, "engine.max_speed_rpm"). */
+hev_status hev_cfg_set_as(hev_cfg *c, const char *key_path, const char *yaml_value,
+                          const char *shown_key);
+/* The mapping under key in map, added empty when absent (NULL when key
+** holds something else or on allocation failure). Not an override. */
+hev_node *hev_cfg_add_map(hev_cfg *c, hev_node *map, const char *key);
 
 /* Every key of required[] (NULL-terminated) must be present in map. */
 hev_status hev_cfg_require(hev_cfg *c, hev_node *map, const char *const *required);

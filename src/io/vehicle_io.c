@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "hevsim/io.h"
+#include "hevsim/scale.h"
 #include "hevsim/units.h"
 #include "io/cfg.h"
 #include "io/loaders.h"
@@ -161,6 +162,35 @@ static void kinds_text(const char *const *kinds, char *buf, size_t size)
     }
 }
 
+/* Length of the component key an override's key path starts with
+** ("engine" of "engine.max_speed_rpm"), 0 when it names no component. */
+static size_t component_prefix(const char *key)
+{
+    static const char *const comps[] = {"engine", "generator", "motor", "store", "gearbox",
+                                        "shift", "torque_converter", "planetary", "ecvt",
+                                        NULL};
+    for (int i = 0; comps[i]; ++i) {
+        size_t n = strlen(comps[i]);
+        if (!strncmp(key, comps[i], n) && key[n] == '.')
+            return n;
+    }
+    return 0;
+}
+
+/* The overrides of c that reach into the component file of vehicle key
+** `key`, applied to the file's document sub (shown as the user wrote them). */
+static hev_status apply_component_overrides(hev_cfg *c, hev_cfg *sub, const char *key)
+{
+    hev_status s = HEV_OK;
+    size_t n = strlen(key);
+    for (int i = 0; i < c->n_sub_ov && s == HEV_OK; ++i) {
+        const hev_override *o = &c->sub_ov[i];
+        if (component_prefix(o->key) == n && !strncmp(o->key, key, n))
+            s = hev_cfg_set_as(sub, o->key + n + 1, o->value, o->key);
+    }
+    return s;
+}
+
 /*
 ** Reads the component file at path (named at node ref of c's file) with rd.
 ** What makes the reference wrong is reported at the reference: a file that
@@ -203,6 +233,8 @@ static hev_status read_component_file(hev_cfg *c, hev_node *ref, const char *key
     else if (!ok)
         s = c->err->status;
     if (s == HEV_OK)
+        s = apply_component_overrides(c, &sub, key);
+    if (s == HEV_OK)
         s = rd(&sub, r, def);
     hev_cfg_close(&sub);
     return s;
@@ -244,7 +276,7 @@ static hev_status read_architecture(hev_cfg *c, hev_node *root, int *arch)
         "driver", "engine", "generator", "generator_ratio", "motor", "motor_ratio", "store",
         "gearbox", "shift", "torque_converter", "planetary", "ecvt", "accessory_power_w",
         "alternator_efficiency", "store_cells", "operating_line", "soc_initial", "soc_min",
-        "soc_max", "ambient_temp_c", "ems", NULL};
+        "soc_max", "ambient_temp_c", "ems", "scale", NULL};
     hev_status s = hev_cfg_expect_kind(c, root, "vehicle");
     if (s != HEV_OK || (s = hev_cfg_check_keys(c, root, keys)) != HEV_OK)
         return s;
@@ -349,6 +381,43 @@ static hev_status read_store_cells(hev_cfg *c, hev_node *root, hev_vehicle *v)
     return s;
 }
 
+/*
+** scale: {engine_power_kw, motor_power_kw, generator_power_kw, cells_series,
+** cells_parallel, engine_kw_per_kg, motor_kg_per_kw}: the components resized
+** and the vehicle's mass following (hevsim/scale.h, docs/sweep.md). A
+** complaint is located at the key it names.
+*/
+static hev_status read_scale(hev_cfg *c, hev_node *root, hev_vehicle *v)
+{
+    hev_node *sm = hev_cfg_map(c, root, "scale", false);
+    if (!sm)
+        return c->err->status;
+    static const char *const keys[] = {"engine_power_kw", "motor_power_kw",
+                                       "generator_power_kw", "cells_series", "cells_parallel",
+                                       "engine_kw_per_kg", "motor_kg_per_kw", "note", NULL};
+    hev_scale sc = hev_scale_none();
+    hev_status s;
+    if ((s = hev_cfg_check_keys(c, sm, keys)) ||
+        (s = hev_cfg_num(c, sm, "engine_power_kw", HEV_KW, 0.1, 1e4, false, &sc.engine_power)) ||
+        (s = hev_cfg_num(c, sm, "motor_power_kw", HEV_KW, 0.1, 1e4, false, &sc.motor_power)) ||
+        (s = hev_cfg_num(c, sm, "generator_power_kw", HEV_KW, 0.1, 1e4, false,
+                         &sc.generator_power)) ||
+        (s = hev_cfg_int(c, sm, "cells_series", 1, 100000, false, &sc.cells_series)) ||
+        (s = hev_cfg_int(c, sm, "cells_parallel", 1, 100000, false, &sc.cells_parallel)) ||
+        (s = hev_cfg_num(c, sm, "engine_kw_per_kg", 1.0, 0.01, 100.0, false,
+                         &sc.engine_kw_per_kg)) ||
+        (s = hev_cfg_num(c, sm, "motor_kg_per_kw", 1.0, 0.0, 100.0, false,
+                         &sc.motor_kg_per_kw)))
+        return s;
+    hev_error e;
+    hev_error_clear(&e);
+    if (hev_vehicle_scale(v, &sc, &e) == HEV_OK)
+        return HEV_OK;
+    const char *sub = strncmp(e.key, "scale.", 6) == 0 ? e.key + 6 : "";
+    hev_node *at = sub[0] ? hev_cfg_get(c, sm, sub) : NULL;
+    return hev_cfg_error_at(c, at ? at : sm, e.status, "%s", e.message);
+}
+
 /* What the architecture needs must be named in the file. */
 static hev_status check_required(hev_cfg *c, hev_node *root, const hev_vehicle *v, int arch,
                                  const comp_present *p)
@@ -400,6 +469,7 @@ static hev_status read_vehicle(hev_cfg *c, hev_node *root, hev_vehicle **out)
     comp_present p = {false, false, false, false, false};
     if ((s = read_sections(c, root, v)) || (s = read_components(c, root, v, &p)) ||
         (s = read_numbers(c, root, v)) || (s = read_store_cells(c, root, v)) ||
+        (s = read_scale(c, root, v)) ||
         (s = check_required(c, root, v, arch, &p)) || (s = prepare_located(c, root, v))) {
         hev_vehicle_free(v);
         return s;
@@ -417,8 +487,24 @@ static hev_status load_file(const char *full, const hev_override *ov, int n_ov,
     hev_status s = document_root(&c, hev_cfg_open(&c, full, err), &root);
     if (s != HEV_OK)
         return s;
-    for (int i = 0; i < n_ov && s == HEV_OK; ++i)
-        s = hev_cfg_set(&c, ov[i].key, ov[i].value);
+    if (n_ov > HEV_CFG_MAX_SETS)
+        s = hev_error_set(err, HEV_ERR_ARG, NULL, 0, 0, NULL, "more than %d overrides",
+                          HEV_CFG_MAX_SETS);
+    hev_override sub[HEV_CFG_MAX_SETS];
+    for (int i = 0; i < n_ov && s == HEV_OK; ++i) {
+        size_t n = component_prefix(ov[i].key);
+        char head[32];
+        snprintf(head, sizeof head, "%.*s", (int)n, ov[i].key);
+        hev_node *ref = n ? hev_cfg_get(&c, root, head) : NULL;
+        if (ref && hev_cfg_is_scalar(ref)) /* a component file: when it is read */
+            sub[c.n_sub_ov++] = ov[i];
+        else if (!strncmp(ov[i].key, "scale.", 6) && !hev_cfg_add_map(&c, root, "scale"))
+            s = hev_error_set(err, HEV_ERR_KEY, NULL, 0, 0, "scale", "not a mapping in %s",
+                              full);
+        else
+            s = hev_cfg_set(&c, ov[i].key, ov[i].value);
+    }
+    c.sub_ov = sub;
     if (s == HEV_OK)
         s = read_vehicle(&c, root, out);
     hev_cfg_close(&c);
