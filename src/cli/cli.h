@@ -36,6 +36,7 @@ typedef struct cli_command {
 int cmd_check(int argc, char **argv);
 int cmd_example(int argc, char **argv);
 int cmd_sweep(int argc, char **argv);
+int cmd_optimize(int argc, char **argv); /* cmd_optimize.c (NLopt) */
 int cmd_run(int argc, char **argv);   /* cmd_run.c */
 int cmd_balance(int argc, char **argv); /* cmd_balance.c (control) */
 int cmd_list(int argc, char **argv);  /* cmd_list.c */

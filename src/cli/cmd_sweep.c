@@ -150,13 +150,10 @@ static int precheck(const study *st)
 {
     int rc = CLI_EXIT_OK;
     for (int i = 0; i < st->n_keys && rc == CLI_EXIT_OK; ++i) {
-        const study_key *k = &st->key[i];
-        char t[2][STUDY_VALUE_LEN];
-        snprintf(t[0], sizeof t[0], k->integer ? "%.0f" : "%.10g", k->lo);
-        snprintf(t[1], sizeof t[1], k->integer ? "%.0f" : "%.10g", k->hi);
-        int n = k->is_range ? 2 : k->n;
+        char t[STUDY_MAX_VALUES][STUDY_VALUE_LEN];
+        int n = study_probe_values(&st->key[i], t, STUDY_MAX_VALUES);
         for (int j = 0; j < n && rc == CLI_EXIT_OK; ++j) {
-            hev_override ov = {k->key, k->is_range ? t[j] : k->value[j]};
+            hev_override ov = {st->key[i].key, t[j]};
             rc = check_point(st, &ov, 1, false);
         }
     }

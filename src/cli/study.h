@@ -32,8 +32,8 @@
 
 typedef enum study_design { STUDY_GRID = 0, STUDY_LHS, STUDY_RANDOM } study_design;
 
-/* One variable: a list of values (--set) or an interval (--range LO:HI;
-** whole numbers when both ends are written as such). */
+/* One variable: a list of values (--set) or an interval (--range LO:HI,
+** or LO:HI:int for the whole numbers LO..HI). */
 typedef struct study_key {
     char key[128];
     bool is_range;
@@ -102,6 +102,14 @@ double study_uniform(uint64_t seed, uint64_t a, uint64_t b);
 /* A permutation of 0..n-1 evaluated at i (a keyed Feistel network with
 ** cycle walking): the LHS bin of point i for key `stream`. */
 uint64_t study_permute(uint64_t seed, uint64_t stream, uint64_t i, uint64_t n);
+
+/*
+** The values a check loads for variable k before any run: the list's
+** values, or a range's two ends and, for a real range, an interior value
+** that is not a whole number (so that a whole-number key given a real range
+** fails at once). Returns the count (texts in t).
+*/
+int study_probe_values(const study_key *k, char t[][STUDY_VALUE_LEN], int max);
 
 /* ---- one evaluation (study_eval.c) ------------------------------------- */
 typedef struct study_result {

@@ -160,11 +160,14 @@ int study_add_range(study *st, const char *cmd, const char *opt, const char *kv)
         return cli_usage_error("%s: --%s needs KEY=LO:HI, got '%s'", cmd, opt, kv);
     char lo[64], hi[64];
     const char *v = strchr(kv, '=') + 1, *colon = strchr(v, ':');
-    if (!colon || strchr(colon + 1, ':') || (size_t)(colon - v) >= sizeof lo ||
-        strlen(colon + 1) >= sizeof hi)
-        return cli_usage_error("%s: --%s %s: '%s' is not LO:HI", cmd, opt, k->key, v);
+    const char *third = colon ? strchr(colon + 1, ':') : NULL;
+    size_t hl = colon ? (third ? (size_t)(third - colon - 1) : strlen(colon + 1)) : 0;
+    if (!colon || (third && strcmp(third, ":int")) || (size_t)(colon - v) >= sizeof lo ||
+        hl >= sizeof hi)
+        return cli_usage_error("%s: --%s %s: '%s' is not LO:HI (or LO:HI:int)", cmd, opt,
+                               k->key, v);
     snprintf(lo, sizeof lo, "%.*s", (int)(colon - v), v);
-    snprintf(hi, sizeof hi, "%s", colon + 1);
+    snprintf(hi, sizeof hi, "%.*s", (int)hl, colon + 1);
     bool w_lo, w_hi;
     if (!number_text(lo, &k->lo, &w_lo) || !number_text(hi, &k->hi, &w_hi))
         return cli_usage_error("%s: --%s %s: '%s' is not LO:HI with two numbers", cmd, opt,
@@ -172,7 +175,10 @@ int study_add_range(study *st, const char *cmd, const char *opt, const char *kv)
     if (!(k->lo < k->hi))
         return cli_usage_error("%s: --%s %s: LO %g must be below HI %g", cmd, opt, k->key,
                                k->lo, k->hi);
-    k->integer = w_lo && w_hi && fabs(k->lo) < 1e9 && fabs(k->hi) < 1e9;
+    k->integer = third != NULL;
+    if (k->integer && (!w_lo || !w_hi || fabs(k->lo) > 1e9 || fabs(k->hi) > 1e9))
+        return cli_usage_error("%s: --%s %s: LO:HI:int needs two whole numbers, got '%s'", cmd,
+                               opt, k->key, v);
     k->is_range = true;
     ++st->n_keys;
     return CLI_EXIT_OK;
@@ -340,4 +346,21 @@ void study_point_values(const study *st, long p, study_values *v)
         v->ov[i].value = v->text[i];
     }
     v->n = st->n_keys;
+}
+
+int study_probe_values(const study_key *k, char t[][STUDY_VALUE_LEN], int max)
+{
+    int n = 0;
+    if (!k->is_range) {
+        for (; n < k->n && n < max; ++n)
+            snprintf(t[n], STUDY_VALUE_LEN, "%s", k->value[n]);
+        return n;
+    }
+    const char *f = k->integer ? "%.0f" : "%.10g";
+    snprintf(t[n++], STUDY_VALUE_LEN, f, k->lo);
+    snprintf(t[n++], STUDY_VALUE_LEN, f, k->hi);
+    double mid = k->lo + 0.3819660112501051 * (k->hi - k->lo); /* golden section */
+    if (!k->integer && max > 2 && mid != floor(mid))
+        snprintf(t[n++], STUDY_VALUE_LEN, "%.10g", mid);
+    return n;
 }
