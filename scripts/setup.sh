@@ -13,6 +13,9 @@ PKGS="$PKGS graphviz"
 # clang + libclang-rt-14-dev: libFuzzer and the sanitizers' runtime, for the
 # fuzz harnesses (tests/fuzz, scripts/fuzz.sh, the third stage of scripts/test.sh)
 PKGS="$PKGS clang libclang-rt-14-dev"
+# libopenmpi-dev + openmpi-bin: `mpirun -np N hevsim sweep` (HEV_WITH_MPI); libnlopt-dev:
+# `hevsim optimize` (HEV_WITH_NLOPT) - both optional at build time, cmake/study.cmake
+PKGS="$PKGS libopenmpi-dev openmpi-bin libnlopt-dev"
 missing=""
 for p in $PKGS; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"

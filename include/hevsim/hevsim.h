@@ -3,6 +3,20 @@
 ** the layer of src/ that implements it (docs/architecture.md):
 **   numerics -> components -> driveline -> powertrains -> control -> sim,
 **   with io beside them.
+**
+** Thread safety: the library may be used from several threads at once.
+** It keeps no mutable global or static state (no caches, no static
+** buffers; the YAML reader uses strtok_r and one parser per document), so
+** calls on different objects - a vehicle, a simulation, a cycle each owned
+** by one thread - run concurrently without locks; an object that no call
+** modifies (a loaded cycle, a prepared vehicle) may be shared read-only
+** (hev_sim_create takes both as const). One object must not be used by two
+** threads at once while a call changes it (hev_sim_run on the same sim).
+** The environment (HEVSIM_DATA_PATH, HEVSIM_CYCLE_PATH, HEVSIM_MAX_*) is
+** only read, with getenv; do not change it while other threads call in.
+** Messages use strerror, thread-safe in glibc (>= 2.32). `hevsim sweep
+** --jobs N` relies on all this (docs/sweep.md; checked under
+** ThreadSanitizer).
 */
 #ifndef HEVSIM_HEVSIM_H
 #define HEVSIM_HEVSIM_H
@@ -37,6 +51,7 @@
 #include "hevsim/powertrain.h"
 #include "hevsim/ems_params.h"
 #include "hevsim/vehicle.h"
+#include "hevsim/scale.h"       /* component scaling for design studies */
 /* control */
 #include "hevsim/ems.h"
 #include "hevsim/ems_opt.h"     /* ECMS and DP strategies */
