@@ -33,6 +33,10 @@ if command -v mpirun >/dev/null && ldd "$BIN" | grep -q libmpi; then
   MPI=(mpirun -np 2)
   [ "$(id -u)" -eq 0 ] && MPI+=(--allow-run-as-root)
   MPI+=(--oversubscribe)
+  # Open MPI's own start-up allocations (and its plugins, unloaded before exit)
+  # are not freed: LeakSanitizer would fail the run on them. Leaks of hevsim's
+  # code are caught by the runs above and below, which take the same paths.
+  MPI+=(-x "ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0")
   timeout 300 "${MPI[@]}" "$BIN" "${S[@]}" --jobs 1 --out "$TMP/m2.csv" > "$TMP/m2.txt" 2> "$TMP/m2.err" ||
     fail "mpirun -np 2: exit $? ($(head -c 400 "$TMP/m2.err"))"
   cmp -s "$TMP/j1.csv" "$TMP/m2.csv" || fail "2-rank CSV differs from the serial one"

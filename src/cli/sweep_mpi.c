@@ -10,13 +10,15 @@
 ** runs the variants start + r, start + r + size, ...; each worker rank sends
 ** its rows to rank 0 in its own order with synchronous sends (so no rank
 ** runs more than its thread pool's window ahead of the writer), and rank 0
-** receives them in variant order: the output is the serial run's, byte for
+** receives them in variant order (both wait by polling with short sleeps,
+** not MPI's spinning waits): the output is the serial run's, byte for
 ** byte. A row travels as one message: four ints (failed, fatal, lengths of
 ** the stdout text and the file text, -1 for none) then the texts and the
 ** fatal message.
 */
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "sweep.h"
 
@@ -24,6 +26,18 @@
 #include <mpi.h>
 
 static bool mpi_on;
+
+/*
+** A wait for a message without spinning: MPI's blocking calls poll at full
+** speed, which takes a core from the rank's own worker threads (measured: a
+** 2-rank run on 2 cores used 1.8x the CPU of the serial one). A row costs
+** milliseconds, so sleeping 0.1 ms between polls costs nothing.
+*/
+static void idle(void)
+{
+    struct timespec t = {0, 100000};
+    nanosleep(&t, NULL);
+}
 
 /* Launched by an MPI starter? */
 static bool launched(void)
@@ -86,7 +100,12 @@ int sweep_mpi_send(const sweep_row *r)
             memcpy(buf + at, parts[i], (size_t)head[2 + i]);
             at += (size_t)head[2 + i];
         }
-    int rc = MPI_Ssend(buf, (int)n, MPI_BYTE, 0, 1, MPI_COMM_WORLD);
+    MPI_Request req;
+    int rc = MPI_Issend(buf, (int)n, MPI_BYTE, 0, 1, MPI_COMM_WORLD, &req);
+    int done = 0;
+    while (rc == MPI_SUCCESS && !done && (rc = MPI_Test(&req, &done, MPI_STATUS_IGNORE)) ==
+                                             MPI_SUCCESS && !done)
+        idle();
     free(buf);
     return rc == MPI_SUCCESS ? CLI_EXIT_OK : CLI_EXIT_FAIL;
 }
@@ -95,8 +114,10 @@ int sweep_mpi_recv(int from, sweep_row *r)
 {
     memset(r, 0, sizeof *r);
     MPI_Status s;
-    int n = 0;
-    if (MPI_Probe(from, 1, MPI_COMM_WORLD, &s) != MPI_SUCCESS ||
+    int n = 0, there = 0;
+    while (MPI_Iprobe(from, 1, MPI_COMM_WORLD, &there, &s) == MPI_SUCCESS && !there)
+        idle();
+    if (!there ||
         MPI_Get_count(&s, MPI_BYTE, &n) != MPI_SUCCESS || n < (int)(5 * sizeof(int)))
         return CLI_EXIT_FAIL;
     char *buf = malloc((size_t)n);
