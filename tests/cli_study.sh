@@ -106,6 +106,16 @@ ngood=$(awk -F, 'NR > 1 && $NF == "" { if (!($4 < $5) || $8 == "") exit 1; n++ }
 [ "$nbad" -ge 1 ] || fail "expected some failed rows"
 echo "$err" | grep -q "sweep: $nbad of 12 runs failed" || fail "summary: $err"
 
+# ---- progress: a line on a terminal's stderr, nothing on a pipe or with --quiet
+P="sweep bev --design random:40 --range body.mass_kg=1200:2000 --jobs 1 --out $TMP/p.csv"
+[ -z "$("$BIN" $P 2>&1 >/dev/null)" ] || fail "progress written to a pipe"
+if command -v script >/dev/null; then
+  script -qec "$BIN $P > /dev/null" "$TMP/tty.txt" > /dev/null 2>&1 || fail "under script: exit $?"
+  grep -q 'sweep: 40/40 runs .* runs/s  ETA ' "$TMP/tty.txt" || fail "no progress line on a terminal"
+  script -qec "$BIN $P --quiet > /dev/null" "$TMP/tty2.txt" > /dev/null 2>&1 || fail "quiet under script"
+  grep -q 'runs/s' "$TMP/tty2.txt" && fail "progress despite --quiet"
+fi
+
 # ---- bad designs: exit 2 before any run, nothing written
 for args in "--design lhs:0 --range body.mass_kg=1:2" "--design lhs:x --range body.mass_kg=1:2" \
             "--design cube:3 --range body.mass_kg=1:2" "--range body.mass_kg=1500:1200 --design lhs:3" \
