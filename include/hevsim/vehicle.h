@@ -118,8 +118,10 @@ typedef struct hev_override {
 
 /* Like hev_vehicle_load_by_name, with the overrides applied to the file's
 ** document before it is read (so every check a file gets applies to them).
-** An override that names a key inside a component given by file name is an
-** error (hold that component inline to change it key by key). An invalid
+** An override of a key inside a component given by file name
+** ("engine.max_speed_rpm" with `engine: FILE`) is applied to that file's
+** document as it is read for this vehicle; "scale.*" keys resize components
+** (hevsim/scale.h; the `scale:` mapping is added when absent). An invalid
 ** override value is reported as "--set KEY=VALUE: key: what is wrong". */
 hev_status hev_vehicle_load_with(const char *name, const hev_override *ov, int n_ov,
                                  hev_vehicle **out, hev_error *err);

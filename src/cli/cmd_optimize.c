@@ -83,7 +83,7 @@ static int vary_opt(const cli_opt *opt, const char *kv)
 static int list_opt(const cli_opt *opt, const char *v)
 {
     opt_args *a = opt->ctx;
-    return study_add_list(&a->st, opt->name, v);
+    return study_add_list(&a->st, "optimize", opt->name, v);
 }
 
 /* A result key the command can use; *perf set when it needs the tests. */

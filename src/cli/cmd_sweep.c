@@ -35,7 +35,7 @@ typedef struct sweep_args {
 
 static int list_opt(const cli_opt *opt, const char *value)
 {
-    return study_add_list(opt->ctx, opt->name, value);
+    return study_add_list(opt->ctx, "sweep", opt->name, value);
 }
 static int set_opt(const cli_opt *opt, const char *kv)
 {

@@ -77,7 +77,7 @@ void study_init(study *st);
 void study_free(study *st);
 
 /* Option handlers (message printed, exit status returned; CLI_EXIT_OK). */
-int study_add_list(study *st, const char *opt, const char *value); /* --cycle / --ems */
+int study_add_list(study *st, const char *cmd, const char *opt, const char *value); /* --cycle, --ems */
 int study_add_set(study *st, const char *cmd, const char *kv);     /* --set KEY=V1,V2 */
 int study_add_range(study *st, const char *cmd, const char *opt, const char *kv); /* KEY=LO:HI */
 int study_set_design(study *st, const char *cmd, const char *text); /* grid, lhs:N, random:N */

@@ -73,19 +73,20 @@ static char *keep(study *st, const char *text)
     return s;
 }
 
-int study_add_list(study *st, const char *opt, const char *value)
+int study_add_list(study *st, const char *cmd, const char *opt, const char *value)
 {
     const bool cyc = !strcmp(opt, "cycle");
     if (cyc ? st->n_cycles : st->n_ems)
-        return cli_usage_error("give --%s once, with a comma-separated list", opt);
+        return cli_usage_error("%s: give --%s once, with a comma-separated list", cmd, opt);
     char *t = keep(st, value);
     if (!t)
-        return cli_nomem(opt, "list");
+        return cli_nomem(cmd, opt);
     int n = split_list(t, cyc ? st->cycle_name : st->ems, STUDY_MAX_LIST);
     if (n == 0)
-        return cli_usage_error("--%s '%s': an empty name in the list", opt, value);
+        return cli_usage_error("%s: --%s '%s': an empty name in the list", cmd, opt, value);
     if (n < 0)
-        return cli_usage_error("--%s: 1 to %d comma-separated names", opt, STUDY_MAX_LIST);
+        return cli_usage_error("%s: --%s: 1 to %d comma-separated names", cmd, opt,
+                               STUDY_MAX_LIST);
     *(cyc ? &st->n_cycles : &st->n_ems) = n;
     return CLI_EXIT_OK;
 }

@@ -570,9 +570,7 @@ static hev_status set_target(hev_cfg *c, char *path, const char *label, const ch
         hev_node *next = child_named(*map, *seg);
         if (!hev_cfg_is_map(next))
             return hev_error_set(c->err, HEV_ERR_KEY, label, 0, 0, key,
-                                 "'%s' is not a mapping in %s (a component given as a file "
-                                 "name cannot be changed key by key: hold it inline)",
-                                 *seg, c->path);
+                                 "'%s' is not a mapping in %s", *seg, c->path);
         *map = next;
         *seg = dot + 1;
     }
