@@ -17,7 +17,7 @@ trap 'rm -rf "$TMP"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 ROOT=$PWD
 
-if "$BIN" optimize conventional --minimize mass_kg --vary body.mass_kg=1:2 2>&1 | grep -q "without NLopt"; then
+if "$BIN" optimize conventional --minimize mass_kg --vary body.mass_kg=1200:1300 --max-evals 1 2>&1 | grep -q "without NLopt"; then
   echo "cli_optimize: built without NLopt: skipped"; exit 0
 fi
 

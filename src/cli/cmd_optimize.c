@@ -25,6 +25,7 @@
 
 #ifdef HEV_WITH_NLOPT
 #include <nlopt.h>
+#endif
 
 #define OPT_MAX_CONS 8
 #define OPT_PENALTY 1e30 /* objective / constraint of an evaluation that failed */
@@ -174,6 +175,29 @@ static int parse(int argc, char **argv, opt_args *a)
         a->st.ems[0] = (char *)a->ems, a->st.n_ems = 1;
     return study_finish(&a->st, "optimize") == CLI_EXIT_OK ? -1 : CLI_EXIT_INPUT;
 }
+
+/* The varied keys at both ends and the fixed values, each alone, loaded
+** before the first run (a bad one is named by its option, exit 2). */
+static int precheck(const opt_args *a)
+{
+    hev_error err;
+    for (int i = 0; i < a->st.n_keys; ++i) {
+        char t[STUDY_MAX_VALUES][STUDY_VALUE_LEN];
+        int n = study_probe_values(&a->st.key[i], t, STUDY_MAX_VALUES);
+        for (int j = 0; j < n; ++j) {
+            hev_override ov = {a->st.key[i].key, t[j]};
+            hev_vehicle *v = NULL;
+            if (hev_vehicle_load_with(a->st.vehicle, &ov, 1, &v, &err) != HEV_OK)
+                return cli_fail(&err);
+            hev_vehicle_free(v);
+        }
+    }
+    if (a->ems && !hev_ems_find(a->ems))
+        return cli_usage_error("optimize: unknown energy management '%s'", a->ems);
+    return CLI_EXIT_OK;
+}
+
+#ifdef HEV_WITH_NLOPT
 
 /* The overrides at normalised point u (each varied key in [0, 1]). */
 static void point_values(const opt_run *r, const double *u, study_values *v)
@@ -330,27 +354,6 @@ static double constraint(unsigned n, const double *u, double *grad, void *data)
     return c->r->ok ? c->r->con[c->i] : OPT_PENALTY;
 }
 
-/* The varied keys at both ends and the fixed values, each alone, loaded
-** before the first run (a bad one is named by its option, exit 2). */
-static int precheck(const opt_args *a)
-{
-    hev_error err;
-    for (int i = 0; i < a->st.n_keys; ++i) {
-        char t[STUDY_MAX_VALUES][STUDY_VALUE_LEN];
-        int n = study_probe_values(&a->st.key[i], t, STUDY_MAX_VALUES);
-        for (int j = 0; j < n; ++j) {
-            hev_override ov = {a->st.key[i].key, t[j]};
-            hev_vehicle *v = NULL;
-            if (hev_vehicle_load_with(a->st.vehicle, &ov, 1, &v, &err) != HEV_OK)
-                return cli_fail(&err);
-            hev_vehicle_free(v);
-        }
-    }
-    if (a->ems && !hev_ems_find(a->ems))
-        return cli_usage_error("optimize: unknown energy management '%s'", a->ems);
-    return CLI_EXIT_OK;
-}
-
 static void history_header(const opt_run *r)
 {
     const opt_args *a = r->a;
@@ -435,6 +438,8 @@ static nlopt_result run_cobyla(opt_run *r, con_ctx *cc)
     return res;
 }
 
+#endif /* HEV_WITH_NLOPT */
+
 int cmd_optimize(int argc, char **argv)
 {
     opt_args a;
@@ -446,6 +451,13 @@ int cmd_optimize(int argc, char **argv)
         rc = study_load_cycles(&a.st);
     if (parsed && rc == CLI_EXIT_OK)
         rc = precheck(&a);
+#ifndef HEV_WITH_NLOPT
+    if (parsed && rc == CLI_EXIT_OK)
+        rc = cli_usage_error("optimize: this hevsim was built without NLopt (install "
+                             "libnlopt-dev and rebuild; cmake/study.cmake)");
+    study_free(&a.st);
+    return rc;
+#else
     opt_run r;
     memset(&r, 0, sizeof r);
     r.a = &a;
@@ -486,16 +498,6 @@ int cmd_optimize(int argc, char **argv)
     }
     study_free(&a.st);
     return rc;
-}
-
-#else /* built without NLopt */
-
-int cmd_optimize(int argc, char **argv)
-{
-    (void)argc;
-    (void)argv;
-    return cli_usage_error("optimize: this hevsim was built without NLopt (install "
-                           "libnlopt-dev and rebuild; cmake/study.cmake)");
-}
-
 #endif
+}
+
