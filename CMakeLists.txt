@@ -143,6 +143,7 @@ if(HEV_BUILD_CLI)
                                             ${CMAKE_CURRENT_SOURCE_DIR}/src/cli)
   target_link_libraries(hevsim PRIVATE hevsim_static PkgConfig::CJSON
                         $<$<BOOL:${HEV_WITH_PLPLOT}>:PkgConfig::PLPLOT>)
+  include(cmake/study.cmake) # sweep --jobs (threads), MPI, NLopt: docs/sweep.md
 endif()
 
 # ---- install (docs/install.md) --------------------------------------------
