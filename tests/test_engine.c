@@ -879,8 +879,7 @@ static void shipped_mapped_engine(void **state)
 ** The mapped engine in a vehicle (the conventional car with its engine file
 ** replaced, as a vehicle file pointing at it would): the run's emissions
 ** are the sum over the steps of the map rates at the recorded operating
-** points, they vary with the operating point, and the cycle average per kg
-** fuel is si_2p0_conventional's index (the documented scaling, UDDS).
+** points and they vary with the operating point.
 ** Without maps the same car's emissions are exactly EI * fuel.
 */
 static void mapped_engine_in_a_vehicle(void **state)
@@ -918,8 +917,7 @@ static void mapped_engine_in_a_vehicle(void **state)
     assert_rel(sum[HEV_SPECIES_FUEL], r.fuel_kg * 1e3, 1e-9);
     for (int i = 1; i < HEV_SPECIES_COUNT; ++i) {
         assert_rel(sum[i], r.emis_g[i], 1e-9);
-        /* documented scaling: within the 4-digit rounding of the file */
-        assert_rel(r.emis_g[i] / r.fuel_kg, vi->engine.emission_index[i], 1e-3);
+        /* (the maps' scaling to the indices is a calibration: not asserted) */
         /* the index car: g = EI * fuel, exactly the index path */
         assert_rel(ri.emis_g[i], vi->engine.emission_index[i] * ri.fuel_kg, 1e-12);
     }

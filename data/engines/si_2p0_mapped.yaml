@@ -4,8 +4,9 @@
 # emission indices. The maps are a representative estimate built from a stated
 # physical rule, not measurements: docs/engine.md ("Emission maps") gives the
 # rule and the scaling. Use it to see how emissions follow the operating point;
-# on UDDS in the conventional car its cycle averages equal the indices of
-# si_2p0_conventional, so the two engines are comparable.
+# the maps were scaled so that on UDDS in the conventional car (as it was then,
+# with a launch clutch) its cycle averages equalled the indices of
+# si_2p0_conventional, so the two engines are comparable (a calibration).
 kind: engine
 name: si_2p0_mapped
 source: >
@@ -58,7 +59,8 @@ emissions:
       HC:  s = 0.6 + 2.4 (1 - L)^2 + 1.5 e;
       PM:  s = 1 + 4 e.
       k_x (g per kg fuel at s = 1) scales each map so that the conventional
-      car (data/vehicles/conventional.yaml) on UDDS, hot, backward at 1 s,
+      car (data/vehicles/conventional.yaml, then with a launch clutch, before
+      its torque converter) on UDDS, hot, backward at 1 s,
       emits the g per kg fuel of si_2p0_conventional's indices (Euro 4 limits
       at 7.0 L/100 km): k_CO = 16.2294, k_HC = 1.1132, k_NOx = 2.3565, k_PM = 0.0859687.
       Values printed to 4 significant digits.
