@@ -121,6 +121,14 @@ double hev_motor_efficiency(const hev_motor_def *def, double torque, double w);
 ** finite input (w = 0, torque = 0 included). Torque assumed inside the
 ** envelope (not clipped here). */
 double hev_motor_elec_power(const hev_motor_def *def, double torque, double w);
+/* Electrical power (W) to deliver shaft torque tau at speed w with the
+** machine's spin loss (Eqs. 3.22-3.23, 3.28, 3.32): the electromagnetic
+** torque is tau + tau_spin(w), tau_spin = a2 w + a3 sgn(w), plus a1 sgn(tau)
+** at standstill; zero shaft torque on a turning rotor is held against its
+** drag (the controller's choice; Eq. 3.34's passive spinning is
+** hev_motor_step's). Equal to hev_motor_elec_power when the spin
+** coefficients are 0. The powertrains use this one. */
+double hev_motor_drive_power(const hev_motor_def *def, double tau, double w);
 
 /* Electrical loss P_elec - P_mech, W (>= 0). */
 double hev_motor_loss_power(const hev_motor_def *def, double torque, double w);

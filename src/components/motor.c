@@ -461,6 +461,14 @@ static void torque_bounds(const hev_motor_def *def, double w, double *lo, double
     }
 }
 
+double hev_motor_drive_power(const hev_motor_def *def, double tau, double w)
+{
+    double spin = def->spin_viscous * w + def->spin_coulomb * hev_sign(w);
+    if (w == 0.0)
+        spin += def->spin_static * hev_sign(tau);
+    return hev_motor_elec_power(def, tau + spin, w);
+}
+
 hev_status hev_motor_step(const hev_motor_def *def, hev_motor_state *st,
                           const hev_motor_inputs *in, double dt, hev_motor_outputs *out)
 {

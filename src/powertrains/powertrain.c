@@ -238,7 +238,7 @@ static void motor_set(const hev_vehicle *veh, const hev_demand *d, double tau, d
     const hev_driveline_def *dl = &veh->driveline;
     double wm = ev->mot_speed;
     ev->mot_torque = tau;
-    ev->p_mot_elec = hev_motor_elec_power(&veh->motor, tau, wm);
+    ev->p_mot_elec = hev_motor_drive_power(&veh->motor, tau, wm);
     /* motor.h: loss = P_elec - P_mech (hev_motor_loss_power), without a
     ** second map look-up */
     ev->loss.motor = ev->p_mot_elec - tau * wm;
@@ -262,7 +262,7 @@ static void motor_set(const hev_vehicle *veh, const hev_demand *d, double tau, d
 ** (Eqs. 3.30, 3.36). */
 static double regen_out(const hev_motor_def *m, double wm, double t)
 {
-    return -hev_motor_elec_power(m, -t, wm);
+    return -hev_motor_drive_power(m, -t, wm);
 }
 
 /*
@@ -381,13 +381,13 @@ void hev_pt_motor_limit_draw(const hev_vehicle *veh, const hev_demand *d, double
     if (ev->mot_torque <= 0.0)
         return;
     double tau;
-    if (hev_motor_elec_power(m, 0.0, wm) > p_elec_max) {
+    if (hev_motor_drive_power(m, 0.0, wm) > p_elec_max) {
         tau = 0.0;
     } else {
         double lo = 0.0, hi = ev->mot_torque;
         for (int i = 0; i < 60; ++i) {
             double mid = 0.5 * (lo + hi);
-            if (hev_motor_elec_power(m, mid, wm) <= p_elec_max)
+            if (hev_motor_drive_power(m, mid, wm) <= p_elec_max)
                 lo = mid;
             else
                 hi = mid;

@@ -279,7 +279,7 @@ static hev_status par_machines(const hev_vehicle *veh, const hev_demand *d, hev_
     }
     ev->mot_speed = r->w_mot;
     ev->mot_torque = r->tau_mot;
-    ev->p_mot_elec = hev_motor_elec_power(&veh->motor, r->tau_mot, r->w_mot);
+    ev->p_mot_elec = hev_motor_drive_power(&veh->motor, r->tau_mot, r->w_mot);
     ev->loss.motor = ev->p_mot_elec - r->p_mot;
     return HEV_OK;
 }
@@ -295,13 +295,13 @@ static double m011_torque(const hev_planetary_def *pg, double tau_tx)
 static double motor_bus_limit(const hev_motor_def *m, double tau, double w, double draw_max,
                               double feed_max)
 {
-    double pe = hev_motor_elec_power(m, tau, w);
+    double pe = hev_motor_drive_power(m, tau, w);
     if (pe <= draw_max && -pe <= feed_max)
         return tau;
     double lo = 0.0, hi = 1.0;
     for (int i = 0; i < 50; ++i) {
         double mid = 0.5 * (lo + hi);
-        double q = hev_motor_elec_power(m, mid * tau, w);
+        double q = hev_motor_drive_power(m, mid * tau, w);
         if (q <= draw_max && -q <= feed_max)
             lo = mid;
         else
@@ -532,7 +532,7 @@ static hev_status par_engine_drive(const hev_vehicle *veh, const hev_pt_state *s
         use101 = can101;
         ev->flags |= HEV_PT_MOTOR_LIMIT;
     } else {
-        double pe = hev_motor_elec_power(m, tm, wm);
+        double pe = hev_motor_drive_power(m, tm, wm);
         if (pe > st->p_store_discharge_max - p_acc || -pe > st->p_store_charge_max + p_acc) {
             ev->flags |= HEV_PT_STORE_LIMIT;
             use101 = can101;

@@ -54,7 +54,7 @@ typedef struct ps_engine {
 
 static double mg_elec(const void *ctx, double tau, double w)
 {
-    return hev_motor_elec_power((const hev_motor_def *)ctx, tau, w);
+    return hev_motor_drive_power((const hev_motor_def *)ctx, tau, w);
 }
 
 /* Engine shaft torque available to the set at w: map maximum less the

@@ -23,7 +23,7 @@ static bool gen_point(const hev_vehicle *veh, double p, hev_eval *ev, double *p_
     double we = hev_pt_op_speed(veh, p);
     double wg = veh->gen_ratio * we;
     double tau_g = wg > 0.0 ? -p / wg : 0.0;
-    *p_elec = hev_motor_elec_power(&veh->generator, tau_g, wg);
+    *p_elec = hev_motor_drive_power(&veh->generator, tau_g, wg);
     if (!ev)
         return true;
     double tau_e = we > 0.0 ? p / we : 0.0;
