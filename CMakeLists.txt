@@ -46,7 +46,8 @@ endif()
 add_compile_definitions(
   HEV_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   HEV_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  HEV_SHARED_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../shared")
+  HEV_SHARED_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../shared"
+  HEV_PROJECT_VERSION="${PROJECT_VERSION}") # io/version_text.h: CSV comments, man page
 
 # ---- library: one folder per layer (docs/architecture.md), one .c per concept
 set(HEV_LAYERS numerics components driveline powertrains control sim io)
@@ -77,6 +78,9 @@ add_executable(hevsim ${HEV_CLI_SOURCES})
 target_include_directories(hevsim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src
                                           ${CMAKE_CURRENT_SOURCE_DIR}/src/cli)
 target_link_libraries(hevsim PRIVATE hevsim_static PkgConfig::PLPLOT)
+# man/hevsim.1 from the command and option tables (tests/cli_manpage.sh checks it)
+add_custom_target(manpage COMMAND sh -c "$<TARGET_FILE:hevsim> help --man > man/hevsim.1"
+                  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR} DEPENDS hevsim VERBATIM)
 
 # ---- tests: one cmocka binary per tests/test_*.c ---------------------------
 enable_testing()

@@ -73,7 +73,7 @@ expect 2 "--cycle 'udds,,us06': an empty name" sweep bev --cycle udds,,us06
 empty "lists"
 
 # 5. check reads its arguments with the option parser
-expect 2 "check: unknown option '--json'" check --json
+expect 2 "check: give one or more files" check --json
 cp data/motors/prius_mg2.yaml "$TMP/w/--json"
 (cd "$TMP/w" && "$BIN" check ./--json > "$TMP/out") || fail "check ./--json: exit $?"
 grep -q '^./--json: ok' "$TMP/out" || fail "check ./--json: $(cat "$TMP/out")"

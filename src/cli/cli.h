@@ -26,11 +26,25 @@
 #define CLI_EXIT_RESOURCE 3 /* a resource limit would be exceeded */
 
 typedef struct cli_command {
-    const char *name;
-    int (*run)(int argc, char **argv); /* argv[0] is the subcommand name */
-    const char *usage;                 /* one line: arguments */
+    const char *name;                  /* "run"; a subcommand: "hppc generate" */
+    int (*run)(int argc, char **argv); /* argv[0] is the subcommand name; NULL for a
+                                       ** subcommand (its group's run takes it) */
+    const char *args;                  /* the positional arguments ("VEHICLE"); the
+                                       ** options come from the command's table */
     const char *summary;               /* one line: what it does */
+    bool group;                        /* its subcommands are listed after it */
 } cli_command;
+
+/* The command table of main.c (commands, then subcommands), and one entry
+** of it by name (NULL: none). */
+const cli_command *cli_commands(int *n);
+const cli_command *cli_command_find(const char *name);
+/* cli_help.c: `hevsim help [COMMAND|--man]`; the list of commands (`hevsim
+** help`, and after an unknown command on stderr); a group's subcommands
+** (`hevsim hppc --help`). */
+int cli_help_main(int argc, char **argv);
+void cli_usage(FILE *f);
+int cli_help_group(const char *group);
 
 /* Subcommands (each in its own cmd_*.c). */
 int cmd_check(int argc, char **argv);
@@ -60,6 +74,13 @@ int cli_exit_status(hev_status s, bool in_run);
 int cli_fail(const hev_error *err);
 /* The same for an error of a run on checked input: cli_exit_status(.., true). */
 int cli_fail_run(const hev_error *err);
+/* cli_fail for a failed lookup of the name word (a vehicle, cycle or energy
+** management strategy), followed for HEV_ERR_NOT_FOUND by "did you mean
+** 'NAME'?" with the nearest known name (suggest.h), if one is near. */
+typedef enum cli_name_kind { CLI_NAME_VEHICLE, CLI_NAME_CYCLE, CLI_NAME_EMS } cli_name_kind;
+int cli_fail_lookup(const hev_error *err, cli_name_kind kind, const char *word);
+/* Only the "did you mean" line (nothing when no known name is near). */
+void cli_did_you_mean(cli_name_kind kind, const char *word);
 /* Prints "hevsim: CMD: out of memory (WHAT)"; returns CLI_EXIT_FAIL. */
 int cli_nomem(const char *cmd, const char *what);
 /* Prints "hevsim: message" to stderr; returns CLI_EXIT_INPUT. */

@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "hevsim/suggest.h"
 
 #define CLI_OPT_MAX 32     /* entries in one table */
 #define CLI_OPT_VAL0 0x100 /* getopt_long's code of entry i: CLI_OPT_VAL0 + i (above any char) */
@@ -27,9 +28,34 @@ static int say(const char *cmd, const char *name, const char *text, const char *
                            text, p ? arg : "", p ? p + 2 : "");
 }
 
+/*
+** An unknown argument: the command's message, and for something spelt like
+** an option ("--cyle", "--cyle=us06") the nearest option of the table by
+** edit distance (suggest.h), hidden ones and --help included.
+*/
 static int unknown(const cli_optspec *sp, const char *arg)
 {
-    return say(sp->cmd, NULL, sp->unknown ? sp->unknown : "unknown option '%s'", arg);
+    const char *names[CLI_OPT_MAX + 2];
+    size_t n = 0;
+    for (const cli_opt *o = sp->opts; o->name && n < CLI_OPT_MAX; ++o)
+        names[n++] = o->name;
+    names[n++] = "help";
+    char word[HEV_SUGGEST_MAX_LEN + 1] = "";
+    if (!strncmp(arg, "--", 2) && arg[2]) {
+        snprintf(word, sizeof word, "%s", arg + 2);
+        word[strcspn(word, "=")] = '\0';
+    } else if (arg[0] == '-' && arg[1] && arg[1] != '-') {
+        snprintf(word, sizeof word, "%s", arg + 1); /* "-cycle": one dash */
+    }
+    const char *near = word[0] ? hev_suggest(word, names, n) : NULL;
+    if (!near && word[0] && arg[1] != '-')
+        for (size_t i = 0; i < n && !near; ++i)
+            if (!strcmp(word, names[i]))
+                near = names[i]; /* "-cycle" for "--cycle" */
+    say(sp->cmd, NULL, sp->unknown ? sp->unknown : "unknown option '%s'", arg);
+    if (near)
+        fprintf(stderr, "hevsim: %s: did you mean '--%s'?\n", sp->cmd, near);
+    return CLI_EXIT_INPUT;
 }
 
 static bool in_range(const cli_opt *o, double v)
@@ -150,6 +176,28 @@ static bool spelled_out(const char *arg, const char *name)
 }
 
 /*
+** True if the arguments ask for help: "--help" or "-h" as an argument of
+** its own, not as the value of an option ("--title -h" is a title). Asked
+** for anywhere, help wins over any other argument, right or wrong.
+*/
+static bool wants_help(const cli_optspec *sp, int argc, char **argv)
+{
+    for (int i = 1; i < argc; ++i) {
+        const char *a = argv[i];
+        if (!strcmp(a, "--help") || !strcmp(a, "-h"))
+            return true;
+        if (!strcmp(a, "--"))
+            return false;
+        for (const cli_opt *o = sp->opts; o->name; ++o)
+            if (o->kind != CLI_OPT_FLAG && !strncmp(a, "--", 2) && !strcmp(a + 2, o->name)) {
+                ++i; /* its value */
+                break;
+            }
+    }
+    return false;
+}
+
+/*
 ** getopt_long with "-:": every non-option comes back in order as code 1
 ** (no permutation), a missing value as ':'; opterr = 0, the messages are
 ** ours. There are no short options, so each call reads exactly the element
@@ -170,6 +218,10 @@ int cli_opt_parse(const cli_optspec *sp, int argc, char **argv, cli_args *pos)
     lopt[n] = (struct option){NULL, 0, NULL, 0};
     pos->n = 0;
     pos->v = argv + 1;
+    if (wants_help(sp, argc, argv)) {
+        cli_help_print(sp);
+        return CLI_EXIT_OK;
+    }
     opterr = 0;
     optind = 0;
     for (;;) {

@@ -6,9 +6,12 @@
 ** arguments it takes), then calls cli_opt_parse(), which stores every value
 ** and hands back the positional arguments in order.
 **
-** Only long options: "--name VALUE" or "--name=VALUE". Arguments are read
+** Only long options: "--name VALUE" or "--name=VALUE", and --help / -h,
+** which every command takes: it prints the command's usage and its table
+** (cli_help_print) and the parse returns CLI_EXIT_OK. Arguments are read
 ** strictly left to right and the first error stops the parse, printed as
-** "hevsim: CMD: ..." (exit status CLI_EXIT_INPUT): an unknown option, an
+** "hevsim: CMD: ..." (exit status CLI_EXIT_INPUT): an unknown option (with
+** the nearest name of the table: "did you mean '--cycle'?"), an
 ** abbreviated one, "--", a missing value ("--NAME needs a value"), a number
 ** that is not one (empty, trailing text, overflow, subnormal) or is outside
 ** its range, one positional argument too many, too few at the end.
@@ -17,6 +20,7 @@
 #define HEVSIM_CLI_OPT_H
 
 #include <stdbool.h>
+#include <stdio.h>
 
 typedef enum cli_opt_kind {
     CLI_OPT_FLAG,   /* no value: *b = true */
@@ -34,6 +38,8 @@ typedef enum cli_opt_kind {
 #define CLI_OPT_OPEN_LO 1u /* lo itself is refused: (lo, ... */
 #define CLI_OPT_OPEN_HI 2u /* hi itself is refused: ..., hi) */
 #define CLI_OPT_EMPTY_OK 4u /* STRING: an empty value is taken (else refused) */
+#define CLI_OPT_HIDDEN 8u  /* parsed but not listed by --help (e.g. an --out the command
+                           ** refuses with its own message) */
 
 typedef struct cli_opt cli_opt;
 struct cli_opt {
@@ -54,7 +60,7 @@ struct cli_opt {
     const char *bad;
     /* CLI_OPT_CALL: returns CLI_EXIT_OK, or an exit code (message printed). */
     int (*call)(const cli_opt *opt, const char *value);
-    /* For a generated --help (not printed yet). */
+    /* For the generated --help and man page (cli_help_print). */
     const char *unit; /* the value's unit or form: "s", "kW", "FILE.csv" */
     const char *def;  /* its default, as text; NULL: none */
     const char *help; /* one line: what it does */
@@ -92,12 +98,33 @@ typedef struct cli_args {
 */
 int cli_opt_parse(const cli_optspec *spec, int argc, char **argv, cli_args *pos);
 
+/*
+** Prints the help of the command spec describes: usage (the positional
+** arguments of cli_command_find(spec->cmd)), its summary, and every option
+** of the table but the hidden ones with its value's form, unit, range and
+** default. As text (--help), or as roff for the man page when
+** cli_help_set_roff(true) (hevsim help --man).
+*/
+void cli_help_print(const cli_optspec *spec);
+void cli_help_set_roff(bool on);
+bool cli_help_roff(void);
+/* Text escaped for roff (backslashes, hyphens as \-, a leading dot or quote). */
+void cli_roff_puts(const char *text, FILE *f);
+
 /* The table entries for --json and --out FILE into a cli_opts (cli.h), which
 ** most subcommands take. */
-#define CLI_OPT_JSON_OUT(o)                                                                    \
+#define CLI_OPT_JSON_OUT(o) CLI_OPT_JSON_OUT_AS(o, "FILE", "write the output file")
+/* The same with --out's form and what it writes, for --help. */
+#define CLI_OPT_JSON_OUT_AS(o, form, what)                                                     \
     {.name = "json", .kind = CLI_OPT_FLAG, .b = &(o)->json,                                    \
      .help = "print one JSON object instead of text"},                                         \
-    {.name = "out", .kind = CLI_OPT_STRING, .s = &(o)->out, .unit = "FILE",                    \
-     .help = "write the output file"}
+    {.name = "out", .kind = CLI_OPT_STRING, .s = &(o)->out, .unit = form, .help = what}
+
+/* --json alone, for the commands that write no file (a given --out is
+** refused by the command, with its own message). */
+#define CLI_OPT_JSON_ONLY(o)                                                                   \
+    {.name = "json", .kind = CLI_OPT_FLAG, .b = &(o)->json,                                    \
+     .help = "print one JSON object instead of text"},                                         \
+    {.name = "out", .kind = CLI_OPT_STRING, .s = &(o)->out, .flags = CLI_OPT_HIDDEN}
 
 #endif /* HEVSIM_CLI_OPT_H */

@@ -1,9 +1,16 @@
+#define _POSIX_C_SOURCE 200809L
 /* cli_util.c - shared command-line helpers (see cli.h). */
 #include "cli.h"
 
 #include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
+#include <string.h>
+
+#include "hevsim/cycle.h"
+#include "hevsim/ems.h"
+#include "hevsim/suggest.h"
+#include "hevsim/vehicle.h"
 
 /*
 ** The exit-status contract of cli.h in one place: every command maps a
@@ -80,4 +87,55 @@ void cli_json_num(cJSON *obj, const char *key, double v)
         cJSON_AddNumberToObject(obj, key, v);
     else
         cJSON_AddNullToObject(obj, key);
+}
+
+typedef struct name_list {
+    const char *v[128];
+    size_t n;
+} name_list;
+
+static void add_listed(const char *name, const char *path, void *ctx)
+{
+    (void)path;
+    name_list *l = ctx;
+    if (l->n < sizeof l->v / sizeof l->v[0])
+        l->v[l->n++] = strdup(name);
+}
+
+/*
+** The names a misspelt vehicle, cycle or strategy is compared with: the
+** shipped vehicles and the cycles on the search path as `hevsim list` shows
+** them, the strategies of the EMS table.
+*/
+static void known_names(cli_name_kind kind, name_list *l)
+{
+    l->n = 0;
+    if (kind == CLI_NAME_VEHICLE)
+        hev_vehicle_list(add_listed, l);
+    else if (kind == CLI_NAME_CYCLE)
+        hev_cycle_list(add_listed, l);
+    else
+        for (int i = 0; hev_ems_at(i) && l->n < sizeof l->v / sizeof l->v[0]; ++i)
+            l->v[l->n++] = strdup(hev_ems_at(i)->name);
+}
+
+int cli_fail_lookup(const hev_error *err, cli_name_kind kind, const char *word)
+{
+    const int rc = cli_fail(err);
+    if (err->status == HEV_ERR_NOT_FOUND)
+        cli_did_you_mean(kind, word);
+    return rc;
+}
+
+void cli_did_you_mean(cli_name_kind kind, const char *word)
+{
+    if (!word)
+        return;
+    name_list l;
+    known_names(kind, &l);
+    const char *near = hev_suggest(word, l.v, l.n);
+    if (near)
+        fprintf(stderr, "hevsim: did you mean '%s'?\n", near);
+    for (size_t i = 0; i < l.n; ++i)
+        free((char *)l.v[i]);
 }

@@ -33,7 +33,7 @@ static int parse(int argc, char **argv, battery_args *a)
     *a = (battery_args){.what = "summary", .soc = 0.5, .temp_c = 25.0, .c_rate = 1.0,
                         .pulse = 10.0, .lo = 0.2, .hi = 0.8, .dt = 0.1};
     const cli_opt opts[] = {
-        CLI_OPT_JSON_OUT(&a->o), /* --out is refused below */
+        CLI_OPT_JSON_ONLY(&a->o), /* --out is refused below */
         {.name = "soc", .kind = CLI_OPT_DOUBLE, .d = &a->soc, .lo = 0.0, .hi = 1.0,
          .unit = "fraction", .def = "0.5", .help = "state of charge of the peak-power pulse"},
         {.name = "temp-c", .kind = CLI_OPT_DOUBLE, .d = &a->temp_c, .lo = -100.0, .hi = 200.0,

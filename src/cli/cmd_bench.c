@@ -39,7 +39,7 @@ int cmd_bench(int argc, char **argv)
     int runs = a.runs > 0 ? a.runs : 0;
     double *t = NULL;
     if (hev_sim_create(veh, &cyc, &opt, &sim, &err) != HEV_OK) {
-        rc = cli_fail(&err);
+        rc = cli_fail_lookup(&err, CLI_NAME_EMS, opt.ems);
         goto done;
     }
     /* warm-up run, also sizes the repetition count to about 1 s */
@@ -97,7 +97,7 @@ int cmd_perf(int argc, char **argv)
     cli_opts o = {0};
     double vg_kmh = 50.0;
     const cli_opt opts[] = {
-        CLI_OPT_JSON_OUT(&o), /* --out is refused below */
+        CLI_OPT_JSON_ONLY(&o), /* --out is refused below */
         {.name = "grade-speed-kmh", .kind = CLI_OPT_DOUBLE, .d = &vg_kmh, .lo = 0.0, .hi = 400.0,
          .flags = CLI_OPT_OPEN_LO | CLI_OPT_OPEN_HI, .bad = " needs a speed in (0, 400)",
          .unit = "km/h", .def = "50", .help = "speed of the gradeability figure"},
@@ -116,7 +116,7 @@ int cmd_perf(int argc, char **argv)
     hev_error err;
     hev_vehicle *veh = NULL;
     if (hev_vehicle_load_by_name(name, &veh, &err) != HEV_OK)
-        return cli_fail(&err);
+        return cli_fail_lookup(&err, CLI_NAME_VEHICLE, name);
     hev_perf p;
     const double vg = vg_kmh * HEV_KMH_TO_MPS;
     if (hev_perf_run(veh, 0.05, vg, &p, &err) != HEV_OK) {

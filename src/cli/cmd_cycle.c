@@ -53,7 +53,7 @@ int cmd_cycle(int argc, char **argv)
     cli_opts o = {0};
     double dt = 0.0;
     const cli_opt opts[] = {
-        CLI_OPT_JSON_OUT(&o),
+        CLI_OPT_JSON_OUT_AS(&o, "FILE.csv", "write the (resampled) cycle as CSV"),
         {.name = "dt", .kind = CLI_OPT_DOUBLE, .d = &dt, .lo = 0.0, .hi = HUGE_VAL,
          .flags = CLI_OPT_OPEN_LO, .bad = ": '%s' is not a positive number of seconds",
          .unit = "s", .def = "the file's own points", .help = "resample to this step"},
@@ -74,7 +74,7 @@ int cmd_cycle(int argc, char **argv)
     hev_error_clear(&err);
     hev_cycle raw = {0}, c = {0};
     if (hev_cycle_load(src, &raw, &err) != HEV_OK)
-        return cli_fail(&err);
+        return cli_fail_lookup(&err, CLI_NAME_CYCLE, src);
     if ((rc = resample_within_limits(&raw, dt, &c)) != CLI_EXIT_OK)
         return rc;
     hev_cycle_summary st;

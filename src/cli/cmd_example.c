@@ -18,13 +18,24 @@ static const example_entry examples[] = {
 int cmd_example(int argc, char **argv)
 {
     cli_opts o = {0};
-    const cli_opt opts[] = {CLI_OPT_JSON_OUT(&o), {.name = NULL}};
+    const cli_opt opts[] = {CLI_OPT_JSON_OUT_AS(&o, "FILE.csv", "write the example's series as CSV"), {.name = NULL}};
     const cli_optspec spec = {.cmd = "example", .opts = opts, .max_pos = -1};
     cli_args pos;
     int rc = cli_opt_parse(&spec, argc, argv, &pos);
     if (rc >= 0)
         return rc;
     const char *id = pos.n ? pos.v[pos.n - 1] : NULL; /* the last one named */
+    if (id && !strcmp(id, "list") && o.json) { /* [{"id", "summary"}, ...] */
+        cJSON *arr = cJSON_CreateArray();
+        for (const example_entry *e = examples; e->id; ++e) {
+            cJSON *j = cJSON_CreateObject();
+            cJSON_AddStringToObject(j, "id", e->id);
+            cJSON_AddStringToObject(j, "summary", e->summary);
+            cJSON_AddItemToArray(arr, j);
+        }
+        cli_print_json(arr);
+        return CLI_EXIT_OK;
+    }
     if (!id || !strcmp(id, "list")) {
         for (const example_entry *e = examples; e->id; ++e)
             printf("  %-8s %s\n", e->id, e->summary);

@@ -43,22 +43,24 @@ typedef struct gen_args {
 static int gen_parse(int argc, char **argv, gen_args *a)
 {
     *a = (gen_args){.dt = 0.1, .c_rate = -1, .pulse = -1, .rest = -1, .long_rest = -1};
-    const cli_opt opts[] = {
+    cli_opt opts[] = {
         CLI_OPT_JSON_OUT(&a->o),
         {.name = "pack", .kind = CLI_OPT_STRING, .s = &a->pack, .unit = "FILE",
-         .def = "default (Table 3.3)", .help = "battery pack to test"},
+         .def = "the Table 3.3 pack", .help = "battery pack to test"},
         {.name = "dt", .kind = CLI_OPT_DOUBLE, .d = &a->dt, .lo = 1e-4, .hi = 10.0, .unit = "s",
          .def = "0.1", .help = "simulation and record step"},
         {.name = "c-rate", .kind = CLI_OPT_DOUBLE, .d = &a->c_rate, .lo = 1e-3, .hi = 100.0,
-         .unit = "C", .help = "pulse current"},
+         .unit = "C", .def = "5", .help = "pulse current (charge and discharge)"},
         {.name = "pulse-s", .kind = CLI_OPT_DOUBLE, .d = &a->pulse, .lo = 1e-3, .hi = 1e4,
-         .unit = "s", .help = "pulse length"},
+         .unit = "s", .def = "10", .help = "pulse length"},
         {.name = "rest-s", .kind = CLI_OPT_DOUBLE, .d = &a->rest, .lo = 1e-3, .hi = 1e5,
-         .unit = "s", .help = "rest after a pulse"},
+         .unit = "s", .def = "40", .help = "rest after a pulse"},
         {.name = "long-rest-s", .kind = CLI_OPT_DOUBLE, .d = &a->long_rest, .lo = 1e-3,
-         .hi = 1e6, .unit = "s", .help = "OCV rest at each SOC level"},
+         .hi = 1e6, .unit = "s", .def = "3600", .help = "OCV rest at each SOC level"},
         {.name = NULL},
     };
+    opts[1].unit = "FILE.csv";
+    opts[1].help = "write the record (time_s,current_a,voltage_v); required";
     const cli_optspec spec = {.cmd = "hppc generate", .val_cmd = "hppc", .opts = opts,
                               .max_pos = 0,
                               .too_many = "unknown argument '%s'",
@@ -209,7 +211,7 @@ typedef struct ident_args {
 static int ident_parse(int argc, char **argv, ident_args *a)
 {
     *a = (ident_args){.cap = 4.4, .series = 1};
-    const cli_opt opts[] = {
+    cli_opt opts[] = {
         CLI_OPT_JSON_OUT(&a->o),
         {.name = "capacity-ah", .kind = CLI_OPT_DOUBLE, .d = &a->cap, .lo = 1e-6, .hi = 1e6,
          .unit = "A*h", .def = "4.4", .help = "cell capacity (coulomb counting)"},
@@ -219,6 +221,8 @@ static int ident_parse(int argc, char **argv, ident_args *a)
          .help = "no drift-correction iterations"},
         {.name = NULL},
     };
+    opts[1].unit = "FILE.yaml";
+    opts[1].help = "write the identified parameters as a battery file";
     const cli_optspec spec = {.cmd = "hppc identify", .val_cmd = "hppc", .opts = opts,
                               .min_pos = 1,
                               .too_few = "give a CSV record (time_s,current_a,voltage_v)",
@@ -349,5 +353,7 @@ int cmd_hppc(int argc, char **argv)
         return generate(argc - 1, argv + 1);
     if (argc >= 2 && !strcmp(argv[1], "identify"))
         return identify(argc - 1, argv + 1);
+    if (argc >= 2 && (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h")))
+        return cli_help_group("hppc");
     return cli_usage_error("hppc: use 'hppc generate --out FILE.csv' or 'hppc identify FILE.csv'");
 }

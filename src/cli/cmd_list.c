@@ -14,7 +14,7 @@ static void add_name(const char *name, const char *path, void *ctx)
 int cmd_list(int argc, char **argv)
 {
     cli_opts o = {0};
-    const cli_opt opts[] = {CLI_OPT_JSON_OUT(&o), /* --out is refused below */
+    const cli_opt opts[] = {CLI_OPT_JSON_ONLY(&o), /* --out is refused below */
                             {.name = NULL}};
     const cli_optspec spec = {.cmd = "list", .opts = opts, .max_pos = 0,
                               .too_many = "unknown argument '%s'",

@@ -225,18 +225,33 @@ static int run_parse(int argc, char **argv, cli_run_args *a, const char *cmd)
         {.name = "engine-temp-c", .kind = CLI_OPT_DOUBLE, .d = &a->engine_temp_c,
          .lo = -HEV_CELSIUS_K, .hi = 500.0, .flags = CLI_OPT_OPEN_LO,
          .bad = " needs a temperature in degC above absolute zero and <= 500, got '%s'",
-         .unit = "degC", .help = "engine coolant start temperature"},
+         .unit = "degC", .def = "hot (the engine's own warm temperature)",
+         .help = "engine coolant start temperature"},
         {.name = "runs", .kind = CLI_OPT_INT, .i = &a->runs, .lo = 1, .hi = CLI_BENCH_MAX_RUNS,
          .bad = " needs a whole number of runs in [1, " CLI_STR(CLI_BENCH_MAX_RUNS) "], got '%s'",
          .def = "about 1 s of runs",
          .help = "bench: repetitions"},
         {.name = "plot", .kind = CLI_OPT_CALL, .ctx = &a->plot, .call = plot_opt,
          .unit = "FIG.svg|FIG.png", .help = "draw the run's series"}, /* run only */
-        {.name = NULL},
     };
-    if (strcmp(cmd, "run") != 0)
-        opts[sizeof opts / sizeof opts[0] - 2].name = NULL; /* no --plot */
-    const cli_optspec spec = {.cmd = cmd, .opts = opts, .min_pos = 1,
+    /* the table of cmd: --plot for run only, --runs for bench only; --out
+    ** is run's (balance and bench refuse it with their own message) */
+    const bool is_run = !strcmp(cmd, "run"), is_bench = !strcmp(cmd, "bench");
+    cli_opt table[sizeof opts / sizeof opts[0] + 1];
+    size_t n = 0;
+    for (size_t i = 0; i < sizeof opts / sizeof opts[0]; ++i) {
+        if ((!strcmp(opts[i].name, "plot") && !is_run) ||
+            (!strcmp(opts[i].name, "runs") && !is_bench))
+            continue;
+        table[n] = opts[i];
+        if (!strcmp(opts[i].name, "out") && !is_run)
+            table[n].flags |= CLI_OPT_HIDDEN;
+        if (!strcmp(opts[i].name, "out"))
+            table[n].unit = "FILE.csv", table[n].help = "write the time series as CSV";
+        ++n;
+    }
+    table[n] = (cli_opt){.name = NULL};
+    const cli_optspec spec = {.cmd = cmd, .opts = table, .min_pos = 1,
                               .too_few = "give a vehicle (name or file; see 'hevsim list')",
                               .max_pos = 1};
     cli_args pos;
@@ -249,8 +264,8 @@ static int run_parse(int argc, char **argv, cli_run_args *a, const char *cmd)
         return cli_usage_error("%s: give --cold or --engine-temp-c, not both", cmd);
     if (!a->cycle)
         a->cycle = "udds";
-    if (a->o.out && !strcmp(cmd, "balance"))
-        return cli_usage_error("balance: --out is not supported (use 'hevsim run')");
+    if (a->o.out && strcmp(cmd, "run") != 0)
+        return cli_usage_error("%s: --out is not supported (use 'hevsim run')", cmd);
     return -1;
 }
 
@@ -263,12 +278,12 @@ int cli_run_begin(int argc, char **argv, const char *cmd, cli_run_args *a, hev_v
         return rc;
     hev_error err;
     if (hev_vehicle_load_by_name(a->vehicle, veh, &err) != HEV_OK)
-        return cli_fail(&err);
+        return cli_fail_lookup(&err, CLI_NAME_VEHICLE, a->vehicle);
     memset(cyc, 0, sizeof *cyc);
     if (hev_cycle_load(a->cycle, cyc, &err) != HEV_OK) {
         hev_vehicle_free(*veh);
         *veh = NULL;
-        return cli_fail(&err);
+        return cli_fail_lookup(&err, CLI_NAME_CYCLE, a->cycle);
     }
     *opt = hev_sim_options_default();
     opt->mode = a->forward ? HEV_SIM_FORWARD : HEV_SIM_BACKWARD;
@@ -312,7 +327,7 @@ int cli_run_sim(const hev_vehicle *veh, const hev_cycle *cyc, const hev_sim_opti
 {
     hev_error err;
     if (hev_sim_create(veh, cyc, opt, sim, &err) != HEV_OK)
-        return cli_fail(&err);
+        return cli_fail_lookup(&err, CLI_NAME_EMS, opt->ems);
     if (hev_sim_run(*sim, res, &err) != HEV_OK)
         return cli_fail_run(&err); /* e.g. a failed audit */
     return CLI_EXIT_OK;

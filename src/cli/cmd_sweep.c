@@ -128,7 +128,7 @@ static int parse(int argc, char **argv, sweep_args *a)
     memset(a, 0, sizeof *a);
     a->dt = -1.0;
     const cli_opt opts[] = {
-        CLI_OPT_JSON_OUT(&a->o),
+        CLI_OPT_JSON_OUT_AS(&a->o, "FILE.csv", "write one row per combination as CSV"),
         {.name = "forward", .kind = CLI_OPT_FLAG, .b = &a->forward,
          .help = "forward-looking simulation (driver model) instead of backward"},
         cli_run_dt_opt(&a->dt),
@@ -244,15 +244,17 @@ int cmd_sweep(int argc, char **argv)
     /* check everything that can be checked before running anything */
     for (int c = 0; c < a.n_cycles && rc == CLI_EXIT_OK; ++c)
         if (hev_cycle_load(a.cycles[c], &cycles[c], &err) != HEV_OK)
-            rc = cli_fail(&err);
+            rc = cli_fail_lookup(&err, CLI_NAME_CYCLE, a.cycles[c]);
     for (long k = 0; k < n_comb && rc == CLI_EXIT_OK; ++k) {
         hev_vehicle *v = NULL;
         combination(&a, k, ov);
         if (hev_vehicle_load_with(a.vehicle, ov, a.n_sets, &v, &err) != HEV_OK)
-            rc = cli_fail(&err);
+            rc = cli_fail_lookup(&err, CLI_NAME_VEHICLE, a.vehicle);
         for (int e = 0; e < a.n_ems && rc == CLI_EXIT_OK; ++e)
-            if (a.ems[e] && !hev_ems_find(a.ems[e]))
+            if (a.ems[e] && !hev_ems_find(a.ems[e])) {
                 rc = cli_usage_error("sweep: unknown energy management '%s'", a.ems[e]);
+                cli_did_you_mean(CLI_NAME_EMS, a.ems[e]);
+            }
         hev_vehicle_free(v);
     }
     if (rc == CLI_EXIT_OK && a.o.out && hev_outfile_open(&of, a.o.out, &err) != HEV_OK)

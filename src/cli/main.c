@@ -6,45 +6,45 @@
 #include <string.h>
 
 #include "cli.h"
+#include "hevsim/suggest.h"
 
 static const cli_command commands[] = {
-    {"check", cmd_check, "FILE...", "validate component and vehicle files"},
-    {"run", cmd_run, "VEHICLE --cycle CYCLE [--forward] [--ems NAME] [--dt S] [--soc S] [--out F.csv] [--plot F.svg] [--json]",
-     "simulate a vehicle over a drive cycle"},
-    {"balance", cmd_balance, "VEHICLE --cycle CYCLE [--ems NAME] [--dt S] [--json]",
-     "SOC-corrected fuel economy: iterated initial SOC and SAE J1711-style"},
-    {"sweep", cmd_sweep,
-     "VEHICLE [--cycle C1,C2] [--ems E1,E2] --set KEY=V1,V2,... [--set ...] [--forward] [--dt S] [--out F.csv] [--json]",
-     "design study: every combination of cycles, strategies and vehicle-file values"},
-    {"list", cmd_list, "[--json]", "list shipped vehicles and cycles found"},
-    {"bench", cmd_bench, "VEHICLE --cycle CYCLE [--forward] [--runs N] [--json]",
-     "time a simulation in-process"},
-    {"perf", cmd_perf, "VEHICLE [--grade-speed-kmh V] [--json]", "0-60 mph, 0-100 km/h, gradeability, top speed"},
-    {"example", cmd_example, "ID [--json] [--out FILE]", "run a worked example of the seed"},
-    {"battery", cmd_battery, "FILE [peak-power|round-trip|summary] [--soc S] [--temp-c T] [--c-rate C] [--pulse-s P] [--json]", "battery characterization by simulation"},
-    {"cycle", cmd_cycle, "NAME|FILE [--json] [--dt S] [--out FILE]", "drive-cycle statistics (and resampled CSV)"},
-    {"hppc", cmd_hppc, "generate [--pack FILE] [--dt S] --out FILE.csv | identify FILE.csv [--capacity-ah X] [--series N] [--out FILE.yaml] [--json]", "HPPC test (Fig. 3.20): generate on a pack, identify parameters"},
-    {"chemistry", cmd_chemistry, "[NAME] [--energy-kwh E --power-kw P --voltage V] [--cell-ah A] [--json]", "chemistry presets (Tables 2.1-2.5) and pack sizing"},
-    {"plot", cmd_plot, "CSV [--out FIG.svg|FIG.png] [--x COLUMN] [--y COL1,COL2+COL3,...] [--title T]", "draw a hevsim CSV as stacked panels (PLplot)"},
+    {"check", cmd_check, "FILE...", "validate component and vehicle files", false},
+    {"run", cmd_run, "VEHICLE", "simulate a vehicle over a drive cycle", false},
+    {"balance", cmd_balance, "VEHICLE",
+     "SOC-corrected fuel economy: iterated initial SOC and SAE J1711-style", false},
+    {"sweep", cmd_sweep, "VEHICLE",
+     "design study: every combination of cycles, strategies and vehicle-file values", false},
+    {"list", cmd_list, "", "list shipped vehicles and cycles found", false},
+    {"bench", cmd_bench, "VEHICLE", "time a simulation in-process", false},
+    {"perf", cmd_perf, "VEHICLE", "0-60 mph, 0-100 km/h, gradeability, top speed", false},
+    {"example", cmd_example, "ID|all|list", "run a worked example of the seed", false},
+    {"battery", cmd_battery, "FILE [peak-power|round-trip|summary]",
+     "battery characterization by simulation", false},
+    {"cycle", cmd_cycle, "NAME|FILE", "drive-cycle statistics (and resampled CSV)", false},
+    {"hppc", cmd_hppc, "generate|identify ...",
+     "HPPC test (Fig. 3.20): generate on a pack, identify parameters", true},
+    {"chemistry", cmd_chemistry, "[NAME]",
+     "chemistry presets (Tables 2.1-2.5), pack sizing, a battery file", false},
+    {"plot", cmd_plot, "CSV", "draw a hevsim CSV as stacked panels (PLplot)", false},
+    {"hppc generate", NULL, "", "run the HPPC test on a pack and write its record", false},
+    {"hppc identify", NULL, "FILE.csv",
+     "identify V_oc, R_ohm, R_dyn, C_dyn vs SOC from a record", false},
 };
 static const int n_commands = (int)(sizeof commands / sizeof commands[0]);
 
-static void usage(FILE *f)
+const cli_command *cli_commands(int *n)
 {
-    fprintf(f, "usage: hevsim COMMAND [ARGS]\n\ncommands:\n");
+    *n = n_commands;
+    return commands;
+}
+
+const cli_command *cli_command_find(const char *name)
+{
     for (int i = 0; i < n_commands; ++i)
-        fprintf(f, "  hevsim %s %s\n      %s\n", commands[i].name, commands[i].usage,
-                commands[i].summary);
-    fprintf(f, "\nWith no command, hevsim runs its built-in default job.\n"
-               "\nExit status (every command):\n"
-               "  0  ok\n"
-               "  1  a run failed on valid input (the energy audit does not close, out of "
-               "memory)\n"
-               "  2  bad input or usage: a file, key, value, option or output path "
-               "(file:line:col: key: what)\n"
-               "  3  a resource limit would be exceeded (the message names the limit and how "
-               "to raise it)\n"
-               "A failed command leaves no output file behind.\n");
+        if (!strcmp(name, commands[i].name))
+            return &commands[i];
+    return NULL;
 }
 
 /* The built-in default: the seed's series HEV of Example 3.3 on UDDS
@@ -60,14 +60,17 @@ int main(int argc, char **argv)
 {
     if (argc < 2)
         return default_job();
-    if (!strcmp(argv[1], "-h") || !strcmp(argv[1], "--help") || !strcmp(argv[1], "help")) {
-        usage(stdout);
-        return CLI_EXIT_OK;
-    }
+    if (!strcmp(argv[1], "-h") || !strcmp(argv[1], "--help") || !strcmp(argv[1], "help"))
+        return cli_help_main(argc - 1, argv + 1);
     for (int i = 0; i < n_commands; ++i)
-        if (!strcmp(argv[1], commands[i].name))
+        if (commands[i].run && !strcmp(argv[1], commands[i].name))
             return commands[i].run(argc - 1, argv + 1);
-    fprintf(stderr, "hevsim: unknown command '%s'\n\n", argv[1]);
-    usage(stderr);
+    const char *names[sizeof commands / sizeof commands[0]];
+    for (int i = 0; i < n_commands; ++i)
+        names[i] = commands[i].run ? commands[i].name : NULL;
+    const char *near = hev_suggest(argv[1], names, (size_t)n_commands);
+    fprintf(stderr, "hevsim: unknown command '%s'%s%s%s\n\n", argv[1],
+            near ? " (did you mean '" : "", near ? near : "", near ? "'?)" : "");
+    cli_usage(stderr);
     return CLI_EXIT_INPUT;
 }

@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "hevsim/csv.h"
+#include "hevsim/suggest.h"
 #include "io/yaml_guard.h"
 
 /* --- locating nodes ------------------------------------------------------ */
@@ -460,8 +461,16 @@ hev_status hev_cfg_check_keys(hev_cfg *c, hev_node *map, const char *const *allo
                 ok = true;
         if (!ok) {
             hev_node *v = fy_node_pair_value(p);
-            return hev_cfg_error_at(c, v ? v : k, HEV_ERR_KEY, "unknown key '%.*s'",
-                                    (int)len, ks ? ks : "?");
+            char word[HEV_SUGGEST_MAX_LEN + 1] = "";
+            size_t n_allowed = 0;
+            while (allowed[n_allowed])
+                ++n_allowed;
+            if (ks && len < sizeof word)
+                memcpy(word, ks, len), word[len] = '\0';
+            const char *near = word[0] ? hev_suggest(word, allowed, n_allowed) : NULL;
+            return hev_cfg_error_at(c, v ? v : k, HEV_ERR_KEY, "unknown key '%.*s'%s%s%s",
+                                    (int)len, ks ? ks : "?", near ? " (did you mean '" : "",
+                                    near ? near : "", near ? "'?)" : "");
         }
     }
     return HEV_OK;
