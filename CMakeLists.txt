@@ -59,25 +59,26 @@ endforeach()
 add_library(hevsim_obj OBJECT ${HEV_LIB_SOURCES})
 target_include_directories(hevsim_obj PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                       PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(hevsim_obj PUBLIC PkgConfig::FYAML PkgConfig::CJSON)
+# cJSON: private to the library (results_json.c); the CLI links it itself
+target_link_libraries(hevsim_obj PUBLIC PkgConfig::FYAML PRIVATE PkgConfig::CJSON)
 set_target_properties(hevsim_obj PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_library(hevsim_static STATIC $<TARGET_OBJECTS:hevsim_obj>)
 set_target_properties(hevsim_static PROPERTIES OUTPUT_NAME hevsim)
 target_include_directories(hevsim_static PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(hevsim_static PUBLIC PkgConfig::FYAML PkgConfig::CJSON m)
+target_link_libraries(hevsim_static PUBLIC PkgConfig::FYAML m PRIVATE PkgConfig::CJSON)
 
 add_library(hevsim_shared SHARED $<TARGET_OBJECTS:hevsim_obj>)
 set_target_properties(hevsim_shared PROPERTIES OUTPUT_NAME hevsim
                       VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
-target_link_libraries(hevsim_shared PUBLIC PkgConfig::FYAML PkgConfig::CJSON m)
+target_link_libraries(hevsim_shared PUBLIC PkgConfig::FYAML m PRIVATE PkgConfig::CJSON)
 
 # ---- command line ----------------------------------------------------------
 file(GLOB HEV_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.c)
 add_executable(hevsim ${HEV_CLI_SOURCES})
 target_include_directories(hevsim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src
                                           ${CMAKE_CURRENT_SOURCE_DIR}/src/cli)
-target_link_libraries(hevsim PRIVATE hevsim_static PkgConfig::PLPLOT)
+target_link_libraries(hevsim PRIVATE hevsim_static PkgConfig::CJSON PkgConfig::PLPLOT)
 # man/hevsim.1 from the command and option tables (tests/cli_manpage.sh checks it)
 add_custom_target(manpage COMMAND sh -c "$<TARGET_FILE:hevsim> help --man > man/hevsim.1"
                   WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR} DEPENDS hevsim VERBATIM)

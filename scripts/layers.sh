@@ -67,11 +67,14 @@ check_includes() {
       bad=1
     fi
   done < <(edges)
-  # libraries that belong to one layer: YAML to io, JSON and plots to the command line
+  # libraries that belong to layers: YAML to io, JSON to io (the results writer,
+  # results_json.c) and the command line, plots to the command line
   while read -r f; do echo "layers: $f: uses libfyaml outside io/"; bad=1; done \
     < <(grep -l '#include <libfyaml.h>' src/*/*.[ch] | grep -v '^src/io/' || true)
-  while read -r f; do echo "layers: $f: uses cJSON or PLplot outside cli/"; bad=1; done \
-    < <(grep -lE '#include <(cjson/cJSON|plplot/plplot|plplot)\.h>' src/*/*.[ch] | grep -v '^src/cli/' || true)
+  while read -r f; do echo "layers: $f: uses cJSON outside io/ and cli/"; bad=1; done \
+    < <(grep -l '#include <cjson/cJSON\.h>' src/*/*.[ch] | grep -vE '^src/(io|cli)/' || true)
+  while read -r f; do echo "layers: $f: uses PLplot outside cli/"; bad=1; done \
+    < <(grep -lE '#include <(plplot/plplot|plplot)\.h>' src/*/*.[ch] | grep -v '^src/cli/' || true)
   return $bad
 }
 

@@ -29,8 +29,8 @@ echo "$out" | grep -q '"trace_miss":true' || fail "us06 should miss the trace: $
 
 # 2. --out: CSV with a unit in every column name; forward run
 "$BIN" run bev --cycle udds --forward --dt 0.5 --out "$TMP/r.csv" > /dev/null || fail "run --out exit $?"
-head -1 "$TMP/r.csv" | grep -q '^time_s,speed_trace_mps,speed_mps,' || fail "CSV header: $(head -1 "$TMP/r.csv")"
-lines=$(wc -l < "$TMP/r.csv")
+grep -v "^#" "$TMP/r.csv" | head -1 | grep -q '^time_s,speed_trace_mps,speed_mps,' || fail "CSV header: $(head -1 "$TMP/r.csv")"
+lines=$(grep -vc "^#" "$TMP/r.csv")
 [ "$lines" -eq 2740 ] || fail "CSV rows: $lines (expected 1 + 1369/0.5 + 1 = 2740)"
 
 # 2b. temperatures and ranges in the JSON; CSV columns; cold start
@@ -57,8 +57,8 @@ same=$("$BIN" run seed-series --cycle udds --engine-temp-c 90 --json) || fail "-
 "$BIN" run seed-series --cycle udds --engine-temp-c -300 > /dev/null 2>&1
 [ $? -eq 2 ] || fail "--engine-temp-c below absolute zero: not exit 2"
 "$BIN" run seed-series --cycle udds --cold --out "$TMP/c.csv" > "$TMP/c.txt" || fail "cold --out exit $?"
-head -1 "$TMP/c.csv" | grep -q ',store_temp_c,' || fail "CSV has no store_temp_c: $(head -1 "$TMP/c.csv")"
-head -1 "$TMP/c.csv" | grep -q ',engine_temp_c,' || fail "CSV has no engine_temp_c"
+grep -v "^#" "$TMP/c.csv" | head -1 | grep -q ',store_temp_c,' || fail "CSV has no store_temp_c: $(head -1 "$TMP/c.csv")"
+grep -v "^#" "$TMP/c.csv" | head -1 | grep -q ',engine_temp_c,' || fail "CSV has no engine_temp_c"
 grep -q "store temperature" "$TMP/c.txt" && grep -q "engine coolant .*cold" "$TMP/c.txt" \
     || fail "summary lacks temperatures: $(cat "$TMP/c.txt")"
 

@@ -22,6 +22,7 @@
 
 #include <stdbool.h>
 #include <stddef.h>
+#include <stdio.h>
 
 #include "hevsim/status.h"
 
@@ -151,7 +152,7 @@ typedef struct hev_csv_table {
 ** HEV_CSV_MAX_COLUMNS, none empty, repeated or a number), every further
 ** line has as many comma-separated fields; blanks (isspace) around fields
 ** are trimmed; blank lines after the header are skipped, none may precede
-** it; there are no comment lines. The first row decides which columns are
+** it; lines starting with '#' are comments, skipped (hev_csv_write_meta's). The first row decides which columns are
 ** numeric (a number, even nan or inf): their every value must then be a
 ** finite number. Errors: HEV_ERR_PARSE "file:line:col: column: what",
 ** HEV_ERR_IO, HEV_ERR_NOMEM. On failure t holds nothing.
@@ -163,5 +164,27 @@ hev_status hev_csv_table_parse(const char *file, const char *text, size_t len,
 void hev_csv_table_free(hev_csv_table *t);
 /* Index of the column called name, or -1. */
 int hev_csv_table_find(const hev_csv_table *t, const char *name);
+
+/* ---- what every CSV hevsim writes starts with ------------------------- */
+
+/*
+** The comment lines opening every CSV hevsim writes (the series of a run,
+** a sweep, a resampled cycle, an HPPC record, the examples' series):
+**   # hevsim VERSION
+**   # vehicle: NAME        (or the pack, for an HPPC record)
+**   # cycle: NAME
+**   # mode: backward|forward
+**   # ems: NAME
+**   # dt: S s
+** A field that does not apply (a cycle has no vehicle) reads "-" (NULL
+** here; dt <= 0: "-"). Control characters in names are written as '?', so
+** a name cannot end the comment line. Every reader of hevsim's CSV (cycles,
+** HPPC records, hev_csv_table_read, so `hevsim plot`) skips '#' lines.
+*/
+typedef struct hev_csv_meta {
+    const char *vehicle, *cycle, *mode, *ems;
+    double dt; /* s */
+} hev_csv_meta;
+void hev_csv_write_meta(FILE *f, const hev_csv_meta *m);
 
 #endif /* HEVSIM_CSV_H */

@@ -47,14 +47,42 @@ typedef struct hev_audit {
     double residual_rel;      /* |residual_j| / max(|left_j|, |right_j|, |grade_j|, |kinetic_j|, 1 J) */
 } hev_audit;
 
-/* How fuel_l_per_100km_soc_corrected was obtained. */
+/*
+** How fuel_l_per_100km_soc_corrected was obtained. Its one definition for a
+** hybrid is the charge-balanced figure of hev_sim_balance (soc_correct.h):
+** ITERATED, else LINEAR; hev_simulate and every command of hevsim report
+** that. hev_sim_run alone cannot (it is one run), and fills the field with
+** its one-run estimate, labelled ONE_RUN so that it is never taken for the
+** balanced figure.
+*/
 typedef enum hev_soc_correction {
     HEV_SOCCOR_NONE = 0,     /* no store (conventional): equals the uncorrected figure */
-    HEV_SOCCOR_LINEAR = 1,   /* SAE J1711-style linear correction with the run's own
-                                engine-to-store efficiency (docs/simulation.md) */
+    HEV_SOCCOR_LINEAR = 1,   /* SAE J1711-style linear regression of fuel on the store's
+                                net energy change over runs from several initial SOCs
+                                (soc_correct.h (b)) */
     HEV_SOCCOR_ITERATED = 2, /* initial SOC iterated until final = initial (control engineer) */
-    HEV_SOCCOR_NOT_APPLICABLE = 3 /* BEV: no fuel */
+    HEV_SOCCOR_NOT_APPLICABLE = 3, /* BEV: no fuel */
+    HEV_SOCCOR_ONE_RUN = 4   /* hev_sim_run's estimate from this one run: the store's net
+                                energy charged back at the run's own engine-to-store
+                                efficiency (docs/simulation.md); not a balance */
 } hev_soc_correction;
+
+/*
+** Quantities a vehicle does not have. hev_results holds numbers for every
+** field, but some mean nothing for some vehicles, and the writers (CSV
+** series, hev_results_to_json, hevsim's reports) leave them empty in CSV
+** and null in JSON, never 0 (0 degC is a real temperature, 0 L a real
+** consumption):
+**   no engine (BEV): fuel_*, mpg_us, co2_*, emis_*,
+**     fuel_l_per_100km_soc_corrected (soc_correction NOT_APPLICABLE),
+**     engine_starts, engine_on_s, map_extrapolated_s, cold_start,
+**     engine_temp_*, cold_fuel_extra_kg; series: engine speed, torque and
+**     temperature, fuel rate and cumulative fuel;
+**   no store (conventional): elec_wh_per_km, soc_*, store_current_*,
+**     store_voltage_*, store_temp_*; series: store power, current,
+**     voltage, SOC, temperature and heat.
+** (engine_power_min_w/max_w are the shaft demand, which every vehicle has.)
+*/
 
 typedef struct hev_results {
     int steps;                /* simulated steps */
@@ -79,9 +107,11 @@ typedef struct hev_results {
     double soc_initial;       /* - */
     double soc_final;         /* - */
     double soc_min, soc_max;  /* - */
-    double fuel_l_per_100km_soc_corrected; /* charge-sustaining equivalent, L/100 km */
+    double fuel_l_per_100km_soc_corrected; /* charge-sustaining equivalent, L/100 km (see
+                                              hev_soc_correction for which one) */
     hev_soc_correction soc_correction;     /* method used */
-    double soc_correction_eff;             /* engine fuel -> store terminal efficiency used, - */
+    double soc_correction_eff;             /* engine fuel -> store terminal efficiency of
+                                              the one-run estimate, - */
 
     double time_in_mode_s[HEV_MODE_COUNT]; /* s */
     int engine_starts;        /* off -> on transitions */

@@ -127,6 +127,15 @@ int hev_sim_steps(const hev_sim *sim);
 /* The resampled cycle the run follows. */
 const struct hev_cycle *hev_sim_cycle(const hev_sim *sim);
 void hev_sim_free(hev_sim *sim);
+/* What a simulation is of, for the writers (the CSV's comment lines). */
+typedef struct hev_sim_info {
+    const struct hev_vehicle *vehicle;
+    const struct hev_cycle *cycle; /* resampled */
+    const char *ems;               /* the strategy's name */
+    hev_sim_mode mode;
+    double dt;                     /* s */
+} hev_sim_info;
+hev_sim_info hev_sim_get_info(const hev_sim *sim);
 
 /* Convenience: create + run + free. */
 hev_status hev_simulate(const hev_vehicle *veh, const struct hev_cycle *cycle,

@@ -39,6 +39,7 @@
 #include "hevsim/results.h"
 #include "hevsim/sim.h"
 #include "hevsim/status.h"
+#include "hevsim/vehicle.h"
 
 typedef struct hev_soc_corr_options {
     double tol_soc;   /* (a) |SOC_final - SOC_initial| accepted, - (default 1e-4) */
@@ -90,5 +91,21 @@ typedef struct hev_soc_corrected {
 hev_status hev_sim_soc_corrected(hev_sim *sim, const hev_soc_corr_options *opt,
                                  const hev_results *nominal, hev_soc_corrected *out, hev_results *balanced,
                                  hev_error *err);
+
+/*
+** The one definition of a hybrid's SOC-corrected figure, used by
+** hev_simulate and every command of hevsim: hev_sim_soc_corrected with the
+** default options and the vehicle's own SOC window [soc_min, soc_max]. res
+** holds a run of sim at its own initial SOC; its
+** fuel_l_per_100km_soc_corrected and soc_correction become the reported
+** method's (ITERATED or LINEAR). A vehicle without store or engine keeps
+** its figure (NONE, NOT_APPLICABLE). When neither method has a result
+** (every trial run failed), res keeps the run's one-run estimate
+** (HEV_SOCCOR_ONE_RUN) and HEV_OK is returned; out of memory, a resource
+** limit or a bad argument is returned. sim's series afterwards are those of
+** its last run (write them first).
+*/
+hev_status hev_sim_balance(hev_sim *sim, const hev_vehicle *veh, hev_results *res,
+                           hev_error *err);
 
 #endif /* HEVSIM_SOC_CORRECT_H */

@@ -10,6 +10,7 @@
 #include "cli_opt.h"
 #include "cli_out.h"
 #include "hevsim/cycle.h"
+#include "hevsim/results_json.h"
 #include "hevsim/sim.h"
 #include "hevsim/soc_correct.h"
 #include "hevsim/units.h"
@@ -17,93 +18,29 @@
 #include "plot.h"
 #include "run_util.h"
 
-static void add_audit(cJSON *o, const hev_audit *a)
+/* The library's results JSON (results_json.h) with the run's context. NULL
+** when out of memory (message printed). */
+char *cli_results_json_text(const hev_vehicle *veh, const char *cycle, const char *ems,
+                            bool forward, const hev_results *r)
 {
-    cJSON *j = cJSON_AddObjectToObject(o, "audit");
-    cli_json_num(j, "fuel_j", a->fuel_j);
-    cli_json_num(j, "store_j", a->store_j);
-    cli_json_num(j, "aero_j", a->aero_j);
-    cli_json_num(j, "rolling_j", a->rolling_j);
-    cli_json_num(j, "grade_j", a->grade_j);
-    cli_json_num(j, "kinetic_j", a->kinetic_j);
-    cli_json_num(j, "loss_engine_j", a->loss_engine_j);
-    cli_json_num(j, "loss_generator_j", a->loss_generator_j);
-    cli_json_num(j, "loss_motor_j", a->loss_motor_j);
-    cli_json_num(j, "loss_transmission_j", a->loss_transmission_j);
-    cli_json_num(j, "loss_final_drive_j", a->loss_final_drive_j);
-    cli_json_num(j, "loss_brake_j", a->loss_brake_j);
-    cli_json_num(j, "loss_store_j", a->loss_store_j);
-    cli_json_num(j, "accessory_j", a->accessory_j);
-    cli_json_num(j, "residual_j", a->residual_j);
-    cli_json_num(j, "residual_rel", a->residual_rel);
+    hev_json_options jo = hev_json_options_default();
+    jo.vehicle = veh;
+    jo.cycle = cycle;
+    jo.ems = ems;
+    jo.mode = forward ? HEV_SIM_FORWARD : HEV_SIM_BACKWARD;
+    hev_error err;
+    char *s = hev_results_to_json(r, &jo, &err);
+    if (!s)
+        cli_fail_run(&err);
+    return s;
 }
 
 cJSON *cli_results_json(const hev_vehicle *veh, const char *cycle, const char *ems,
                         bool forward, const hev_results *r)
 {
-    cJSON *o = cJSON_CreateObject();
-    cJSON_AddStringToObject(o, "vehicle", veh->name);
-    cJSON_AddStringToObject(o, "architecture", hev_arch_name(veh->arch));
-    cJSON_AddStringToObject(o, "cycle", cycle);
-    cJSON_AddStringToObject(o, "ems", ems);
-    cJSON_AddStringToObject(o, "mode", forward ? "forward" : "backward");
-    cli_json_num(o, "dt_s", r->dt);
-    cJSON_AddNumberToObject(o, "steps", r->steps);
-    cli_json_num(o, "duration_s", r->duration_s);
-    cli_json_num(o, "distance_km", r->distance_m / 1000.0);
-    cli_json_num(o, "distance_trace_km", r->distance_trace_m / 1000.0);
-    cli_json_num(o, "fuel_kg", r->fuel_kg);
-    cli_json_num(o, "fuel_l", r->fuel_l);
-    cli_json_num(o, "fuel_l_per_100km", r->fuel_l_per_100km);
-    cli_json_num(o, "mpg_us", r->mpg_us);
-    cli_json_num(o, "co2_g_per_km", r->co2_g_per_km);
-    cli_json_num(o, "co_g_per_km", r->emis_g_per_km[HEV_SPECIES_CO]);
-    cli_json_num(o, "hc_g_per_km", r->emis_g_per_km[HEV_SPECIES_HC]);
-    cli_json_num(o, "nox_g_per_km", r->emis_g_per_km[HEV_SPECIES_NOX]);
-    cli_json_num(o, "pm_g_per_km", r->emis_g_per_km[HEV_SPECIES_PM]);
-    cli_json_num(o, "elec_wh_per_km", r->elec_wh_per_km);
-    cli_json_num(o, "soc_initial", r->soc_initial);
-    cli_json_num(o, "soc_final", r->soc_final);
-    cli_json_num(o, "soc_min", r->soc_min);
-    cli_json_num(o, "soc_max", r->soc_max);
-    cli_json_num(o, "fuel_l_per_100km_soc_corrected", r->fuel_l_per_100km_soc_corrected);
-    static const char *const cor[] = {"none", "linear_j1711", "iterated", "not_applicable"};
-    cJSON_AddStringToObject(o, "soc_correction", cor[r->soc_correction]);
-    cJSON_AddNumberToObject(o, "engine_starts", r->engine_starts);
-    cli_json_num(o, "engine_on_s", r->engine_on_s);
-    cli_json_num(o, "engine_power_min_w", r->engine_power_min_w);
-    cli_json_num(o, "engine_power_max_w", r->engine_power_max_w);
-    cli_json_num(o, "map_extrapolated_s", r->map_extrapolated_s);
-    cJSON_AddBoolToObject(o, "cold_start", r->cold_start);
-    if (veh->has_engine) {
-        cli_json_num(o, "engine_temp_initial_c", r->engine_temp_initial - HEV_CELSIUS_K);
-        cli_json_num(o, "engine_temp_final_c", r->engine_temp_final - HEV_CELSIUS_K);
-        cli_json_num(o, "cold_fuel_extra_l",
-                     r->cold_fuel_extra_kg / veh->engine.fuel.density_kg_per_l);
-    }
-    if (veh->has_store) {
-        cli_json_num(o, "store_current_min_a", r->store_current_min_a);
-        cli_json_num(o, "store_current_max_a", r->store_current_max_a);
-        cli_json_num(o, "store_voltage_min_v", r->store_voltage_min_v);
-        cli_json_num(o, "store_voltage_max_v", r->store_voltage_max_v);
-        cli_json_num(o, "store_temp_initial_c", r->store_temp_initial - HEV_CELSIUS_K);
-        cli_json_num(o, "store_temp_max_c", r->store_temp_max - HEV_CELSIUS_K);
-        cli_json_num(o, "store_temp_final_c", r->store_temp_final - HEV_CELSIUS_K);
-    }
-    cJSON *m = cJSON_AddObjectToObject(o, "time_in_mode_s");
-    for (int i = 0; i < HEV_MODE_COUNT; ++i)
-        cli_json_num(m, hev_mode_name((hev_mode)i), r->time_in_mode_s[i]);
-    cJSON_AddBoolToObject(o, "trace_miss", r->trace_miss);
-    cJSON_AddNumberToObject(o, "trace_miss_samples", r->trace_miss_samples);
-    cli_json_num(o, "max_speed_shortfall_mps", r->max_speed_shortfall_mps);
-    cli_json_num(o, "distance_error_m", r->distance_error_m);
-    if (r->store_depleted_s >= 0.0) /* a result, not an error (docs/simulation.md) */
-        cli_json_num(o, "store_depleted_s", r->store_depleted_s);
-    else
-        cJSON_AddNullToObject(o, "store_depleted_s");
-    cli_json_num(o, "accessory_unmet_j", r->accessory_unmet_j);
-    cli_json_num(o, "audit_residual_rel", r->audit.residual_rel);
-    add_audit(o, &r->audit);
+    char *s = cli_results_json_text(veh, cycle, ems, forward, r);
+    cJSON *o = s ? cJSON_Parse(s) : NULL;
+    hev_free(s);
     return o;
 }
 
@@ -297,24 +234,12 @@ int cli_run_begin(int argc, char **argv, const char *cmd, cli_run_args *a, hev_v
     return -1;
 }
 
-void cli_soc_correct(const hev_vehicle *veh, hev_sim *sim, hev_results *res)
+int cli_soc_correct(const hev_vehicle *veh, hev_sim *sim, hev_results *res)
 {
-    if (!veh->has_engine || !veh->has_store)
-        return;
-    /* charge-sustaining figure: the control engineer's iterated balance
-    ** (J1711-style regression as fallback); keeps the sim's own linear
-    ** estimate if both fail */
-    hev_soc_corr_options o = hev_soc_corr_options_default();
-    o.soc_lo = veh->soc_min;
-    o.soc_hi = veh->soc_max;
-    hev_soc_corrected c;
-    hev_results bal;
     hev_error err;
-    if (hev_sim_soc_corrected(sim, &o, res, &c, &bal, &err) == HEV_OK &&
-        isfinite(c.fuel_l_per_100km)) {
-        res->fuel_l_per_100km_soc_corrected = c.fuel_l_per_100km;
-        res->soc_correction = c.method;
-    }
+    if (hev_sim_balance(sim, veh, res, &err) != HEV_OK)
+        return cli_fail_run(&err); /* out of memory, a resource limit */
+    return CLI_EXIT_OK;
 }
 
 const char *cli_ems_name(const hev_vehicle *veh, const char *ems)
@@ -384,12 +309,18 @@ int cmd_run(int argc, char **argv)
         (rc = cli_run_sim(veh, &cyc, &opt, &sim, &res)) != CLI_EXIT_OK ||
         (rc = run_write(&a, sim, &outs, k_csv, k_fig, veh, cyc.name)) != CLI_EXIT_OK)
         goto done;
-    cli_soc_correct(veh, sim, &res);
-    if ((rc = cli_out_commit(&outs)) != CLI_EXIT_OK)
+    if ((rc = cli_soc_correct(veh, sim, &res)) != CLI_EXIT_OK ||
+        (rc = cli_out_commit(&outs)) != CLI_EXIT_OK)
         goto done;
-    if (a.o.json)
-        cli_print_json(cli_results_json(veh, cyc.name, cli_ems_name(veh, a.ems), a.forward, &res));
-    else
+    if (a.o.json) {
+        char *js = cli_results_json_text(veh, cyc.name, cli_ems_name(veh, a.ems), a.forward, &res);
+        if (!js) {
+            rc = CLI_EXIT_FAIL;
+            goto done;
+        }
+        puts(js);
+        hev_free(js);
+    } else
         cli_results_print(veh, cyc.name, cli_ems_name(veh, a.ems), a.forward, &res);
 done:
     if (rc != CLI_EXIT_OK)

@@ -213,7 +213,7 @@ static int run_one(const sweep_args *a, const hev_override *ov, const hev_cycle 
     } else if ((s = hev_sim_run(sim, res, &err)) != HEV_OK) {
         rc = cli_fail_run(&err);
     } else {
-        cli_soc_correct(veh, sim, res);
+        rc = cli_soc_correct(veh, sim, res);
     }
     hev_sim_free(sim);
     if (rc == CLI_EXIT_OK && veh_out)
@@ -283,6 +283,11 @@ int cmd_sweep(int argc, char **argv)
                     csv_row(of.f, &a, cycles[c].name, ems, ov, &r);
                 if (arr) {
                     cJSON *o = cli_results_json(veh, cycles[c].name, ems, a.forward, &r);
+                    if (!o) {
+                        hev_vehicle_free(veh);
+                        rc = cli_nomem("sweep", "results JSON");
+                        break;
+                    }
                     cJSON *set = cJSON_CreateObject();
                     for (int i = 0; i < a.n_sets; ++i)
                         cJSON_AddStringToObject(set, ov[i].key, ov[i].value);

@@ -53,7 +53,8 @@ int ex_series_udds(const cli_opts *o)
         rc = cli_fail(&err);
         goto done;
     }
-    cli_soc_correct(veh, sim, &r);
+    if ((rc = cli_soc_correct(veh, sim, &r)) != CLI_EXIT_OK)
+        goto done;
     double dev = r.fuel_l_per_100km / SEED_3_3_L_PER_100KM - 1.0;
     if (o->json) {
         cJSON *j = cJSON_CreateObject();

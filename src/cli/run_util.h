@@ -45,10 +45,16 @@ int cli_run_begin(int argc, char **argv, const char *cmd, cli_run_args *a, hev_v
 ** failure of the run itself is 1 (the audit; 3 for a resource limit). */
 int cli_run_sim(const hev_vehicle *veh, const hev_cycle *cyc, const hev_sim_options *opt,
                 hev_sim **sim, hev_results *res);
-/* Replaces res' SOC-corrected figure by the iterated charge-balanced one
-** (soc_correct.h) for hybrids; reruns sim (write its series first). */
-void cli_soc_correct(const hev_vehicle *veh, hev_sim *sim, hev_results *res);
+/* Replaces res' SOC-corrected figure by the charge-balanced one of the
+** library (hev_sim_balance, soc_correct.h) for hybrids; reruns sim (write
+** its series first). Returns CLI_EXIT_OK, or the exit status of a fatal
+** failure (out of memory, a resource limit; message printed). */
+int cli_soc_correct(const hev_vehicle *veh, hev_sim *sim, hev_results *res);
 const char *cli_ems_name(const hev_vehicle *veh, const char *ems);
+/* The results as `run --json` prints them: the library's hev_results_to_json
+** (results_json.h), as text (free with hev_free) or parsed (to add keys). */
+char *cli_results_json_text(const hev_vehicle *veh, const char *cycle, const char *ems,
+                            bool forward, const hev_results *r);
 cJSON *cli_results_json(const hev_vehicle *veh, const char *cycle, const char *ems,
                         bool forward, const hev_results *r);
 void cli_results_print(const hev_vehicle *veh, const char *cycle, const char *ems, bool forward,

@@ -14,6 +14,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "io/version_text.h"
+
 /* ---- a file's bytes ------------------------------------------------------ */
 
 void hev_csv_text_free(hev_csv_text *t)
@@ -311,9 +313,35 @@ hev_csv_num hev_csv_number(const hev_csv_field *f, double *x)
 
 /* ---- a table of named columns ------------------------------------------- */
 
-/* hevsim's CSV: commas, any isspace() blank trimmed, no comments. */
+/* hevsim's CSV: commas, any isspace() blank trimmed, '#' comment lines (the
+** ones hev_csv_write_meta opens every CSV with). */
 #define TABLE_BLANKS " \t\n\v\f\r"
-static const hev_csv_dialect table_dialect = {.lead = TABLE_BLANKS, .trail = TABLE_BLANKS};
+static const hev_csv_dialect table_dialect = {.lead = TABLE_BLANKS, .trail = TABLE_BLANKS,
+                                              .comment = '#'};
+
+/* One "# key: value" line, control characters shown as '?'. */
+static void meta_line(FILE *f, const char *key, const char *value)
+{
+    fprintf(f, "# %s: ", key);
+    if (!value || !value[0])
+        value = "-";
+    for (const unsigned char *p = (const unsigned char *)value; *p; ++p)
+        fputc(*p < 0x20 || *p == 0x7f ? '?' : *p, f);
+    fputc('\n', f);
+}
+
+void hev_csv_write_meta(FILE *f, const hev_csv_meta *m)
+{
+    fprintf(f, "# hevsim %s\n", HEV_VERSION_STRING);
+    meta_line(f, "vehicle", m ? m->vehicle : NULL);
+    meta_line(f, "cycle", m ? m->cycle : NULL);
+    meta_line(f, "mode", m ? m->mode : NULL);
+    meta_line(f, "ems", m ? m->ems : NULL);
+    if (m && m->dt > 0.0)
+        fprintf(f, "# dt: %g s\n", m->dt);
+    else
+        fprintf(f, "# dt: -\n");
+}
 
 void hev_csv_table_free(hev_csv_table *t)
 {

@@ -21,6 +21,7 @@
 
 #include "hevsim/cycle.h"
 #include "hevsim/numerics.h"
+#include "hevsim/soc_correct.h"
 #include "hevsim/units.h"
 #include "hevsim/vehicle.h"
 
@@ -1079,7 +1080,7 @@ static void results_soc_correction(const hev_vehicle *veh, const run_state *rs,
         fuel_corr = 0.0;
     double l = fuel_corr / veh->engine.fuel.density_kg_per_l;
     res->fuel_l_per_100km_soc_corrected = km > 0.0 ? l / km * 100.0 : 0.0;
-    res->soc_correction = HEV_SOCCOR_LINEAR;
+    res->soc_correction = HEV_SOCCOR_ONE_RUN; /* hev_sim_balance gives the balanced one */
 }
 
 /* Trace miss: the definitions of hev_cycle_trace_check (cycle.h) with the
@@ -1178,6 +1179,13 @@ hev_status hev_sim_run(hev_sim *sim, hev_results *res, hev_error *err)
     return results_audit(sim, &rs, res, err);
 }
 
+hev_sim_info hev_sim_get_info(const hev_sim *sim)
+{
+    hev_sim_info i = {sim->veh, &sim->cyc, sim->strategy ? sim->strategy->name : NULL,
+                      sim->opt.mode, sim->opt.dt};
+    return i;
+}
+
 hev_status hev_simulate(const hev_vehicle *veh, const hev_cycle *cycle,
                         const hev_sim_options *opt, hev_results *res, hev_error *err)
 {
@@ -1186,6 +1194,8 @@ hev_status hev_simulate(const hev_vehicle *veh, const hev_cycle *cycle,
     if (s != HEV_OK)
         return s;
     s = hev_sim_run(sim, res, err);
+    if (s == HEV_OK) /* the charge-balanced figure, as hevsim reports it (soc_correct.h) */
+        s = hev_sim_balance(sim, veh, res, err);
     hev_sim_free(sim);
     return s;
 }

@@ -323,3 +323,26 @@ hev_status hev_sim_soc_corrected(hev_sim *sim, const hev_soc_corr_options *opt_i
     hev_sim_set_soc_initial(sim, s_nom);
     return HEV_OK;
 }
+
+hev_status hev_sim_balance(hev_sim *sim, const hev_vehicle *veh, hev_results *res,
+                           hev_error *err)
+{
+    hev_error_clear(err);
+    if (!sim || !veh || !res)
+        return hev_error_set(err, HEV_ERR_ARG, NULL, 0, 0, NULL, "bad arguments");
+    if (!veh->has_engine || !veh->has_store)
+        return HEV_OK;
+    hev_soc_corr_options o = hev_soc_corr_options_default();
+    o.soc_lo = veh->soc_min;
+    o.soc_hi = veh->soc_max;
+    hev_soc_corrected c;
+    hev_status s = hev_sim_soc_corrected(sim, &o, res, &c, NULL, err);
+    if (s == HEV_ERR_NOMEM || s == HEV_ERR_RESOURCE || s == HEV_ERR_ARG)
+        return s;
+    hev_error_clear(err);
+    if (s == HEV_OK && isfinite(c.fuel_l_per_100km)) {
+        res->fuel_l_per_100km_soc_corrected = c.fuel_l_per_100km;
+        res->soc_correction = c.method;
+    }
+    return HEV_OK;
+}
