@@ -26,9 +26,9 @@ within "$(num energy_audit_rel)" -1e-12 1e-12 || fail "energy audit $(num energy
 
 # 2. CSV with units in the header, one row per second + the end point
 "$BIN" example 3.5 --out "$TMP/ex35.csv" > /dev/null || fail "example 3.5 --out exit $?"
-head -1 "$TMP/ex35.csv" | grep -q '^time_s,current_a,v_terminal_v,v_oc_v,v_dyn_v,soc_pct,temp_c$' ||
-    fail "CSV header: $(head -1 "$TMP/ex35.csv")"
-[ "$(wc -l < "$TMP/ex35.csv")" -eq 2502 ] || fail "CSV rows: $(wc -l < "$TMP/ex35.csv")"
+grep -v "^#" "$TMP/ex35.csv" | head -1 | grep -q '^time_s,current_a,v_terminal_v,v_oc_v,v_dyn_v,soc_pct,temp_c$' ||
+    fail "CSV header: $(grep -v "^#" "$TMP/ex35.csv" | head -1)"
+[ "$(grep -vc "^#" "$TMP/ex35.csv")" -eq 2502 ] || fail "CSV rows: $(grep -vc "^#" "$TMP/ex35.csv")"
 "$BIN" example 3.5 --out "$TMP/nodir/x.csv" > /dev/null 2>&1
 [ $? -ne 0 ] || fail "--out into a missing directory succeeded"
 [ ! -e "$TMP/nodir" ] || fail "output left behind"

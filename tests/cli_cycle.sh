@@ -54,8 +54,8 @@ echo "$out" | grep -q '"points":7[,}]' || fail "EPA text resampled points: $out"
 # distance = 10 mph * 0.44704 * 2 s = 8.9408 m
 awk -v d="$(num distance_km)" 'BEGIN{exit !(d > 0.0089407 && d < 0.0089409)}' || fail "EPA distance $(num distance_km)"
 [ -f "$TMP/r.csv" ] || fail "--out not written"
-head -1 "$TMP/r.csv" | grep -q '^time_s,speed_mps,grade_rad$' || fail "--out header"
-[ "$(wc -l < "$TMP/r.csv")" -eq 8 ] || fail "--out rows"
+grep -v "^#" "$TMP/r.csv" | head -1 | grep -q '^time_s,speed_mps,grade_rad$' || fail "--out header"
+[ "$(grep -vc "^#" "$TMP/r.csv")" -eq 8 ] || fail "--out rows"
 
 # 5. usage errors
 "$BIN" cycle udds --dt -1 2> /dev/null; [ $? -eq 2 ] || fail "--dt -1 not rejected"

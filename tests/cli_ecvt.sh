@@ -13,8 +13,8 @@ grep -q "mechanical point (MG1 at rest): 95.9 km/h" "$TMP/table.txt"
 test "$(grep -cE '^ +[0-9]+ (series|power_split|load_sharing) ' "$TMP/table.txt")" -eq 13
 
 "$BIN" example ecvt --out "$TMP/ecvt.csv" > /dev/null
-head -1 "$TMP/ecvt.csv" | grep -q '^v_kmh,mode,engine_rpm,engine_nm,ring_rpm,mg1_rpm,mg1_nm,mg2_rpm,mg2_nm,p_mech_kw,p_elec_kw,elec_share_pct'
-test "$(wc -l < "$TMP/ecvt.csv")" -eq 14
+grep -v "^#" "$TMP/ecvt.csv" | head -1 | grep -q '^v_kmh,mode,engine_rpm,engine_nm,ring_rpm,mg1_rpm,mg1_nm,mg2_rpm,mg2_nm,p_mech_kw,p_elec_kw,elec_share_pct'
+test "$(grep -vc "^#" "$TMP/ecvt.csv")" -eq 14
 # at standstill all engine power goes through MG1 (series, 100 %)
 grep -q '^0,series,2000.0,.*,100.0000,' "$TMP/ecvt.csv"
 

@@ -50,9 +50,9 @@ awk -v e="$(num steady_error_rpm "$out")" 'BEGIN{exit !(e > -1 && e < 1)}' || fa
 
 # 5. --out: CSV with units in the header, 1001 rows after it
 "$BIN" example 3.1 --out "$TMP/crank.csv" > /dev/null || fail "3.1 --out exit $?"
-head -1 "$TMP/crank.csv" | grep -q '^time_s,speed_rpm,mode,torque_gen_nm,torque_cct_nm,torque_access_nm$' \
-    || fail "CSV header: $(head -1 "$TMP/crank.csv")"
-[ "$(wc -l < "$TMP/crank.csv")" -eq 1002 ] || fail "CSV rows: $(wc -l < "$TMP/crank.csv")"
+grep -v "^#" "$TMP/crank.csv" | head -1 | grep -q '^time_s,speed_rpm,mode,torque_gen_nm,torque_cct_nm,torque_access_nm$' \
+    || fail "CSV header: $(grep -v "^#" "$TMP/crank.csv" | head -1)"
+[ "$(grep -vc "^#" "$TMP/crank.csv")" -eq 1002 ] || fail "CSV rows: $(grep -vc "^#" "$TMP/crank.csv")"
 
 # 6. an unwritable --out: non-zero exit, nothing left behind
 "$BIN" example 3.1 --out "$TMP/nodir/x.csv" > /dev/null 2> "$TMP/e.txt"

@@ -16,7 +16,7 @@ near() { awk -v a="$1" -v b="$2" -v r="$3" 'BEGIN{d=a-b; if(d<0)d=-d; exit !(d <
 #    still > 28 tau), identify it, write and check the battery file.
 out=$("$BIN" hppc generate --long-rest-s 1800 --out "$TMP/rec.csv" --json) || fail "generate exit $?"
 [ -s "$TMP/rec.csv" ] || fail "no record written"
-head -1 "$TMP/rec.csv" | grep -qx 'time_s,current_a,voltage_v' || fail "header: $(head -1 "$TMP/rec.csv")"
+grep -v "^#" "$TMP/rec.csv" | head -1 | grep -qx 'time_s,current_a,voltage_v' || fail "header: $(grep -v "^#" "$TMP/rec.csv" | head -1)"
 near "$(num levels "$out")" 11 0 || fail "levels: $out"
 near "$(num pulse_current_a "$out")" 22 1e-12 || fail "pulse current (5C of 4.4 A*h): $out"
 id=$("$BIN" hppc identify "$TMP/rec.csv" --capacity-ah 4.4 --series 40 --out "$TMP/id.yaml" --json) \

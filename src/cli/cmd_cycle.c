@@ -1,6 +1,7 @@
 /* cmd_cycle.c - `hevsim cycle NAME|FILE [--json] [--dt S] [--out FILE]`:
 ** load a drive cycle (by name through the search path, or by path), print
 ** its statistics, optionally write it resampled as CSV. */
+#include "hevsim/csv.h"
 #include "cli.h"
 #include "cli_opt.h"
 #include "cli_out.h"
@@ -86,6 +87,8 @@ int cmd_cycle(int argc, char **argv)
             hev_cycle_free(&c);
             return cli_fail(&err);
         }
+        const hev_csv_meta m = {NULL, c.name, NULL, NULL, dt};
+        hev_csv_write_meta(of.f, &m);
         fprintf(of.f, "time_s,speed_mps,grade_rad\n");
         for (int k = 0; k < c.n; ++k)
             fprintf(of.f, "%.10g,%.10g,%.10g\n", c.t[k], c.v[k], c.grade[k]);

@@ -14,6 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "hevsim/csv.h"
 #include "cli.h"
 #include "cli_opt.h"
 #include "cli_out.h"
@@ -139,6 +140,8 @@ static int gen_run(const gen_args *a, const hev_battery_def *def)
         rc = cli_fail(&err);
         goto done;
     }
+    const hev_csv_meta m = {def->name, "HPPC test (Fig. 3.20)", NULL, NULL, a->dt};
+    hev_csv_write_meta(of.f, &m);
     if (hev_hppc_record_write(&rec, of.f) != HEV_OK) {
         hev_outfile_abort(&of);
         fprintf(stderr, "%s: cannot write the record\n", a->o.out);

@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "cli_out.h"
+#include "hevsim/csv.h"
 #include "hevsim/io.h"
 #include "run_util.h"
 
@@ -171,8 +172,20 @@ static void combination(const sweep_args *a, long k, hev_override *ov)
     }
 }
 
+/* The comment lines (hev_csv_write_meta) and the header: the vehicle as
+** named, the cycles and strategies of the sweep, comma-separated. */
 static void csv_header(FILE *f, const sweep_args *a)
 {
+    char cycles[1024] = "", ems[1024] = "";
+    for (int i = 0; i < a->n_cycles; ++i)
+        snprintf(cycles + strlen(cycles), sizeof cycles - strlen(cycles), "%s%s", i ? "," : "",
+                 a->cycles[i]);
+    for (int i = 0; i < a->n_ems; ++i)
+        snprintf(ems + strlen(ems), sizeof ems - strlen(ems), "%s%s", i ? "," : "",
+                 a->ems[i] ? a->ems[i] : "the vehicle's own");
+    const hev_csv_meta m = {a->vehicle, cycles, a->forward ? "forward" : "backward", ems,
+                            a->dt > 0.0 ? a->dt : (a->forward ? 0.1 : 1.0)};
+    hev_csv_write_meta(f, &m);
     fprintf(f, "cycle,ems");
     for (int i = 0; i < a->n_sets; ++i)
         fprintf(f, ",%s", a->set[i].key);
@@ -181,16 +194,33 @@ static void csv_header(FILE *f, const sweep_args *a)
                "max_speed_shortfall_mps,audit_residual_rel\n");
 }
 
-static void csv_row(FILE *f, const sweep_args *a, const char *cycle, const char *ems,
-                    const hev_override *ov, const hev_results *r)
+/* fmt of v after a comma, or the comma alone (empty) for a quantity the
+** vehicle does not have (results.h). */
+static void field(FILE *f, const char *fmt, double v, bool has)
 {
+    if (has)
+        fprintf(f, fmt, v);
+    else
+        fputc(',', f);
+}
+
+static void csv_row(FILE *f, const sweep_args *a, const char *cycle, const char *ems,
+                    const hev_override *ov, const hev_vehicle *veh, const hev_results *r)
+{
+    const bool eng = veh->has_engine, sto = veh->has_store;
     fprintf(f, "%s,%s", cycle, ems);
     for (int i = 0; i < a->n_sets; ++i)
         fprintf(f, ",%s", ov[i].value);
-    fprintf(f, ",%.6f,%.6f,%.6f,%.4f,%.4f,%.4f,%.6f,%.6f,%d,%.4f,%.3e\n",
-            r->distance_m / 1000.0, r->fuel_l_per_100km, r->fuel_l_per_100km_soc_corrected,
-            r->mpg_us, r->co2_g_per_km, r->elec_wh_per_km, r->soc_initial, r->soc_final,
-            r->trace_miss ? 1 : 0, r->max_speed_shortfall_mps, r->audit.residual_rel);
+    fprintf(f, ",%.6f", r->distance_m / 1000.0);
+    field(f, ",%.6f", r->fuel_l_per_100km, eng);
+    field(f, ",%.6f", r->fuel_l_per_100km_soc_corrected, eng);
+    field(f, ",%.4f", r->mpg_us, eng);
+    field(f, ",%.4f", r->co2_g_per_km, eng);
+    field(f, ",%.4f", r->elec_wh_per_km, sto);
+    field(f, ",%.6f", r->soc_initial, sto);
+    field(f, ",%.6f", r->soc_final, sto);
+    fprintf(f, ",%d,%.4f,%.3e\n", r->trace_miss ? 1 : 0, r->max_speed_shortfall_mps,
+            r->audit.residual_rel);
 }
 
 /* Runs one combination; returns an exit code (CLI_EXIT_OK on success). */
@@ -280,7 +310,7 @@ int cmd_sweep(int argc, char **argv)
                     break;
                 const char *ems = cli_ems_name(veh, a.ems[e]);
                 if (of.f)
-                    csv_row(of.f, &a, cycles[c].name, ems, ov, &r);
+                    csv_row(of.f, &a, cycles[c].name, ems, ov, veh, &r);
                 if (arr) {
                     cJSON *o = cli_results_json(veh, cycles[c].name, ems, a.forward, &r);
                     if (!o) {

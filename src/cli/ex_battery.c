@@ -6,6 +6,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "hevsim/csv.h"
 #include "examples.h"
 #include "hevsim/battery.h"
 #include "hevsim/io.h"
@@ -24,6 +25,9 @@ int ex_battery_profile(const cli_opts *o)
     if (o->out) {
         if (hev_outfile_open(&of, o->out, &err) != HEV_OK)
             return cli_fail(&err);
+        const hev_csv_meta m = {"Table 3.3 pack (example 3.5)", "Fig. 3.22-like current profile",
+                                NULL, NULL, dt};
+        hev_csv_write_meta(of.f, &m);
         fprintf(of.f, "time_s,current_a,v_terminal_v,v_oc_v,v_dyn_v,soc_pct,temp_c\n");
     }
     double vmin = INFINITY, vmax = -INFINITY, smin = st.soc, smax = st.soc;

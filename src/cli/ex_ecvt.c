@@ -13,6 +13,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "hevsim/csv.h"
 #include "examples.h"
 #include "hevsim/ecvt.h"
 #include "hevsim/io.h"
@@ -57,6 +58,9 @@ int ex_ecvt_sweep(const cli_opts *o)
         hev_outfile of;
         if (hev_outfile_open(&of, o->out, &err) != HEV_OK)
             return cli_fail(&err);
+        const hev_csv_meta m = {"ECVT power split (example ecvt)", "speed sweep 0-120 km/h",
+                                NULL, NULL, 0.0};
+        hev_csv_write_meta(of.f, &m);
         fprintf(of.f, "v_kmh,mode,engine_rpm,engine_nm,ring_rpm,mg1_rpm,mg1_nm,mg2_rpm,mg2_nm,"
                       "p_mech_kw,p_elec_kw,elec_share_pct,p_mg1_kw,p_mg2_kw,p_batt_kw\n");
         for (int k = 0; k < N; ++k)

@@ -5,6 +5,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "hevsim/csv.h"
 #include "examples.h"
 #include "hevsim/engine.h"
 #include "hevsim/io.h"
@@ -65,6 +66,8 @@ static int write_csv(const char *path, const ex_run *r)
     hev_error_clear(&err);
     if (hev_outfile_open(&o, path, &err) != HEV_OK)
         return cli_fail(&err);
+    const hev_csv_meta m = {"engine (examples 3.1, 3.2)", NULL, NULL, NULL, EX_DT};
+    hev_csv_write_meta(o.f, &m);
     fprintf(o.f, "time_s,speed_rpm,mode,torque_gen_nm,torque_cct_nm,torque_access_nm\n");
     for (int k = 0; k < r->n; ++k)
         fprintf(o.f, "%.4f,%.6f,%s,%.6f,%.6f,%.6f\n", r->t[k], r->rpm[k],
