@@ -6,6 +6,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "cli_out.h"
+#include "hevsim/battery_yaml.h"
+#include "hevsim/io.h"
 #include "cli.h"
 #include "cli_opt.h"
 #include "hevsim/battery.h"
@@ -74,7 +77,7 @@ static int parse(int argc, char **argv, chem_args *a)
 {
     *a = (chem_args){.pick_s = "min", .e_kwh = -1, .p_kw = -1, .volt = -1, .cell_ah = 0};
     const cli_opt opts[] = {
-        CLI_OPT_JSON_OUT(&a->o), /* --out is refused below */
+        CLI_OPT_JSON_OUT_AS(&a->o, "FILE.yaml", "sizing: write the sized pack as a battery file"),
         {.name = "energy-kwh", .kind = CLI_OPT_DOUBLE, .d = &a->e_kwh, .lo = 1e-6, .hi = 1e6,
          .unit = "kWh", .help = "sizing: pack energy"},
         {.name = "power-kw", .kind = CLI_OPT_DOUBLE, .d = &a->p_kw, .lo = 1e-6, .hi = 1e6,
@@ -96,8 +99,6 @@ static int parse(int argc, char **argv, chem_args *a)
     if (rc >= 0)
         return rc;
     a->name = pos.n ? pos.v[0] : NULL;
-    if (a->o.out)
-        return cli_usage_error("chemistry: --out is not used by this command");
     if (!strcmp(a->pick_s, "min")) a->pick = HEV_RANGE_MIN;
     else if (!strcmp(a->pick_s, "mid")) a->pick = HEV_RANGE_MID;
     else if (!strcmp(a->pick_s, "max")) a->pick = HEV_RANGE_MAX;
@@ -107,6 +108,11 @@ static int parse(int argc, char **argv, chem_args *a)
         return cli_usage_error("chemistry: sizing needs --energy-kwh, --power-kw and --voltage");
     if (a->sizing && !a->name)
         return cli_usage_error("chemistry: name the chemistry to size a pack with");
+    if (a->o.out && !a->sizing)
+        return cli_usage_error("chemistry: --out writes a sized pack: give --energy-kwh, "
+                               "--power-kw and --voltage");
+    if (a->o.out && (rc = cli_out_check("chemistry", "out", a->o.out, NULL)) != CLI_EXIT_OK)
+        return rc;
     return -1;
 }
 
@@ -193,6 +199,28 @@ static void sizing_print(const hev_chemistry *ch, const chem_args *a, const hev_
            z->power_simulated / HEV_KW, z->r_10s_cell);
 }
 
+/* --out: the sized pack as a battery file a vehicle can name (battery_yaml.h). */
+static int write_pack(const hev_chemistry *ch, const chem_args *a, const hev_battery_def *def)
+{
+    char src[512];
+    snprintf(src, sizeof src,
+             "sized by 'hevsim chemistry %s --energy-kwh %g --power-kw %g --voltage %g "
+             "--pick %s%s' from the chemistry's table ranges (docs/chemistry.md)",
+             ch->name, a->e_kwh, a->p_kw, a->volt, a->pick_s, a->ev ? " --ev" : "");
+    hev_error err;
+    hev_error_clear(&err);
+    hev_outfile of;
+    if (hev_outfile_open(&of, a->o.out, &err) != HEV_OK)
+        return cli_fail(&err);
+    if (hev_battery_def_write_yaml(def, src, of.f, &err) != HEV_OK) {
+        hev_outfile_abort(&of);
+        return cli_fail_run(&err);
+    }
+    if (hev_outfile_commit(&of, &err) != HEV_OK)
+        return cli_fail(&err);
+    return CLI_EXIT_OK;
+}
+
 /* Sizes a pack of ch for the requested energy, power and voltage. */
 static int size_pack(const hev_chemistry *ch, const chem_args *a)
 {
@@ -208,9 +236,11 @@ static int size_pack(const hev_chemistry *ch, const chem_args *a)
         free(def);
         return cli_fail(&err);
     }
-    sizing_print(ch, a, &z, a->o.json);
+    int rc = a->o.out ? write_pack(ch, a, def) : CLI_EXIT_OK;
+    if (rc == CLI_EXIT_OK)
+        sizing_print(ch, a, &z, a->o.json);
     free(def);
-    return CLI_EXIT_OK;
+    return rc;
 }
 
 int cmd_chemistry(int argc, char **argv)
