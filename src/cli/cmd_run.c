@@ -206,6 +206,47 @@ static int run_parse(int argc, char **argv, cli_run_args *a, const char *cmd)
     return -1;
 }
 
+/* The largest sample spacing of the cycle's own trace, s. */
+static double trace_step(const hev_cycle *c)
+{
+    double h = 0.0;
+    for (int k = 1; k < c->n; ++k)
+        h = fmax(h, c->t[k] - c->t[k - 1]);
+    return h;
+}
+
+/*
+** Warnings (stderr; the exit status is unchanged) for values the options
+** accept but that lie outside what this vehicle or cycle makes sensible:
+** an initial SOC outside the vehicle's own SOC window (the strategy spends
+** the run steering back, and the SOC-corrected figure is found from
+** inside the window anyway), --soc or a coolant temperature for a part the
+** vehicle does not have, a step longer than the trace's own samples (the
+** trace between them is not followed), a forward step above 1 s (the driver
+** model's speed loop is tuned for 0.1 s).
+*/
+static void run_warnings(const char *cmd, const cli_run_args *a, const hev_vehicle *veh,
+                         const hev_cycle *cyc)
+{
+    if (a->soc >= 0.0 && !veh->has_store)
+        fprintf(stderr, "hevsim: %s: warning: %s has no store; --soc %g is not used\n", cmd,
+                veh->name, a->soc);
+    else if (a->soc >= 0.0 && (a->soc < veh->soc_min || a->soc > veh->soc_max))
+        fprintf(stderr, "hevsim: %s: warning: --soc %g is outside %s's SOC window %.2f-%.2f "
+                        "(the energy management steers back into it)\n",
+                cmd, a->soc, veh->name, veh->soc_min, veh->soc_max);
+    if ((a->cold || a->has_engine_temp) && !veh->has_engine)
+        fprintf(stderr, "hevsim: %s: warning: %s has no engine; --%s is not used\n", cmd,
+                veh->name, a->cold ? "cold" : "engine-temp-c");
+    const double h = trace_step(cyc);
+    if (a->dt > 0.0 && h > 0.0 && a->dt > h * (1.0 + 1e-9))
+        fprintf(stderr, "hevsim: %s: warning: --dt %g s is longer than the cycle's own samples "
+                        "(%g s): the trace between steps is not followed\n", cmd, a->dt, h);
+    if (a->forward && a->dt > 1.0)
+        fprintf(stderr, "hevsim: %s: warning: --dt %g s with --forward: the driver model is "
+                        "made for steps of about 0.1 s\n", cmd, a->dt);
+}
+
 int cli_run_begin(int argc, char **argv, const char *cmd, cli_run_args *a, hev_vehicle **veh,
                   hev_cycle *cyc, hev_sim_options *opt)
 {
@@ -222,6 +263,7 @@ int cli_run_begin(int argc, char **argv, const char *cmd, cli_run_args *a, hev_v
         *veh = NULL;
         return cli_fail_lookup(&err, CLI_NAME_CYCLE, a->cycle);
     }
+    run_warnings(cmd, a, *veh, cyc);
     *opt = hev_sim_options_default();
     opt->mode = a->forward ? HEV_SIM_FORWARD : HEV_SIM_BACKWARD;
     opt->dt = a->dt > 0.0 ? a->dt : (a->forward ? 0.1 : 1.0);
