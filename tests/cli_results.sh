@@ -37,6 +37,7 @@ example 3.3 --json
 example 3.4 --json
 example 3.5 --json
 example ecvt --json
+example all --json
 battery default --json
 battery default peak-power --json
 battery default round-trip --json

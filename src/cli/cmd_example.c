@@ -42,16 +42,27 @@ int cmd_example(int argc, char **argv)
         return id ? CLI_EXIT_OK : cli_usage_error("example: give an example id (see 'hevsim example list')");
     }
     if (!strcmp(id, "all")) {
-        if (o.out || o.json)
-            return cli_usage_error("example all: --json and --out need one example id");
+        if (o.out)
+            return cli_usage_error("example all: --out needs one example id");
         rc = CLI_EXIT_OK;
+        if (o.json) /* one array: [{"id", "result"}, ...] */
+            printf("[");
         for (const example_entry *e = examples; e->id; ++e) {
-            printf("== Example %s: %s\n", e->id, e->summary);
+            if (o.json)
+                printf("%s{\"id\":\"%s\",\"result\":", e == examples ? "" : ",", e->id);
+            else
+                printf("== Example %s: %s\n", e->id, e->summary);
+            fflush(stdout);
             int r = e->run(&o);
-            if (r != CLI_EXIT_OK)
+            if (r != CLI_EXIT_OK) {
                 rc = r;
-            printf("\n");
+                if (o.json)
+                    printf("null"); /* its message is on stderr */
+            }
+            printf(o.json ? "}" : "\n");
         }
+        if (o.json)
+            printf("]\n");
         return rc;
     }
     for (const example_entry *e = examples; e->id; ++e)
