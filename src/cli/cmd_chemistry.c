@@ -79,7 +79,7 @@ static int parse(int argc, char **argv, chem_args *a)
     const cli_opt opts[] = {
         CLI_OPT_JSON_OUT_AS(&a->o, "FILE.yaml", "sizing: write the sized pack as a battery file"),
         {.name = "energy-kwh", .kind = CLI_OPT_DOUBLE, .d = &a->e_kwh, .lo = 1e-6, .hi = 1e6,
-         .unit = "kWh", .help = "sizing: pack energy"},
+         .unit = "kWh", .help = "sizing (with --power-kw and --voltage): pack energy"},
         {.name = "power-kw", .kind = CLI_OPT_DOUBLE, .d = &a->p_kw, .lo = 1e-6, .hi = 1e6,
          .unit = "kW", .help = "sizing: 10-s pack power"},
         {.name = "voltage", .kind = CLI_OPT_DOUBLE, .d = &a->volt, .lo = 1e-3, .hi = 1e5,

@@ -219,7 +219,7 @@ static int ident_parse(int argc, char **argv, ident_args *a)
         {.name = "capacity-ah", .kind = CLI_OPT_DOUBLE, .d = &a->cap, .lo = 1e-6, .hi = 1e6,
          .unit = "A*h", .def = "4.4", .help = "cell capacity (coulomb counting)"},
         {.name = "series", .kind = CLI_OPT_DOUBLE, .d = &a->series, .lo = 1, .hi = 100000,
-         .def = "1", .help = "cells in series in the written battery file"},
+         .unit = "cells", .def = "1", .help = "cells in series in the written battery file"},
         {.name = "no-refine", .kind = CLI_OPT_FLAG, .b = &a->no_refine,
          .help = "no drift-correction iterations"},
         {.name = NULL},
