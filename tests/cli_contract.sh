@@ -61,9 +61,9 @@ expect 2 "--engine-temp-c needs a temperature" run conventional --engine-temp-c 
 for v in '' '0' '-1' '1.5' '1e3' '99999999999' '2147483648' '1000001' ' 5'; do
     expect 2 "--runs needs a whole number of runs in [1, 1000000], got '$v'" bench bev --runs "$v"
 done
-expect 2 "--dt needs a value" run bev --dt
+expect 2 "option '--dt' needs a value" run bev --dt
 expect 2 "--cycle needs a value, got ''" run bev --cycle ''
-expect 2 "--out needs a value" run bev --out
+expect 2 "option '--out' needs a value" run bev --out
 empty "option values"
 
 # 4. lists and overrides: every value given is meant

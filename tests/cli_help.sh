@@ -72,7 +72,7 @@ expect() { # exit, text, args...
     [ $rc -eq "$want" ] || fail "$*: exit $rc, want $want"
     grep -qF -- "$text" "$TMP/e" || fail "$*: no '$text' in: $(cat "$TMP/e")"
 }
-expect 2 "--cycle needs a value" run bev --cycle
+expect 2 "hevsim: run: option '--cycle' needs a value" run bev --cycle
 expect 2 "did you mean '--cycle'?" run bev --cyle udds
 expect 2 "did you mean '--cycle'?" run bev --cyle=udds
 expect 2 "did you mean '--capacity-ah'?" hppc identify x.csv --capacity-a 3

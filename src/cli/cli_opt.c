@@ -239,8 +239,8 @@ int cli_opt_parse(const cli_optspec *sp, int argc, char **argv, cli_args *pos)
             if (k < 0 || k >= n || !spelled_out(argv[cur], sp->opts[k].name))
                 return unknown(sp, argv[cur]);
             const char *vcmd = sp->val_cmd ? sp->val_cmd : sp->cmd;
-            if (c == ':')
-                return say(vcmd, sp->opts[k].name, " needs a value", "");
+            if (c == ':') /* "option '--cycle' needs a value" */
+                return cli_usage_error("%s: option '--%s' needs a value", vcmd, sp->opts[k].name);
             rc = store(vcmd, &sp->opts[k], optarg);
         }
         if (rc != CLI_EXIT_OK)

@@ -12,7 +12,7 @@
 ** strictly left to right and the first error stops the parse, printed as
 ** "hevsim: CMD: ..." (exit status CLI_EXIT_INPUT): an unknown option (with
 ** the nearest name of the table: "did you mean '--cycle'?"), an
-** abbreviated one, "--", a missing value ("--NAME needs a value"), a number
+** abbreviated one, "--", a missing value ("option '--NAME' needs a value"), a number
 ** that is not one (empty, trailing text, overflow, subnormal) or is outside
 ** its range, one positional argument too many, too few at the end.
 */
