@@ -26,7 +26,7 @@ find_package(PkgConfig REQUIRED)
 # include none of them): one list, used for the link, hevsim.pc's
 # Requires.private and the CMake package's dependencies. A module added here
 # (e.g. libcjson) is carried to all three.
-set(HEV_LIB_PKGS libfyaml)
+set(HEV_LIB_PKGS libfyaml libcjson) # libcjson: hev_results_to_json (src/io/results_json.c)
 set(HEV_LIB_PKG_TARGETS "")
 foreach(pkg ${HEV_LIB_PKGS})
   pkg_check_modules(HEV_${pkg} REQUIRED IMPORTED_TARGET ${pkg})
@@ -144,6 +144,9 @@ if(HEV_BUILD_CLI)
   target_link_libraries(hevsim PRIVATE hevsim_static PkgConfig::CJSON
                         $<$<BOOL:${HEV_WITH_PLPLOT}>:PkgConfig::PLPLOT>)
   include(cmake/study.cmake) # sweep --jobs (threads), MPI, NLopt: docs/sweep.md
+  # man/hevsim.1 from the command and option tables (tests/cli_manpage.sh checks it)
+  add_custom_target(manpage COMMAND sh -c "$<TARGET_FILE:hevsim> help --man > man/hevsim.1"
+                    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR} DEPENDS hevsim VERBATIM)
 endif()
 
 # ---- install (docs/install.md) --------------------------------------------

@@ -1,6 +1,7 @@
 /* cmd_cycle.c - `hevsim cycle NAME|FILE [--json] [--dt S] [--out FILE]`:
 ** load a drive cycle (by name through the search path, or by path), print
 ** its statistics, optionally write it resampled as CSV. */
+#include "hevsim/csv.h"
 #include "cli.h"
 #include "cli_opt.h"
 #include "cli_out.h"
@@ -53,7 +54,7 @@ int cmd_cycle(int argc, char **argv)
     cli_opts o = {0};
     double dt = 0.0;
     const cli_opt opts[] = {
-        CLI_OPT_JSON_OUT(&o),
+        CLI_OPT_JSON_OUT_AS(&o, "FILE.csv", "write the (resampled) cycle as CSV"),
         {.name = "dt", .kind = CLI_OPT_DOUBLE, .d = &dt, .lo = 0.0, .hi = HUGE_VAL,
          .flags = CLI_OPT_OPEN_LO, .bad = ": '%s' is not a positive number of seconds",
          .unit = "s", .def = "the file's own points", .help = "resample to this step"},
@@ -74,7 +75,7 @@ int cmd_cycle(int argc, char **argv)
     hev_error_clear(&err);
     hev_cycle raw = {0}, c = {0};
     if (hev_cycle_load(src, &raw, &err) != HEV_OK)
-        return cli_fail(&err);
+        return cli_fail_lookup(&err, CLI_NAME_CYCLE, src);
     if ((rc = resample_within_limits(&raw, dt, &c)) != CLI_EXIT_OK)
         return rc;
     hev_cycle_summary st;
@@ -86,6 +87,8 @@ int cmd_cycle(int argc, char **argv)
             hev_cycle_free(&c);
             return cli_fail(&err);
         }
+        const hev_csv_meta m = {NULL, c.name, NULL, NULL, dt};
+        hev_csv_write_meta(of.f, &m);
         fprintf(of.f, "time_s,speed_mps,grade_rad\n");
         for (int k = 0; k < c.n; ++k)
             fprintf(of.f, "%.10g,%.10g,%.10g\n", c.t[k], c.v[k], c.grade[k]);

@@ -18,29 +18,51 @@ static const example_entry examples[] = {
 int cmd_example(int argc, char **argv)
 {
     cli_opts o = {0};
-    const cli_opt opts[] = {CLI_OPT_JSON_OUT(&o), {.name = NULL}};
+    const cli_opt opts[] = {CLI_OPT_JSON_OUT_AS(&o, "FILE.csv", "write the example's series as CSV"), {.name = NULL}};
     const cli_optspec spec = {.cmd = "example", .opts = opts, .max_pos = -1};
     cli_args pos;
     int rc = cli_opt_parse(&spec, argc, argv, &pos);
     if (rc >= 0)
         return rc;
     const char *id = pos.n ? pos.v[pos.n - 1] : NULL; /* the last one named */
+    if (id && !strcmp(id, "list") && o.json) { /* [{"id", "summary"}, ...] */
+        cJSON *arr = cJSON_CreateArray();
+        for (const example_entry *e = examples; e->id; ++e) {
+            cJSON *j = cJSON_CreateObject();
+            cJSON_AddStringToObject(j, "id", e->id);
+            cJSON_AddStringToObject(j, "summary", e->summary);
+            cJSON_AddItemToArray(arr, j);
+        }
+        cli_print_json(arr);
+        return CLI_EXIT_OK;
+    }
     if (!id || !strcmp(id, "list")) {
         for (const example_entry *e = examples; e->id; ++e)
             printf("  %-8s %s\n", e->id, e->summary);
         return id ? CLI_EXIT_OK : cli_usage_error("example: give an example id (see 'hevsim example list')");
     }
     if (!strcmp(id, "all")) {
-        if (o.out || o.json)
-            return cli_usage_error("example all: --json and --out need one example id");
+        if (o.out)
+            return cli_usage_error("example all: --out needs one example id");
         rc = CLI_EXIT_OK;
+        if (o.json) /* one array: [{"id", "result"}, ...] */
+            printf("[");
         for (const example_entry *e = examples; e->id; ++e) {
-            printf("== Example %s: %s\n", e->id, e->summary);
+            if (o.json)
+                printf("%s{\"id\":\"%s\",\"result\":", e == examples ? "" : ",", e->id);
+            else
+                printf("== Example %s: %s\n", e->id, e->summary);
+            fflush(stdout);
             int r = e->run(&o);
-            if (r != CLI_EXIT_OK)
+            if (r != CLI_EXIT_OK) {
                 rc = r;
-            printf("\n");
+                if (o.json)
+                    printf("null"); /* its message is on stderr */
+            }
+            printf(o.json ? "}" : "\n");
         }
+        if (o.json)
+            printf("]\n");
         return rc;
     }
     for (const example_entry *e = examples; e->id; ++e)

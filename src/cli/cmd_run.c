@@ -10,6 +10,7 @@
 #include "cli_opt.h"
 #include "cli_out.h"
 #include "hevsim/cycle.h"
+#include "hevsim/results_json.h"
 #include "hevsim/sim.h"
 #include "hevsim/soc_correct.h"
 #include "hevsim/units.h"
@@ -17,93 +18,29 @@
 #include "plot.h"
 #include "run_util.h"
 
-static void add_audit(cJSON *o, const hev_audit *a)
+/* The library's results JSON (results_json.h) with the run's context. NULL
+** when out of memory (message printed). */
+char *cli_results_json_text(const hev_vehicle *veh, const char *cycle, const char *ems,
+                            bool forward, const hev_results *r)
 {
-    cJSON *j = cJSON_AddObjectToObject(o, "audit");
-    cli_json_num(j, "fuel_j", a->fuel_j);
-    cli_json_num(j, "store_j", a->store_j);
-    cli_json_num(j, "aero_j", a->aero_j);
-    cli_json_num(j, "rolling_j", a->rolling_j);
-    cli_json_num(j, "grade_j", a->grade_j);
-    cli_json_num(j, "kinetic_j", a->kinetic_j);
-    cli_json_num(j, "loss_engine_j", a->loss_engine_j);
-    cli_json_num(j, "loss_generator_j", a->loss_generator_j);
-    cli_json_num(j, "loss_motor_j", a->loss_motor_j);
-    cli_json_num(j, "loss_transmission_j", a->loss_transmission_j);
-    cli_json_num(j, "loss_final_drive_j", a->loss_final_drive_j);
-    cli_json_num(j, "loss_brake_j", a->loss_brake_j);
-    cli_json_num(j, "loss_store_j", a->loss_store_j);
-    cli_json_num(j, "accessory_j", a->accessory_j);
-    cli_json_num(j, "residual_j", a->residual_j);
-    cli_json_num(j, "residual_rel", a->residual_rel);
+    hev_json_options jo = hev_json_options_default();
+    jo.vehicle = veh;
+    jo.cycle = cycle;
+    jo.ems = ems;
+    jo.mode = forward ? HEV_SIM_FORWARD : HEV_SIM_BACKWARD;
+    hev_error err;
+    char *s = hev_results_to_json(r, &jo, &err);
+    if (!s)
+        cli_fail_run(&err);
+    return s;
 }
 
 cJSON *cli_results_json(const hev_vehicle *veh, const char *cycle, const char *ems,
                         bool forward, const hev_results *r)
 {
-    cJSON *o = cJSON_CreateObject();
-    cJSON_AddStringToObject(o, "vehicle", veh->name);
-    cJSON_AddStringToObject(o, "architecture", hev_arch_name(veh->arch));
-    cJSON_AddStringToObject(o, "cycle", cycle);
-    cJSON_AddStringToObject(o, "ems", ems);
-    cJSON_AddStringToObject(o, "mode", forward ? "forward" : "backward");
-    cli_json_num(o, "dt_s", r->dt);
-    cJSON_AddNumberToObject(o, "steps", r->steps);
-    cli_json_num(o, "duration_s", r->duration_s);
-    cli_json_num(o, "distance_km", r->distance_m / 1000.0);
-    cli_json_num(o, "distance_trace_km", r->distance_trace_m / 1000.0);
-    cli_json_num(o, "fuel_kg", r->fuel_kg);
-    cli_json_num(o, "fuel_l", r->fuel_l);
-    cli_json_num(o, "fuel_l_per_100km", r->fuel_l_per_100km);
-    cli_json_num(o, "mpg_us", r->mpg_us);
-    cli_json_num(o, "co2_g_per_km", r->co2_g_per_km);
-    cli_json_num(o, "co_g_per_km", r->emis_g_per_km[HEV_SPECIES_CO]);
-    cli_json_num(o, "hc_g_per_km", r->emis_g_per_km[HEV_SPECIES_HC]);
-    cli_json_num(o, "nox_g_per_km", r->emis_g_per_km[HEV_SPECIES_NOX]);
-    cli_json_num(o, "pm_g_per_km", r->emis_g_per_km[HEV_SPECIES_PM]);
-    cli_json_num(o, "elec_wh_per_km", r->elec_wh_per_km);
-    cli_json_num(o, "soc_initial", r->soc_initial);
-    cli_json_num(o, "soc_final", r->soc_final);
-    cli_json_num(o, "soc_min", r->soc_min);
-    cli_json_num(o, "soc_max", r->soc_max);
-    cli_json_num(o, "fuel_l_per_100km_soc_corrected", r->fuel_l_per_100km_soc_corrected);
-    static const char *const cor[] = {"none", "linear_j1711", "iterated", "not_applicable"};
-    cJSON_AddStringToObject(o, "soc_correction", cor[r->soc_correction]);
-    cJSON_AddNumberToObject(o, "engine_starts", r->engine_starts);
-    cli_json_num(o, "engine_on_s", r->engine_on_s);
-    cli_json_num(o, "engine_power_min_w", r->engine_power_min_w);
-    cli_json_num(o, "engine_power_max_w", r->engine_power_max_w);
-    cli_json_num(o, "map_extrapolated_s", r->map_extrapolated_s);
-    cJSON_AddBoolToObject(o, "cold_start", r->cold_start);
-    if (veh->has_engine) {
-        cli_json_num(o, "engine_temp_initial_c", r->engine_temp_initial - HEV_CELSIUS_K);
-        cli_json_num(o, "engine_temp_final_c", r->engine_temp_final - HEV_CELSIUS_K);
-        cli_json_num(o, "cold_fuel_extra_l",
-                     r->cold_fuel_extra_kg / veh->engine.fuel.density_kg_per_l);
-    }
-    if (veh->has_store) {
-        cli_json_num(o, "store_current_min_a", r->store_current_min_a);
-        cli_json_num(o, "store_current_max_a", r->store_current_max_a);
-        cli_json_num(o, "store_voltage_min_v", r->store_voltage_min_v);
-        cli_json_num(o, "store_voltage_max_v", r->store_voltage_max_v);
-        cli_json_num(o, "store_temp_initial_c", r->store_temp_initial - HEV_CELSIUS_K);
-        cli_json_num(o, "store_temp_max_c", r->store_temp_max - HEV_CELSIUS_K);
-        cli_json_num(o, "store_temp_final_c", r->store_temp_final - HEV_CELSIUS_K);
-    }
-    cJSON *m = cJSON_AddObjectToObject(o, "time_in_mode_s");
-    for (int i = 0; i < HEV_MODE_COUNT; ++i)
-        cli_json_num(m, hev_mode_name((hev_mode)i), r->time_in_mode_s[i]);
-    cJSON_AddBoolToObject(o, "trace_miss", r->trace_miss);
-    cJSON_AddNumberToObject(o, "trace_miss_samples", r->trace_miss_samples);
-    cli_json_num(o, "max_speed_shortfall_mps", r->max_speed_shortfall_mps);
-    cli_json_num(o, "distance_error_m", r->distance_error_m);
-    if (r->store_depleted_s >= 0.0) /* a result, not an error (docs/simulation.md) */
-        cli_json_num(o, "store_depleted_s", r->store_depleted_s);
-    else
-        cJSON_AddNullToObject(o, "store_depleted_s");
-    cli_json_num(o, "accessory_unmet_j", r->accessory_unmet_j);
-    cli_json_num(o, "audit_residual_rel", r->audit.residual_rel);
-    add_audit(o, &r->audit);
+    char *s = cli_results_json_text(veh, cycle, ems, forward, r);
+    cJSON *o = s ? cJSON_Parse(s) : NULL;
+    hev_free(s);
     return o;
 }
 
@@ -225,18 +162,33 @@ static int run_parse(int argc, char **argv, cli_run_args *a, const char *cmd)
         {.name = "engine-temp-c", .kind = CLI_OPT_DOUBLE, .d = &a->engine_temp_c,
          .lo = -HEV_CELSIUS_K, .hi = 500.0, .flags = CLI_OPT_OPEN_LO,
          .bad = " needs a temperature in degC above absolute zero and <= 500, got '%s'",
-         .unit = "degC", .help = "engine coolant start temperature"},
+         .unit = "degC", .def = "hot (the engine's own warm temperature)",
+         .help = "engine coolant start temperature"},
         {.name = "runs", .kind = CLI_OPT_INT, .i = &a->runs, .lo = 1, .hi = CLI_BENCH_MAX_RUNS,
          .bad = " needs a whole number of runs in [1, " CLI_STR(CLI_BENCH_MAX_RUNS) "], got '%s'",
          .def = "about 1 s of runs",
          .help = "bench: repetitions"},
         {.name = "plot", .kind = CLI_OPT_CALL, .ctx = &a->plot, .call = plot_opt,
          .unit = "FIG.svg|FIG.png", .help = "draw the run's series"}, /* run only */
-        {.name = NULL},
     };
-    if (strcmp(cmd, "run") != 0)
-        opts[sizeof opts / sizeof opts[0] - 2].name = NULL; /* no --plot */
-    const cli_optspec spec = {.cmd = cmd, .opts = opts, .min_pos = 1,
+    /* the table of cmd: --plot for run only, --runs for bench only; --out
+    ** is run's (balance and bench refuse it with their own message) */
+    const bool is_run = !strcmp(cmd, "run"), is_bench = !strcmp(cmd, "bench");
+    cli_opt table[sizeof opts / sizeof opts[0] + 1];
+    size_t n = 0;
+    for (size_t i = 0; i < sizeof opts / sizeof opts[0]; ++i) {
+        if ((!strcmp(opts[i].name, "plot") && !is_run) ||
+            (!strcmp(opts[i].name, "runs") && !is_bench))
+            continue;
+        table[n] = opts[i];
+        if (!strcmp(opts[i].name, "out") && !is_run)
+            table[n].flags |= CLI_OPT_HIDDEN;
+        if (!strcmp(opts[i].name, "out"))
+            table[n].unit = "FILE.csv", table[n].help = "write the time series as CSV";
+        ++n;
+    }
+    table[n] = (cli_opt){.name = NULL};
+    const cli_optspec spec = {.cmd = cmd, .opts = table, .min_pos = 1,
                               .too_few = "give a vehicle (name or file; see 'hevsim list')",
                               .max_pos = 1};
     cli_args pos;
@@ -249,9 +201,50 @@ static int run_parse(int argc, char **argv, cli_run_args *a, const char *cmd)
         return cli_usage_error("%s: give --cold or --engine-temp-c, not both", cmd);
     if (!a->cycle)
         a->cycle = "udds";
-    if (a->o.out && !strcmp(cmd, "balance"))
-        return cli_usage_error("balance: --out is not supported (use 'hevsim run')");
+    if (a->o.out && strcmp(cmd, "run") != 0)
+        return cli_usage_error("%s: --out is not supported (use 'hevsim run')", cmd);
     return -1;
+}
+
+/* The largest sample spacing of the cycle's own trace, s. */
+static double trace_step(const hev_cycle *c)
+{
+    double h = 0.0;
+    for (int k = 1; k < c->n; ++k)
+        h = fmax(h, c->t[k] - c->t[k - 1]);
+    return h;
+}
+
+/*
+** Warnings (stderr; the exit status is unchanged) for values the options
+** accept but that lie outside what this vehicle or cycle makes sensible:
+** an initial SOC outside the vehicle's own SOC window (the strategy spends
+** the run steering back, and the SOC-corrected figure is found from
+** inside the window anyway), --soc or a coolant temperature for a part the
+** vehicle does not have, a step longer than the trace's own samples (the
+** trace between them is not followed), a forward step above 1 s (the driver
+** model's speed loop is tuned for 0.1 s).
+*/
+static void run_warnings(const char *cmd, const cli_run_args *a, const hev_vehicle *veh,
+                         const hev_cycle *cyc)
+{
+    if (a->soc >= 0.0 && !veh->has_store)
+        fprintf(stderr, "hevsim: %s: warning: %s has no store; --soc %g is not used\n", cmd,
+                veh->name, a->soc);
+    else if (a->soc >= 0.0 && (a->soc < veh->soc_min || a->soc > veh->soc_max))
+        fprintf(stderr, "hevsim: %s: warning: --soc %g is outside %s's SOC window %.2f-%.2f "
+                        "(the energy management steers back into it)\n",
+                cmd, a->soc, veh->name, veh->soc_min, veh->soc_max);
+    if ((a->cold || a->has_engine_temp) && !veh->has_engine)
+        fprintf(stderr, "hevsim: %s: warning: %s has no engine; --%s is not used\n", cmd,
+                veh->name, a->cold ? "cold" : "engine-temp-c");
+    const double h = trace_step(cyc);
+    if (a->dt > 0.0 && h > 0.0 && a->dt > h * (1.0 + 1e-9))
+        fprintf(stderr, "hevsim: %s: warning: --dt %g s is longer than the cycle's own samples "
+                        "(%g s): the trace between steps is not followed\n", cmd, a->dt, h);
+    if (a->forward && a->dt > 1.0)
+        fprintf(stderr, "hevsim: %s: warning: --dt %g s with --forward: the driver model is "
+                        "made for steps of about 0.1 s\n", cmd, a->dt);
 }
 
 int cli_run_begin(int argc, char **argv, const char *cmd, cli_run_args *a, hev_vehicle **veh,
@@ -263,13 +256,14 @@ int cli_run_begin(int argc, char **argv, const char *cmd, cli_run_args *a, hev_v
         return rc;
     hev_error err;
     if (hev_vehicle_load_by_name(a->vehicle, veh, &err) != HEV_OK)
-        return cli_fail(&err);
+        return cli_fail_lookup(&err, CLI_NAME_VEHICLE, a->vehicle);
     memset(cyc, 0, sizeof *cyc);
     if (hev_cycle_load(a->cycle, cyc, &err) != HEV_OK) {
         hev_vehicle_free(*veh);
         *veh = NULL;
-        return cli_fail(&err);
+        return cli_fail_lookup(&err, CLI_NAME_CYCLE, a->cycle);
     }
+    run_warnings(cmd, a, *veh, cyc);
     *opt = hev_sim_options_default();
     opt->mode = a->forward ? HEV_SIM_FORWARD : HEV_SIM_BACKWARD;
     opt->dt = a->dt > 0.0 ? a->dt : (a->forward ? 0.1 : 1.0);
@@ -282,24 +276,12 @@ int cli_run_begin(int argc, char **argv, const char *cmd, cli_run_args *a, hev_v
     return -1;
 }
 
-void cli_soc_correct(const hev_vehicle *veh, hev_sim *sim, hev_results *res)
+int cli_soc_correct(const hev_vehicle *veh, hev_sim *sim, hev_results *res)
 {
-    if (!veh->has_engine || !veh->has_store)
-        return;
-    /* charge-sustaining figure: the control engineer's iterated balance
-    ** (J1711-style regression as fallback); keeps the sim's own linear
-    ** estimate if both fail */
-    hev_soc_corr_options o = hev_soc_corr_options_default();
-    o.soc_lo = veh->soc_min;
-    o.soc_hi = veh->soc_max;
-    hev_soc_corrected c;
-    hev_results bal;
     hev_error err;
-    if (hev_sim_soc_corrected(sim, &o, res, &c, &bal, &err) == HEV_OK &&
-        isfinite(c.fuel_l_per_100km)) {
-        res->fuel_l_per_100km_soc_corrected = c.fuel_l_per_100km;
-        res->soc_correction = c.method;
-    }
+    if (hev_sim_balance(sim, veh, res, &err) != HEV_OK)
+        return cli_fail_run(&err); /* out of memory, a resource limit */
+    return CLI_EXIT_OK;
 }
 
 const char *cli_ems_name(const hev_vehicle *veh, const char *ems)
@@ -312,7 +294,7 @@ int cli_run_sim(const hev_vehicle *veh, const hev_cycle *cyc, const hev_sim_opti
 {
     hev_error err;
     if (hev_sim_create(veh, cyc, opt, sim, &err) != HEV_OK)
-        return cli_fail(&err);
+        return cli_fail_lookup(&err, CLI_NAME_EMS, opt->ems);
     if (hev_sim_run(*sim, res, &err) != HEV_OK)
         return cli_fail_run(&err); /* e.g. a failed audit */
     return CLI_EXIT_OK;
@@ -369,12 +351,18 @@ int cmd_run(int argc, char **argv)
         (rc = cli_run_sim(veh, &cyc, &opt, &sim, &res)) != CLI_EXIT_OK ||
         (rc = run_write(&a, sim, &outs, k_csv, k_fig, veh, cyc.name)) != CLI_EXIT_OK)
         goto done;
-    cli_soc_correct(veh, sim, &res);
-    if ((rc = cli_out_commit(&outs)) != CLI_EXIT_OK)
+    if ((rc = cli_soc_correct(veh, sim, &res)) != CLI_EXIT_OK ||
+        (rc = cli_out_commit(&outs)) != CLI_EXIT_OK)
         goto done;
-    if (a.o.json)
-        cli_print_json(cli_results_json(veh, cyc.name, cli_ems_name(veh, a.ems), a.forward, &res));
-    else
+    if (a.o.json) {
+        char *js = cli_results_json_text(veh, cyc.name, cli_ems_name(veh, a.ems), a.forward, &res);
+        if (!js) {
+            rc = CLI_EXIT_FAIL;
+            goto done;
+        }
+        puts(js);
+        hev_free(js);
+    } else
         cli_results_print(veh, cyc.name, cli_ems_name(veh, a.ems), a.forward, &res);
 done:
     if (rc != CLI_EXIT_OK)
