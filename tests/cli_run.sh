@@ -99,7 +99,7 @@ echo "$out" | grep -q '"udds"' || fail "udds not listed"
 
 # 6. examples 3.3 and 3.4
 out=$("$BIN" example 3.3 --json) || fail "example 3.3 exit $?"
-for k in fuel_l_per_100km engine_power_min_w engine_power_max_w; do
+for k in fuel_l_per_100km bus_demand_min_w bus_demand_max_w; do
     echo "$out" | grep -q "\"$k\":" || fail "3.3 key $k"
 done
 # the file's operating line is a calibration toward the seed's 8.85: its fuel

@@ -192,10 +192,10 @@ static void example_3_3(void **state)
     hev_results b = run(vb, &c, HEV_SIM_BACKWARD, 1.0, NULL);
     assert_close(r.distance_m, 11990.2, 1.0); /* PROVENANCE.md: 11.9902 km */
     assert_false(r.trace_miss);
-    assert_true(r.engine_power_min_w < -15e3 && r.engine_power_min_w > -30e3);
-    assert_true(r.engine_power_max_w > 30e3 && r.engine_power_max_w < 50e3);
-    assert_rel(b.engine_power_min_w, r.engine_power_min_w, 1e-12);
-    assert_rel(b.engine_power_max_w, r.engine_power_max_w, 1e-12);
+    assert_true(r.bus_demand_min_w < -15e3 && r.bus_demand_min_w > -30e3);
+    assert_true(r.bus_demand_max_w > 30e3 && r.bus_demand_max_w < 50e3);
+    assert_rel(b.bus_demand_min_w, r.bus_demand_min_w, 1e-12);
+    assert_rel(b.bus_demand_max_w, r.bus_demand_max_w, 1e-12);
     check_3_3_balance(v, &r);
     check_3_3_balance(vb, &b);
     /* at each breakpoint power of the best line: no more fuel than at the

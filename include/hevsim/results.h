@@ -97,7 +97,7 @@ typedef enum hev_soc_correction {
 **   no store (conventional): elec_wh_per_km, soc_*, store_current_*,
 **     store_voltage_*, store_temp_*; series: store power, current,
 **     voltage, SOC, temperature and heat.
-** (engine_power_min_w/max_w are the shaft demand, which every vehicle has.)
+**   no motor (conventional): bus_demand_*.
 */
 
 typedef struct hev_results {
@@ -140,7 +140,11 @@ typedef struct hev_results {
     double engine_state_s[4];     /* time in each engine state: off, cranking, idle, on
                                      (backward / forward: off, -, idle points, on), s */
     int gear_shifts;              /* gear changes of the run (stepped gearboxes) */
-    double engine_power_min_w;/* lowest engine-shaft demand seen (series: motor + accessories), W */
+    double bus_demand_min_w;  /* lowest power the traction motor (MG2) and the accessories
+                                 draw from the bus (Fig. 3.9's "engine-shaft demand" of the
+                                 series car), W; vehicles with a motor */
+    double bus_demand_max_w;  /* highest, W */
+    double engine_power_min_w;/* lowest engine brake power while it runs, W; with an engine */
     double engine_power_max_w;/* highest, W */
     double map_extrapolated_s;/* time the fuel map was extrapolated above its top row, s */
     double infeasible_s;      /* time the powertrain could not meet the demand, s */

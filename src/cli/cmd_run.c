@@ -84,8 +84,19 @@ void cli_results_print(const hev_vehicle *veh, const char *cycle, const char *em
                r->store_temp_initial - HEV_CELSIUS_K, r->store_temp_final - HEV_CELSIUS_K,
                r->store_temp_max - HEV_CELSIUS_K);
     }
-    printf("  shaft demand range  %10.1f ... %.1f kW\n", r->engine_power_min_w / 1e3,
-           r->engine_power_max_w / 1e3);
+    if (veh->has_engine) {
+        printf("  engine power range  %10.1f ... %.1f kW while on\n", r->engine_power_min_w / 1e3,
+               r->engine_power_max_w / 1e3);
+        printf("  engine states       off %.1f s, cranking %.2f s, idle %.1f s, on %.1f s; "
+               "starts cost %.2f g fuel, %.1f kJ crank energy\n",
+               r->engine_state_s[0], r->engine_state_s[1], r->engine_state_s[2],
+               r->engine_state_s[3], r->engine_start_fuel_g, r->engine_start_energy_j / 1e3);
+    }
+    if (veh->has_motor)
+        printf("  bus demand range    %10.1f ... %.1f kW (motor + accessories)\n",
+               r->bus_demand_min_w / 1e3, r->bus_demand_max_w / 1e3);
+    if (veh->has_gearbox)
+        printf("  gear shifts         %10d\n", r->gear_shifts);
     printf("  time in mode       ");
     for (int i = 0; i < HEV_MODE_COUNT; ++i)
         if (r->time_in_mode_s[i] > 0.0)
@@ -102,19 +113,21 @@ void cli_results_print(const hev_vehicle *veh, const char *cycle, const char *em
            r->trace_miss ? "MISSED" : "followed", r->trace_miss_samples,
            r->max_speed_shortfall_mps, r->distance_error_m);
     const hev_audit *a = &r->audit;
-    printf("  energy audit        fuel %.1f kJ + store %.1f kJ = road %.1f kJ (aero %.1f, "
-           "rolling %.1f, grade %.1f) + kinetic %.1f kJ + losses %.1f kJ; residual %.2e\n",
-           a->fuel_j / 1e3, a->store_j / 1e3,
+    printf("  energy audit        fuel %.1f kJ + store %.1f kJ + starter %.1f kJ = road %.1f kJ "
+           "(aero %.1f, rolling %.1f, grade %.1f) + kinetic %.1f kJ + rotating %.1f kJ + losses "
+           "%.1f kJ; residual %.2e\n",
+           a->fuel_j / 1e3, a->store_j / 1e3, a->starter_j / 1e3,
            (a->aero_j + a->rolling_j + a->grade_j) / 1e3, a->aero_j / 1e3, a->rolling_j / 1e3,
-           a->grade_j / 1e3, a->kinetic_j / 1e3,
+           a->grade_j / 1e3, a->kinetic_j / 1e3, a->rotating_j / 1e3,
            (a->loss_engine_j + a->loss_generator_j + a->loss_motor_j + a->loss_transmission_j +
-            a->loss_final_drive_j + a->loss_brake_j + a->loss_store_j + a->accessory_j) / 1e3,
+            a->loss_converter_j + a->loss_final_drive_j + a->loss_brake_j + a->loss_store_j +
+            a->accessory_j) / 1e3,
            a->residual_rel);
-    printf("    losses kJ: engine %.1f, generator %.1f, motor %.1f, transmission %.1f, final "
-           "drive %.1f, brakes %.1f, store %.1f, accessories %.1f\n",
+    printf("    losses kJ: engine %.1f, generator %.1f, motor %.1f, transmission %.1f, "
+           "converter %.1f, final drive %.1f, brakes %.1f, store %.1f, accessories %.1f\n",
            a->loss_engine_j / 1e3, a->loss_generator_j / 1e3, a->loss_motor_j / 1e3,
-           a->loss_transmission_j / 1e3, a->loss_final_drive_j / 1e3, a->loss_brake_j / 1e3,
-           a->loss_store_j / 1e3, a->accessory_j / 1e3);
+           a->loss_transmission_j / 1e3, a->loss_converter_j / 1e3, a->loss_final_drive_j / 1e3,
+           a->loss_brake_j / 1e3, a->loss_store_j / 1e3, a->accessory_j / 1e3);
 }
 
 cli_opt cli_run_dt_opt(double *dt)

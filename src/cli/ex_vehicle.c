@@ -1,7 +1,7 @@
 /*
 ** ex_vehicle.c - the seed's whole-vehicle examples:
 **   3.3  the series HEV (data/vehicles/seed-series.yaml) on UDDS: fuel
-**        economy, engine-shaft demand range (Fig. 3.9), operating line
+**        economy, bus demand range (motor + accessories: what Fig. 3.9 calls the engine-shaft demand), operating line
 **        (Fig. 3.10); the seed's 1.06 L / 12 km = 8.85 L/100 km. The file's
 **        line is a calibration toward 8.85; the best-BSFC line's result is
 **        reported beside it;
@@ -98,8 +98,8 @@ static void print_3_3(const hev_vehicle *veh, bool calibrated, const hev_results
         cli_json_num(j, "fuel_l_per_100km_soc_corrected", r->fuel_l_per_100km_soc_corrected);
         cli_json_num(j, "fuel_l", r->fuel_l);
         cli_json_num(j, "distance_km", r->distance_m / 1e3);
-        cli_json_num(j, "engine_power_min_w", r->engine_power_min_w);
-        cli_json_num(j, "engine_power_max_w", r->engine_power_max_w);
+        cli_json_num(j, "bus_demand_min_w", r->bus_demand_min_w);
+        cli_json_num(j, "bus_demand_max_w", r->bus_demand_max_w);
         cli_json_num(j, "soc_initial", r->soc_initial);
         cli_json_num(j, "soc_final", r->soc_final);
         cli_json_num(j, "seed_fuel_l_per_100km", SEED_3_3_L_PER_100KM);
@@ -112,8 +112,8 @@ static void print_3_3(const hev_vehicle *veh, bool calibrated, const hev_results
         cli_json_num(bj, "fuel_l_per_100km_soc_corrected", b->fuel_l_per_100km_soc_corrected);
         cli_json_num(bj, "fuel_l", b->fuel_l);
         cli_json_num(bj, "soc_final", b->soc_final);
-        cli_json_num(bj, "engine_power_min_w", b->engine_power_min_w);
-        cli_json_num(bj, "engine_power_max_w", b->engine_power_max_w);
+        cli_json_num(bj, "bus_demand_min_w", b->bus_demand_min_w);
+        cli_json_num(bj, "bus_demand_max_w", b->bus_demand_max_w);
         cli_json_num(bj, "audit_residual_rel", b->audit.residual_rel);
         json_line(bj, "operating_line", bl);
         cJSON *tj = cJSON_AddObjectToObject(bj, "thermostat");
@@ -137,8 +137,8 @@ static void print_3_3(const hev_vehicle *veh, bool calibrated, const hev_results
     printf("  best-BSFC line with the thermostat (engine only at its best point): "
            "%.2f L/100 km, SOC-corrected %.2f L/100 km\n",
            t->fuel_l_per_100km, t->fuel_l_per_100km_soc_corrected);
-    printf("  engine-shaft power demand (motor + accessories, Fig. 3.9): %.1f ... %.1f kW\n",
-           r->engine_power_min_w / 1e3, r->engine_power_max_w / 1e3);
+    printf("  bus demand (motor + accessories; Fig. 3.9's engine-shaft demand): %.1f ... %.1f kW\n",
+           r->bus_demand_min_w / 1e3, r->bus_demand_max_w / 1e3);
     print_line(calibrated ? "operating line used (Fig. 3.10, a CALIBRATION given in the vehicle "
                             "file: set to land near the seed's 8.85)"
                           : "operating line used (Fig. 3.10, best BSFC of the map)",

@@ -54,7 +54,10 @@ static void add_audit(cJSON *o, const hev_audit *a)
     num(j, "loss_engine_j", a->loss_engine_j, true);
     num(j, "loss_generator_j", a->loss_generator_j, true);
     num(j, "loss_motor_j", a->loss_motor_j, true);
+    num(j, "rotating_j", a->rotating_j, true);
+    num(j, "starter_j", a->starter_j, true);
     num(j, "loss_transmission_j", a->loss_transmission_j, true);
+    num(j, "loss_converter_j", a->loss_converter_j, true);
     num(j, "loss_final_drive_j", a->loss_final_drive_j, true);
     num(j, "loss_brake_j", a->loss_brake_j, true);
     num(j, "loss_store_j", a->loss_store_j, true);
@@ -97,8 +100,21 @@ static void add_parts(cJSON *o, const hev_results *r, const hev_vehicle *veh, bo
 {
     num(o, "engine_starts", r->engine_starts, eng);
     num(o, "engine_on_s", r->engine_on_s, eng);
-    num(o, "engine_power_min_w", r->engine_power_min_w, true);
-    num(o, "engine_power_max_w", r->engine_power_max_w, true);
+    num(o, "engine_start_fuel_g", r->engine_start_fuel_g, eng);
+    num(o, "engine_start_energy_j", r->engine_start_energy_j, eng);
+    if (eng) {
+        cJSON *es = cJSON_AddObjectToObject(o, "engine_state_s");
+        static const char *const names[4] = {"off", "cranking", "idle", "on"};
+        for (int i = 0; i < 4; ++i)
+            num(es, names[i], r->engine_state_s[i], true);
+    } else {
+        cJSON_AddNullToObject(o, "engine_state_s");
+    }
+    num(o, "engine_power_min_w", r->engine_power_min_w, eng);
+    num(o, "engine_power_max_w", r->engine_power_max_w, eng);
+    num(o, "bus_demand_min_w", r->bus_demand_min_w, veh ? veh->has_motor : true);
+    num(o, "bus_demand_max_w", r->bus_demand_max_w, veh ? veh->has_motor : true);
+    num(o, "gear_shifts", r->gear_shifts, true);
     num(o, "map_extrapolated_s", r->map_extrapolated_s, eng);
     if (eng)
         cJSON_AddBoolToObject(o, "cold_start", r->cold_start);
@@ -133,7 +149,9 @@ static cJSON *results_object(const hev_results *r, const hev_json_options *o)
     str(j, "architecture", veh ? hev_arch_name(veh->arch) : NULL);
     str(j, "cycle", o->cycle);
     str(j, "ems", o->ems ? o->ems : veh ? hev_ems_kind_name(veh->ems.kind) : NULL);
-    str(j, "mode", o->mode == HEV_SIM_FORWARD ? "forward" : "backward");
+    str(j, "mode", o->mode == HEV_SIM_DYNAMIC   ? "dynamic"
+                   : o->mode == HEV_SIM_FORWARD ? "forward"
+                                                : "backward");
     num(j, "dt_s", r->dt, true);
     cJSON_AddNumberToObject(j, "steps", r->steps);
     num(j, "duration_s", r->duration_s, true);

@@ -588,7 +588,8 @@ typedef struct run_state {
     double fuel_kg, co2, emis[HEV_SPECIES_COUNT], dist;
     double e_term, regen, soc_init, soc_min, soc_max;
     double e_eng_shaft, e_gen_in, e_gen_out, e_chg_term, e_chg_stored;
-    double pdem_min, pdem_max;
+    double pdem_min, pdem_max; /* W, bus demand (motor + accessories) */
+    double peng_min, peng_max; /* W, engine brake power while on */
     int starts;
     double st_max, i_min, i_max, u_min, u_max;
     int shifts;             /* gear changes */
@@ -674,8 +675,8 @@ static hev_status run_begin(hev_sim *sim, run_state *rs, hev_results *res, hev_e
     res->engine_temp_initial = rs->t_cool;
     rs->f_brake_max = veh->brakes.max_torque / veh->driveline.wheel_radius;
     rs->soc_min = rs->soc_max = rs->soc_init;
-    rs->pdem_min = INFINITY;
-    rs->pdem_max = -INFINITY;
+    rs->pdem_min = rs->peng_min = INFINITY;
+    rs->pdem_max = rs->peng_max = -INFINITY;
     double **R = sim->real;
     R[S_T][0] = cyc->t[0];
     R[S_VTRACE][0] = cyc->v[0];
@@ -970,11 +971,13 @@ static void integrate_totals(const hev_sim *sim, run_state *rs, const step_vals 
     rs->was_on = ev->engine_on;
     if (veh->has_engine && sim->opt.mode != HEV_SIM_DYNAMIC) /* dynamic: the machine counts */
         res->engine_state_s[!ev->engine_on ? 0 : (ev->flags & HEV_PT_ENGINE_IDLE) ? 2 : 3] += dt;
-    double pdem = veh->has_motor ? ev->p_mot_elec + veh->accessory_power : ev->p_engine;
-    if (pdem < rs->pdem_min)
-        rs->pdem_min = pdem;
-    if (pdem > rs->pdem_max)
-        rs->pdem_max = pdem;
+    const double pdem = ev->p_mot_elec + veh->accessory_power;
+    rs->pdem_min = pdem < rs->pdem_min ? pdem : rs->pdem_min;
+    rs->pdem_max = pdem > rs->pdem_max ? pdem : rs->pdem_max;
+    if (ev->engine_on) {
+        rs->peng_min = ev->p_engine < rs->peng_min ? ev->p_engine : rs->peng_min;
+        rs->peng_max = ev->p_engine > rs->peng_max ? ev->p_engine : rs->peng_max;
+    }
     res->time_in_mode_s[ev->mode] += dt;
     if (ev->flags & HEV_PT_MAP_EXTRAPOLATED)
         res->map_extrapolated_s += dt;
@@ -1103,8 +1106,10 @@ static void results_totals(const hev_sim *sim, const run_state *rs, hev_results 
         for (int i = 0; i < DYN_ENG_NSTATES; ++i)
             res->engine_state_s[i] = de->state_s[i];
     }
-    res->engine_power_min_w = isfinite(rs->pdem_min) ? rs->pdem_min : 0.0;
-    res->engine_power_max_w = isfinite(rs->pdem_max) ? rs->pdem_max : 0.0;
+    res->bus_demand_min_w = veh->has_motor && isfinite(rs->pdem_min) ? rs->pdem_min : 0.0;
+    res->bus_demand_max_w = veh->has_motor && isfinite(rs->pdem_max) ? rs->pdem_max : 0.0;
+    res->engine_power_min_w = isfinite(rs->peng_min) ? rs->peng_min : 0.0;
+    res->engine_power_max_w = isfinite(rs->peng_max) ? rs->peng_max : 0.0;
     if (veh->has_store && sim->steps > 0) {
         res->store_current_min_a = rs->i_min;
         res->store_current_max_a = rs->i_max;
