@@ -46,7 +46,10 @@ if [ -e "$BUILD/libhevsim.so" ]; then
     soname=$(objdump -p "$P/lib/libhevsim.so" | awk '$1 == "SONAME" {print $2}')
     [ "$soname" = "libhevsim.so.${ver%%.*}" ] || fail "SONAME '$soname', want libhevsim.so.${ver%%.*}"
     [ -e "$P/lib/$soname" ] || fail "no $soname installed"
-    objdump -p "$P/lib/libhevsim.so" | grep -q 'NEEDED.*cjson' && fail "libhevsim.so needs cJSON"
+    # the library needs libfyaml, cJSON (hev_results_to_json), libm and libc only
+    objdump -p "$P/lib/libhevsim.so" | awk '$1 == "NEEDED" {print $2}' |
+        grep -v -e '^libfyaml' -e '^libcjson' -e '^libm\.' -e '^libc\.' -e '^ld-linux' |
+        grep -q . && fail "libhevsim.so needs more than libfyaml, cJSON, libm, libc"
 fi
 grep -q "\"hevsim $ver\"" "$P/share/man/man1/hevsim.1" || fail "man page .TH is not version $ver"
 # no data or shared folder of the source tree compiled in (the read-only data;

@@ -69,7 +69,7 @@ int cmd_bench(int argc, char **argv)
         cJSON *o = cJSON_CreateObject();
         cJSON_AddStringToObject(o, "vehicle", veh->name);
         cJSON_AddStringToObject(o, "cycle", cyc.name);
-        cJSON_AddStringToObject(o, "mode", a.forward ? "forward" : "backward");
+        cJSON_AddStringToObject(o, "mode", cli_mode_name(opt.mode));
         cli_json_num(o, "dt_s", opt.dt);
         cli_json_num(o, "us_per_cycle", med * 1e6);
         cJSON_AddNumberToObject(o, "steps", hev_sim_steps(sim));
@@ -80,7 +80,7 @@ int cmd_bench(int argc, char **argv)
     } else {
         printf("%s on %s (%s, dt %g s): %.1f us per cycle (median of %d runs), %d steps, "
                "%.0f ns per step\n",
-               veh->name, cyc.name, a.forward ? "forward" : "backward", opt.dt, med * 1e6, runs,
+               veh->name, cyc.name, cli_mode_name(opt.mode), opt.dt, med * 1e6, runs,
                hev_sim_steps(sim), med * 1e9 / hev_sim_steps(sim));
     }
     rc = CLI_EXIT_OK;

@@ -146,6 +146,7 @@ static int parse(int argc, char **argv, opt_args *a)
          .unit = "N", .def = "100", .help = "evaluations at most"},
         {.name = "forward", .kind = CLI_OPT_FLAG, .b = &a->st.forward,
          .help = "forward-looking simulation"},
+        cli_dynamic_opt(&a->st.dynamic),
         cli_run_dt_opt(&a->st.dt),
         {.name = NULL},
     };
@@ -192,8 +193,11 @@ static int precheck(const opt_args *a)
             hev_vehicle_free(v);
         }
     }
-    if (a->ems && !hev_ems_find(a->ems))
-        return cli_usage_error("optimize: unknown energy management '%s'", a->ems);
+    if (a->ems && !hev_ems_find(a->ems)) {
+        const int rc = cli_usage_error("optimize: unknown energy management '%s'", a->ems);
+        cli_did_you_mean(CLI_NAME_EMS, a->ems);
+        return rc;
+    }
     return CLI_EXIT_OK;
 }
 

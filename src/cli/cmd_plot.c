@@ -622,11 +622,11 @@ bool cli_plot_format_ok(const char *path)
 }
 
 int cli_plot_run(const hev_sim *sim, const char *csv, const char *fig, const char *dest,
-                 const char *vehicle, const char *cycle, const char *ems, bool forward)
+                 const char *vehicle, const char *cycle, const char *ems, const char *mode)
 {
     char title[600];
     snprintf(title, sizeof title, "%s on %s (%s, %s-looking)", vehicle, cycle, ems,
-             forward ? "forward" : "backward");
+             mode);
     plot_opts o = {.out = fig, .dest = dest, .title = title};
     if (!device_for(fig))
         return cli_usage_error("run: --plot '%s': give a .svg or .png file name", fig);

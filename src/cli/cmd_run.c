@@ -21,13 +21,13 @@
 /* The library's results JSON (results_json.h) with the run's context. NULL
 ** when out of memory (message printed). */
 char *cli_results_json_text(const hev_vehicle *veh, const char *cycle, const char *ems,
-                            bool forward, const hev_results *r)
+                            hev_sim_mode mode, const hev_results *r)
 {
     hev_json_options jo = hev_json_options_default();
     jo.vehicle = veh;
     jo.cycle = cycle;
     jo.ems = ems;
-    jo.mode = forward ? HEV_SIM_FORWARD : HEV_SIM_BACKWARD;
+    jo.mode = mode;
     hev_error err;
     char *s = hev_results_to_json(r, &jo, &err);
     if (!s)
@@ -36,19 +36,20 @@ char *cli_results_json_text(const hev_vehicle *veh, const char *cycle, const cha
 }
 
 cJSON *cli_results_json(const hev_vehicle *veh, const char *cycle, const char *ems,
-                        bool forward, const hev_results *r)
+                        hev_sim_mode mode, const hev_results *r)
 {
-    char *s = cli_results_json_text(veh, cycle, ems, forward, r);
+    char *s = cli_results_json_text(veh, cycle, ems, mode, r);
     cJSON *o = s ? cJSON_Parse(s) : NULL;
     hev_free(s);
     return o;
 }
 
-void cli_results_print(const hev_vehicle *veh, const char *cycle, const char *ems, bool forward,
+void cli_results_print(const hev_vehicle *veh, const char *cycle, const char *ems, hev_sim_mode mode,
                        const hev_results *r)
 {
-    printf("vehicle %s (%s) on %s, %s-looking, dt %g s, energy management %s\n", veh->name,
-           hev_arch_name(veh->arch), cycle, forward ? "forward" : "backward", r->dt, ems);
+    printf("vehicle %s (%s) on %s, %s%s, dt %g s, energy management %s\n", veh->name,
+           hev_arch_name(veh->arch), cycle, cli_mode_name(mode),
+           mode == HEV_SIM_DYNAMIC ? "" : "-looking", r->dt, ems);
     printf("  distance            %10.3f km (trace %.3f km)\n", r->distance_m / 1e3,
            r->distance_trace_m / 1e3);
     if (veh->has_engine) {
@@ -134,7 +135,31 @@ cli_opt cli_run_dt_opt(double *dt)
 {
     return (cli_opt){.name = "dt", .kind = CLI_OPT_DOUBLE, .d = dt, .lo = 0.0, .hi = 10.0,
                      .flags = CLI_OPT_OPEN_LO, .bad = " needs a step in (0, 10] s, got '%s'",
-                     .unit = "s", .def = "1 backward, 0.1 forward", .help = "time step"};
+                     .unit = "s", .def = "1 backward, 0.1 forward, 0.01 dynamic",
+                     .help = "time step"};
+}
+
+cli_opt cli_dynamic_opt(bool *dynamic)
+{
+    return (cli_opt){.name = "dynamic", .kind = CLI_OPT_FLAG, .b = dynamic,
+                     .help = "dynamic simulation: forward, with the engine's start, idle and "
+                             "inertia, the converter and the shift controller in the loop "
+                             "(docs/dynamic.md)"};
+}
+
+hev_sim_mode cli_mode(bool forward, bool dynamic)
+{
+    return dynamic ? HEV_SIM_DYNAMIC : forward ? HEV_SIM_FORWARD : HEV_SIM_BACKWARD;
+}
+
+const char *cli_mode_name(hev_sim_mode mode)
+{
+    return mode == HEV_SIM_DYNAMIC ? "dynamic" : mode == HEV_SIM_FORWARD ? "forward" : "backward";
+}
+
+double cli_default_dt(hev_sim_mode mode)
+{
+    return mode == HEV_SIM_DYNAMIC ? 0.01 : mode == HEV_SIM_FORWARD ? 0.1 : 1.0;
 }
 
 /* run --plot FIG: the format is checked as the option is met (the rest of
@@ -164,6 +189,7 @@ static int run_parse(int argc, char **argv, cli_run_args *a, const char *cmd)
          .def = "udds", .help = "drive cycle"},
         {.name = "forward", .kind = CLI_OPT_FLAG, .b = &a->forward,
          .help = "forward-looking simulation (driver model) instead of backward"},
+        cli_dynamic_opt(&a->dynamic),
         {.name = "ems", .kind = CLI_OPT_STRING, .s = &a->ems, .unit = "NAME",
          .def = "the vehicle's", .help = "energy management strategy"},
         cli_run_dt_opt(&a->dt),
@@ -212,6 +238,9 @@ static int run_parse(int argc, char **argv, cli_run_args *a, const char *cmd)
     a->has_engine_temp = !isnan(a->engine_temp_c);
     if (a->cold && a->has_engine_temp)
         return cli_usage_error("%s: give --cold or --engine-temp-c, not both", cmd);
+    if (a->forward && a->dynamic)
+        return cli_usage_error("%s: give --forward or --dynamic, not both (a dynamic run is "
+                               "forward-looking)", cmd);
     if (!a->cycle)
         a->cycle = "udds";
     if (a->o.out && strcmp(cmd, "run") != 0)
@@ -258,6 +287,10 @@ static void run_warnings(const char *cmd, const cli_run_args *a, const hev_vehic
     if (a->forward && a->dt > 1.0)
         fprintf(stderr, "hevsim: %s: warning: --dt %g s with --forward: the driver model is "
                         "made for steps of about 0.1 s\n", cmd, a->dt);
+    if (a->dynamic && a->dt > 0.05)
+        fprintf(stderr, "hevsim: %s: warning: --dt %g s with --dynamic: the engine's start "
+                        "and the shifts last tenths of a second; steps of 0.01 s resolve them\n",
+                cmd, a->dt);
 }
 
 int cli_run_begin(int argc, char **argv, const char *cmd, cli_run_args *a, hev_vehicle **veh,
@@ -278,8 +311,8 @@ int cli_run_begin(int argc, char **argv, const char *cmd, cli_run_args *a, hev_v
     }
     run_warnings(cmd, a, *veh, cyc);
     *opt = hev_sim_options_default();
-    opt->mode = a->forward ? HEV_SIM_FORWARD : HEV_SIM_BACKWARD;
-    opt->dt = a->dt > 0.0 ? a->dt : (a->forward ? 0.1 : 1.0);
+    opt->mode = cli_mode(a->forward, a->dynamic);
+    opt->dt = a->dt > 0.0 ? a->dt : cli_default_dt(opt->mode);
     opt->ems = a->ems;
     opt->soc_initial = a->soc;
     if (a->cold)
@@ -343,7 +376,7 @@ static int run_write(const cli_run_args *a, const hev_sim *sim, const cli_outset
     }
     if (k_fig >= 0)
         return cli_plot_run(sim, csv, a->plot, cli_out_tmp(outs, k_fig), veh->name, cycle,
-                            cli_ems_name(veh, a->ems), a->forward);
+                            cli_ems_name(veh, a->ems), cli_mode_name(cli_mode(a->forward, a->dynamic)));
     return CLI_EXIT_OK;
 }
 
@@ -368,7 +401,7 @@ int cmd_run(int argc, char **argv)
         (rc = cli_out_commit(&outs)) != CLI_EXIT_OK)
         goto done;
     if (a.o.json) {
-        char *js = cli_results_json_text(veh, cyc.name, cli_ems_name(veh, a.ems), a.forward, &res);
+        char *js = cli_results_json_text(veh, cyc.name, cli_ems_name(veh, a.ems), opt.mode, &res);
         if (!js) {
             rc = CLI_EXIT_FAIL;
             goto done;
@@ -376,7 +409,7 @@ int cmd_run(int argc, char **argv)
         puts(js);
         hev_free(js);
     } else
-        cli_results_print(veh, cyc.name, cli_ems_name(veh, a.ems), a.forward, &res);
+        cli_results_print(veh, cyc.name, cli_ems_name(veh, a.ems), opt.mode, &res);
 done:
     if (rc != CLI_EXIT_OK)
         cli_out_abort(&outs);

@@ -70,6 +70,7 @@ static int parse(int argc, char **argv, sweep_args *a)
         CLI_OPT_JSON_OUT(&a->o),
         {.name = "forward", .kind = CLI_OPT_FLAG, .b = &st->forward,
          .help = "forward-looking simulation (driver model) instead of backward"},
+        cli_dynamic_opt(&st->dynamic),
         cli_run_dt_opt(&st->dt),
         {.name = "cycle", .kind = CLI_OPT_CALL, .ctx = st, .call = list_opt, .unit = "C1,C2,...",
          .def = "udds", .help = "drive cycles"},
@@ -124,11 +125,12 @@ static int check_point(const study *st, const hev_override *ov, int n, bool crea
     for (int e = 0; e < st->n_ems && rc == CLI_EXIT_OK; ++e) {
         if (st->ems[e] && !hev_ems_find(st->ems[e])) {
             rc = cli_usage_error("sweep: unknown energy management '%s'", st->ems[e]);
+            cli_did_you_mean(CLI_NAME_EMS, st->ems[e]);
             break;
         }
         hev_sim_options opt = hev_sim_options_default();
-        opt.mode = st->forward ? HEV_SIM_FORWARD : HEV_SIM_BACKWARD;
-        opt.dt = st->dt > 0.0 ? st->dt : (st->forward ? 0.1 : 1.0);
+        opt.mode = study_mode(st);
+        opt.dt = st->dt > 0.0 ? st->dt : cli_default_dt(opt.mode);
         opt.ems = st->ems[e];
         hev_sim *sim = NULL;
         if (create && hev_sim_create(v, &st->cycle[0], &opt, &sim, &err) != HEV_OK)

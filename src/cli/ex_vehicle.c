@@ -15,6 +15,7 @@
 #include <string.h>
 
 #include "examples.h"
+#include "hevsim/csv.h"
 #include "hevsim/cycle.h"
 #include "hevsim/io.h"
 #include "hevsim/motor.h"
@@ -257,6 +258,8 @@ static int trace_write_csv(const char *path, const bus_trace *t)
     hev_error err;
     if (hev_outfile_open(&f, path, &err) != HEV_OK)
         return cli_fail(&err);
+    const hev_csv_meta m = {"seed traction motor (example 3.4)", "us06", "backward", NULL, 1.0};
+    hev_csv_write_meta(f.f, &m);
     fprintf(f.f, "time_s,motor_speed_rpm,torque_demand_nm,torque_nm,elec_power_w,"
                  "bus_current_a,limited\n");
     for (int k = 0; k < t->n; ++k)

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "cli_opt.h"
 #include "hevsim/suggest.h"
 #include "hevsim/version.h"
 
@@ -13,13 +14,12 @@
 ** version (hev_version), which the command is built with. */
 static int cmd_version(int argc, char **argv)
 {
-    if (argc == 2 && (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h"))) {
-        printf("usage: hevsim version (or hevsim --version)\n"
-               "  prints \"hevsim X.Y.Z\", the version of libhevsim it runs on\n");
-        return CLI_EXIT_OK;
-    }
-    if (argc > 1)
-        return cli_usage_error("version: takes no arguments");
+    const cli_opt opts[] = {{.name = NULL}};
+    const cli_optspec spec = {.cmd = "version", .opts = opts, .min_pos = 0, .max_pos = 0};
+    cli_args pos;
+    int rc = cli_opt_parse(&spec, argc, argv, &pos);
+    if (rc >= 0)
+        return rc;
     printf("hevsim %s\n", hev_version());
     return CLI_EXIT_OK;
 }

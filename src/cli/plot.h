@@ -56,13 +56,13 @@ int cli_plot_csv(const char *csv, const plot_opts *o);
 
 /*
 ** `hevsim run ... --plot FIG`: plots the run's recorded series (sim has run),
-** titled "VEHICLE on CYCLE (EMS, forward|backward)", into dest (the run's
+** titled "VEHICLE on CYCLE (EMS, backward|forward|dynamic)", into dest (the run's
 ** temporary name for fig; messages name fig). csv: the CSV the run already
 ** wrote (--out), or NULL to write a temporary one beside dest and remove it
 ** afterwards. Returns an exit code as above.
 */
 int cli_plot_run(const hev_sim *sim, const char *csv, const char *fig, const char *dest,
-                 const char *vehicle, const char *cycle, const char *ems, bool forward);
+                 const char *vehicle, const char *cycle, const char *ems, const char *mode);
 /* True if path names a figure format plot can write (.svg, .png). */
 bool cli_plot_format_ok(const char *path);
 

@@ -40,7 +40,7 @@ int cli_plot_csv(const char *csv, const plot_opts *o)
 }
 
 int cli_plot_run(const hev_sim *sim, const char *csv, const char *fig, const char *dest,
-                 const char *vehicle, const char *cycle, const char *ems, bool forward)
+                 const char *vehicle, const char *cycle, const char *ems, const char *mode)
 {
     (void)sim;
     (void)csv;
@@ -49,6 +49,6 @@ int cli_plot_run(const hev_sim *sim, const char *csv, const char *fig, const cha
     (void)vehicle;
     (void)cycle;
     (void)ems;
-    (void)forward;
+    (void)mode;
     return no_plplot("run --plot");
 }

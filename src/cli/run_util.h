@@ -22,7 +22,8 @@ typedef struct cli_run_args {
     const char *cycle;   /* name or file (default udds) */
     const char *ems;     /* NULL: the vehicle's */
     bool forward;
-    double dt;           /* < 0: default (1 s backward, 0.1 s forward) */
+    bool dynamic;        /* --dynamic: the seed's component dynamics (HEV_SIM_DYNAMIC) */
+    double dt;           /* < 0: default (1 s backward, 0.1 s forward, 0.01 s dynamic) */
     double soc;          /* < 0: the vehicle's */
     int runs;            /* bench: repetitions (0: default) */
     const char *plot;    /* run: --plot FIG.svg|FIG.png (plot.h), or NULL */
@@ -33,6 +34,14 @@ typedef struct cli_run_args {
 
 /* The --dt S option of run and sweep: a step in (0, 10] s into *dt. */
 cli_opt cli_run_dt_opt(double *dt);
+/* The --dynamic flag of run, balance, bench, sweep, optimize and perf. */
+cli_opt cli_dynamic_opt(bool *dynamic);
+/* The mode of --forward / --dynamic (dynamic if both: refused by the
+** callers' parse), its name ("backward", "forward", "dynamic") and default
+** step (1, 0.1, 0.01 s). */
+hev_sim_mode cli_mode(bool forward, bool dynamic);
+const char *cli_mode_name(hev_sim_mode mode);
+double cli_default_dt(hev_sim_mode mode);
 /* The start of run, balance and bench (cmd): parses the options into a,
 ** loads the vehicle and the cycle, fills the simulation options. Returns -1
 ** on success (free *veh and *cyc), else the exit code (message printed;
@@ -54,10 +63,10 @@ const char *cli_ems_name(const hev_vehicle *veh, const char *ems);
 /* The results as `run --json` prints them: the library's hev_results_to_json
 ** (results_json.h), as text (free with hev_free) or parsed (to add keys). */
 char *cli_results_json_text(const hev_vehicle *veh, const char *cycle, const char *ems,
-                            bool forward, const hev_results *r);
+                            hev_sim_mode mode, const hev_results *r);
 cJSON *cli_results_json(const hev_vehicle *veh, const char *cycle, const char *ems,
-                        bool forward, const hev_results *r);
-void cli_results_print(const hev_vehicle *veh, const char *cycle, const char *ems, bool forward,
+                        hev_sim_mode mode, const hev_results *r);
+void cli_results_print(const hev_vehicle *veh, const char *cycle, const char *ems, hev_sim_mode mode,
                        const hev_results *r);
 
 #endif /* HEVSIM_CLI_RUN_UTIL_H */

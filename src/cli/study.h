@@ -56,7 +56,8 @@ typedef struct study {
     long n_samples;                  /* LHS / random: points */
     uint64_t seed;
     bool forward;
-    double dt;                       /* < 0: 1 s backward, 0.1 s forward */
+    bool dynamic;                    /* --dynamic (HEV_SIM_DYNAMIC) */
+    double dt;                       /* < 0: 1 s backward, 0.1 s forward, 0.01 s dynamic */
     bool perf;                       /* also the performance tests */
     long n_grid;                     /* product of the list lengths */
     long n_points;                   /* n_grid x n_samples (or n_grid) */
@@ -74,6 +75,12 @@ typedef struct study_values {
 
 /* An empty study (grid, seed 1, vehicle's strategy, udds once parsed). */
 void study_init(study *st);
+
+/* The study's simulation mode (--forward / --dynamic). */
+static inline hev_sim_mode study_mode(const study *st)
+{
+    return st->dynamic ? HEV_SIM_DYNAMIC : st->forward ? HEV_SIM_FORWARD : HEV_SIM_BACKWARD;
+}
 void study_free(study *st);
 
 /* Option handlers (message printed, exit status returned; CLI_EXIT_OK). */

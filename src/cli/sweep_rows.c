@@ -10,6 +10,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "hevsim/csv.h"
 #include "hevsim/units.h"
 #include "run_util.h"
 #include "sweep.h"
@@ -62,6 +63,19 @@ char *sweep_header(const study *st, sweep_fmt f)
     if ((f != SWEEP_CSV && f != SWEEP_TABLE) || !text_open(&t))
         return NULL;
     if (f == SWEEP_CSV) {
+        /* the comment lines of every hevsim CSV (csv.h): the study's vehicle,
+        ** cycles and strategies, comma-separated (a --resume checks them too) */
+        char cycles[1024] = "", ems[1024] = "";
+        for (int i = 0; i < st->n_cycles; ++i)
+            snprintf(cycles + strlen(cycles), sizeof cycles - strlen(cycles), "%s%s",
+                     i ? "," : "", st->cycle_name[i]);
+        for (int i = 0; i < st->n_ems; ++i)
+            snprintf(ems + strlen(ems), sizeof ems - strlen(ems), "%s%s", i ? "," : "",
+                     st->ems[i] ? st->ems[i] : "the vehicle's own");
+        const hev_sim_mode mode = study_mode(st);
+        const hev_csv_meta m = {st->vehicle, cycles, cli_mode_name(mode), ems,
+                                st->dt > 0.0 ? st->dt : cli_default_dt(mode)};
+        hev_csv_write_meta(t.f, &m);
         fprintf(t.f, "variant,cycle,ems");
         for (int i = 0; i < st->n_keys; ++i)
             fprintf(t.f, ",%s", st->key[i].key);
@@ -151,7 +165,7 @@ static char *json_row(const study *st, long k, const char *cycle, const study_va
 {
     cJSON *o;
     if (r->status == CLI_EXIT_OK && veh) {
-        o = cli_results_json(veh, cycle, r->ems, st->forward, &r->r);
+        o = cli_results_json(veh, cycle, r->ems, study_mode(st), &r->r);
         cli_json_num(o, "mass_kg", r->mass_kg);
         if (r->has_perf) {
             cJSON *p = cJSON_AddObjectToObject(o, "perf");
