@@ -105,6 +105,10 @@ static hev_status run_free(dyn_engine *de, const hev_vehicle *veh, bool want_on,
                            double load_torque, double dt, sub_sums *s)
 {
     const hev_engine_def *d = &de->def;
+    if (!want_on && de->st.mode == HEV_ENGINE_OFF && de->st.speed == 0.0) {
+        de->state_s[HEV_ENGINE_OFF] += dt; /* at rest and left there: nothing moves */
+        return HEV_OK;
+    }
     const int n = dt <= d->gov_ts * (1.0 + 1e-9) ? 1 : (int)ceil(dt / d->gov_ts - 1e-9);
     const double h = dt / n;
     hev_engine_inputs in;

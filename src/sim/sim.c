@@ -318,9 +318,12 @@ hev_status hev_sim_create(const hev_vehicle *veh, const hev_cycle *cycle,
     const size_t n = (size_t)sim->cyc.n;
     hev_cycle_summary cs;
     sim->dist_trace = hev_cycle_stats(&sim->cyc, &cs) == HEV_OK ? cs.distance_m : 0.0;
-    /* the EPA band (cycle.h helper) depends on the trace only: once per sim */
+    /* the EPA band (cycle.h helper) depends on the trace only: once per sim,
+    ** on the trace as given (its breakpoints are the extremes of the
+    ** piecewise-linear speed over any window; the resampled one would scan
+    ** ~2 s / dt samples for each sample) */
     for (size_t j = 0; j < n; ++j)
-        hev_cycle_epa_band(&sim->cyc, sim->cyc.t[0] + (double)j * opt.dt, &sim->band_lo[j],
+        hev_cycle_epa_band(cycle, sim->cyc.t[0] + (double)j * opt.dt, &sim->band_lo[j],
                            &sim->band_hi[j]);
     { /* backward: the steps' demands; forward: the driver's feed-forward reference */
         const hev_cycle *c = &sim->cyc;
