@@ -157,6 +157,38 @@ static void test_dt_convergence(void **state)
     }
 }
 
+/*
+** Traction (body.h): the conventional car (front drive, mu 0.9, 60 % on the
+** front axle, h/L = 0.55/2.7) climbs at 50 km/h no steeper than the slope at
+** which the tyres' limit mu m g f cos(theta)/(1 + mu h/L) equals gravity,
+** rolling and drag (solved here by bisection from the body's own numbers);
+** its engine could do more, so the tyres decide it (within 0.5 %).
+*/
+static void test_gradeability_traction(void **state)
+{
+    (void)state;
+    hev_vehicle *veh = hev_test_vehicle("conventional");
+    const hev_body_def *b = &veh->body;
+    const double v = 50.0 / 3.6, mg = b->mass * 9.80665;
+    const double aero = 0.5 * b->air_density * b->cd * b->frontal_area * v * v;
+    const double k = b->mu * b->cg_height / b->wheelbase;
+    double lo = 0.0, hi = 1.2;
+    for (int i = 0; i < 60; ++i) {
+        double th = 0.5 * (lo + hi);
+        double tyres = b->mu * mg * b->driven_load_share * cos(th) / (1.0 + k);
+        double road = mg * (sin(th) + (b->crr + b->crr_speed * v) * cos(th)) + aero;
+        if (tyres >= road)
+            lo = th;
+        else
+            hi = th;
+    }
+    hev_perf p;
+    hev_error err;
+    assert_int_equal(hev_perf_run(veh, 0.05, v, &p, &err), HEV_OK);
+    assert_close(p.gradeability, tan(lo), 0.005 * tan(lo));
+    hev_vehicle_free(veh);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -164,6 +196,7 @@ int main(void)
         cmocka_unit_test(test_crank_time_closed_form),
         cmocka_unit_test(test_start_count_stop_go),
         cmocka_unit_test(test_dt_convergence),
+        cmocka_unit_test(test_gradeability_traction),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -31,7 +31,31 @@ typedef struct hev_body_def {
     double air_density;   /* kg/m^3 (> 0) */
     double rotating_mass_factor; /* lumped extra equivalent mass as a fraction of mass, - (>= 0);
                                     0 when inertias are given explicitly (the default) */
+    /* Tyre traction (hev_body_traction_limit): friction coefficient mu, the
+    ** driven axle, its share of the static load, and the weight transfer
+    ** h / L (centre-of-gravity height over wheelbase). */
+    double mu;              /* tyre-road friction coefficient, - (> 0) */
+    int driven_axle;        /* HEV_AXLE_FRONT, _REAR or _ALL */
+    double driven_load_share; /* static share of the weight on the driven axle, (0, 1] */
+    double cg_height;       /* m (>= 0) */
+    double wheelbase;       /* m (> 0) */
 } hev_body_def;
+
+enum { HEV_AXLE_FRONT = 0, HEV_AXLE_REAR = 1, HEV_AXLE_ALL = 2 };
+
+/*
+** The largest tractive force the driven tyres transmit on a slope theta
+** (rad), N: mu times the driven axle's normal load, which the traction
+** itself shifts by F h / L (towards the rear wheels when propelling):
+**   front: F = mu m g f cos(theta) / (1 + mu h / L)
+**   rear:  F = mu m g f cos(theta) / (1 - mu h / L)   (f: rear share)
+**   all:   F = mu m g cos(theta)
+** (the static weight split plus the longitudinal load transfer of the
+** accelerating body; Gillespie, Fundamentals of Vehicle Dynamics, Ch. 2).
+** A rear axle with mu h / L >= 1 is limited by the front wheels lifting:
+** the force at which the front load vanishes, m g cos(theta) L / h.
+*/
+double hev_body_traction_limit(const hev_body_def *b, double theta);
 
 /*
 ** Defaults: a mid-size car. Cd 0.30, A 2.732 m^2, Crr 0.008 from FASTSim's

@@ -135,8 +135,9 @@ enum {
     HEV_PT_SHORTFALL = 1u << 5,       /* wheel demand not met (delivered < required) */
     HEV_PT_NO_ENGINE = 1u << 6,       /* p_engine >= 0 asked of a vehicle without engine */
     HEV_PT_BUS_IMBALANCE = 1u << 7,   /* store cannot take the surplus: engine power dumped */
-    HEV_PT_ENGINE_IDLE = 1u << 8      /* the engine idles declutched at w_idle (its speed is
+    HEV_PT_ENGINE_IDLE = 1u << 8,     /* the engine idles declutched at w_idle (its speed is
                                          the idle governor's in a dynamic run) */
+    HEV_PT_TRACTION_LIMIT = 1u << 9   /* the tyres cannot transmit the demand (body.h) */
 };
 
 /*

@@ -15,7 +15,30 @@ hev_body_def hev_body_def_default(void)
     b.frontal_area = 2.732; /* same row, frontal_area_m2 */
     b.air_density = 1.2;    /* FASTSim air_density_kg_per_m3 */
     b.rotating_mass_factor = 0.0;
+    /* traction: dry asphalt, a front-driven car with 60 % of its weight on
+    ** the front axle, CG 0.55 m high, 2.7 m wheelbase (documented choices,
+    ** typical of a mid-size car) */
+    b.mu = 0.9;
+    b.driven_axle = HEV_AXLE_FRONT;
+    b.driven_load_share = 0.6;
+    b.cg_height = 0.55;
+    b.wheelbase = 2.7;
     return b;
+}
+
+double hev_body_traction_limit(const hev_body_def *b, double theta)
+{
+    const double w = b->mass * HEV_G0 * cos(theta), k = b->mu * b->cg_height / b->wheelbase;
+    switch (b->driven_axle) {
+    case HEV_AXLE_ALL:
+        return b->mu * w;
+    case HEV_AXLE_REAR:
+        return k < 1.0 ? fmin(b->mu * w * b->driven_load_share / (1.0 - k),
+                              w * b->wheelbase / b->cg_height)
+                       : w * b->wheelbase / b->cg_height;
+    default:
+        return b->mu * w * b->driven_load_share / (1.0 + k);
+    }
 }
 
 hev_status hev_body_def_validate(const hev_body_def *b, hev_error *err)
@@ -35,6 +58,16 @@ hev_status hev_body_def_validate(const hev_body_def *b, hev_error *err)
         return BAD("body.air_density", "must be > 0 kg/m^3");
     if (!(b->rotating_mass_factor >= 0.0) || !isfinite(b->rotating_mass_factor))
         return BAD("body.rotating_mass_factor", "must be >= 0");
+    if (!(b->mu > 0.0 && b->mu <= 3.0))
+        return BAD("body.tire_friction", "must be in (0, 3]");
+    if (b->driven_axle < HEV_AXLE_FRONT || b->driven_axle > HEV_AXLE_ALL)
+        return BAD("body.driven_axle", "must be front, rear or all");
+    if (!(b->driven_load_share > 0.0 && b->driven_load_share <= 1.0))
+        return BAD("body.driven_axle_load_share", "must be in (0, 1]");
+    if (!(b->cg_height >= 0.0 && b->cg_height <= 5.0))
+        return BAD("body.cg_height_m", "must be in [0, 5] m");
+    if (!(b->wheelbase > 0.0 && b->wheelbase <= 20.0))
+        return BAD("body.wheelbase_m", "must be in (0, 20] m");
 #undef BAD
     return HEV_OK;
 }

@@ -2,6 +2,7 @@
 ** mappings (inline in a vehicle file). Keys carry their units; every value is
 ** range-checked where it is read, so errors point at file:line:col. */
 #include <math.h>
+#include <string.h>
 
 #include "hevsim/body.h"
 #include "hevsim/brakes.h"
@@ -18,11 +19,32 @@ static hev_status located(hev_cfg *c, hev_node *map, hev_status s, hev_error *tm
     return hev_cfg_error_at(c, map, s, "%s: %s", tmp->key, tmp->message);
 }
 
+/* driven_axle: front | rear | all (optional). */
+static hev_status read_axle(hev_cfg *c, hev_node *map, int *axle)
+{
+    char s[16];
+    if (!hev_cfg_get(c, map, "driven_axle"))
+        return HEV_OK;
+    hev_status st = hev_cfg_str(c, map, "driven_axle", s, sizeof s, true);
+    if (st != HEV_OK)
+        return st;
+    static const char *const names[] = {"front", "rear", "all"};
+    for (int i = 0; i < 3; ++i)
+        if (!strcmp(s, names[i])) {
+            *axle = i;
+            return HEV_OK;
+        }
+    return hev_cfg_error_at(c, hev_cfg_get(c, map, "driven_axle"), HEV_ERR_VALUE,
+                            "driven_axle: '%s' is not front, rear or all", s);
+}
+
 hev_status hev_body_def_read(hev_cfg *c, hev_node *map, hev_body_def *d)
 {
     static const char *const keys[] = {"mass_kg", "crr", "crr_speed_s_per_m", "cd",
                                        "frontal_area_m2", "air_density_kg_per_m3",
-                                       "rotating_mass_factor", "source", "note", NULL};
+                                       "rotating_mass_factor", "tire_friction", "driven_axle",
+                                       "driven_axle_load_share", "cg_height_m", "wheelbase_m",
+                                       "source", "note", NULL};
     hev_status s;
     if ((s = hev_cfg_check_keys(c, map, keys)) ||
         (s = hev_cfg_num(c, map, "mass_kg", 1.0, 1.0, 1e6, false, &d->mass)) ||
@@ -33,7 +55,13 @@ hev_status hev_body_def_read(hev_cfg *c, hev_node *map, hev_body_def *d)
         (s = hev_cfg_num(c, map, "air_density_kg_per_m3", 1.0, 0.01, 10.0, false,
                          &d->air_density)) ||
         (s = hev_cfg_num(c, map, "rotating_mass_factor", 1.0, 0.0, 10.0, false,
-                         &d->rotating_mass_factor)))
+                         &d->rotating_mass_factor)) ||
+        (s = hev_cfg_num(c, map, "tire_friction", 1.0, 0.01, 3.0, false, &d->mu)) ||
+        (s = read_axle(c, map, &d->driven_axle)) ||
+        (s = hev_cfg_num(c, map, "driven_axle_load_share", 1.0, 0.01, 1.0, false,
+                         &d->driven_load_share)) ||
+        (s = hev_cfg_num(c, map, "cg_height_m", 1.0, 0.0, 5.0, false, &d->cg_height)) ||
+        (s = hev_cfg_num(c, map, "wheelbase_m", 1.0, 0.1, 20.0, false, &d->wheelbase)))
         return s;
     hev_error tmp;
     return located(c, map, hev_body_def_validate(d, &tmp), &tmp);

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "hevsim/numerics.h"
+#include "hevsim/units.h"
 #include "powertrains/pt_internal.h"
 
 /* One line per architecture; NULL = not implemented (yet). */
@@ -90,8 +91,23 @@ hev_status hev_pt_eval(const hev_vehicle *veh, const hev_pt_state *st, const hev
     const hev_pt_ops *ops = hev_pt_ops_for(veh->arch);
     if (!ops)
         return HEV_ERR_MODE;
-    hev_status s = st->shifting && d->wheel_force > 0.0 ? eval_shifting(ops, veh, st, d, p_engine, ev)
-                                                       : ops->eval(veh, st, d, p_engine, ev);
+    /* the tyres: traction on the driven axle, braking on all four (body.h) */
+    const double f_drive = hev_body_traction_limit(&veh->body, d->grade);
+    const double f_brake = veh->body.mu * veh->body.mass * HEV_G0 * cos(d->grade);
+    hev_demand dc = *d;
+    const bool capped = d->wheel_force > f_drive || d->wheel_force < -f_brake;
+    if (capped) {
+        dc.wheel_force = d->wheel_force > 0.0 ? f_drive : -f_brake;
+        dc.wheel_torque = hev_driveline_torque_from_force(&veh->driveline, dc.wheel_force);
+    }
+    hev_status s = st->shifting && dc.wheel_force > 0.0
+                       ? eval_shifting(ops, veh, st, &dc, p_engine, ev)
+                       : ops->eval(veh, st, &dc, p_engine, ev);
+    if (s == HEV_OK && capped) {
+        ev->shortfall_force = fabs(d->wheel_force - (ev->wheel_force - ev->brake_force));
+        ev->flags |= HEV_PT_SHORTFALL | HEV_PT_TRACTION_LIMIT;
+        ev->feasible = false;
+    }
     if (s == HEV_OK)
         hev_pt_classify(d, ev);
     return s;

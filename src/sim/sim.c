@@ -104,12 +104,14 @@ static void pt_state_from_store(const hev_vehicle *veh, const hev_store *s, doub
 
 /* Largest tractive force (N) the powertrain gives at speed v with the
 ** engine at full power (if any) and the store limits in ps. */
-static double max_force_at(const hev_vehicle *veh, const hev_pt_state *ps, double v)
+static double max_force_at(const hev_vehicle *veh, const hev_pt_state *ps, double v,
+                           double grade)
 {
     hev_demand d;
     memset(&d, 0, sizeof d);
     d.dt = 1.0;
     d.v = v;
+    d.grade = grade; /* the tyres' traction falls with cos(grade) */
     d.wheel_speed = hev_driveline_wheel_speed(&veh->driveline, v);
     d.wheel_force = 1e7;
     d.wheel_torque = hev_driveline_torque_from_force(&veh->driveline, d.wheel_force);
@@ -343,7 +345,7 @@ hev_status hev_sim_create(const hev_vehicle *veh, const hev_cycle *cycle,
     pt_state_from_store(veh, &st0, opt.dt, &ps, NULL);
     ps.gear = 1;
     for (int i = 0; i < FMAX_N; ++i)
-        sim->fmax[i] = max_force_at(veh, &ps, i * FMAX_DV);
+        sim->fmax[i] = max_force_at(veh, &ps, i * FMAX_DV, 0.0);
     *out = sim;
     return HEV_OK;
 }
@@ -1305,7 +1307,7 @@ hev_status hev_perf_run(const hev_vehicle *veh, double dt, double grade_speed_mp
     for (int k = 0; k < n && (out->t_0_60mph_s < 0.0 || out->t_0_100kmh_s < 0.0); ++k) {
         double vm = v, v1 = v;
         for (int it = 0; it < 3; ++it) {
-            double f = max_force_at(veh, &ps, vm);
+            double f = max_force_at(veh, &ps, vm, 0.0);
             v1 = end_speed_for_force(veh, veh->m_eff, v, f, 0.0, dt);
             if (v1 < v)
                 v1 = v;
@@ -1321,7 +1323,7 @@ hev_status hev_perf_run(const hev_vehicle *veh, double dt, double grade_speed_mp
     /* top speed: highest v with max force >= road load (scan, then bisection) */
     double lo = 0.0, hi = -1.0;
     for (double x = 0.5; x <= 120.0; x += 0.5) {
-        if (max_force_at(veh, &ps, x) >= hev_body_road_force(&veh->body, x, 0.0))
+        if (max_force_at(veh, &ps, x, 0.0) >= hev_body_road_force(&veh->body, x, 0.0))
             lo = x;
         else {
             hi = x;
@@ -1331,7 +1333,7 @@ hev_status hev_perf_run(const hev_vehicle *veh, double dt, double grade_speed_mp
     if (hi > 0.0) {
         for (int i = 0; i < 40; ++i) {
             double mid = 0.5 * (lo + hi);
-            if (max_force_at(veh, &ps, mid) >= hev_body_road_force(&veh->body, mid, 0.0))
+            if (max_force_at(veh, &ps, mid, 0.0) >= hev_body_road_force(&veh->body, mid, 0.0))
                 lo = mid;
             else
                 hi = mid;
@@ -1340,14 +1342,16 @@ hev_status hev_perf_run(const hev_vehicle *veh, double dt, double grade_speed_mp
     out->top_speed_mps = lo;
     /* gradeability: largest steady slope at grade_speed_mps */
     out->grade_speed_mps = grade_speed_mps;
-    double f = max_force_at(veh, &ps, grade_speed_mps);
+    /* the largest force at the slope itself: the traction limit falls with it */
     double th_lo = 0.0, th_hi = 1.2;
-    if (f < hev_body_road_force(&veh->body, grade_speed_mps, 0.0)) {
+    if (max_force_at(veh, &ps, grade_speed_mps, 0.0) <
+        hev_body_road_force(&veh->body, grade_speed_mps, 0.0)) {
         out->gradeability = 0.0;
     } else {
         for (int i = 0; i < 60; ++i) {
             double mid = 0.5 * (th_lo + th_hi);
-            if (f >= hev_body_road_force(&veh->body, grade_speed_mps, mid))
+            if (max_force_at(veh, &ps, grade_speed_mps, mid) >=
+                hev_body_road_force(&veh->body, grade_speed_mps, mid))
                 th_lo = mid;
             else
                 th_hi = mid;
