@@ -184,6 +184,8 @@ typedef struct hev_eval {
     double p_mot_elec;    /* traction motor / MG2 electrical power drawn from the bus, W */
 
     int gear;             /* gear engaged, 1-based (0: none) */
+    int clutch;           /* planetary clutch state of Table 3.4 as its digits (clutches
+                             1, 2, 3; 1 engaged): 11, 101, 110 or 111; 0 without */
     bool tc_locked;       /* torque converter locked (true without a converter) */
     double tc_pump_speed;    /* converter impeller (pump) speed, rad/s (0: no converter) */
     double tc_turbine_speed; /* converter turbine speed, rad/s (0: no converter) */

@@ -99,8 +99,13 @@ typedef struct hev_sim_series {
                                  ohmic + RC + leakage, plus reversible heat Eq. 3.48), W:
                                  M*c*dT/dt = store_heat - h*(T - T_coolant) (Eqs. 3.44-3.49) */
     const double *eng_temp;   /* engine coolant temperature, K (0 without an engine) */
+    const double *pump_speed; /* torque converter impeller, rad/s (0 without a converter) */
+    const double *turbine_speed; /* torque converter turbine, rad/s (0 without) */
     const int *gear;          /* - */
     const int *mode;          /* hev_mode */
+    const int *engine_state;  /* hev_engine_mode: off 0, cranking 1, idle 2, on 3 (backward and
+                                 forward: off, on, or idle at an idle point) */
+    const int *clutch;        /* Table 3.4 clutch state as digits (11, 101, 110, 111); 0 without */
 } hev_sim_series;
 
 /*

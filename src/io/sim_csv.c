@@ -30,7 +30,8 @@ static void field(FILE *f, const char *fmt, double v, bool has)
 }
 
 /* One sample's row; eng, sto: the vehicle has an engine, a store. */
-static void write_row(FILE *f, const hev_sim_series *r, int j, bool eng, bool sto)
+static void write_row(FILE *f, const hev_sim_series *r, int j, bool eng, bool sto, bool tc,
+                      bool pg)
 {
     fprintf(f, "%.3f,%.6g,%.6g,%.6g", r->t[j], r->v_trace[j], r->v[j], r->wheel_force[j]);
     field(f, ",%.6g", r->p_engine[j], eng);
@@ -47,8 +48,12 @@ static void write_row(FILE *f, const hev_sim_series *r, int j, bool eng, bool st
     field(f, ",%.6g", r->fuel_g_s[j], eng);
     field(f, ",%.6g", r->fuel_cum_l[j], eng);
     field(f, ",%.6g", r->eng_temp[j] - HEV_CELSIUS_K, eng);
-    fprintf(f, ",%.6g,%d,%s\n", r->brake_force[j], r->gear[j],
-            hev_mode_name((hev_mode)r->mode[j]));
+    fprintf(f, ",%.6g,%d,%s", r->brake_force[j], r->gear[j], hev_mode_name((hev_mode)r->mode[j]));
+    field(f, ",%.0f", (double)r->engine_state[j], eng);
+    field(f, ",%.6g", r->pump_speed[j] * HEV_RADS_TO_RPM, tc);
+    field(f, ",%.6g", r->turbine_speed[j] * HEV_RADS_TO_RPM, tc);
+    field(f, ",%.0f", (double)r->clutch[j], pg);
+    fputc('\n', f);
 }
 
 hev_status hev_sim_write_csv(const hev_sim *sim, const char *path, hev_error *err)
@@ -63,14 +68,19 @@ hev_status hev_sim_write_csv(const hev_sim *sim, const char *path, hev_error *er
     if (s != HEV_OK)
         return s;
     const hev_csv_meta m = {in.vehicle->name, in.cycle->name,
-                            in.mode == HEV_SIM_FORWARD ? "forward" : "backward", in.ems, in.dt};
+                            in.mode == HEV_SIM_DYNAMIC   ? "dynamic"
+                            : in.mode == HEV_SIM_FORWARD ? "forward"
+                                                         : "backward",
+                            in.ems, in.dt};
     hev_csv_write_meta(o.f, &m);
     fprintf(o.f, "time_s,speed_trace_mps,speed_mps,wheel_force_n,engine_power_w,"
                  "engine_speed_rpm,engine_torque_nm,motor_speed_rpm,motor_torque_nm,"
                  "generator_speed_rpm,generator_torque_nm,store_power_w,store_current_a,"
                  "store_voltage_v,soc,store_temp_c,store_heat_w,fuel_rate_g_per_s,fuel_cum_l,"
-                 "engine_temp_c,brake_force_n,gear,mode\n");
+                 "engine_temp_c,brake_force_n,gear,mode,engine_state,pump_speed_rpm,"
+                 "turbine_speed_rpm,clutch\n");
+    const bool tc = in.vehicle->has_torque_converter, pg = in.vehicle->has_planetary;
     for (int j = 0; j < r.n; ++j)
-        write_row(o.f, &r, j, eng, sto);
+        write_row(o.f, &r, j, eng, sto, tc, pg);
     return hev_outfile_commit(&o, err);
 }

@@ -277,6 +277,8 @@ static hev_status par_machines(const hev_vehicle *veh, const hev_demand *d, hev_
         ev->feasible = false;
         return s; /* an invalid clutch command is an error, not a silent fix */
     }
+    static const int digits[8] = {0, 0, 0, 11, 0, 101, 110, 111}; /* hev_pg_clutch bits */
+    ev->clutch = digits[hev_pg_mode_clutch(mode) & 7];
     ev->mot_speed = r->w_mot;
     ev->mot_torque = r->tau_mot;
     ev->p_mot_elec = hev_motor_drive_power(&veh->motor, r->tau_mot, r->w_mot);

@@ -32,7 +32,7 @@
 
 enum { S_T, S_VTRACE, S_V, S_FW, S_PENG, S_WENG, S_TENG, S_WMOT, S_TMOT, S_WGEN, S_TGEN,
        S_PBATT, S_IBATT, S_VBATT, S_SOC, S_FUEL, S_FUELCUM, S_BRAKE, S_TSTORE, S_HSTORE,
-       S_TCOOL, S_NREAL };
+       S_TCOOL, S_WPUMP, S_WTURB, S_NREAL };
 
 struct hev_sim {
     const hev_vehicle *veh;
@@ -43,7 +43,7 @@ struct hev_sim {
     double soc0;
     int steps;
     double *real[S_NREAL];    /* series arrays, steps + 1 each (one block) */
-    int *gear, *mode;
+    int *gear, *mode, *eng_state, *clutch;
     double *block;
     int *iblock;
     double dist_trace;        /* trapezoidal distance of the resampled trace, m */
@@ -212,7 +212,7 @@ static hev_status create_check_options(const hev_vehicle *veh, const hev_sim_opt
 ** in double so that a huge request cannot wrap. */
 static double sim_bytes(double steps)
 {
-    const double per_sample = (S_NREAL + 2) * sizeof(double) + 2 * sizeof(int) +
+    const double per_sample = (S_NREAL + 2) * sizeof(double) + 4 * sizeof(int) +
                               3 * sizeof(double); /* + t, v, grade of the trace */
     return (steps + 1.0) * per_sample + steps * (double)sizeof(pre_step) +
            (double)sizeof(hev_sim);
@@ -275,7 +275,7 @@ static hev_status create_alloc(hev_sim *sim, const hev_cycle *cycle, hev_error *
     sim->steps = sim->cyc.n - 1;
     size_t n = (size_t)sim->cyc.n;
     sim->block = calloc(n * (S_NREAL + 2), sizeof(double));
-    sim->iblock = calloc(n * 2, sizeof(int));
+    sim->iblock = calloc(n * 4, sizeof(int));
     sim->pre = malloc((size_t)sim->steps * sizeof *sim->pre);
     if (!sim->block || !sim->iblock || !sim->pre)
         return hev_error_set(err, HEV_ERR_NOMEM, NULL, 0, 0, "cycle",
@@ -285,6 +285,8 @@ static hev_status create_alloc(hev_sim *sim, const hev_cycle *cycle, hev_error *
         sim->real[i] = sim->block + (size_t)i * n;
     sim->gear = sim->iblock;
     sim->mode = sim->iblock + n;
+    sim->eng_state = sim->iblock + 2 * n;
+    sim->clutch = sim->iblock + 3 * n;
     sim->band_lo = sim->block + (size_t)S_NREAL * n;
     sim->band_hi = sim->band_lo + n;
     return HEV_OK;
@@ -401,6 +403,10 @@ hev_sim_series hev_sim_get_series(const hev_sim *sim)
     r.store_temp = sim->real[S_TSTORE];
     r.store_heat = sim->real[S_HSTORE];
     r.eng_temp = sim->real[S_TCOOL];
+    r.pump_speed = sim->real[S_WPUMP];
+    r.turbine_speed = sim->real[S_WTURB];
+    r.engine_state = sim->eng_state;
+    r.clutch = sim->clutch;
     r.gear = sim->gear;
     r.mode = sim->mode;
     return r;
@@ -1068,8 +1074,15 @@ static void phase_record(hev_sim *sim, run_state *rs, const step_vals *st)
         rs->u_min = !(so->v_terminal <= rs->u_min) ? rs->u_min : so->v_terminal;
         rs->u_max = !(so->v_terminal >= rs->u_max) ? rs->u_max : so->v_terminal;
     }
+    R[S_WPUMP][j] = ev->tc_pump_speed;
+    R[S_WTURB][j] = ev->tc_turbine_speed;
     sim->gear[j] = ev->gear;
     sim->mode[j] = (int)ev->mode;
+    sim->clutch[j] = ev->clutch;
+    sim->eng_state[j] = !veh->has_engine ? 0
+                        : sim->opt.mode == HEV_SIM_DYNAMIC ? (int)sim->dyn.st.mode
+                        : !ev->engine_on ? 0
+                        : (ev->flags & HEV_PT_ENGINE_IDLE) ? 2 : 3;
 }
 
 /* ---- results ------------------------------------------------------------------ */
