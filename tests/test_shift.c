@@ -152,13 +152,13 @@ static void timing_and_lockup(void **s)
     assert_int_equal(o.gear, 6);
     /* steady output in 6th: locked (w_in = 3000 rpm >= 1100 rpm) */
     assert_true(o.lockup);
-    /* a one-step blip of 10 rad/s^2 is filtered (HEV_SHIFT_ACCEL_TAU = 1 s:
-    ** 1 rad/s^2 seen): still locked */
+    /* a one-step blip of 10 rad/s^2 is filtered (HEV_SHIFT_ACCEL_TAU = 0.5 s:
+    ** 2 rad/s^2 seen): still locked */
     in.w_out += 10.0 * dt;
     assert_int_equal(hev_shift_step(&d, &st, &in, dt, &o), HEV_OK);
     assert_true(o.lockup);
     /* output accelerating at 10 rad/s^2 (> 5) for 2 s: the filtered value
-    ** 10 (1 - 0.9^21) = 8.9 rad/s^2 > 5: not locked */
+    ** 10 (1 - 0.8^21) = 9.9 rad/s^2 > 5: not locked */
     for (int k = 0; k < 20; ++k) {
         in.w_out += 10.0 * dt;
         assert_int_equal(hev_shift_step(&d, &st, &in, dt, &o), HEV_OK);

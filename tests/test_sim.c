@@ -123,7 +123,7 @@ static void backward_forward_agree(void **state)
 ** Backward starts at 0.5 s: from 1 s to 0.5 s the conventional car's gear
 ** events are still pre-asymptotic (changes 0.07 % then 0.18 %, then 0.03 %).
 ** Forward starts at 0.1 s: the transmission controller's 0.5 s shift and
-** its 1 s signal filter (shift.h) must span several steps, and at 0.2 s its
+** its 0.5 s signal filter (shift.h) must span several steps, and at 0.2 s its
 ** launch up-shift falls one step apart (0.2 -> 0.1 s 0.3 %, -> 0.05 s
 ** 0.57 %, -> 0.025 s 0.05 % for the conventional car). */
 static void converges_with_dt(void **state)

@@ -119,6 +119,10 @@ typedef struct hev_pt_state {
                                      shift_torque x its full-load force */
     double shift_torque;          /* fraction of the full-load force while shifting, [0, 1] */
     bool tc_lockup;               /* lock-up command (Eq. 3.84), with gear_cmd > 0 */
+    bool gear_strict;             /* the commanded gear is the gear: no kick-down or over-speed
+                                     shift of the powertrain's own (a dynamic run, where the
+                                     controller decides every shift); else a quasi-static run's
+                                     powertrain may leave it to follow the trace */
     double tc_slip_max;           /* rad/s: while locking up, the lock-up clutch still slips
                                      by this (its slip shrinks at the converter's rate
                                      k_omega, a dynamic run); 0: it locks at once */

@@ -81,7 +81,7 @@ hev_status hev_shift_def_load(const char *path, hev_shift_def *def, hev_error *e
 
 /* Time constant of the output-acceleration filter of the lock-up decision,
 ** s (documented choice, docs/transmission.md). */
-#define HEV_SHIFT_ACCEL_TAU 1.0
+#define HEV_SHIFT_ACCEL_TAU 0.5
 
 typedef struct hev_shift_state {
     int gear;             /* engaged (target) gear, 1..n */

@@ -11,6 +11,7 @@ static const example_entry examples[] = {
     {"3.3", ex_series_udds, "series HEV on UDDS: fuel economy, engine-shaft demand, operating line"},
     {"3.4", ex_series_us06_current, "traction motor bus current over US06 at 375 V (Eqs. 3.35-3.36)"},
     {"3.5", ex_battery_profile, "battery pack on a Fig. 3.22-like current profile: voltage and SOC range"},
+    {"launch", ex_launch, "dynamic launches: conventional (start, converter slip -> lock-up, shifts), power-split (MG1 starts the engine)"},
     {"ecvt", ex_ecvt_sweep, "ECVT power-split sweep 0-120 km/h at 20 kW, 2000 rpm: MG1/MG2 speeds, torques, electrical share"},
     {NULL, NULL, NULL},
 };

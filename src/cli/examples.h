@@ -23,5 +23,6 @@ int ex_battery_profile(const cli_opts *o);  /* 3.5 (ex_battery.c) */
 int ex_ecvt_sweep(const cli_opts *o);       /* ecvt (ex_ecvt.c) */
 int ex_series_udds(const cli_opts *o);         /* 3.3 (ex_vehicle.c) */
 int ex_series_us06_current(const cli_opts *o); /* 3.4 (ex_vehicle.c) */
+int ex_launch(const cli_opts *o);              /* launch (ex_launch.c) */
 
 #endif /* HEVSIM_EXAMPLES_H */

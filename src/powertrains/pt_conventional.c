@@ -190,6 +190,11 @@ static hev_status conv_idle(const hev_vehicle *veh, const hev_pt_state *st, cons
     }
     ev->loss.accessory += ta * w; /* alternator shaft power: accessories + its loss */
     ev->flags |= HEV_PT_ENGINE_IDLE;
+    if (veh->has_torque_converter) { /* no torque through it: pump at idle, turbine geared */
+        ev->tc_locked = false;
+        ev->tc_pump_speed = w;
+        ev->tc_turbine_speed = hev_gearbox_ratio(&veh->gearbox, g) * w_fd;
+    }
     ev->wheel_force = 0.0;
     ev->brake_force = d->wheel_force < 0.0 ? -d->wheel_force : 0.0;
     ev->loss.friction_brake = ev->brake_force * d->v;
@@ -224,6 +229,15 @@ static int drive_gear(const hev_vehicle *veh, const hev_pt_state *st, const hev_
     const int n = veh->gearbox.n_gears;
     int g = select_gear(veh, st, d, w_fd, tau_fd);
     gear_point(veh, st, g, w_fd, tau_fd, gp);
+    if (st->shifting || (st->gear_strict && st->gear_cmd > 0)) {
+        /* a shift in progress, or the controller's gear in a dynamic run:
+        ** that gear, at most its full load */
+        if (!gp->ok) {
+            deliverable_share(veh, st, g, w_fd, tau_fd, gp);
+            ev->flags |= HEV_PT_ENGINE_LIMIT;
+        }
+        return g;
+    }
     for (int k = g - 1; !gp->ok && k >= 1; --k) { /* kick-down */
         gear_point(veh, st, k, w_fd, tau_fd, gp);
         g = k;

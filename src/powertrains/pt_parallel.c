@@ -143,6 +143,8 @@ static int par_gear(const hev_vehicle *veh, const hev_pt_state *st, const hev_de
             return ss.gear;
         k = out.gear;
     }
+    if (st->gear_strict && st->gear_cmd > 0)
+        return k; /* a dynamic run: the controller decides every shift */
     /* overspeed: up-shift now, whatever the time in gear (the engine's or,
     ** in EV, the motor's limit) */
     while (k < gb->n_gears && hev_gearbox_ratio(gb, k) * w_fd > sh.w_in_max)

@@ -65,16 +65,49 @@ void dyn_engine_init(dyn_engine *de, const hev_vehicle *veh, double temp)
     hev_engine_state_init(&de->def, &de->st, temp);
 }
 
-double dyn_engine_gate(dyn_engine *de, const hev_vehicle *veh, double p_req)
+/* The operating line's power at speed w (bisection on the line, which
+** rises with power), W. */
+static double line_power_at(const hev_vehicle *veh, double w)
+{
+    double lo = 0.0, hi = veh->p_engine_max;
+    if (w <= hev_table1d_eval(&veh->op_line, lo))
+        return lo;
+    if (w >= hev_table1d_eval(&veh->op_line, hi))
+        return hi;
+    for (int i = 0; i < 50; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        if (hev_table1d_eval(&veh->op_line, mid) < w)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+
+/* The request moved along the operating line as far as the inertia allows. */
+static double line_limited(const dyn_engine *de, const hev_vehicle *veh, double p_req, double dt)
+{
+    const hev_engine_def *e = &veh->engine;
+    const double w0 = de->st.speed, J = de->def.inertia, t_hot = e->t_thermostat;
+    const double w_req = hev_table1d_eval(&veh->op_line, p_req);
+    const double up = 0.5 * (hev_engine_max_torque(e, w0) - hev_engine_access_torque(e, w0));
+    const double w_hi = w0 + (up > 0.0 ? up : 0.0) * dt / J;
+    (void)t_hot;
+    /* slowing down, the request stands: the engine gives the lower power at
+    ** once, its shaft runs down on its own (run_on) */
+    return w_req > w_hi ? line_power_at(veh, w_hi) : p_req;
+}
+
+double dyn_engine_gate(dyn_engine *de, const hev_vehicle *veh, double p_req, double dt)
 {
     if (!de->active)
         return p_req;
     if (!(p_req >= 0.0))
         return -1.0;
-    if (de->st.mode == HEV_ENGINE_ON)
-        return p_req;
-    if (de->st.mode == HEV_ENGINE_IDLE && de->st.speed >= READY_SHARE * veh->engine.w_idle)
-        return p_req;
+    const bool on_line = veh->arch == HEV_ARCH_SERIES || veh->arch == HEV_ARCH_POWER_SPLIT;
+    if (de->st.mode == HEV_ENGINE_ON ||
+        (de->st.mode == HEV_ENGINE_IDLE && de->st.speed >= READY_SHARE * veh->engine.w_idle))
+        return on_line ? line_limited(de, veh, p_req, dt) : p_req;
     return -1.0;
 }
 
@@ -197,23 +230,35 @@ static void book_free(dyn_engine *de, const hev_vehicle *veh, const sub_sums *s,
 ** whole torque. The rotating energy 1/2 J (w1^2 - w0^2) is booked; the
 ** engine's loss is the map's fuel power less the work it delivers.
 */
-static void run_on(dyn_engine *de, const hev_vehicle *veh, double dt, hev_eval *ev,
-                   dyn_engine_book *bk)
+static void run_on(dyn_engine *de, const hev_vehicle *veh, double p_batt_min, double dt,
+                   hev_eval *ev, dyn_engine_book *bk)
 {
     const hev_engine_def *e = &veh->engine;
     const double J = de->def.inertia, w0 = de->st.speed;
     const double wt = ev->eng_speed, te = ev->eng_torque;
     const double acc = hev_engine_access_torque(e, wt);
-    const double want = J * (wt - w0) / dt;
-    double ta = fmin(want, hev_engine_max_torque(e, wt) - te - acc);
+    const double want = J * (wt - w0) / dt, tmax = hev_engine_max_torque(e, wt);
+    /* on the operating line (series, power split) the gate already bounded
+    ** the speed's rise; what the engine's torque cannot give of it, the
+    ** generator / MG1 gives from the bus (deficit d, at the machine's map
+    ** efficiency neglected: documented). A geared engine lags instead. */
+    const bool on_line = veh->arch == HEV_ARCH_SERIES || veh->arch == HEV_ARCH_POWER_SPLIT;
+    double ta = on_line ? fmin(want, 0.5 * (tmax - acc)) : fmin(want, tmax - te - acc);
     ta = fmax(ta, -(te + acc)); /* the shaft's energy feeds the load, never the map below 0 */
+    double d = on_line && te + acc + ta > tmax ? (te + acc + ta - tmax) * wt : 0.0;
+    const double room = ev->p_batt - p_batt_min; /* what the store can still give, W */
+    if (d > 0.0 && d > 0.99 * room) { /* no more than the store can give: the speed lags */
+        d = room > 0.0 ? 0.99 * room : 0.0;
+        ta = tmax - te - acc + d / fmax(wt, 1e-9);
+    }
     double w1 = w0 + ta * dt / J;
     if (w1 < 0.0) {
         w1 = 0.0;
         ta = -J * w0 / dt;
     }
     double g[HEV_SPECIES_COUNT];
-    if (hev_engine_emission_rates_lam(e, te + acc + ta, wt, veh->lambda_hot, g) &
+    if (hev_engine_emission_rates_lam(e, te + acc + ta - d / fmax(wt, 1e-9), wt, veh->lambda_hot,
+                                      g) &
         HEV_LOOKUP_INFEASIBLE) { /* no fuel defined there: the speed holds */
         w1 = w0;
         ta = 0.0;
@@ -224,11 +269,16 @@ static void run_on(dyn_engine *de, const hev_vehicle *veh, double dt, hev_eval *
             ev->emis_g_s[i] = g[i];
         ev->co2_g_s = ev->fuel_kg_s * veh->co2_per_kg_fuel * 1e3;
     }
-    if (ta < want)
+    if (ta < want || d > 0.0)
         ev->flags |= HEV_PT_ENGINE_LIMIT;
     const double rot = 0.5 * J * (w1 * w1 - w0 * w0);
-    ev->loss.engine = ev->p_fuel - (te + acc) * wt - rot / dt;
+    ev->loss.engine = ev->p_fuel - (te + acc) * wt - rot / dt + d;
+    ev->p_batt -= d;
     bk->rotating_j += rot;
+    if (on_line && w1 > 0.0) { /* its speed is the state: the same power at that speed */
+        ev->eng_torque = te * wt / w1;
+        ev->eng_speed = w1;
+    }
     if (de->st.mode != HEV_ENGINE_ON)
         de->st.mode = HEV_ENGINE_ON;
     de->st.speed = w1;
@@ -237,7 +287,7 @@ static void run_on(dyn_engine *de, const hev_vehicle *veh, double dt, hev_eval *
 }
 
 hev_status dyn_engine_apply(dyn_engine *de, const hev_vehicle *veh, bool want_on, double w_sync,
-                            double dt, hev_eval *ev, dyn_engine_book *bk)
+                            double p_batt_min, double dt, hev_eval *ev, dyn_engine_book *bk)
 {
     memset(bk, 0, sizeof *bk);
     if (!de->active)
@@ -249,16 +299,18 @@ hev_status dyn_engine_apply(dyn_engine *de, const hev_vehicle *veh, bool want_on
         const double load = ev->eng_torque, we = ev->eng_speed;
         ev->loss.accessory -= hev_engine_access_torque(&veh->engine, we) * we;
         ev->eng_speed = w_sync;
+        if (ev->tc_pump_speed > 0.0)
+            ev->tc_pump_speed = w_sync; /* the pump turns with the engine */
         ev->eng_torque = load;
         ev->p_engine = load * w_sync;
         ev->loss.accessory += hev_engine_access_torque(&veh->engine, w_sync) * w_sync +
                               load * (w_sync - we);
         ev->flags &= ~(unsigned)HEV_PT_ENGINE_IDLE;
-        run_on(de, veh, dt, ev, bk);
+        run_on(de, veh, p_batt_min, dt, ev, bk);
         return HEV_OK;
     }
     if (ev->engine_on && !(ev->flags & HEV_PT_ENGINE_IDLE)) {
-        run_on(de, veh, dt, ev, bk);
+        run_on(de, veh, p_batt_min, dt, ev, bk);
         return HEV_OK;
     }
     double load = 0.0;

@@ -60,20 +60,27 @@ void dyn_engine_init(dyn_engine *de, const hev_vehicle *veh, double temp);
 
 /* The engine power the step's evaluation may use: the energy manager's
 ** request p_req (W, < 0: off) when the engine runs (on, or idle and up to
-** speed), else -1 (the step runs with the engine off while it starts). */
-double dyn_engine_gate(dyn_engine *de, const hev_vehicle *veh, double p_req);
+** speed), else -1 (the step runs with the engine off while it starts).
+** An engine whose speed the powertrain sets from its power (the operating
+** line: series, power split) rises along the line only as fast as half its
+** torque reserve accelerates it over dt (documented choice), the power being
+** the line's at the speed it reaches; slowing down, the request stands and
+** the shaft runs down on its own. */
+double dyn_engine_gate(dyn_engine *de, const hev_vehicle *veh, double p_req, double dt);
 
 /*
 ** Advances the machine over the step whose evaluation is ev (engine point or
 ** engine off), wanting it running when want_on. w_sync > 0: a gear shift is
 ** in progress and the clutches bring the engine to the new gear's input
 ** speed w_sync, so an idle point runs on at that speed instead of under the
-** governor (its inertia pays or returns the difference). Fills ev's engine fields,
+** governor (its inertia pays or returns the difference). p_batt_min: the
+** lowest store power of the step (minus its discharge limit, W): what the
+** generator / MG1 may draw to spin the engine up. Fills ev's engine fields,
 ** fuel, emissions and losses from the machine, adds the crank machine's
 ** electrical power to ev->p_batt, and returns in bk what the audit needs
 ** beyond ev. HEV_ERR_NUMERIC if the engine step fails.
 */
 hev_status dyn_engine_apply(dyn_engine *de, const hev_vehicle *veh, bool want_on, double w_sync,
-                            double dt, hev_eval *ev, dyn_engine_book *bk);
+                            double p_batt_min, double dt, hev_eval *ev, dyn_engine_book *bk);
 
 #endif /* HEVSIM_SIM_ENGINE_DYN_H */

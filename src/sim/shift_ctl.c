@@ -66,6 +66,7 @@ hev_status shift_ctl_step(shift_ctl *sc, const hev_vehicle *veh, const hev_deman
     ps->gear_cmd = sc->out.gear;
     ps->tc_lockup = sc->out.lockup;
     ps->shifting = interrupt && sc->out.shifting;
+    ps->gear_strict = interrupt;
     /* the torque dip of a shift (documented choice, docs/dynamic.md: the seed
     ** gives its duration t_gsh, not its profile): down to nothing at mid-shift
     ** and back, |1 - 2 s| with s the elapsed share of t_gsh */

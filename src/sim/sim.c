@@ -779,7 +779,7 @@ static hev_status phase_ems(hev_sim *sim, run_state *rs, step_vals *st, hev_erro
     ** takes the time it takes: the engine off until it runs) */
     st->want_on = st->p_eng >= 0.0;
     if (sim->opt.mode == HEV_SIM_DYNAMIC)
-        st->p_eng = dyn_engine_gate(&sim->dyn, veh, st->p_eng);
+        st->p_eng = dyn_engine_gate(&sim->dyn, veh, st->p_eng, sim->opt.dt);
     return HEV_OK;
 }
 
@@ -848,6 +848,7 @@ static hev_status phase_powertrain(hev_sim *sim, run_state *rs, step_vals *st, h
     hev_status s = eval_step(&c, &st->v1, &st->d, &sim->ems, &st->ev, &st->behind, &st->t_move);
     if (s == HEV_OK && sim->opt.mode == HEV_SIM_DYNAMIC)
         s = dyn_engine_apply(&sim->dyn, sim->veh, st->want_on, sync_speed(sim->veh, &rs->ps, &st->d),
+                             sim->veh->has_store ? -rs->ps.p_store_discharge_max : 0.0,
                              sim->opt.dt, &st->ev, &st->dyn);
     else
         memset(&st->dyn, 0, sizeof st->dyn);
