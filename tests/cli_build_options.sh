@@ -32,7 +32,7 @@ for dep in CJSON PLPLOT CMOCKA; do
 done
 needed=$(objdump -p "$B/libhevsim.so" | awk '$1 == "NEEDED" {print $2}' | sort | tr '\n' ' ')
 case $needed in
-    *cjson* | *plplot* | *cmocka*) fail "libhevsim.so needs: $needed" ;;
+    *plplot* | *cmocka*) fail "libhevsim.so needs: $needed" ;; # cJSON: hev_results_to_json
 esac
 echo "$needed" | grep -q libfyaml || fail "libhevsim.so does not need libfyaml: $needed"
 

@@ -29,7 +29,7 @@ for c in $cmds "hppc generate" "hppc identify"; do
     # a number option states its unit or range, and help wins over a bad argument
     $BIN $c --no-such-option --help > /dev/null 2>&1 || fail "$c: --help after a bad option is not 0"
 done
-$BIN run --help | grep -q -- '--dt X .*s, in (0, 10\] (default: 1 backward, 0.1 forward)' ||
+$BIN run --help | grep -q -- '--dt X .*s, in (0, 10\] (default: 1 backward, 0.1 forward, 0.01 dynamic)' ||
     fail "run --help: --dt without unit, range and default: $($BIN run --help | grep -- --dt)"
 $BIN run --help | grep -q -- '--plot' || fail "run --help: no --plot"
 $BIN balance --help | grep -q -- '--plot' && fail "balance --help lists run's --plot"

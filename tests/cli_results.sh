@@ -20,7 +20,14 @@ while IFS= read -r line; do
     [ -z "$line" ] && continue
     eval "set -- $line"
     "$BIN" "$@" > "$TMP/o.json" 2> "$TMP/e" || fail "$line: exit $?: $(head -2 "$TMP/e")"
-    python3 -m json.tool "$TMP/o.json" > /dev/null 2>&1 || fail "$line: not JSON: $(head -c 200 "$TMP/o.json")"
+    # one JSON document, or JSON Lines (sweep --json: one object per run)
+    python3 -c 'import json,sys
+t = open(sys.argv[1]).read()
+try:
+    json.loads(t)
+except ValueError:
+    [json.loads(l) for l in t.splitlines() if l.strip()]' "$TMP/o.json" 2> /dev/null ||
+        fail "$line: not JSON: $(head -c 200 "$TMP/o.json")"
 done <<LIST
 run power-split --cycle udds --json
 run bev --cycle us06 --forward --json
@@ -125,7 +132,7 @@ ns=$(jq_ "d['n_series']" < "$TMP/z.json")
     fail "pack.yaml: capacity differs from the sizing"
 "$BIN" sweep power-split --set store="$TMP/pack.yaml" --set store_cells.n_series="$ns" \
     --set store_cells.n_parallel=1 --json > "$TMP/v.json" 2> "$TMP/e" || fail "vehicle with pack.yaml: $(cat "$TMP/e")"
-vmax=$(jq_ "d[0]['store_voltage_max_v']" < "$TMP/v.json")
+vmax=$(head -1 "$TMP/v.json" | jq_ "d['store_voltage_max_v']") # JSON Lines: the first run
 vcell=$(grep -A3 '^limits:' "$TMP/pack.yaml" | sed -n 's/.*v_cell_max_v: //p')
 awk -v v="$vmax" -v n="$ns" -v c="$vcell" 'BEGIN { exit !(v > 0 && v <= n * c) }' ||
     fail "store voltage $vmax V above $ns x $vcell V"

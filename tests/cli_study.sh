@@ -19,9 +19,9 @@ S=(sweep seed-series --cycle udds,hwfet --set body.mass_kg=1300,1500,1700 --set 
 cmp -s "$TMP/j1.csv" "$TMP/j3.csv" || fail "CSV differs between --jobs 1 and --jobs 3"
 cmp -s "$TMP/j1.csv" "$TMP/jd.csv" || fail "CSV differs between --jobs 1 and the default"
 cmp -s "$TMP/j1.txt" "$TMP/j3.txt" || fail "table differs between --jobs 1 and --jobs 3"
-[ "$(wc -l < "$TMP/j1.csv")" -eq 13 ] || fail "CSV: header + 12 rows expected"
+[ "$(grep -vc "^#" "$TMP/j1.csv")" -eq 13 ] || fail "CSV: header + 12 rows expected"
 # variant k is row k, in order
-awk -F, 'NR > 1 && $1 != NR - 2 { exit 1 }' "$TMP/j1.csv" || fail "rows out of variant order"
+awk -F, '/^#/ { next } { R++ } R > 1 && $1 != R - 2 { exit 1 }' "$TMP/j1.csv" || fail "rows out of variant order"
 "$BIN" "${S[@]}" --jobs 1 --json > "$TMP/j1.jsonl" || fail "json jobs 1"
 "$BIN" "${S[@]}" --jobs 2 --json > "$TMP/j2.jsonl" || fail "json jobs 2"
 cmp -s "$TMP/j1.jsonl" "$TMP/j2.jsonl" || fail "JSON Lines differ between --jobs 1 and 2"
@@ -51,8 +51,9 @@ fi
 # ---- resume: cut an output (mid-line too) and resume: the uninterrupted file
 "$BIN" "${S[@]}" --resume "$TMP/r.csv" > /dev/null || fail "resume from nothing: exit $?"
 cmp -s "$TMP/j1.csv" "$TMP/r.csv" || fail "--resume of a new file differs from --out"
-head -c "$(head -5 "$TMP/j1.csv" | wc -c)" "$TMP/j1.csv" > "$TMP/r.csv" # header + 4 rows
-head -6 "$TMP/j1.csv" | tail -1 | head -c 20 >> "$TMP/r.csv"          # half a row
+NC=$(grep -c "^#" "$TMP/j1.csv") # the comment lines of every hevsim CSV
+head -c "$(head -$((NC + 5)) "$TMP/j1.csv" | wc -c)" "$TMP/j1.csv" > "$TMP/r.csv" # header + 4 rows
+head -$((NC + 6)) "$TMP/j1.csv" | tail -1 | head -c 20 >> "$TMP/r.csv"  # half a row
 out=$("$BIN" "${S[@]}" --resume "$TMP/r.csv") || fail "resume: exit $?"
 cmp -s "$TMP/j1.csv" "$TMP/r.csv" || fail "resumed file differs from the uninterrupted run"
 [ "$(echo "$out" | grep -cE '^(udds|hwfet) ')" -eq 8 ] || fail "resume ran more than the 8 missing variants"
@@ -61,12 +62,12 @@ cmp -s "$TMP/j1.csv" "$TMP/r.csv" || fail "resuming a complete file changed it"
 head -3 "$TMP/j1.jsonl" > "$TMP/r.jsonl"
 "$BIN" "${S[@]}" --resume "$TMP/r.jsonl" > /dev/null || fail "resume jsonl: exit $?"
 cmp -s "$TMP/j1.jsonl" "$TMP/r.jsonl" || fail "resumed JSON Lines differ"
-head -4 "$TMP/j1.csv" > "$TMP/other.csv"
+head -$((NC + 4)) "$TMP/j1.csv" > "$TMP/other.csv"
 err=$("$BIN" sweep seed-series --cycle udds,hwfet --set body.mass_kg=1300,1400,1700 \
       --set driveline.ratio=3.5,4 --resume "$TMP/other.csv" 2>&1 >/dev/null); rc=$?
 [ $rc -eq 2 ] || fail "resume of another study's file: exit $rc"
 echo "$err" | grep -q "row 3 is not variant 2 of this study" || fail "resume mismatch message: $err"
-cmp -s <(head -4 "$TMP/j1.csv") "$TMP/other.csv" || fail "a refused resume changed the file"
+cmp -s <(head -$((NC + 4)) "$TMP/j1.csv") "$TMP/other.csv" || fail "a refused resume changed the file"
 
 # ---- Latin hypercube: N points, each N-th of each range hit once; seed reproduces
 N=10
@@ -77,7 +78,7 @@ L=(sweep bev --design lhs:$N --range body.mass_kg=1200:2000 --range body.cd=0.25
 cmp -s "$TMP/l1.csv" "$TMP/l2.csv" || fail "the same seed gave another design"
 cmp -s <(cut -d, -f4,5 "$TMP/l1.csv") <(cut -d, -f4,5 "$TMP/l3.csv") && fail "another seed gave the same design"
 for f in l1 l3; do
-  awk -F, -v n=$N 'NR == 1 { if ($4 != "body.mass_kg" || $5 != "body.cd") exit 1; next }
+  awk -F, -v n=$N '/^#/ { next } { R++ } R == 1 { if ($4 != "body.mass_kg" || $5 != "body.cd") exit 1; next }
     { m = int(($4 - 1200) / 800 * n); c = int(($5 - 0.25) / 0.10 * n)
       if (m < 0 || m >= n || c < 0 || c >= n) exit 2
       bm[m]++; bc[c]++; rows++ }
@@ -86,21 +87,21 @@ for f in l1 l3; do
     fail "$f: not a Latin hypercube (awk status $?)"
 done
 # a lighter car of the same shape uses less energy: the rows are real runs
-awk -F, 'NR > 1 { m[NR] = $4; c[NR] = $5; e[NR] = $12 }
+awk -F, '/^#/ { next } { R++ } R > 1 { m[R] = $4; c[R] = $5; e[R] = $12 }
   END { for (i in m) for (j in m) if (m[i] < m[j] && c[i] < c[j] && !(e[i] < e[j])) exit 1 }' "$TMP/l1.csv" ||
   fail "a lighter, sleeker BEV did not use less energy"
 "$BIN" sweep bev --design random:12 --range body.mass_kg=1200:2000 --range store_cells.n_parallel=1:3:int \
   --seed 3 --out "$TMP/rnd.csv" --quiet > /dev/null || fail "random: exit $?"
-awk -F, 'NR > 1 { if ($4 < 1200 || $4 >= 2000 || ($5 != 1 && $5 != 2 && $5 != 3)) exit 1; n++ }
+awk -F, '/^#/ { next } { R++ } R > 1 { if ($4 < 1200 || $4 >= 2000 || ($5 != 1 && $5 != 2 && $5 != 3)) exit 1; n++ }
   END { if (n != 12) exit 2 }' "$TMP/rnd.csv" || fail "random design: values outside the ranges"
 
 # ---- a failing variant is a row with its error, counted at the end
 err=$("$BIN" sweep power-split --design random:6 --range ems.soc_low=0.3:0.7 --set ems.soc_high=0.75,0.55 \
       --out "$TMP/f.csv" --quiet 2>&1 >/dev/null); rc=$?
 [ $rc -eq 0 ] || fail "a study with failing variants: exit $rc ($err)"
-nbad=$(awk -F, 'NR > 1 && $NF != "" { if (!($4 >= $5)) exit 1; n++ } END { print n + 0 }' "$TMP/f.csv") ||
+nbad=$(awk -F, '/^#/ { next } { R++ } R > 1 && $NF != "" { if (!($4 >= $5)) exit 1; n++ } END { print n + 0 }' "$TMP/f.csv") ||
   fail "a row failed that has soc_low < soc_high"
-ngood=$(awk -F, 'NR > 1 && $NF == "" { if (!($4 < $5) || $8 == "") exit 1; n++ } END { print n + 0 }' "$TMP/f.csv") ||
+ngood=$(awk -F, '/^#/ { next } { R++ } R > 1 && $NF == "" { if (!($4 < $5) || $8 == "") exit 1; n++ } END { print n + 0 }' "$TMP/f.csv") ||
   fail "a row with soc_low >= soc_high did not fail, or an ok row has no figures"
 [ $((nbad + ngood)) -eq 12 ] || fail "12 rows expected"
 [ "$nbad" -ge 1 ] || fail "expected some failed rows"

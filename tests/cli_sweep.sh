@@ -11,11 +11,11 @@ out=$("$BIN" sweep seed-series --cycle udds,hwfet --set body.mass_kg=1300,1700 \
       --set driveline.ratio=3.5,4 --out "$TMP/s.csv") || fail "sweep exit $?"
 rows=$(echo "$out" | grep -cE '^(udds|hwfet) ')
 [ "$rows" -eq 8 ] || fail "expected 8 table rows (2 cycles x 2 x 2), got $rows"
-[ "$(wc -l < "$TMP/s.csv")" -eq 9 ] || fail "CSV: header + 8 rows expected"
-head -1 "$TMP/s.csv" | grep -q '^variant,cycle,ems,body.mass_kg,driveline.ratio,mass_kg,distance_km,fuel_l_per_100km,' ||
-  fail "CSV header: $(head -1 "$TMP/s.csv")"
+[ "$(grep -vc "^#" "$TMP/s.csv")" -eq 9 ] || fail "CSV: header + 8 rows expected"
+grep -v "^#" "$TMP/s.csv" | head -1 | grep -q '^variant,cycle,ems,body.mass_kg,driveline.ratio,mass_kg,distance_km,fuel_l_per_100km,' ||
+  fail "CSV header: $(grep -v "^#" "$TMP/s.csv" | head -1)"
 # the heavier car burns more on the same cycle and ratio (physics, not echo)
-awk -F, 'NR > 1 { f[$2 "," $5 "," $4] = $8 }
+awk -F, '/^#/ { next } { R++ } R > 1 { f[$2 "," $5 "," $4] = $8 }
   END { n = 0
         for (k in f) { split(k, p, ","); if (p[3] == "1300") {
             h = p[1] "," p[2] ",1700"; n++
