@@ -189,6 +189,161 @@ static void test_gradeability_traction(void **state)
     hev_vehicle_free(veh);
 }
 
+/*
+** The converter's stall (Eqs. 3.65-3.69): the conventional car at rest asked
+** for more than it can give (tyres made grippy, mu 3, so that they do not
+** decide) gives, in first gear, the turbine torque tau_r(0) eta(0) tau_p of
+** the stall speed w_s at which the pump's absorption (w_s / K(0))^2 equals
+** the engine's full-load torque less accessories and alternator (solved
+** here by bisection), through gear 1 and the final drive.
+*/
+static void test_converter_stall(void **state)
+{
+    (void)state;
+    const hev_override ov = {"body.tire_friction", "3"};
+    hev_vehicle *veh = NULL;
+    hev_error err;
+    assert_int_equal(hev_vehicle_load_with("conventional", &ov, 1, &veh, &err), HEV_OK);
+    const hev_engine_def *e = &veh->engine;
+    const hev_tc_def *tc = &veh->torque_converter;
+    const double k0 = hev_table1d_eval(&tc->k_factor, 0.0);
+    double lo = e->w_idle, hi = e->w_max;
+    for (int i = 0; i < 80; ++i) {
+        double w = 0.5 * (lo + hi), q = w / k0;
+        double avail = hev_engine_max_torque(e, w) - hev_engine_access_torque(e, w) -
+                       veh->accessory_power / (veh->alternator_eff * w);
+        if (q * q < avail)
+            lo = w;
+        else
+            hi = w;
+    }
+    const double q = lo / k0, tau_t = hev_table1d_eval(&tc->torque_ratio, 0.0) *
+                                      hev_table1d_eval(&tc->eta, 0.0) * q * q;
+    const hev_driveline_def *dl = &veh->driveline;
+    const double f_expect = tau_t * hev_gearbox_ratio(&veh->gearbox, 1) *
+                            hev_gearbox_eta(&veh->gearbox, 1) * dl->ratio * dl->eff_drive /
+                            dl->wheel_radius;
+    hev_pt_state ps;
+    memset(&ps, 0, sizeof ps);
+    ps.gear = 1;
+    ps.gear_cmd = 1; /* unlocked: tc_lockup false */
+    hev_demand d;
+    memset(&d, 0, sizeof d);
+    d.dt = 0.01;
+    d.wheel_force = 1e6;
+    d.wheel_torque = d.wheel_force * dl->wheel_radius;
+    hev_eval ev;
+    assert_int_equal(hev_pt_eval(veh, &ps, &d, 0.0, &ev), HEV_OK);
+    assert_int_equal(ev.gear, 1);
+    assert_close(ev.eng_speed, lo, 1e-6 * lo);
+    assert_close(ev.wheel_force, f_expect, 1e-6 * f_expect);
+    hev_vehicle_free(veh);
+}
+
+/*
+** Coast-down with the rotating inertia (Section 7's m_eff = m + J/r^2): the
+** BEV following the closed-form coast-down speed of its own equivalent
+** mass, built here from the vehicle data (body mass, wheel and final-drive
+** inertia, the motor's rotor through its reduction), asks its powertrain
+** for no force: every step's demand is within 1e-5 of the road load it
+** balances (0.1 s trace samples and steps: the chord of the curve is exact
+** to that order).
+*/
+static void test_coastdown_rotating_inertia(void **state)
+{
+    (void)state;
+    hev_vehicle *veh = hev_test_vehicle("bev");
+    const hev_driveline_def *dl = &veh->driveline;
+    const double k = veh->motor_ratio * dl->ratio;
+    const double j = dl->wheel_inertia + dl->shaft_inertia * dl->ratio * dl->ratio +
+                     veh->motor.inertia * k * k;
+    const double m = veh->body.mass * (1.0 + veh->body.rotating_mass_factor) +
+                     j / (dl->wheel_radius * dl->wheel_radius);
+    enum { N = 601 }; /* 60 s in 0.1 s samples */
+    double t[N], v[N];
+    for (int i = 0; i < N; ++i) {
+        t[i] = 0.1 * i;
+        v[i] = hev_body_coastdown_speed(&veh->body, m, 30.0, t[i]);
+    }
+    hev_cycle c;
+    hev_error err;
+    assert_int_equal(hev_cycle_from_arrays(N, t, v, NULL, "coast", &c, &err), HEV_OK);
+    hev_sim_options o = hev_sim_options_default();
+    o.dt = 0.1; /* the trace's own samples */
+    hev_sim *sim = NULL;
+    hev_results r;
+    assert_int_equal(hev_sim_create(veh, &c, &o, &sim, &err), HEV_OK);
+    assert_int_equal(hev_sim_run(sim, &r, &err), HEV_OK);
+    hev_sim_series s = hev_sim_get_series(sim);
+    double worst = 0.0;
+    for (int i = 1; i < s.n; ++i) {
+        double road = hev_body_road_force(&veh->body, s.v[i], 0.0);
+        worst = fmax(worst, fabs(s.wheel_force[i]) / road);
+    }
+    print_message("coast-down: largest demand %.2e of the road load\n", worst);
+    assert_true(worst < 1e-5); /* a 1 % error in the rotating mass would show as 1e-2 */
+    hev_sim_free(sim);
+    hev_cycle_free(&c);
+    hev_vehicle_free(veh);
+}
+
+/*
+** Shift sequence on a slow ramp (light load): up 0 -> 120 km/h and back
+** over 10 min each, every gear passed once up and once down. Up-shifts
+** k -> k+1 come where gear k+1 turns the gearbox input at the schedule's
+** w_up_min (Eq. 3.81 as used, shift.h; converter locked there: within 2 %,
+** the ramp's 1 s steps); down-shifts k+1 -> k where gear k+1's input-speed
+** estimate falls to w_dn_min (Eq. 3.82), which the converter's slip below
+** its lock-up speed raises above the kinematic w_out g (Eq. 3.78): at the
+** kinematic speed or below it by the slip (the generic converter at light
+** load near its coupling point: up to 15 %), never above. The hysteresis
+** width is then at least w_up_min / w_dn_min.
+*/
+static void test_shift_ramp_hysteresis(void **state)
+{
+    (void)state;
+    hev_vehicle *veh = hev_test_vehicle("conventional");
+    enum { N = 4 };
+    const double t[N] = {0.0, 600.0, 660.0, 1260.0};
+    const double v[N] = {0.0, 120.0 / 3.6, 120.0 / 3.6, 0.0};
+    hev_cycle c;
+    hev_error err;
+    assert_int_equal(hev_cycle_from_arrays(N, t, v, NULL, "ramp", &c, &err), HEV_OK);
+    hev_sim_options o = hev_sim_options_default();
+    hev_sim *sim = NULL;
+    hev_results r;
+    assert_int_equal(hev_sim_create(veh, &c, &o, &sim, &err), HEV_OK);
+    assert_int_equal(hev_sim_run(sim, &r, &err), HEV_OK);
+    hev_sim_series s = hev_sim_get_series(sim);
+    double v_up[8] = {0}, v_dn[8] = {0};
+    int n_up = 0, n_dn = 0;
+    for (int i = 1; i < s.n; ++i) {
+        const int a = s.gear[i - 1], b = s.gear[i];
+        if (b == a + 1 && a >= 1 && a < 8) {
+            v_up[a] = s.v[i];
+            ++n_up;
+        } else if (b == a - 1 && b >= 1 && b < 8) {
+            v_dn[b] = s.v[i];
+            ++n_dn;
+        }
+    }
+    const int ng = veh->gearbox.n_gears;
+    assert_int_equal(n_up, ng - 1);
+    assert_int_equal(n_dn, ng - 1);
+    const hev_driveline_def *dl = &veh->driveline;
+    const double ratio = veh->shift.w_up_min / veh->shift.w_dn_min;
+    for (int k = 1; k < ng; ++k) {
+        const double per = dl->wheel_radius / (hev_gearbox_ratio(&veh->gearbox, k + 1) * dl->ratio);
+        const double up = veh->shift.w_up_min * per, dn = veh->shift.w_dn_min * per;
+        assert_close(v_up[k], up, 0.02 * up);
+        assert_true(v_dn[k] <= dn * 1.005 && v_dn[k] >= 0.85 * dn);
+        assert_true(v_up[k] / v_dn[k] >= ratio * 0.98);
+    }
+    hev_sim_free(sim);
+    hev_cycle_free(&c);
+    hev_vehicle_free(veh);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -197,6 +352,9 @@ int main(void)
         cmocka_unit_test(test_start_count_stop_go),
         cmocka_unit_test(test_dt_convergence),
         cmocka_unit_test(test_gradeability_traction),
+        cmocka_unit_test(test_converter_stall),
+        cmocka_unit_test(test_coastdown_rotating_inertia),
+        cmocka_unit_test(test_shift_ramp_hysteresis),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
