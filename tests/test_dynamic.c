@@ -65,6 +65,7 @@ static void test_audit_every_vehicle(void **state)
             }
             hev_vehicle_free(veh);
         }
+        hev_cycle_free(&cyc);
     }
 }
 
@@ -117,6 +118,8 @@ static void test_crank_time_closed_form(void **state)
     hev_vehicle_free(se);
     check_crank_time("seed-series", &udds, k_se, j_gen);
     check_crank_time("conventional", &udds, 1.0, 0.0); /* starter pinion: no inertia */
+    hev_cycle_free(&sg);
+    hev_cycle_free(&udds);
 }
 
 /*
@@ -139,6 +142,7 @@ static void test_start_count_stop_go(void **state)
     assert_int_equal(r.engine_starts, 1);
     assert_true(r.audit.starter_j > 0.0);
     hev_vehicle_free(cv);
+    hev_cycle_free(&cyc);
 }
 
 /* Convergence in dt: the 10 ms -> 5 ms change in fuel is below 0.5 %. */
@@ -155,6 +159,7 @@ static void test_dt_convergence(void **state)
         assert_true(fabs(f10 - f5) < 0.005 * f5);
         hev_vehicle_free(veh);
     }
+    hev_cycle_free(&cyc);
 }
 
 /*
