@@ -19,11 +19,15 @@ Where the library comes from (the first that exists):
   1. HEVSIM_LIB, the path of libhevsim.so;
   2. the build tree, <repository>/build/libhevsim.so, when the package is
      imported from the repository's python/ folder;
-  3. the installed library: ctypes.util.find_library("hevsim"), else the
-     loader's own search for libhevsim.so.0 (LD_LIBRARY_PATH, ldconfig).
+  3. the installed library: the libdir of `pkg-config hevsim` (so
+     PKG_CONFIG_PATH=PREFIX/lib/pkgconfig finds a prefix of one's own),
+     else ctypes.util.find_library("hevsim"), else the loader's own search
+     for libhevsim.so.0 (LD_LIBRARY_PATH, ldconfig).
 """
 import ctypes.util
 import os
+import shutil
+import subprocess
 
 from cffi import FFI
 
@@ -185,6 +189,15 @@ def _candidates():
     build = os.path.join(repo, "build", "libhevsim.so")
     if os.path.isfile(os.path.join(repo, "include", "hevsim", "sim.h")) and os.path.exists(build):
         yield build, "build tree"
+    pc = shutil.which("pkg-config")
+    if pc:
+        try:
+            libdir = subprocess.run([pc, "--variable=libdir", "hevsim"], capture_output=True,
+                                    text=True, timeout=10).stdout.strip()
+        except (OSError, subprocess.SubprocessError):
+            libdir = ""
+        if libdir and os.path.exists(os.path.join(libdir, "libhevsim.so.0")):
+            yield os.path.join(libdir, "libhevsim.so.0"), "pkg-config"
     found = ctypes.util.find_library("hevsim")
     if found:
         yield found, "installed (ctypes.util.find_library)"
@@ -195,7 +208,7 @@ def _open():
     errors = []
     for path, how in _candidates():
         try:
-            return ffi.dlopen(path), path, how
+            return ffi.dlopen(path), os.path.normpath(path) if os.sep in path else path, how
         except OSError as e:
             errors.append("%s (%s): %s" % (path, how, e))
     raise ImportError("hevsim: cannot open libhevsim.so; tried:\n  " + "\n  ".join(errors) +
