@@ -18,6 +18,9 @@ PKGS="$PKGS clang libclang-rt-14-dev"
 # libopenmpi-dev + openmpi-bin: `mpirun -np N hevsim sweep` (HEV_WITH_MPI); libnlopt-dev:
 # `hevsim optimize` (HEV_WITH_NLOPT) - both optional at build time, cmake/study.cmake
 PKGS="$PKGS libopenmpi-dev openmpi-bin libnlopt-dev"
+# the Python package (python/, docs/python.md): cffi over libhevsim.so, numpy arrays,
+# pytest for its tests, matplotlib for its example; pip + setuptools install it offline
+PKGS="$PKGS python3-cffi python3-numpy python3-pytest python3-matplotlib python3-pip python3-setuptools"
 missing=""
 for p in $PKGS; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
