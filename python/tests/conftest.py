@@ -3,10 +3,15 @@
 import json
 import os
 import subprocess
+import sys
 
 import pytest
 
 REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+try:
+    import hevsim  # noqa: F401  (PYTHONPATH or an installed package)
+except ImportError:  # the package beside the tests
+    sys.path.insert(0, os.path.join(REPO, "python"))
 
 
 def _bin():
