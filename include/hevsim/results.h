@@ -7,6 +7,7 @@
 #define HEVSIM_RESULTS_H
 
 #include <stdbool.h>
+#include <stddef.h>
 
 #include "hevsim/powertrain.h"
 
@@ -32,6 +33,9 @@ extern "C" {
 ** HEV_ERR_AUDIT.
 */
 #define HEV_AUDIT_TOL 1e-9
+
+/* sizeof(hev_results), for bindings that allocate it without its layout. */
+size_t hev_results_size(void);
 
 typedef struct hev_audit {
     double fuel_j;            /* fuel burned x lower heating value, J */

@@ -137,6 +137,23 @@ hev_vehicle *hev_vehicle_new(hev_arch arch);
 ** changing fields by hand. */
 hev_status hev_vehicle_prepare(hev_vehicle *veh, hev_error *err);
 
+/* Read-only accessors, for bindings that do not mirror the struct (the
+** Python package): the vehicle's name and file, architecture, test mass
+** (body.mass, kg), whether it has an engine / a store / a motor / a stepped
+** gearbox, and its engine (NULL without). */
+const char *hev_vehicle_name(const hev_vehicle *veh);
+const char *hev_vehicle_path(const hev_vehicle *veh);
+hev_arch hev_vehicle_arch(const hev_vehicle *veh);
+double hev_vehicle_mass(const hev_vehicle *veh);
+bool hev_vehicle_has_engine(const hev_vehicle *veh);
+bool hev_vehicle_has_store(const hev_vehicle *veh);
+bool hev_vehicle_has_motor(const hev_vehicle *veh);
+bool hev_vehicle_has_gearbox(const hev_vehicle *veh);
+const hev_engine_def *hev_vehicle_engine(const hev_vehicle *veh);
+/* The engine's idle and maximum speeds, rad/s (0 without an engine). */
+double hev_vehicle_engine_idle_speed(const hev_vehicle *veh);
+double hev_vehicle_engine_max_speed(const hev_vehicle *veh);
+
 /* Lists the shipped vehicles (vehicles/NAME.yaml in each data search
 ** directory, io.h: HEVSIM_DATA_PATH first, then the data directory; the first
 ** holding a name wins): fn(name, path, ctx) in name order. Returns the count

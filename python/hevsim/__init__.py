@@ -16,7 +16,7 @@ import math
 
 import numpy as np
 
-from ._lib import ffi, lib, LIB_PATH, LIB_FOUND_BY, MODES, RESULTS_BYTES, HEV_OK
+from ._lib import ffi, lib, LIB_PATH, LIB_FOUND_BY, MODES, HEV_OK
 
 __all__ = ["run", "Vehicle", "Cycle", "Result", "HevsimError", "version",
            "LIB_PATH", "LIB_FOUND_BY"]
@@ -98,44 +98,43 @@ class Vehicle:
             st = lib.hev_vehicle_load_by_name(cname, out, err)
         _check(st, err)
         self._ptr = ffi.gc(out[0], lib.hev_vehicle_free)
-        self._head = ffi.cast("hev_vehicle_head *", self._ptr)
         self.overrides = dict(set or {})
 
     @property
     def name(self):
-        return _str(self._head.name)
+        return _str(lib.hev_vehicle_name(self._ptr))
 
     @property
     def path(self):
-        return _str(self._head.path)
+        return _str(lib.hev_vehicle_path(self._ptr))
 
     @property
     def architecture(self):
-        return _str(lib.hev_arch_name(self._head.arch))
+        return _str(lib.hev_arch_name(lib.hev_vehicle_arch(self._ptr)))
 
     @property
     def mass_kg(self):
         """Test mass (body.mass_kg), kg."""
-        return self._head.body.mass
+        return lib.hev_vehicle_mass(self._ptr)
 
     @property
     def has_engine(self):
-        return bool(self._head.has_engine)
+        return bool(lib.hev_vehicle_has_engine(self._ptr))
 
     @property
     def engine_speed_range_rpm(self):
         """(idle, maximum) engine speed, rpm; None without an engine."""
         if not self.has_engine:
             return None
-        e = self._head.engine
-        return e.w_idle * RADS_TO_RPM, e.w_max * RADS_TO_RPM
+        return (lib.hev_vehicle_engine_idle_speed(self._ptr) * RADS_TO_RPM,
+                lib.hev_vehicle_engine_max_speed(self._ptr) * RADS_TO_RPM)
 
     def engine_max_torque(self, speed_rpm):
         """The engine's full-load torque tau_max at speed_rpm (scalar or
         array), N*m (hev_engine_max_torque; 0 beyond the maximum speed)."""
         if not self.has_engine:
             raise ValueError("%s has no engine" % self.name)
-        eng = ffi.addressof(self._head, "engine")
+        eng = lib.hev_vehicle_engine(self._ptr)
         w = np.asarray(speed_rpm, dtype=float) / RADS_TO_RPM
         out = np.array([lib.hev_engine_max_torque(eng, float(x)) for x in w.ravel()])
         return out.reshape(w.shape) if w.shape else float(out[0])
@@ -225,11 +224,12 @@ def _copy(p, n, dtype):
     return np.frombuffer(ffi.buffer(p, n * size), dtype=dtype).copy()
 
 
+ARCH_CONVENTIONAL, ARCH_PARALLEL = 0, 2  # hev_arch (powertrain.h)
 _STORE_COLUMNS = ("store_power_w", "store_current_a", "store_voltage_v", "soc", "store_temp_c",
                   "store_heat_w")
 
 
-def _series(s, eng, sto):
+def _series(s, eng, sto, tc=False, pg=False):
     """The series as arrays named like the CSV's columns (io/sim_csv.c),
     in its units (rpm, degC)."""
     n = s.n
@@ -255,6 +255,10 @@ def _series(s, eng, sto):
         "engine_temp_c": opt(eng, lambda: d(s.eng_temp) - CELSIUS_K),
         "brake_force_n": d(s.brake_force),
         "gear": _copy(s.gear, n, np.intc).astype(int),
+        "engine_state": opt(eng, lambda: _copy(s.engine_state, n, np.intc).astype(int)),
+        "pump_speed_rpm": opt(tc, lambda: d(s.pump_speed) * RADS_TO_RPM),
+        "turbine_speed_rpm": opt(tc, lambda: d(s.turbine_speed) * RADS_TO_RPM),
+        "clutch": opt(pg, lambda: _copy(s.clutch, n, np.intc).astype(int)),
     }
     modes = _copy(s.mode, n, np.intc)
     names = {m: _str(lib.hev_mode_name(int(m))) for m in np.unique(modes)}
@@ -292,11 +296,15 @@ def run(vehicle, cycle="udds", ems=None, mode="backward", dt=None, soc_initial=N
     psim = ffi.new("hev_sim **")
     _check(lib.hev_sim_create(veh._ptr, cyc._c, opt, psim, err), err)
     sim = ffi.gc(psim[0], lib.hev_sim_free)
-    buf = ffi.new("double[]", RESULTS_BYTES // 8)  # struct hev_results (see _lib)
+    # struct hev_results, opaque here: its size from the library
+    buf = ffi.new("double[]", (lib.hev_results_size() + 7) // 8)
     res = ffi.cast("hev_results *", buf)
     _check(lib.hev_sim_run(sim, res, err), err)
     # the series now: the balance's runs replace it (soc_correct.h)
-    series = _series(lib.hev_sim_get_series(sim), veh.has_engine, True)
+    series = _series(lib.hev_sim_get_series(sim), veh.has_engine,
+                     bool(lib.hev_vehicle_has_store(veh._ptr)),
+                     lib.hev_vehicle_arch(veh._ptr) in (ARCH_CONVENTIONAL, ARCH_PARALLEL),
+                     lib.hev_vehicle_arch(veh._ptr) == ARCH_PARALLEL)
     _check(lib.hev_sim_balance(sim, veh._ptr, res, err), err)
     ffi.release(sim)
     jo = ffi.new("hev_json_options *", lib.hev_json_options_default())
@@ -311,8 +319,4 @@ def run(vehicle, cycle="udds", ems=None, mode="backward", dt=None, soc_initial=N
         text = _str(js)
     finally:
         lib.hev_free(js)
-    result = Result(text, series)
-    if result["soc_correction"] == "none":  # no store (results.h, results_json.c)
-        for k in _STORE_COLUMNS:
-            series[k] = None
-    return result
+    return Result(text, series)

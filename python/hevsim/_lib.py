@@ -3,17 +3,16 @@
 No compiler is needed: the declarations below are those of
 include/hevsim/*.h that the package calls, written out for ffi.cdef, and the
 shared library is opened with ffi.dlopen. Enums are passed as int (their C
-type). Two structs are not declared in full:
+type). Two structs stay opaque:
 
 - hev_results is only handed to the library by pointer (hev_sim_run,
-  hev_sim_balance, hev_results_to_json), so it lives in a buffer of
-  RESULTS_BYTES bytes that is larger than the struct
-  (tests/test_layout.py checks sizeof against a C compiler when one is
-  there);
-- hev_vehicle is declared as its leading members only (name ... the
-  engine's speeds), its common initial sequence with vehicle.h, which is
-  what the package reads (name, architecture, mass, the engine for its
-  maximum-torque curve); tests/test_layout.py checks the offsets.
+  hev_sim_balance, hev_results_to_json), in a buffer of the size the
+  library reports (hev_results_size);
+- hev_vehicle is read through its accessors (vehicle.h: hev_vehicle_name,
+  _mass, _has_engine, _engine, ...), so no layout of it is mirrored.
+The structs declared here in full (hev_error, hev_cycle, hev_sim_options,
+hev_sim_series, ...) are checked against the C headers by
+tests/test_layout.py when a C compiler is there.
 
 Where the library comes from (the first that exists):
   1. HEVSIM_LIB, the path of libhevsim.so;
@@ -72,38 +71,19 @@ hev_status hev_vehicle_load_with(const char *name, const hev_override *ov, int n
                                  hev_vehicle **out, hev_error *err);
 void hev_vehicle_free(hev_vehicle *veh);
 
-/* the leading members of struct hev_vehicle (vehicle.h) and of its
-   hev_engine_def (engine.h): their common initial sequence */
-typedef struct hev_fuel {
-    char name[32];
-    double density_kg_per_l;
-    double lhv;
-    double carbon_fraction;
-} hev_fuel;
-typedef struct hev_engine_head {
-    char name[64];
-    hev_fuel fuel;
-    double displacement_l;
-    double inertia;
-    double w_idle;
-    double w_fire;
-    double w_stall;
-    double w_max;
-} hev_engine_head;
-typedef struct hev_vehicle_head {
-    char name[64];
-    char path[512];
-    hev_arch arch;
-    struct { double mass, crr, crr_speed, cd, frontal_area, air_density,
-             rotating_mass_factor; } body;
-    struct { double ratio, eff_drive, eff_coast, wheel_radius, wheel_inertia,
-             shaft_inertia; } driveline;
-    struct { double max_torque; int rule; double regen_share, regen_fade_speed; } brakes;
-    struct { double kp, ki, kff, brake_scale; int antiwindup;
-             double t_track, stop_speed, stop_brake; } driver;
-    _Bool has_engine;
-    hev_engine_head engine;
-} hev_vehicle_head;
+/* the vehicle through its accessors (vehicle.h): no layout mirrored */
+const char *hev_vehicle_name(const hev_vehicle *veh);
+const char *hev_vehicle_path(const hev_vehicle *veh);
+hev_arch hev_vehicle_arch(const hev_vehicle *veh);
+double hev_vehicle_mass(const hev_vehicle *veh);
+_Bool hev_vehicle_has_engine(const hev_vehicle *veh);
+_Bool hev_vehicle_has_store(const hev_vehicle *veh);
+_Bool hev_vehicle_has_motor(const hev_vehicle *veh);
+_Bool hev_vehicle_has_gearbox(const hev_vehicle *veh);
+const void *hev_vehicle_engine(const hev_vehicle *veh);
+double hev_vehicle_engine_idle_speed(const hev_vehicle *veh);
+double hev_vehicle_engine_max_speed(const hev_vehicle *veh);
+size_t hev_results_size(void);
 double hev_engine_max_torque(const void *def, double w);
 
 typedef struct hev_limits hev_limits;
@@ -144,8 +124,12 @@ typedef struct hev_sim_series {
     const double *store_temp;
     const double *store_heat;
     const double *eng_temp;
+    const double *pump_speed;
+    const double *turbine_speed;
     const int *gear;
     const int *mode;
+    const int *engine_state;
+    const int *clutch;
 } hev_sim_series;
 hev_status hev_sim_create(const hev_vehicle *veh, const hev_cycle *cycle,
                           const hev_sim_options *opt, hev_sim **out, hev_error *err);
@@ -168,8 +152,7 @@ char *hev_results_to_json(const hev_results *r, const hev_json_options *o, hev_e
 void hev_free(void *p);
 """
 
-# Bytes reserved for a struct hev_results (sizeof is about 1 KiB today).
-RESULTS_BYTES = 16384
+
 
 HEV_OK = 0
 MODES = {"backward": 0, "forward": 1, "dynamic": 2}

@@ -8,7 +8,7 @@ import subprocess
 
 import pytest
 
-from hevsim._lib import ffi, RESULTS_BYTES
+from hevsim._lib import ffi, lib
 from conftest import REPO
 
 PROGRAM = r"""
@@ -22,19 +22,18 @@ PROGRAM = r"""
 int main(void)
 {
     SIZE(hev_results); SIZE(hev_error); SIZE(hev_cycle); SIZE(hev_sim_options);
-    SIZE(hev_sim_series); SIZE(hev_json_options); SIZE(hev_override); SIZE(hev_fuel);
+    SIZE(hev_sim_series); SIZE(hev_json_options); SIZE(hev_override);
     OFF(hev_error, line); OFF(hev_error, key); OFF(hev_error, message);
     OFF(hev_cycle, name); OFF(hev_cycle, path);
     OFF(hev_sim_options, ems); OFF(hev_sim_options, engine_start_temp); OFF(hev_sim_options, limits);
     OFF(hev_sim_series, soc); OFF(hev_sim_series, gear); OFF(hev_sim_series, mode);
+    OFF(hev_sim_series, pump_speed); OFF(hev_sim_series, engine_state); OFF(hev_sim_series, clutch);
     OFF(hev_json_options, mode); OFF(hev_json_options, pretty);
-    OFF(hev_vehicle, arch); OFF(hev_vehicle, body.mass); OFF(hev_vehicle, has_engine);
-    OFF(hev_vehicle, engine); OFF(hev_vehicle, engine.w_idle); OFF(hev_vehicle, engine.w_max);
     return 0;
 }
 """
 
-PY = {"hev_vehicle": "hev_vehicle_head"}
+PY = {}
 
 
 def test_struct_layout_matches_headers(tmp_path):
@@ -54,14 +53,13 @@ def test_struct_layout_matches_headers(tmp_path):
     for line in out.splitlines():
         t, what, n = line.split()
         n = int(n)
-        if t == "hev_results":
-            assert n <= RESULTS_BYTES, "hev_results grew beyond the package's buffer"
+        if t == "hev_results":  # opaque in the package: the library says its size
+            assert lib.hev_results_size() == n
         elif what == "sizeof":
-            if t != "hev_vehicle":
-                assert ffi.sizeof(t) == n, t
+            assert ffi.sizeof(t) == n, t
         else:
             parts = what.split(".")
             off = ffi.offsetof(PY.get(t, t), *parts)
             assert off == n, "%s.%s: %d in Python, %d in C" % (t, what, off, n)
         checked += 1
-    assert checked >= 20
+    assert checked >= 18

@@ -189,3 +189,8 @@ char *hev_results_to_json(const hev_results *r, const hev_json_options *opt, hev
         hev_error_set(err, HEV_ERR_NOMEM, NULL, 0, 0, NULL, "out of memory (results JSON)");
     return s;
 }
+
+size_t hev_results_size(void)
+{
+    return sizeof(hev_results);
+}

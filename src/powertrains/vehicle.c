@@ -288,3 +288,29 @@ hev_status hev_vehicle_prepare(hev_vehicle *veh, hev_error *err)
         return s;
     return ops->prepare ? ops->prepare(veh, err) : HEV_OK;
 }
+
+/* ---- read-only accessors (vehicle.h) ---------------------------------------- */
+
+const char *hev_vehicle_name(const hev_vehicle *veh) { return veh->name; }
+const char *hev_vehicle_path(const hev_vehicle *veh) { return veh->path; }
+hev_arch hev_vehicle_arch(const hev_vehicle *veh) { return veh->arch; }
+double hev_vehicle_mass(const hev_vehicle *veh) { return veh->body.mass; }
+bool hev_vehicle_has_engine(const hev_vehicle *veh) { return veh->has_engine; }
+bool hev_vehicle_has_store(const hev_vehicle *veh) { return veh->has_store; }
+bool hev_vehicle_has_motor(const hev_vehicle *veh) { return veh->has_motor; }
+bool hev_vehicle_has_gearbox(const hev_vehicle *veh) { return veh->has_gearbox; }
+
+const hev_engine_def *hev_vehicle_engine(const hev_vehicle *veh)
+{
+    return veh->has_engine ? &veh->engine : NULL;
+}
+
+double hev_vehicle_engine_idle_speed(const hev_vehicle *veh)
+{
+    return veh->has_engine ? veh->engine.w_idle : 0.0;
+}
+
+double hev_vehicle_engine_max_speed(const hev_vehicle *veh)
+{
+    return veh->has_engine ? veh->engine.w_max : 0.0;
+}
