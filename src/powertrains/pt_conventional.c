@@ -55,7 +55,9 @@ static void converter_point(const hev_vehicle *veh, const hev_pt_state *st, gear
 {
     const hev_tc_def *tc = &veh->torque_converter;
     const double w_idle = veh->engine.w_idle;
-    gp->locked = st->gear_cmd > 0 ? st->tc_lockup : gp->w_in >= veh->shift.w_lock_min;
+    /* locked on the command, never below idle (the engine would lug) */
+    gp->locked = (st->gear_cmd > 0 ? st->tc_lockup : gp->w_in >= veh->shift.w_lock_min) &&
+                 gp->w_in >= w_idle;
     if (gp->locked) { /* still slipping while it locks up (tc_slip_max, dynamic) */
         gp->w_e = gp->w_in + st->tc_slip_max;
         gp->tau_p = gp->tau_in / tc->eta_locked;
