@@ -33,6 +33,7 @@ static void stop_go_cycle(int n, hev_cycle *cyc)
 static hev_results run_dynamic(const hev_vehicle *veh, const hev_cycle *c, double dt)
 {
     hev_sim_options o = hev_sim_options_default();
+    o.soc_balance = false; /* one run: nothing here needs the balanced figure */
     o.mode = HEV_SIM_DYNAMIC;
     o.dt = dt;
     hev_results r;
@@ -53,7 +54,8 @@ static void test_audit_every_vehicle(void **state)
         hev_test_cycle(cycles[c], &cyc);
         for (int i = 0; i < N_VEH; ++i) {
             hev_vehicle *veh = hev_test_vehicle(vehicles[i]);
-            hev_results r = run_dynamic(veh, &cyc, 0.01);
+            /* 20 ms: the audit is exact at any step (and it halves the time) */
+            hev_results r = run_dynamic(veh, &cyc, 0.02);
             assert_true(r.audit.residual_rel <= HEV_AUDIT_TOL);
             if (veh->has_engine) {
                 double sum = 0.0;
@@ -274,6 +276,7 @@ static void test_coastdown_rotating_inertia(void **state)
     hev_error err;
     assert_int_equal(hev_cycle_from_arrays(N, t, v, NULL, "coast", &c, &err), HEV_OK);
     hev_sim_options o = hev_sim_options_default();
+    o.soc_balance = false; /* one run: nothing here needs the balanced figure */
     o.dt = 0.1; /* the trace's own samples */
     hev_sim *sim = NULL;
     hev_results r;
@@ -315,6 +318,7 @@ static void test_shift_ramp_hysteresis(void **state)
     hev_error err;
     assert_int_equal(hev_cycle_from_arrays(N, t, v, NULL, "ramp", &c, &err), HEV_OK);
     hev_sim_options o = hev_sim_options_default();
+    o.soc_balance = false; /* one run: nothing here needs the balanced figure */
     hev_sim *sim = NULL;
     hev_results r;
     assert_int_equal(hev_sim_create(veh, &c, &o, &sim, &err), HEV_OK);

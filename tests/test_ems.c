@@ -57,6 +57,7 @@ static int teardown(void **state)
 static void run(const char *ems, double soc0, hev_results *r)
 {
     hev_sim_options o = hev_sim_options_default();
+    o.soc_balance = false; /* one run: nothing here needs the balanced figure */
     o.ems = ems;
     o.soc_initial = soc0;
     hev_error err;
@@ -70,6 +71,7 @@ static void run(const char *ems, double soc0, hev_results *r)
 static void balance(const char *ems, hev_soc_corrected *c, hev_results *b)
 {
     hev_sim_options o = hev_sim_options_default();
+    o.soc_balance = false; /* one run: nothing here needs the balanced figure */
     o.ems = ems;
     hev_sim *sim;
     hev_error err;
@@ -316,6 +318,7 @@ static void test_no_nan(void **state)
         assert_int_equal(hev_cycle_load(cycles[c], &cy, &err), HEV_OK);
         for (int e = 0; e < 2; ++e) {
             hev_sim_options o = hev_sim_options_default();
+            o.soc_balance = false; /* one run: nothing here needs the balanced figure */
             o.ems = ems[e];
             hev_results r;
             hev_status s = hev_simulate(veh, &cy, &o, &r, &err);

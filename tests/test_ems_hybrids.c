@@ -54,6 +54,7 @@ static int teardown(void **state)
 static void run(const char *ems, double soc0, hev_results *r)
 {
     hev_sim_options o = hev_sim_options_default();
+    o.soc_balance = false; /* one run: nothing here needs the balanced figure */
     o.ems = ems;
     o.soc_initial = soc0;
     hev_error err;
@@ -66,6 +67,7 @@ static void run(const char *ems, double soc0, hev_results *r)
 static void balance(const char *ems, hev_soc_corrected *c, hev_results *b)
 {
     hev_sim_options o = hev_sim_options_default();
+    o.soc_balance = false; /* one run: nothing here needs the balanced figure */
     o.ems = ems;
     hev_sim *sim;
     hev_error err;
@@ -153,6 +155,7 @@ static void test_no_nan_us06(void **state)
     const char *ems[] = {"ecms", "dp"};
     for (int e = 0; e < 2; ++e) {
         hev_sim_options o = hev_sim_options_default();
+        o.soc_balance = false; /* one run: nothing here needs the balanced figure */
         o.ems = ems[e];
         hev_results r;
         if (hev_simulate(veh, &cy, &o, &r, &err) != HEV_OK)

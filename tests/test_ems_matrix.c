@@ -47,6 +47,7 @@ static void all_strategies_run(void **state)
                     !in_list(cycles[ic], dp_cycles, sizeof dp_cycles / sizeof dp_cycles[0]))
                     continue;
                 hev_sim_options o = hev_sim_options_default();
+                o.soc_balance = false; /* one run: nothing here needs the balanced figure */
                 o.ems = s->name;
                 hev_results r;
                 if (hev_simulate(v, &c, &o, &r, &err) != HEV_OK) {

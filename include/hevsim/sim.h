@@ -60,6 +60,10 @@ typedef struct hev_sim_options {
                             the hot maps (docs/simulation.md). No effect without engine. */
     const hev_limits *limits; /* resource limits (limits.h), checked before allocating;
                             NULL (default): hev_limits_from_env() at create */
+    bool soc_balance;    /* hev_simulate: the SOC-corrected figure by hev_sim_balance, as
+                            hevsim reports it (default true); false: one run, and the
+                            figure is the run's one-run estimate, labelled so
+                            (HEV_SOCCOR_ONE_RUN) */
 } hev_sim_options;
 
 /* engine_start_temp value meaning "the engine's hot (thermostat) temperature". */

@@ -96,6 +96,7 @@ typedef struct hev_sim_options {
     _Bool check_audit;
     double engine_start_temp;
     const hev_limits *limits;
+    _Bool soc_balance;
 } hev_sim_options;
 hev_sim_options hev_sim_options_default(void);
 

@@ -76,6 +76,7 @@ hev_sim_options hev_sim_options_default(void)
     o.check_audit = true;
     o.engine_start_temp = HEV_SIM_ENGINE_HOT;
     o.limits = NULL;
+    o.soc_balance = true;
     return o;
 }
 
@@ -1290,7 +1291,8 @@ hev_status hev_simulate(const hev_vehicle *veh, const hev_cycle *cycle,
     if (s != HEV_OK)
         return s;
     s = hev_sim_run(sim, res, err);
-    if (s == HEV_OK) /* the charge-balanced figure, as hevsim reports it (soc_correct.h) */
+    /* the charge-balanced figure, as hevsim reports it (soc_correct.h) */
+    if (s == HEV_OK && (!opt || opt->soc_balance))
         s = hev_sim_balance(sim, veh, res, err);
     hev_sim_free(sim);
     return s;
