@@ -47,8 +47,10 @@ if [ -e "$BUILD/libhevsim.so" ]; then
     [ "$soname" = "libhevsim.so.${ver%%.*}" ] || fail "SONAME '$soname', want libhevsim.so.${ver%%.*}"
     [ -e "$P/lib/$soname" ] || fail "no $soname installed"
     # the library needs libfyaml, cJSON (hev_results_to_json), libm and libc only
+    # (and a sanitizer build the sanitizers' runtime)
     objdump -p "$P/lib/libhevsim.so" | awk '$1 == "NEEDED" {print $2}' |
-        grep -v -e '^libfyaml' -e '^libcjson' -e '^libm\.' -e '^libc\.' -e '^ld-linux' |
+        grep -v -e '^libfyaml' -e '^libcjson' -e '^libm\.' -e '^libc\.' -e '^ld-linux' \
+            -e '^libasan' -e '^libubsan' -e '^libgcc_s' |
         grep -q . && fail "libhevsim.so needs more than libfyaml, cJSON, libm, libc"
 fi
 grep -q "\"hevsim $ver\"" "$P/share/man/man1/hevsim.1" || fail "man page .TH is not version $ver"
