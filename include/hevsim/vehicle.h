@@ -86,6 +86,9 @@ struct hev_vehicle {
 
     /* ---- precomputed at load (hev_vehicle_prepare); read-only ---------- */
     double m_eff;                 /* equivalent translational mass, kg */
+    double f_traction_flat;       /* the tyres' tractive limit on the level, N
+                                     (hev_body_traction_limit at 0; it scales with cos) */
+    double f_brake_flat;          /* their braking limit on the level, mu m g, N */
     double j_wheels;              /* rotating inertia reflected to the wheels, kg*m^2 */
     hev_table1d op_line;          /* engine operating line: speed (rad/s) vs brake power (W) */
     double p_engine_max;          /* largest brake power on the operating line, W */

@@ -144,18 +144,15 @@ static int parse(int argc, char **argv, opt_args *a)
          .help = "a fixed vehicle-file value (repeatable)"},
         {.name = "max-evals", .kind = CLI_OPT_INT, .i = &a->max_evals, .lo = 1, .hi = 1000000,
          .unit = "N", .def = "100", .help = "evaluations at most"},
-        {.name = "forward", .kind = CLI_OPT_FLAG, .b = &a->st.forward,
-         .help = "forward-looking simulation"},
+        cli_forward_opt(&a->st.forward),
         cli_dynamic_opt(&a->st.dynamic),
         cli_run_dt_opt(&a->st.dt),
         {.name = NULL},
     };
-    const cli_optspec spec = {.cmd = "optimize", .opts = opts, .min_pos = 1,
-                              .too_few = "give a vehicle (name or file; see 'hevsim list')",
-                              .max_pos = 1};
+    const cli_optspec spec = cli_vehicle_spec("optimize", opts);
     cli_args pos;
     int rc = cli_opt_parse(&spec, argc, argv, &pos);
-    if (rc >= 0)
+    if (rc >= 0 || (rc = cli_mode_check("optimize", a->st.forward, a->st.dynamic)) >= 0)
         return rc;
     a->st.vehicle = pos.v[0];
     if (!a->minimize == !a->maximize)

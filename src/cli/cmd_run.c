@@ -139,6 +139,26 @@ cli_opt cli_run_dt_opt(double *dt)
                      .help = "time step"};
 }
 
+cli_opt cli_forward_opt(bool *forward)
+{
+    return (cli_opt){.name = "forward", .kind = CLI_OPT_FLAG, .b = forward,
+                     .help = "forward-looking simulation (driver model) instead of backward"};
+}
+
+int cli_mode_check(const char *cmd, bool forward, bool dynamic)
+{
+    if (forward && dynamic)
+        return cli_usage_error("%s: give --forward or --dynamic, not both (a dynamic run is "
+                               "forward-looking)", cmd);
+    return -1;
+}
+
+cli_optspec cli_vehicle_spec(const char *cmd, const cli_opt *opts)
+{
+    return (cli_optspec){.cmd = cmd, .opts = opts, .min_pos = 1, .max_pos = 1,
+                         .too_few = "give a vehicle (name or file; see 'hevsim list')"};
+}
+
 cli_opt cli_dynamic_opt(bool *dynamic)
 {
     return (cli_opt){.name = "dynamic", .kind = CLI_OPT_FLAG, .b = dynamic,
@@ -187,8 +207,7 @@ static int run_parse(int argc, char **argv, cli_run_args *a, const char *cmd)
         CLI_OPT_JSON_OUT(&a->o),
         {.name = "cycle", .kind = CLI_OPT_STRING, .s = &a->cycle, .unit = "NAME|FILE",
          .def = "udds", .help = "drive cycle"},
-        {.name = "forward", .kind = CLI_OPT_FLAG, .b = &a->forward,
-         .help = "forward-looking simulation (driver model) instead of backward"},
+        cli_forward_opt(&a->forward),
         cli_dynamic_opt(&a->dynamic),
         {.name = "ems", .kind = CLI_OPT_STRING, .s = &a->ems, .unit = "NAME",
          .def = "the vehicle's", .help = "energy management strategy"},
@@ -227,9 +246,7 @@ static int run_parse(int argc, char **argv, cli_run_args *a, const char *cmd)
         ++n;
     }
     table[n] = (cli_opt){.name = NULL};
-    const cli_optspec spec = {.cmd = cmd, .opts = table, .min_pos = 1,
-                              .too_few = "give a vehicle (name or file; see 'hevsim list')",
-                              .max_pos = 1};
+    const cli_optspec spec = cli_vehicle_spec(cmd, table);
     cli_args pos;
     int rc = cli_opt_parse(&spec, argc, argv, &pos);
     if (rc >= 0)
@@ -238,9 +255,8 @@ static int run_parse(int argc, char **argv, cli_run_args *a, const char *cmd)
     a->has_engine_temp = !isnan(a->engine_temp_c);
     if (a->cold && a->has_engine_temp)
         return cli_usage_error("%s: give --cold or --engine-temp-c, not both", cmd);
-    if (a->forward && a->dynamic)
-        return cli_usage_error("%s: give --forward or --dynamic, not both (a dynamic run is "
-                               "forward-looking)", cmd);
+    if ((rc = cli_mode_check(cmd, a->forward, a->dynamic)) >= 0)
+        return rc;
     if (!a->cycle)
         a->cycle = "udds";
     if (a->o.out && strcmp(cmd, "run") != 0)

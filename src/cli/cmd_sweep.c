@@ -68,8 +68,7 @@ static int parse(int argc, char **argv, sweep_args *a)
     study *st = &a->st;
     const cli_opt opts[] = {
         CLI_OPT_JSON_OUT(&a->o),
-        {.name = "forward", .kind = CLI_OPT_FLAG, .b = &st->forward,
-         .help = "forward-looking simulation (driver model) instead of backward"},
+        cli_forward_opt(&st->forward),
         cli_dynamic_opt(&st->dynamic),
         cli_run_dt_opt(&st->dt),
         {.name = "cycle", .kind = CLI_OPT_CALL, .ctx = st, .call = list_opt, .unit = "C1,C2,...",
@@ -94,12 +93,10 @@ static int parse(int argc, char **argv, sweep_args *a)
          .help = "write FILE in place, skipping the variants it already holds"},
         {.name = NULL},
     };
-    const cli_optspec spec = {.cmd = "sweep", .opts = opts, .min_pos = 1,
-                              .too_few = "give a vehicle (name or file; see 'hevsim list')",
-                              .max_pos = 1};
+    const cli_optspec spec = cli_vehicle_spec("sweep", opts);
     cli_args pos;
     int rc = cli_opt_parse(&spec, argc, argv, &pos);
-    if (rc >= 0)
+    if (rc >= 0 || (rc = cli_mode_check("sweep", st->forward, st->dynamic)) >= 0)
         return rc;
     st->vehicle = pos.v[0];
     if (a->o.out && a->resume)

@@ -34,8 +34,14 @@ typedef struct cli_run_args {
 
 /* The --dt S option of run and sweep: a step in (0, 10] s into *dt. */
 cli_opt cli_run_dt_opt(double *dt);
-/* The --dynamic flag of run, balance, bench, sweep, optimize and perf. */
+/* The --forward and --dynamic flags of run, balance, bench, sweep and
+** optimize, and the check that not both are given (-1: fine, else the
+** usage error's exit code, message printed). */
+cli_opt cli_forward_opt(bool *forward);
 cli_opt cli_dynamic_opt(bool *dynamic);
+int cli_mode_check(const char *cmd, bool forward, bool dynamic);
+/* The option spec of a command that takes one vehicle (name or file). */
+cli_optspec cli_vehicle_spec(const char *cmd, const cli_opt *opts);
 /* The mode of --forward / --dynamic (dynamic if both: refused by the
 ** callers' parse), its name ("backward", "forward", "dynamic") and default
 ** step (1, 0.1, 0.01 s). */

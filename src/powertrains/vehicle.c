@@ -150,6 +150,15 @@ static void prepare_inertia(hev_vehicle *veh)
     veh->m_eff = hev_body_equiv_mass(&veh->body, veh->j_wheels, veh->driveline.wheel_radius);
 }
 
+/* The tyres' limits on the level (body.h): every evaluation scales them by
+** the cosine of its slope (each of the three axle formulas is linear in the
+** normal load m g cos(theta)). */
+static void prepare_traction(hev_vehicle *veh)
+{
+    veh->f_traction_flat = hev_body_traction_limit(&veh->body, 0.0);
+    veh->f_brake_flat = veh->body.mu * veh->body.mass * HEV_G0;
+}
+
 /*
 ** A line given in the file: every point up to the engine's reach (p_top,
 ** the top of the derived best line) must be feasible; the top power is
@@ -284,6 +293,7 @@ hev_status hev_vehicle_prepare(hev_vehicle *veh, hev_error *err)
         (s = validate_vehicle_numbers(veh, err)) != HEV_OK)
         return s;
     prepare_inertia(veh);
+    prepare_traction(veh);
     if ((s = prepare_engine(veh, err)) != HEV_OK || (s = prepare_store(veh, err)) != HEV_OK)
         return s;
     return ops->prepare ? ops->prepare(veh, err) : HEV_OK;

@@ -88,11 +88,10 @@ static double line_power_at(const hev_vehicle *veh, double w)
 static double line_limited(const dyn_engine *de, const hev_vehicle *veh, double p_req, double dt)
 {
     const hev_engine_def *e = &veh->engine;
-    const double w0 = de->st.speed, J = de->def.inertia, t_hot = e->t_thermostat;
+    const double w0 = de->st.speed, J = de->def.inertia;
     const double w_req = hev_table1d_eval(&veh->op_line, p_req);
     const double up = 0.5 * (hev_engine_max_torque(e, w0) - hev_engine_access_torque(e, w0));
     const double w_hi = w0 + (up > 0.0 ? up : 0.0) * dt / J;
-    (void)t_hot;
     /* slowing down, the request stands: the engine gives the lower power at
     ** once, its shaft runs down on its own (run_on) */
     return w_req > w_hi ? line_power_at(veh, w_hi) : p_req;
@@ -279,8 +278,7 @@ static void run_on(dyn_engine *de, const hev_vehicle *veh, double p_batt_min, do
         ev->eng_torque = te * wt / w1;
         ev->eng_speed = w1;
     }
-    if (de->st.mode != HEV_ENGINE_ON)
-        de->st.mode = HEV_ENGINE_ON;
+    de->st.mode = HEV_ENGINE_ON;
     de->st.speed = w1;
     de->starting = false;
     de->state_s[HEV_ENGINE_ON] += dt;
