@@ -191,8 +191,12 @@ def _candidates():
 def _open():
     errors = []
     for path, how in _candidates():
+        # a path is made absolute: the library finds its data beside itself
+        # (src/io/data_dir.c) only from an absolute module path
+        if os.sep in path:
+            path = os.path.abspath(path)
         try:
-            return ffi.dlopen(path), os.path.normpath(path) if os.sep in path else path, how
+            return ffi.dlopen(path), path, how
         except OSError as e:
             errors.append("%s (%s): %s" % (path, how, e))
     raise ImportError("hevsim: cannot open libhevsim.so; tried:\n  " + "\n  ".join(errors) +
