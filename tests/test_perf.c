@@ -18,7 +18,11 @@
 **     the one without;
 **   - the power-split zero-store estimate (which fills only the bus balance)
 **     is its definition, p0 - p_batt(p0)/0.93 clamped to [0, P_max], with
-**     p_batt from the full evaluation at p0 with the store limits open.
+**     p_batt from the full evaluation at p0 with the store limits open;
+**   - the step memo (hev_pt_step_memo, kept by a backward sim across its
+**     runs) answers only for the demand it holds, and only within the
+**     step's store limits; a sim's runs that reuse it equal runs of a sim
+**     that forgot it (hev_sim_forget), series included.
 ** "Exactly" is bit for bit: the shortcuts are meant to change nothing.
 */
 #include "hev_test.h"
@@ -30,6 +34,7 @@
 #include "hevsim/engine.h"
 #include "hevsim/motor.h"
 #include "hevsim/powertrain.h"
+#include "hevsim/sim.h"
 #include "hevsim/store.h"
 #include "hevsim/table.h"
 #include "hevsim/vehicle.h"
@@ -458,6 +463,123 @@ static void ps_zero_store_is_its_definition(void **state)
     hev_vehicle_free(veh);
 }
 
+/* A step memo filled for one demand (open store limits) and asked again:
+** for the same demand it must give the plain evaluation's numbers under
+** open and tight limits; for another demand (a step that fell behind its
+** trace) and under limits its engine-off point breaks, the plain ones. */
+static void step_memo_answers_only_its_demand(void **state)
+{
+    (void)state;
+    hev_vehicle *veh = NULL;
+    hev_error err;
+    assert_int_equal(hev_vehicle_load_by_name("power-split", &veh, &err), HEV_OK);
+    assert_true(hev_pt_uses_step_memo(veh));
+    hev_cycle cyc;
+    memset(&cyc, 0, sizeof cyc);
+    assert_int_equal(hev_cycle_load("us06", &cyc, &err), HEV_OK);
+    hev_pt_state plain;
+    memset(&plain, 0, sizeof plain);
+    plain.soc = 0.6;
+    plain.v_bus = 200.0;
+    plain.gear = 1;
+    int hits = 0, tight = 0;
+    for (int k = 0; k + 1 < cyc.n; ++k) {
+        hev_demand d, other;
+        hev_demand_from_speeds(veh, cyc.t[k], 1.0, cyc.v[k], cyc.v[k + 1], 0.0, &d);
+        hev_demand_from_speeds(veh, cyc.t[k], 1.0, cyc.v[k], cyc.v[k + 1] + 0.5, 0.0, &other);
+        hev_pt_step_memo slot;
+        memset(&slot, 0, sizeof slot);
+        hev_pt_memo memo;
+        hev_pt_memo_clear(&memo);
+        memo.step = &slot;
+        hev_pt_state memod = plain;
+        memod.memo = &memo;
+        memod.p_store_charge_max = memod.p_store_discharge_max = 1e30;
+        hev_eval e;
+        (void)hev_pt_engine_power_for_zero_store(veh, &memod, &d); /* fills the slot */
+        assert_int_equal(hev_pt_eval(veh, &memod, &d, -1.0, &e), HEV_OK);
+        assert_int_equal(slot.have, 3u);
+        for (int lim = 0; lim < 3; ++lim) {
+            /* open, tight (the off point's store power breaks them), and
+            ** exactly the off point's own power as the limit */
+            double pl = lim == 0 ? 1e30 : lim == 1 ? 0.25 * fabs(slot.off.p_batt)
+                                                  : fabs(slot.off.p_batt);
+            plain.p_store_charge_max = plain.p_store_discharge_max = pl;
+            memod.p_store_charge_max = memod.p_store_discharge_max = pl;
+            for (int q = 0; q < 2; ++q) {
+                const hev_demand *dq = q ? &other : &d;
+                assert_same(hev_pt_engine_power_for_zero_store(veh, &plain, dq),
+                            hev_pt_engine_power_for_zero_store(veh, &memod, dq));
+                hev_eval a, b;
+                hev_status sa = hev_pt_eval(veh, &plain, dq, -1.0, &a);
+                assert_int_equal(hev_pt_eval(veh, &memod, dq, -1.0, &b), sa);
+                if (sa == HEV_OK)
+                    assert_same_eval(&a, &b);
+                hits += q == 0;
+                tight += lim == 1 && q == 0 && (a.flags & HEV_PT_STORE_LIMIT);
+            }
+        }
+        assert_same(slot.d.wheel_force, d.wheel_force); /* the slot kept its demand */
+    }
+    assert_true(hits > 0);
+    assert_true(tight > 0); /* the tight limits did bind */
+    hev_cycle_free(&cyc);
+    hev_vehicle_free(veh);
+}
+
+/* Runs of one backward sim from several initial SOCs (the memo carried
+** from run to run, as a balance does) equal the runs of a second sim that
+** forgets before each: every total and the whole series, bit for bit. Low
+** SOCs make the store's limits bind; US06 makes steps fall behind. */
+static void sim_step_memo_changes_nothing(void **state)
+{
+    (void)state;
+    hev_vehicle *veh = NULL;
+    hev_error err;
+    assert_int_equal(hev_vehicle_load_by_name("power-split", &veh, &err), HEV_OK);
+    const char *cycles[2] = {"udds", "us06"};
+    const double soc[4] = {0.6, 0.35, 0.8, 0.6};
+    for (int c = 0; c < 2; ++c) {
+        hev_cycle cyc;
+        memset(&cyc, 0, sizeof cyc);
+        assert_int_equal(hev_cycle_load(cycles[c], &cyc, &err), HEV_OK);
+        hev_sim_options o = hev_sim_options_default();
+        hev_sim *a = NULL, *b = NULL;
+        assert_int_equal(hev_sim_create(veh, &cyc, &o, &a, &err), HEV_OK);
+        assert_int_equal(hev_sim_create(veh, &cyc, &o, &b, &err), HEV_OK);
+        for (int i = 0; i < 4; ++i) {
+            hev_results ra, rb;
+            assert_int_equal(hev_sim_set_soc_initial(a, soc[i]), HEV_OK);
+            assert_int_equal(hev_sim_set_soc_initial(b, soc[i]), HEV_OK);
+            hev_sim_forget(b);
+            assert_int_equal(hev_sim_run(a, &ra, &err), HEV_OK);
+            assert_int_equal(hev_sim_run(b, &rb, &err), HEV_OK);
+            assert_same(ra.fuel_kg, rb.fuel_kg);
+            assert_same(ra.soc_final, rb.soc_final);
+            assert_same(ra.audit.residual_j, rb.audit.residual_j);
+            assert_same(ra.distance_m, rb.distance_m);
+            assert_same(ra.store_current_min_a, rb.store_current_min_a);
+            assert_same(ra.infeasible_s, rb.infeasible_s);
+            assert_int_equal(ra.engine_starts, rb.engine_starts);
+            const hev_sim_series sa = hev_sim_get_series(a), sb = hev_sim_get_series(b);
+            assert_int_equal(sa.n, sb.n);
+            for (int j = 0; j < sa.n; ++j) {
+                assert_same(sa.v[j], sb.v[j]);
+                assert_same(sa.p_batt[j], sb.p_batt[j]);
+                assert_same(sa.p_engine[j], sb.p_engine[j]);
+                assert_same(sa.gen_torque[j], sb.gen_torque[j]);
+                assert_same(sa.mot_torque[j], sb.mot_torque[j]);
+                assert_same(sa.brake_force[j], sb.brake_force[j]);
+                assert_int_equal(sa.mode[j], sb.mode[j]);
+            }
+        }
+        hev_sim_free(a);
+        hev_sim_free(b);
+        hev_cycle_free(&cyc);
+    }
+    hev_vehicle_free(veh);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -471,6 +593,8 @@ int main(void)
         cmocka_unit_test(table2d_row_on_edge_is_corner),
         cmocka_unit_test(pt_memo_changes_nothing),
         cmocka_unit_test(ps_zero_store_is_its_definition),
+        cmocka_unit_test(step_memo_answers_only_its_demand),
+        cmocka_unit_test(sim_step_memo_changes_nothing),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

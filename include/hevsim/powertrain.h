@@ -87,12 +87,16 @@ typedef struct hev_demand {
 ** (hev_pt_memo_clear after a change). Zeroed (memset, hev_pt_memo_clear) =
 ** empty.
 */
+struct hev_pt_step_memo;
+
 typedef struct hev_pt_memo {
     const void *motor;        /* the motor (hev_motor_def) held, NULL: none */
     unsigned long long w;     /* bit pattern of its speed query, rad/s */
     unsigned have;            /* bit 0: t_max held, bit 1: t_regen held */
     double t_max;             /* hev_motor_max_torque there, N*m */
     double t_regen;           /* hev_motor_max_regen_torque there, N*m */
+    struct hev_pt_step_memo *step; /* this step's slot of a memo kept across runs (below),
+                                      NULL: none */
 } hev_pt_memo;
 
 void hev_pt_memo_clear(hev_pt_memo *m);
@@ -206,6 +210,30 @@ typedef struct hev_eval {
 
     hev_losses loss;      /* W */
 } hev_eval;
+
+/*
+** Optional memo of what one step's evaluations give that depends on the
+** step's demand alone, kept across runs: a backward simulation holds one
+** slot per trace step, so the runs of a charge balance, which ask the same
+** demands again from other states of charge, reuse them. Its entries are a
+** pure function of (vehicle, demand) for the architectures that use it
+** (hev_pt_uses_step_memo), held with the demand's bits as the key: a hit is
+** the value the evaluation computes. Zeroed = empty; the vehicle must not
+** change while it holds entries. Entries:
+**  - the zero-store estimate (hev_pt_engine_power_for_zero_store);
+**  - the engine-off point before the store's limits, used when its store
+**    power is within the step's limits (then the evaluation is that point).
+*/
+typedef struct hev_pt_step_memo {
+    hev_demand d;             /* the demand the entries are for */
+    unsigned have;            /* bit 0: zero_store held, bit 1: off held */
+    double zero_store;        /* W */
+    hev_eval off;             /* hev_pt_eval(..., -1) with no store limits */
+} hev_pt_step_memo;
+
+/* True when the vehicle's architecture uses a step memo (its zero-store
+** estimate and engine-off point depend on the demand alone). */
+bool hev_pt_uses_step_memo(const hev_vehicle *veh);
 
 /*
 ** Evaluates one step. p_engine: requested engine brake power, W;

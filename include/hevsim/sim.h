@@ -129,8 +129,14 @@ hev_status hev_sim_create(const hev_vehicle *veh, const struct hev_cycle *cycle,
 /* Bytes hev_sim_create allocates for cycle at step dt (the series, the
 ** resampled trace, the steps' demands), in double so that a huge request
 ** cannot wrap: what is checked against limits->max_memory_bytes. 0 when the
-** cycle has fewer than one step at dt. */
+** cycle has fewer than one step at dt. A backward sim of a power-split
+** vehicle also keeps a step memo (powertrain.h, hev_pt_step_memo), when it
+** fits within the limit beside these; results are the same without it. */
 double hev_sim_memory_bytes(const struct hev_cycle *cycle, double dt);
+/* Drops what the sim keeps from its earlier runs (the step memo of a
+** backward run), so that its next run computes as its first did: the same
+** results, at a first run's cost (what `hevsim bench` times). */
+void hev_sim_forget(hev_sim *sim);
 /* Runs the whole cycle from the initial state (may be called again: it
 ** restarts). Fills res. HEV_ERR_AUDIT when the audit fails (res filled);
 ** HEV_ERR_RESOURCE when the dp strategy's grid exceeds the limits (checked

@@ -38,7 +38,8 @@ typedef struct bench_ctx {
 
 /* One timed piece of work: a run, a run and its balance (exactly as `run`
 ** reports it, hev_sim_balance), or reading the vehicle's files and creating
-** its simulation. */
+** its simulation. Runs start from a sim that has forgotten its earlier runs
+** (hev_sim_forget), so each costs what it costs in one `hevsim run`. */
 static hev_status bench_once(bench_ctx *c, bench_kind k, hev_error *err)
 {
     if (k == BENCH_LOAD) {
@@ -51,6 +52,7 @@ static hev_status bench_once(bench_ctx *c, bench_kind k, hev_error *err)
         hev_vehicle_free(v);
         return st;
     }
+    hev_sim_forget(c->sim); /* as a fresh sim: what one `run` pays */
     hev_status st = hev_sim_run(c->sim, &c->res, err);
     if (st == HEV_OK && k == BENCH_BALANCED)
         st = hev_sim_balance(c->sim, c->veh, &c->res, err);

@@ -150,9 +150,23 @@ double hev_pt_engine_power_for_zero_store(const hev_vehicle *veh, const hev_pt_s
     const hev_pt_ops *ops = veh ? hev_pt_ops_for(veh->arch) : NULL;
     if (!ops || !veh->has_engine)
         return -1.0;
-    if (ops->zero_store)
-        return ops->zero_store(veh, st, d);
-    return 0.0;
+    if (!ops->zero_store)
+        return 0.0;
+    hev_pt_step_memo *m = ops->step_memo ? hev_pt_step_slot(st, d) : NULL;
+    if (m && (m->have & 1u))
+        return m->zero_store;
+    const double p = ops->zero_store(veh, st, d);
+    if (m) {
+        m->zero_store = p;
+        m->have |= 1u;
+    }
+    return p;
+}
+
+bool hev_pt_uses_step_memo(const hev_vehicle *veh)
+{
+    const hev_pt_ops *ops = veh ? hev_pt_ops_for(veh->arch) : NULL;
+    return ops && ops->step_memo;
 }
 
 void hev_demand_from_speeds(const hev_vehicle *veh, double t, double dt, double v0, double v1,

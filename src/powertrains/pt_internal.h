@@ -29,6 +29,10 @@ typedef struct hev_pt_ops {
     ** hev_pt_shift_inputs); NULL without a gearbox. */
     hev_status (*shift_inputs)(const hev_vehicle *veh, bool engine_on, hev_shift_def *sh,
                                hev_shift_input *in);
+    /* zero_store and the engine-off eval depend on the demand alone, so a
+    ** step memo may hold them (powertrain.h, hev_pt_step_memo): eval then
+    ** takes its engine-off point through hev_pt_step_slot */
+    bool step_memo;
 } hev_pt_ops;
 
 extern const hev_pt_ops hev_pt_conventional_ops; /* pt_conventional.c */
@@ -50,6 +54,24 @@ static inline void hev_pt_eval_clear(hev_eval *ev)
 {
     memset(ev, 0, sizeof *ev);
     ev->feasible = true;
+}
+
+/*
+** The step memo slot of st for demand d (powertrain.h, hev_pt_step_memo):
+** NULL without one or when the slot holds entries of another demand (a step
+** that fell behind its trace evaluates other demands); an empty slot is
+** taken for d.
+*/
+static inline hev_pt_step_memo *hev_pt_step_slot(const hev_pt_state *st, const hev_demand *d)
+{
+    hev_pt_step_memo *m = st->memo ? st->memo->step : NULL;
+    if (!m)
+        return NULL;
+    if (m->have == 0) {
+        m->d = *d;
+        return m;
+    }
+    return memcmp(&m->d, d, sizeof *d) == 0 ? m : NULL; /* 8 doubles: no padding */
 }
 
 /*

@@ -298,10 +298,22 @@ static hev_status ps_eval_x(const hev_vehicle *veh, const hev_pt_state *st, cons
 {
     const double big = 1e30;
     const double pc = st->p_store_charge_max, pd = st->p_store_discharge_max;
+    /* engine off: the point depends on the demand alone (a step memo may
+    ** hold it); within the store's limits it is the evaluation */
+    hev_pt_step_memo *m = p_engine < 0.0 && fuel ? hev_pt_step_slot(st, d) : NULL;
+    if (m && (m->have & 2u) && !(m->off.p_batt > pc * (1.0 + 1e-12)) &&
+        !(m->off.p_batt < -pd * (1.0 + 1e-12))) {
+        *ev = m->off;
+        return HEV_OK;
+    }
     ps_engine e;
     hev_status s = ps_point(veh, d, p_engine, big, big, fuel, st->memo, &e, ev);
     if (s != HEV_OK)
         return s;
+    if (m && !(m->have & 2u)) {
+        m->off = *ev;
+        m->have |= 2u;
+    }
     unsigned lim = ev->flags & (HEV_PT_ENGINE_LIMIT | HEV_PT_GEN_LIMIT);
 
     if (ev->p_batt > pc * (1.0 + 1e-12)) {
@@ -454,4 +466,4 @@ static hev_status ps_prepare(hev_vehicle *veh, hev_error *err)
 }
 
 const hev_pt_ops hev_pt_power_split_ops = {HEV_ARCH_POWER_SPLIT, ps_prepare, ps_eval, ps_range,
-                                           ps_zero_store, NULL};
+                                           ps_zero_store, NULL, true};

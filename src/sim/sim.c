@@ -50,6 +50,8 @@ struct hev_sim {
     double *band_lo, *band_hi;/* EPA band of the resampled trace at each sample, m/s (once) */
     double fmax[FMAX_N];      /* largest tractive force at each speed, N (forward driver) */
     struct pre_step *pre;     /* demand and road-load energies of each trace step (once) */
+    hev_pt_step_memo *smemo;  /* backward: each trace step's demand-only evaluations, kept
+                                 across runs (powertrain.h); NULL: none */
     hev_store store;          /* working copy */
     hev_ems_state ems;
     dyn_engine dyn;           /* the engine's states (dynamic runs only) */
@@ -293,6 +295,29 @@ static hev_status create_alloc(hev_sim *sim, const hev_cycle *cycle, hev_error *
     return HEV_OK;
 }
 
+/*
+** The step memo of a backward run (powertrain.h, hev_pt_step_memo): for the
+** architectures whose zero-store estimate and engine-off point depend on the
+** demand alone, one slot per trace step, so that a sim's later runs (a
+** balance's, from other initial SOCs) reuse them. Optional: results are the
+** same without it, so it is left out when it would not fit in the memory
+** limit beside the run's arrays, or cannot be allocated.
+*/
+static void step_memo_alloc(hev_sim *sim)
+{
+    if (sim->opt.mode != HEV_SIM_BACKWARD || !hev_pt_uses_step_memo(sim->veh))
+        return;
+    const double bytes = (double)sim->steps * (double)sizeof(hev_pt_step_memo);
+    if (sim_bytes((double)sim->steps) + bytes <= (double)sim->lim.max_memory_bytes)
+        sim->smemo = calloc((size_t)sim->steps, sizeof *sim->smemo);
+}
+
+void hev_sim_forget(hev_sim *sim)
+{
+    if (sim && sim->smemo)
+        memset(sim->smemo, 0, (size_t)sim->steps * sizeof *sim->smemo);
+}
+
 hev_status hev_sim_create(const hev_vehicle *veh, const hev_cycle *cycle,
                           const hev_sim_options *opt_in, hev_sim **out, hev_error *err)
 {
@@ -340,6 +365,7 @@ hev_status hev_sim_create(const hev_vehicle *veh, const hev_cycle *cycle,
             road_energies(&veh->body, q->d.v, grade, opt.dt, &q->aero, &q->rolling, &q->grade);
         }
     }
+    step_memo_alloc(sim);
     sim->store = veh->store; /* working copy: definition once, state reset per run */
     /* forward driver's force scale: the powertrain's envelope at the initial state */
     hev_store st0 = veh->store;
@@ -362,6 +388,7 @@ void hev_sim_free(hev_sim *sim)
     free(sim->block);
     free(sim->iblock);
     free(sim->pre);
+    free(sim->smemo);
     free(sim);
 }
 
@@ -833,6 +860,8 @@ static hev_status phase_ems(hev_sim *sim, run_state *rs, step_vals *st, hev_erro
         hev_demand_from_speeds_m(veh, st->m, st->t, sim->opt.dt, rs->v, st->v1, st->grade,
                                  &st->d);
     }
+    /* on the trace, the step memo's slot of this step (kept across runs) */
+    rs->memo.step = st->pre && sim->smemo ? &sim->smemo[st->k] : NULL;
     s = hev_ems_decide(veh, &veh->ems, &sim->ems, &rs->ps, &st->d, &st->p_eng);
     if (s != HEV_OK)
         return hev_error_set(err, s, NULL, 0, 0, "ems", "energy management failed at t = %g s",
