@@ -22,7 +22,9 @@
 **   - the step memo (hev_pt_step_memo, kept by a backward sim across its
 **     runs) answers only for the demand it holds, and only within the
 **     step's store limits; a sim's runs that reuse it equal runs of a sim
-**     that forgot it (hev_sim_forget), series included.
+**     that forgot it (hev_sim_forget), series included;
+**   - the traction motor's drive memo (series) answers only for its demand
+**     and, when braking, its regeneration room.
 ** "Exactly" is bit for bit: the shortcuts are meant to change nothing.
 */
 #include "hev_test.h"
@@ -580,6 +582,59 @@ static void sim_step_memo_changes_nothing(void **state)
     hev_vehicle_free(veh);
 }
 
+/* Series on US06 demands (and harder ones): the zero-store estimate and the
+** evaluations at several engine powers and store limits, with one memo
+** (envelope and traction drive) carried through all of them, equal the
+** same without a memo. Braking steps under another charge limit must not
+** take the point held for the first. */
+static void drive_memo_changes_nothing(void **state)
+{
+    (void)state;
+    hev_vehicle *veh = NULL;
+    hev_error err;
+    assert_int_equal(hev_vehicle_load_by_name("seed-series", &veh, &err), HEV_OK);
+    hev_cycle cyc;
+    memset(&cyc, 0, sizeof cyc);
+    assert_int_equal(hev_cycle_load("us06", &cyc, &err), HEV_OK);
+    hev_pt_drive_memo dm;
+    memset(&dm, 0, sizeof dm);
+    hev_pt_memo memo;
+    hev_pt_memo_clear(&memo);
+    memo.drive = &dm;
+    hev_pt_state plain;
+    memset(&plain, 0, sizeof plain);
+    plain.soc = 0.6;
+    plain.v_bus = 300.0;
+    const double pe[3] = {-1.0, 0.0, 20e3};
+    const double lim[3] = {1e30, 3e3, 0.0};
+    int held = 0;
+    for (int q = 0; q < 2 * (cyc.n - 1); ++q) {
+        const int k = q / 2;
+        const double v0 = cyc.v[k];
+        const double v1 = q % 2 == 0 ? cyc.v[k + 1] : v0 - 5.0; /* hard braking */
+        hev_demand d;
+        hev_demand_from_speeds(veh, cyc.t[k], 1.0, v0, v1 > 0.0 ? v1 : 0.0, 0.0, &d);
+        for (int l = 0; l < 3; ++l) {
+            plain.p_store_charge_max = plain.p_store_discharge_max = lim[l];
+            hev_pt_state memod = plain;
+            memod.memo = &memo;
+            assert_same(hev_pt_engine_power_for_zero_store(veh, &plain, &d),
+                        hev_pt_engine_power_for_zero_store(veh, &memod, &d));
+            for (int i = 0; i < 3; ++i) {
+                hev_eval a, b;
+                hev_status sa = hev_pt_eval(veh, &plain, &d, pe[i], &a);
+                assert_int_equal(hev_pt_eval(veh, &memod, &d, pe[i], &b), sa);
+                if (sa == HEV_OK)
+                    assert_same_eval(&a, &b);
+            }
+            held += dm.veh == veh;
+        }
+    }
+    assert_true(held > 0); /* the memo was in use */
+    hev_cycle_free(&cyc);
+    hev_vehicle_free(veh);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -595,6 +650,7 @@ int main(void)
         cmocka_unit_test(ps_zero_store_is_its_definition),
         cmocka_unit_test(step_memo_answers_only_its_demand),
         cmocka_unit_test(sim_step_memo_changes_nothing),
+        cmocka_unit_test(drive_memo_changes_nothing),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -97,6 +97,9 @@ typedef struct hev_pt_memo {
     double t_regen;           /* hev_motor_max_regen_torque there, N*m */
     struct hev_pt_step_memo *step; /* this step's slot of a memo kept across runs (below),
                                       NULL: none */
+    struct hev_pt_drive_memo *drive; /* the traction motor's point of a step (series, BEV:
+                                        the estimate and the evaluation ask for the same
+                                        one), NULL: none */
 } hev_pt_memo;
 
 void hev_pt_memo_clear(hev_pt_memo *m);
@@ -230,6 +233,18 @@ typedef struct hev_pt_step_memo {
     double zero_store;        /* W */
     hev_eval off;             /* hev_pt_eval(..., -1) with no store limits */
 } hev_pt_step_memo;
+
+/*
+** The traction motor's point for one demand (series, BEV: hev_pt_memo.drive),
+** keyed by the vehicle, the demand's bits and, when it brakes, the bus room
+** regeneration may use (propelling does not read it). Zeroed = empty.
+*/
+typedef struct hev_pt_drive_memo {
+    const void *veh;          /* the vehicle held, NULL: none */
+    hev_demand d;             /* its demand */
+    double regen_max;         /* its regeneration room, W (braking only) */
+    hev_eval ev;              /* the point, filled from a cleared evaluation */
+} hev_pt_drive_memo;
 
 /* True when the vehicle's architecture uses a step memo (its zero-store
 ** estimate and engine-off point depend on the demand alone). */

@@ -441,7 +441,39 @@ static double regen_torque_for_power(const hev_motor_def *m, double wm, double t
     return lo;
 }
 
-void hev_pt_motor_drive(const hev_vehicle *veh, const hev_demand *d, double regen_elec_max,
+static void motor_drive(const hev_vehicle *veh, const hev_demand *d, double regen_elec_max,
+                        hev_eval *ev);
+
+/* The drive memo's entry for (veh, d, regen room), or NULL: braking reads
+** the room, propelling does not. */
+static bool drive_memo_hit(const hev_pt_drive_memo *m, const hev_vehicle *veh,
+                           const hev_demand *d, double regen_elec_max)
+{
+    return m->veh == veh && memcmp(&m->d, d, sizeof *d) == 0 &&
+           (d->wheel_force >= 0.0 ||
+            memcmp(&m->regen_max, &regen_elec_max, sizeof regen_elec_max) == 0);
+}
+
+void hev_pt_motor_drive(const hev_vehicle *veh, hev_pt_memo *memo, const hev_demand *d,
+                        double regen_elec_max, hev_eval *ev)
+{
+    hev_pt_drive_memo *m = memo ? memo->drive : NULL;
+    const double acc = ev->loss.accessory; /* the one field a caller may have set */
+    if (m && drive_memo_hit(m, veh, d, regen_elec_max)) {
+        *ev = m->ev;
+        ev->loss.accessory = acc;
+        return;
+    }
+    motor_drive(veh, d, regen_elec_max, ev);
+    if (m) {
+        m->veh = veh;
+        m->d = *d;
+        m->regen_max = regen_elec_max;
+        m->ev = *ev;
+    }
+}
+
+static void motor_drive(const hev_vehicle *veh, const hev_demand *d, double regen_elec_max,
                         hev_eval *ev)
 {
     const hev_driveline_def *dl = &veh->driveline;

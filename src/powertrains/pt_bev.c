@@ -13,7 +13,8 @@ static hev_status bev_eval(const hev_vehicle *veh, const hev_pt_state *st, const
     hev_pt_eval_clear(ev);
     double p_acc = veh->accessory_power;
     ev->loss.accessory = p_acc;
-    hev_pt_motor_drive(veh, d, st->p_store_charge_max + p_acc, ev);
+    /* one evaluation per step: no drive memo to share */
+    hev_pt_motor_drive(veh, NULL, d, st->p_store_charge_max + p_acc, ev);
     double p_draw_max = st->p_store_discharge_max - p_acc;
     if (ev->p_mot_elec > p_draw_max)
         hev_pt_motor_limit_draw(veh, d, p_draw_max, ev);

@@ -123,10 +123,13 @@ double hev_pt_op_speed(const hev_vehicle *veh, double p);
 ** (series, BEV): fills mot_* fields, p_mot_elec, wheel/brake forces,
 ** loss.motor, loss.final_drive, loss.friction_brake, shortfall for the
 ** requested wheel force at the demand's wheel speed. regen_elec_max (W,
-** >= 0) bounds the electrical power regen may feed to the bus.
+** >= 0) bounds the electrical power regen may feed to the bus. ev must come
+** cleared (hev_pt_eval_clear; loss.accessory may be set): the point is then
+** the same for the same inputs, and memo (NULL: none) holds it for the
+** step's other evaluations (powertrain.h, hev_pt_drive_memo).
 */
-void hev_pt_motor_drive(const hev_vehicle *veh, const hev_demand *d, double regen_elec_max,
-                        hev_eval *ev);
+void hev_pt_motor_drive(const hev_vehicle *veh, hev_pt_memo *memo, const hev_demand *d,
+                        double regen_elec_max, hev_eval *ev);
 /* Reduces the motor's traction torque so that its electrical draw is at
 ** most p_elec_max (W; 0 torque when p_elec_max < 0) and recomputes the
 ** dependent fields. A regenerating motor is left as it is (only flagged):

@@ -89,7 +89,7 @@ static hev_status series_eval(const hev_vehicle *veh, const hev_pt_state *st,
 
     /* traction motor first: regen may use the store's whole charge room
     ** (plus what the accessories take) */
-    hev_pt_motor_drive(veh, d, st->p_store_charge_max + p_acc, ev);
+    hev_pt_motor_drive(veh, st->memo, d, st->p_store_charge_max + p_acc, ev);
 
     if (p_engine >= 0.0) {
         double p = p_engine;
@@ -139,7 +139,7 @@ static hev_status series_range(const hev_vehicle *veh, const hev_pt_state *st,
 {
     hev_eval ev;
     hev_pt_eval_clear(&ev);
-    hev_pt_motor_drive(veh, d, st->p_store_charge_max + veh->accessory_power, &ev);
+    hev_pt_motor_drive(veh, st->memo, d, st->p_store_charge_max + veh->accessory_power, &ev);
     double p = gen_envelope_power(veh, veh->p_engine_max);
     double room = st->p_store_charge_max + veh->accessory_power + ev.p_mot_elec;
     *pmin = 0.0;
@@ -154,7 +154,7 @@ static double series_zero_store(const hev_vehicle *veh, const hev_pt_state *st,
 {
     hev_eval ev;
     hev_pt_eval_clear(&ev);
-    hev_pt_motor_drive(veh, d, st->p_store_charge_max + veh->accessory_power, &ev);
+    hev_pt_motor_drive(veh, st->memo, d, st->p_store_charge_max + veh->accessory_power, &ev);
     double need = ev.p_mot_elec + veh->accessory_power; /* W the generator must give */
     if (need <= 0.0)
         return 0.0;

@@ -675,6 +675,7 @@ static hev_status eval_step(const step_ctx *c, double *v1, hev_demand *d,
 typedef struct run_state {
     hev_pt_state ps;
     hev_pt_memo memo;       /* envelope look-ups shared by a step's evaluations (powertrain.h) */
+    hev_pt_drive_memo drive;/* the traction motor's point, shared the same way (memo.drive) */
     hev_store_prep prep;    /* the store's limits for the step ahead, reused by its step */
     hev_driver_state drv;
     hev_driver_def drv_def; /* the vehicle's driver without its own feed-forward */
@@ -754,6 +755,7 @@ static hev_status run_begin(hev_sim *sim, run_state *rs, hev_results *res, hev_e
     rs->drv_def = veh->driver;
     rs->drv_def.kff = 0.0;
     hev_pt_memo_clear(&rs->memo);
+    rs->memo.drive = &rs->drive; /* (empty: rs was zeroed) */
     rs->ps.memo = &rs->memo;
     pt_state_from_store(veh, &sim->store, dt, &rs->ps, &rs->prep);
     rs->ps.v_bus = veh->has_store ? hev_store_voltage(&sim->store) : 0.0;
