@@ -504,8 +504,8 @@ static void step_memo_answers_only_its_demand(void **state)
         for (int lim = 0; lim < 3; ++lim) {
             /* open, tight (the off point's store power breaks them), and
             ** exactly the off point's own power as the limit */
-            double pl = lim == 0 ? 1e30 : lim == 1 ? 0.25 * fabs(slot.off.p_batt)
-                                                  : fabs(slot.off.p_batt);
+            double pl = lim == 0 ? 1e30 : lim == 1 ? 0.25 * fabs(slot.point.p_batt)
+                                                  : fabs(slot.point.p_batt);
             plain.p_store_charge_max = plain.p_store_discharge_max = pl;
             memod.p_store_charge_max = memod.p_store_discharge_max = pl;
             for (int q = 0; q < 2; ++q) {

@@ -223,15 +223,19 @@ typedef struct hev_eval {
 ** (hev_pt_uses_step_memo), held with the demand's bits as the key: a hit is
 ** the value the evaluation computes. Zeroed = empty; the vehicle must not
 ** change while it holds entries. Entries:
-**  - the zero-store estimate (hev_pt_engine_power_for_zero_store);
-**  - the engine-off point before the store's limits, used when its store
-**    power is within the step's limits (then the evaluation is that point).
+**  - the zero-store estimate (hev_pt_engine_power_for_zero_store): power
+**    split, every step; series, when the demand propels (braking reads the
+**    store's charge room);
+**  - point: power split, the engine-off point before the store's limits,
+**    used when its store power is within the step's limits (then the
+**    evaluation is that point); series, the traction motor's point when
+**    the demand propels (hev_pt_drive_memo's, the same for every state).
 */
 typedef struct hev_pt_step_memo {
     hev_demand d;             /* the demand the entries are for */
-    unsigned have;            /* bit 0: zero_store held, bit 1: off held */
+    unsigned have;            /* bit 0: zero_store held, bit 1: point held */
     double zero_store;        /* W */
-    hev_eval off;             /* hev_pt_eval(..., -1) with no store limits */
+    hev_eval point;           /* see above */
 } hev_pt_step_memo;
 
 /*

@@ -152,7 +152,9 @@ double hev_pt_engine_power_for_zero_store(const hev_vehicle *veh, const hev_pt_s
         return -1.0;
     if (!ops->zero_store)
         return 0.0;
-    hev_pt_step_memo *m = ops->step_memo ? hev_pt_step_slot(st, d) : NULL;
+    const bool pure = ops->step_memo == PT_MEMO_PURE ||
+                      (ops->step_memo == PT_MEMO_PROPELLING && d->wheel_force >= 0.0);
+    hev_pt_step_memo *m = pure ? hev_pt_step_slot(st, d) : NULL;
     if (m && (m->have & 1u))
         return m->zero_store;
     const double p = ops->zero_store(veh, st, d);
@@ -166,7 +168,7 @@ double hev_pt_engine_power_for_zero_store(const hev_vehicle *veh, const hev_pt_s
 bool hev_pt_uses_step_memo(const hev_vehicle *veh)
 {
     const hev_pt_ops *ops = veh ? hev_pt_ops_for(veh->arch) : NULL;
-    return ops && ops->step_memo;
+    return ops && ops->step_memo != PT_MEMO_NONE;
 }
 
 void hev_demand_from_speeds(const hev_vehicle *veh, double t, double dt, double v0, double v1,
@@ -464,7 +466,18 @@ void hev_pt_motor_drive(const hev_vehicle *veh, hev_pt_memo *memo, const hev_dem
         ev->loss.accessory = acc;
         return;
     }
-    motor_drive(veh, d, regen_elec_max, ev);
+    /* propelling, the point is the same from run to run: the step memo's */
+    hev_pt_step_memo *sm = d->wheel_force >= 0.0 ? hev_pt_step_slot_of(memo, d) : NULL;
+    if (sm && (sm->have & 2u)) {
+        *ev = sm->point;
+        ev->loss.accessory = acc;
+    } else {
+        motor_drive(veh, d, regen_elec_max, ev);
+        if (sm) {
+            sm->point = *ev;
+            sm->have |= 2u;
+        }
+    }
     if (m) {
         m->veh = veh;
         m->d = *d;

@@ -37,4 +37,5 @@ static hev_status bev_prepare(hev_vehicle *veh, hev_error *err)
     return HEV_OK;
 }
 
-const hev_pt_ops hev_pt_bev_ops = {HEV_ARCH_BEV, bev_prepare, bev_eval, NULL, NULL, NULL, false};
+const hev_pt_ops hev_pt_bev_ops = {HEV_ARCH_BEV, bev_prepare, bev_eval, NULL, NULL, NULL,
+                                   PT_MEMO_NONE};

@@ -364,4 +364,4 @@ static hev_status conv_prepare(hev_vehicle *veh, hev_error *err)
 }
 
 const hev_pt_ops hev_pt_conventional_ops = {HEV_ARCH_CONVENTIONAL, conv_prepare, conv_eval,
-                                            NULL, NULL, conv_shift_inputs, false};
+                                            NULL, NULL, conv_shift_inputs, PT_MEMO_NONE};

@@ -316,4 +316,4 @@ static hev_status ip_prepare(hev_vehicle *veh, hev_error *err)
 }
 
 const hev_pt_ops hev_pt_ideal_parallel_ops = {HEV_ARCH_IDEAL_PARALLEL, ip_prepare, ip_eval,
-                                              ip_range, ip_zero_store, NULL, false};
+                                              ip_range, ip_zero_store, NULL, PT_MEMO_NONE};

@@ -29,11 +29,15 @@ typedef struct hev_pt_ops {
     ** hev_pt_shift_inputs); NULL without a gearbox. */
     hev_status (*shift_inputs)(const hev_vehicle *veh, bool engine_on, hev_shift_def *sh,
                                hev_shift_input *in);
-    /* zero_store and the engine-off eval depend on the demand alone, so a
-    ** step memo may hold them (powertrain.h, hev_pt_step_memo): eval then
-    ** takes its engine-off point through hev_pt_step_slot */
-    bool step_memo;
+    /* What a step memo may hold (powertrain.h, hev_pt_step_memo):
+    ** PT_MEMO_NONE; PT_MEMO_PURE: zero_store depends on the demand alone
+    ** (eval takes its engine-off point through hev_pt_step_slot);
+    ** PT_MEMO_PROPELLING: so do zero_store and the traction motor's point
+    ** while the demand propels (hev_pt_motor_drive takes it) */
+    int step_memo;
 } hev_pt_ops;
+
+enum { PT_MEMO_NONE, PT_MEMO_PURE, PT_MEMO_PROPELLING };
 
 extern const hev_pt_ops hev_pt_conventional_ops; /* pt_conventional.c */
 extern const hev_pt_ops hev_pt_series_ops;       /* pt_series.c */
@@ -62,9 +66,9 @@ static inline void hev_pt_eval_clear(hev_eval *ev)
 ** that fell behind its trace evaluates other demands); an empty slot is
 ** taken for d.
 */
-static inline hev_pt_step_memo *hev_pt_step_slot(const hev_pt_state *st, const hev_demand *d)
+static inline hev_pt_step_memo *hev_pt_step_slot_of(hev_pt_memo *memo, const hev_demand *d)
 {
-    hev_pt_step_memo *m = st->memo ? st->memo->step : NULL;
+    hev_pt_step_memo *m = memo ? memo->step : NULL;
     if (!m)
         return NULL;
     if (m->have == 0) {
@@ -72,6 +76,11 @@ static inline hev_pt_step_memo *hev_pt_step_slot(const hev_pt_state *st, const h
         return m;
     }
     return memcmp(&m->d, d, sizeof *d) == 0 ? m : NULL; /* 8 doubles: no padding */
+}
+
+static inline hev_pt_step_memo *hev_pt_step_slot(const hev_pt_state *st, const hev_demand *d)
+{
+    return hev_pt_step_slot_of(st->memo, d);
 }
 
 /*

@@ -490,4 +490,4 @@ static hev_status p2_prepare(hev_vehicle *veh, hev_error *err)
 }
 
 const hev_pt_ops hev_pt_p2_ops = {HEV_ARCH_P2, p2_prepare, p2_eval, p2_range, p2_zero_store,
-                                  p2_shift_inputs, false};
+                                  p2_shift_inputs, PT_MEMO_NONE};

@@ -732,4 +732,4 @@ static hev_status par_prepare(hev_vehicle *veh, hev_error *err)
 }
 
 const hev_pt_ops hev_pt_parallel_ops = {HEV_ARCH_PARALLEL, par_prepare, par_eval, par_range,
-                                        par_zero_store, par_shift_inputs, false};
+                                        par_zero_store, par_shift_inputs, PT_MEMO_NONE};

@@ -301,9 +301,9 @@ static hev_status ps_eval_x(const hev_vehicle *veh, const hev_pt_state *st, cons
     /* engine off: the point depends on the demand alone (a step memo may
     ** hold it); within the store's limits it is the evaluation */
     hev_pt_step_memo *m = p_engine < 0.0 && fuel ? hev_pt_step_slot(st, d) : NULL;
-    if (m && (m->have & 2u) && !(m->off.p_batt > pc * (1.0 + 1e-12)) &&
-        !(m->off.p_batt < -pd * (1.0 + 1e-12))) {
-        *ev = m->off;
+    if (m && (m->have & 2u) && !(m->point.p_batt > pc * (1.0 + 1e-12)) &&
+        !(m->point.p_batt < -pd * (1.0 + 1e-12))) {
+        *ev = m->point;
         return HEV_OK;
     }
     ps_engine e;
@@ -311,7 +311,7 @@ static hev_status ps_eval_x(const hev_vehicle *veh, const hev_pt_state *st, cons
     if (s != HEV_OK)
         return s;
     if (m && !(m->have & 2u)) {
-        m->off = *ev;
+        m->point = *ev;
         m->have |= 2u;
     }
     unsigned lim = ev->flags & (HEV_PT_ENGINE_LIMIT | HEV_PT_GEN_LIMIT);
@@ -466,4 +466,4 @@ static hev_status ps_prepare(hev_vehicle *veh, hev_error *err)
 }
 
 const hev_pt_ops hev_pt_power_split_ops = {HEV_ARCH_POWER_SPLIT, ps_prepare, ps_eval, ps_range,
-                                           ps_zero_store, NULL, true};
+                                           ps_zero_store, NULL, PT_MEMO_PURE};

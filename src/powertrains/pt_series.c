@@ -182,4 +182,5 @@ static hev_status series_prepare(hev_vehicle *veh, hev_error *err)
 }
 
 const hev_pt_ops hev_pt_series_ops = {HEV_ARCH_SERIES, series_prepare, series_eval,
-                                      series_range, series_zero_store, NULL, false};
+                                      series_range, series_zero_store, NULL,
+                                      PT_MEMO_PROPELLING};
