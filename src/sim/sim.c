@@ -48,7 +48,8 @@ struct hev_sim {
     int *iblock;
     double dist_trace;        /* trapezoidal distance of the resampled trace, m */
     double *band_lo, *band_hi;/* EPA band of the resampled trace at each sample, m/s (once) */
-    double fmax[FMAX_N];      /* largest tractive force at each speed, N (forward driver) */
+    double fmax[FMAX_N];      /* largest tractive force at each speed, N (forward driver;
+                                 not computed for a backward sim, which has none) */
     struct pre_step *pre;     /* demand and road-load energies of each trace step (once) */
     hev_pt_step_memo *smemo;  /* backward: each trace step's demand-only evaluations, kept
                                  across runs (powertrain.h); NULL: none */
@@ -318,6 +319,20 @@ void hev_sim_forget(hev_sim *sim)
         memset(sim->smemo, 0, (size_t)sim->steps * sizeof *sim->smemo);
 }
 
+/* The forward driver's force scale (phase_driver): the powertrain's
+** envelope at the initial state, per speed. A backward run has no driver. */
+static void driver_force_scale(hev_sim *sim)
+{
+    const hev_vehicle *veh = sim->veh;
+    hev_store st0 = veh->store;
+    hev_pt_state ps;
+    memset(&ps, 0, sizeof ps);
+    pt_state_from_store(veh, &st0, sim->opt.dt, &ps, NULL);
+    ps.gear = 1;
+    for (int i = 0; i < FMAX_N; ++i)
+        sim->fmax[i] = max_force_at(veh, &ps, i * FMAX_DV, 0.0);
+}
+
 hev_status hev_sim_create(const hev_vehicle *veh, const hev_cycle *cycle,
                           const hev_sim_options *opt_in, hev_sim **out, hev_error *err)
 {
@@ -367,14 +382,8 @@ hev_status hev_sim_create(const hev_vehicle *veh, const hev_cycle *cycle,
     }
     step_memo_alloc(sim);
     sim->store = veh->store; /* working copy: definition once, state reset per run */
-    /* forward driver's force scale: the powertrain's envelope at the initial state */
-    hev_store st0 = veh->store;
-    hev_pt_state ps;
-    memset(&ps, 0, sizeof ps);
-    pt_state_from_store(veh, &st0, opt.dt, &ps, NULL);
-    ps.gear = 1;
-    for (int i = 0; i < FMAX_N; ++i)
-        sim->fmax[i] = max_force_at(veh, &ps, i * FMAX_DV, 0.0);
+    if (opt.mode != HEV_SIM_BACKWARD)
+        driver_force_scale(sim);
     *out = sim;
     return HEV_OK;
 }
