@@ -99,7 +99,8 @@ static void step_values(const hev_vehicle *veh, const hev_pt_state *pst, const h
     s->ess_out_max = pst->p_store_discharge_max;
     s->ess_chg_max = pst->p_store_charge_max;
     const double wm = 0.5 * veh->motor.max_speed;
-    s->mc_max = hev_motor_max_torque(&veh->motor, wm) * wm;
+    /* T_max(w) * w at the motor's fixed speed: ideal_parallel's prepare has it */
+    s->mc_max = veh->has_motor ? veh->ip_p_drive : hev_motor_max_torque(&veh->motor, wm) * wm;
     double elec_avail = s->ess_out_max - s->aux;
     s->mc_out_max = fp->stop_start ? 0.0
                     : elec_avail > 0.0 ? fmin(s->mc_max, mc_mech_for_elec(veh, elec_avail))

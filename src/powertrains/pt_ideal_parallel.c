@@ -46,11 +46,12 @@ static double motor_elec(const hev_vehicle *veh, double pm, double wm)
 ** braking power up to the envelope (power-fraction maps, efficiency > 0), so
 ** bisection is sound.
 */
-static double regen_mech_for_room(const hev_vehicle *veh, double wm, double pmax, double room)
+static double regen_mech_for_room(const hev_vehicle *veh, double wm, double pmax, double room,
+                                  double out_max)
 {
     if (room < 0.0)
         room = 0.0;
-    if (-motor_elec(veh, -pmax, wm) <= room)
+    if (out_max <= room) /* out_max = -motor_elec(veh, -pmax, wm) */
         return pmax;
     double lo = 0.0, hi = pmax;
     for (int i = 0; i < 60; ++i) {
@@ -63,10 +64,12 @@ static double regen_mech_for_room(const hev_vehicle *veh, double wm, double pmax
     return lo;
 }
 
-/* Largest motoring mechanical power (<= pmax, W) drawing at most draw (W). */
-static double drive_mech_for_draw(const hev_vehicle *veh, double wm, double pmax, double draw)
+/* Largest motoring mechanical power (<= pmax, W) drawing at most draw (W);
+** draw_max = motor_elec(veh, pmax, wm). */
+static double drive_mech_for_draw(const hev_vehicle *veh, double wm, double pmax, double draw,
+                                  double draw_max)
 {
-    if (motor_elec(veh, pmax, wm) <= draw)
+    if (draw_max <= draw)
         return pmax;
     if (draw <= 0.0)
         return 0.0;
@@ -88,12 +91,12 @@ static void motor_limits(const hev_vehicle *veh, const hev_pt_state *st, double 
     *up = *dn = 0.0;
     if (!veh->has_motor || !veh->has_store)
         return;
-    const double wm = motor_speed(veh);
     const double p_acc = veh->accessory_power;
-    *up = drive_mech_for_draw(veh, wm, hev_motor_max_torque(&veh->motor, wm) * wm,
-                              st->p_store_discharge_max - p_acc);
-    *dn = regen_mech_for_room(veh, wm, hev_motor_max_regen_torque(&veh->motor, wm) * wm,
-                              st->p_store_charge_max + p_acc);
+    /* the envelope and its electrical powers at the fixed speed: ip_prepare's */
+    *up = drive_mech_for_draw(veh, veh->ip_w, veh->ip_p_drive, st->p_store_discharge_max - p_acc,
+                              veh->ip_e_drive);
+    *dn = regen_mech_for_room(veh, veh->ip_w, veh->ip_p_regen, st->p_store_charge_max + p_acc,
+                              veh->ip_e_regen);
 }
 
 /*
@@ -239,8 +242,7 @@ static hev_status ip_eval(const hev_vehicle *veh, const hev_pt_state *st, const 
         }
         pm = 0.0; /* an excess goes to the friction brakes (wheels_set) */
     } else if (pm > up) { /* the motor cannot add more: a shortfall */
-        const double wm = motor_speed(veh);
-        const bool by_store = up < hev_motor_max_torque(&veh->motor, wm) * wm;
+        const bool by_store = up < veh->ip_p_drive;
         pm = up;
         ev->flags |= by_store ? HEV_PT_STORE_LIMIT : HEV_PT_MOTOR_LIMIT;
     } else if (pm < -dn) { /* the motor cannot absorb the engine's surplus */
@@ -290,11 +292,8 @@ static double ip_zero_store(const hev_vehicle *veh, const hev_pt_state *st, cons
     if (!veh->has_motor) /* braking is friction's: the engine drives the alternator */
         return hev_clamp(fmax(p_in, 0.0) + acc_mech(veh), 0.0, veh->p_engine_max);
     double pm = 0.0;
-    if (veh->has_motor && veh->accessory_power > 0.0) {
-        const double wm = motor_speed(veh);
-        pm = -regen_mech_for_room(veh, wm, hev_motor_max_regen_torque(&veh->motor, wm) * wm,
-                                  veh->accessory_power);
-    }
+    if (veh->has_motor && veh->accessory_power > 0.0)
+        pm = -veh->ip_regen_for_acc; /* regen_mech_for_room(..., P_acc): ip_prepare's */
     double p = p_in - pm;
     return hev_clamp(p, 0.0, veh->p_engine_max);
 }
@@ -312,6 +311,16 @@ static hev_status ip_prepare(hev_vehicle *veh, hev_error *err)
         return hev_error_set(err, HEV_ERR_VALUE, veh->path, 0, 0, "motor",
                              "ideal_parallel runs the motor at half its maximum speed, where "
                              "its envelope must give torque");
+    /* what every step asks of the motor at its fixed speed, once */
+    veh->ip_w = wm;
+    veh->ip_p_drive = hev_motor_max_torque(&veh->motor, wm) * wm;
+    veh->ip_p_regen = hev_motor_max_regen_torque(&veh->motor, wm) * wm;
+    veh->ip_e_drive = motor_elec(veh, veh->ip_p_drive, wm);
+    veh->ip_e_regen = -motor_elec(veh, -veh->ip_p_regen, wm);
+    veh->ip_regen_for_acc = veh->accessory_power > 0.0
+                                ? regen_mech_for_room(veh, wm, veh->ip_p_regen,
+                                                      veh->accessory_power, veh->ip_e_regen)
+                                : 0.0;
     return HEV_OK;
 }
 
