@@ -102,6 +102,18 @@ static void prius_matches_fastsim(void **state)
         assert_int_equal(hev_simulate(v, &c, &o, &r, &err), HEV_OK);
         assert_int_equal(r.soc_correction, HEV_SOCCOR_ITERATED);
         assert_true(r.fuel_l_per_100km_soc_corrected == b.results.fuel_l_per_100km);
+        /* a caller's run from another SOC than the middle is not taken as
+        ** the first iteration: the same balance as without it */
+        hev_sim *sim = NULL;
+        o.soc_initial = 0.3;
+        assert_int_equal(hev_sim_create(v, &c, &o, &sim, &err), HEV_OK);
+        hev_results r3;
+        assert_int_equal(hev_sim_run(sim, &r3, &err), HEV_OK);
+        hev_fastsim_balanced b3;
+        assert_int_equal(hev_sim_fastsim_balance(sim, v, &r3, &b3, &err), HEV_OK);
+        assert_true(b3.results.fuel_l_per_100km == b.results.fuel_l_per_100km);
+        assert_int_equal(b3.runs, b.runs);
+        hev_sim_free(sim);
         hev_cycle_free(&c);
     }
     /* forward (PI driver, 0.1 s): the coupling slips at launch like a launch

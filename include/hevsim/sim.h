@@ -145,6 +145,9 @@ void hev_sim_forget(hev_sim *sim);
 hev_status hev_sim_run(hev_sim *sim, hev_results *res, hev_error *err);
 /* Sets the initial SOC for the next hev_sim_run (SOC-balancing iterations). */
 hev_status hev_sim_set_soc_initial(hev_sim *sim, double soc);
+/* The initial SOC the sim's runs start from (the options', the vehicle's, or
+** the last hev_sim_set_soc_initial). */
+double hev_sim_get_soc_initial(const hev_sim *sim);
 /* Time series of the last run (valid until the next run or free). */
 hev_sim_series hev_sim_get_series(const hev_sim *sim);
 /* Number of steps of the resampled cycle. */

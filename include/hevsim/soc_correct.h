@@ -119,7 +119,8 @@ hev_status hev_sim_balance(hev_sim *sim, const hev_vehicle *veh, hev_results *re
 /* The charge-balanced run of hev_fastsim_balance. */
 typedef struct hev_fastsim_balanced {
     hev_results results; /* the reported run (started at the last final SOC) */
-    int runs;            /* simulations made, the reported one included */
+    int runs;            /* iterations, the reported run included (the first may be the
+                            caller's run, hev_sim_fastsim_balance) */
     bool converged;      /* |dSOC| * E_store / E_fuel <= ess_to_fuel_ok_error */
     double ess_to_fuel;  /* that ratio at the last iteration, - */
 } hev_fastsim_balanced;
@@ -138,9 +139,13 @@ hev_status hev_fastsim_balance(const struct hev_vehicle *veh, const struct hev_c
                                hev_error *err);
 
 /* The same on an existing sim of veh; it is left at the reported run's initial
-** SOC (the caller sets its own back) with that run's series. */
+** SOC (the caller sets its own back) with that run's series. first: NULL, or
+** the results of a run of sim from its current initial SOC; when that SOC is
+** the middle of the window, where the iteration starts, it is the
+** iteration's first run (the same numbers) and is not run again. */
 hev_status hev_sim_fastsim_balance(hev_sim *sim, const struct hev_vehicle *veh,
-                                   hev_fastsim_balanced *out, hev_error *err);
+                                   const hev_results *first, hev_fastsim_balanced *out,
+                                   hev_error *err);
 
 #ifdef __cplusplus
 }

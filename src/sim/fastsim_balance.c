@@ -20,7 +20,8 @@
 #define FS_SIM_COUNT_MAX 30 /* simdrive.py SimDriveParams.sim_count_max */
 
 hev_status hev_sim_fastsim_balance(hev_sim *sim, const hev_vehicle *veh,
-                                   hev_fastsim_balanced *out, hev_error *err)
+                                   const hev_results *first, hev_fastsim_balanced *out,
+                                   hev_error *err)
 {
     memset(out, 0, sizeof *out);
     const double e_store = veh->ems.fastsim.ess_energy;
@@ -35,10 +36,15 @@ hev_status hev_sim_fastsim_balance(hev_sim *sim, const hev_vehicle *veh,
     double ratio = 1.0;
     int runs = 0;
     hev_status s = HEV_OK;
+    /* a run the caller has from the starting SOC is the first iteration's */
+    bool reuse = first && hev_sim_get_soc_initial(sim) == soc0;
     while (ratio > tol && runs < FS_SIM_COUNT_MAX) {
-        if ((s = hev_sim_set_soc_initial(sim, soc0)) != HEV_OK ||
-            (s = hev_sim_run(sim, &out->results, err)) != HEV_OK)
+        if (reuse)
+            out->results = *first;
+        else if ((s = hev_sim_set_soc_initial(sim, soc0)) != HEV_OK ||
+                 (s = hev_sim_run(sim, &out->results, err)) != HEV_OK)
             break;
+        reuse = false;
         ++runs;
         const double fuel = out->results.audit.fuel_j;
         ratio = fuel > 0.0 ? fabs(out->results.soc_initial - out->results.soc_final) *
@@ -64,7 +70,7 @@ hev_status hev_fastsim_balance(const hev_vehicle *veh, const struct hev_cycle *c
     hev_sim *sim = NULL;
     hev_status s = hev_sim_create(veh, cycle, &o, &sim, err);
     if (s == HEV_OK)
-        s = hev_sim_fastsim_balance(sim, veh, out, err);
+        s = hev_sim_fastsim_balance(sim, veh, NULL, out, err);
     hev_sim_free(sim);
     return s;
 }

@@ -401,6 +401,11 @@ void hev_sim_free(hev_sim *sim)
     free(sim);
 }
 
+double hev_sim_get_soc_initial(const hev_sim *sim)
+{
+    return sim->soc0;
+}
+
 hev_status hev_sim_set_soc_initial(hev_sim *sim, double soc)
 {
     if (!sim || !(soc >= 0.0 && soc <= 1.0))

@@ -344,7 +344,7 @@ hev_status hev_sim_balance(hev_sim *sim, const hev_vehicle *veh, hev_results *re
     if (ems && !strcmp(ems, "fastsim") && veh->ems.fastsim.ess_energy > 0.0) {
         hev_fastsim_balanced b;
         const double s_nom = res->soc_initial;
-        hev_status s = hev_sim_fastsim_balance(sim, veh, &b, err);
+        hev_status s = hev_sim_fastsim_balance(sim, veh, res, &b, err);
         hev_sim_set_soc_initial(sim, s_nom);
         if (s == HEV_ERR_NOMEM || s == HEV_ERR_RESOURCE)
             return s;
