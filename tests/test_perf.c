@@ -24,7 +24,9 @@
 **     step's store limits; a sim's runs that reuse it equal runs of a sim
 **     that forgot it (hev_sim_forget), series included;
 **   - the traction motor's drive memo (series) answers only for its demand
-**     and, when braking, its regeneration room.
+**     and, when braking, its regeneration room;
+**   - hev_fmax / hev_fmin = libm's fmax / fmin on every pair of special
+**     values (signed zeros, infinities, NaN, denormals).
 ** "Exactly" is bit for bit: the shortcuts are meant to change nothing.
 */
 #include "hev_test.h"
@@ -35,6 +37,7 @@
 #include "hevsim/cycle.h"
 #include "hevsim/engine.h"
 #include "hevsim/motor.h"
+#include "hevsim/numerics.h"
 #include "hevsim/powertrain.h"
 #include "hevsim/sim.h"
 #include "hevsim/store.h"
@@ -635,6 +638,23 @@ static void drive_memo_changes_nothing(void **state)
     hev_vehicle_free(veh);
 }
 
+/* hev_fmax / hev_fmin against libm's own fmax / fmin, called through
+** pointers so that the compiler cannot put its builtins in their place. */
+static void fmax_fmin_equal_libm(void **state)
+{
+    (void)state;
+    double (*volatile lmax)(double, double) = fmax;
+    double (*volatile lmin)(double, double) = fmin;
+    const double v[] = {0.0, -0.0, 1.0, -1.0, INFINITY, -INFINITY, NAN, -NAN,
+                        5e-324, -5e-324, 1e308, -2.5, 2.5};
+    const int n = (int)(sizeof v / sizeof v[0]);
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+            assert_same(hev_fmax(v[i], v[j]), lmax(v[i], v[j]));
+            assert_same(hev_fmin(v[i], v[j]), lmin(v[i], v[j]));
+        }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -651,6 +671,7 @@ int main(void)
         cmocka_unit_test(step_memo_answers_only_its_demand),
         cmocka_unit_test(sim_step_memo_changes_nothing),
         cmocka_unit_test(drive_memo_changes_nothing),
+        cmocka_unit_test(fmax_fmin_equal_libm),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

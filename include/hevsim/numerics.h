@@ -15,6 +15,19 @@ static inline double hev_clamp(double v, double lo, double hi)
     return v < lo ? lo : (v > hi ? hi : v);
 }
 
+/* fmax / fmin without the libm call: glibc's result for every pair of
+** arguments, signed zeros (the second argument on a tie) and NaN (the other
+** argument) included (tests/test_perf.c checks them against libm). */
+static inline double hev_fmax(double a, double b)
+{
+    return (a > b || b != b) ? a : b;
+}
+
+static inline double hev_fmin(double a, double b)
+{
+    return (a < b || b != b) ? a : b;
+}
+
 static inline double hev_sign(double v)
 {
     return (v > 0.0) - (v < 0.0);

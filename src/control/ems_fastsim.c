@@ -103,9 +103,9 @@ static void step_values(const hev_vehicle *veh, const hev_pt_state *pst, const h
     s->mc_max = veh->has_motor ? veh->ip_p_drive : hev_motor_max_torque(&veh->motor, wm) * wm;
     double elec_avail = s->ess_out_max - s->aux;
     s->mc_out_max = fp->stop_start ? 0.0
-                    : elec_avail > 0.0 ? fmin(s->mc_max, mc_mech_for_elec(veh, elec_avail))
+                    : elec_avail > 0.0 ? hev_fmin(s->mc_max, mc_mech_for_elec(veh, elec_avail))
                                        : 0.0;
-    s->mc_in_max = fmin(s->mc_max, -mc_mech_for_elec(veh, -s->ess_chg_max));
+    s->mc_in_max = hev_fmin(s->mc_max, -mc_mech_for_elec(veh, -s->ess_chg_max));
     if (s->mc_in_max < 0.0)
         s->mc_in_max = 0.0;
     s->fc_max = veh->p_engine_max;
@@ -120,19 +120,19 @@ static void buffers(const hev_vehicle *veh, const fs_step *s, double *soc_rb, do
     const hev_ems_fastsim *fp = &veh->ems.fastsim;
     const double m = veh->body.mass;
     const double e_rg = 0.5 * m * s->v * s->v * fp->mc_peak_eff * fp->max_regen;
-    *soc_rb = fmax((s->E * s->soc_max - e_rg) / s->E, s->soc_min);
-    *p_rb_dis = fmin(s->ess_out_max, fmax(0.0, (s->soc - *soc_rb) * s->E / s->dt));
-    *p_rb_chg = fmin(fmax(0.0, (*soc_rb - s->soc) * s->E / s->dt), s->ess_chg_max);
+    *soc_rb = hev_fmax((s->E * s->soc_max - e_rg) / s->E, s->soc_min);
+    *p_rb_dis = hev_fmin(s->ess_out_max, hev_fmax(0.0, (s->soc - *soc_rb) * s->E / s->dt));
+    *p_rb_chg = hev_fmin(hev_fmax(0.0, (*soc_rb - s->soc) * s->E / s->dt), s->ess_chg_max);
     const double vb = fp->accel_buffer_speed;
     double ab = s->soc_min;
     if (vb > 0.0) {
         const double e_max = 0.5 * m * FS_V_REGEN_MAX * FS_V_REGEN_MAX;
-        double share = fmin(fp->accel_buffer_share * (s->soc_max - s->soc_min), e_max / s->E);
+        double share = hev_fmin(fp->accel_buffer_share * (s->soc_max - s->soc_min), e_max / s->E);
         ab = (vb * vb - s->v * s->v) / (vb * vb) * share + s->soc_min;
     }
-    *soc_ab = hev_clamp(fmax(ab, s->soc_min), s->soc_min, s->soc_max);
-    *p_ab_chg = fmax(0.0, (*soc_ab - s->soc) * s->E / s->dt);
-    *p_ab_dis = fmin(fmax(0.0, (s->soc - *soc_ab) * s->E / s->dt), s->ess_out_max);
+    *soc_ab = hev_clamp(hev_fmax(ab, s->soc_min), s->soc_min, s->soc_max);
+    *p_ab_chg = hev_fmax(0.0, (*soc_ab - s->soc) * s->E / s->dt);
+    *p_ab_dis = hev_fmin(hev_fmax(0.0, (s->soc - *soc_ab) * s->E / s->dt), s->ess_out_max);
     double p;
     if (*soc_rb < *soc_ab)
         p = (s->soc - 0.5 * (*soc_rb + *soc_ab)) * s->E / s->dt;
@@ -142,7 +142,7 @@ static void buffers(const hev_vehicle *veh, const fs_step *s, double *soc_rb, do
         p = -*p_ab_chg;
     else
         p = 0.0;
-    *p_ar = fmax(fmin(p, s->ess_out_max), -s->ess_chg_max);
+    *p_ar = hev_fmax(hev_fmin(p, s->ess_out_max), -s->ess_chg_max);
 }
 
 /*
@@ -158,23 +158,23 @@ static double ess_if_engine(const hev_vehicle *veh, const fs_step *s, double soc
     ** point, with FASTSim's signs (simdrive.py mc_elec_in_kw_for_max_fc_eff) */
     const double t_out = s->p_in > 0.0 ? s->p_in * veh->driveline.eff_drive
                                        : s->p_in / veh->driveline.eff_drive;
-    const double gap = fmin(fabs(t_out - fp->max_fc_eff), s->mc_max);
+    const double gap = hev_fmin(fabs(t_out - fp->max_fc_eff), s->mc_max);
     const double mc_e = t_out < fp->max_fc_eff ? -mc_elec(veh, gap) : mc_elec(veh, gap);
     double want = -mc_e;
     want *= want > 0.0 ? fp->dischg_to_fc_max_eff : fp->chg_to_fc_max_eff;
-    const double cap = fmin(s->ess_out_max, mc_elec(veh, s->mc_out_max) + s->aux);
+    const double cap = hev_fmin(s->ess_out_max, mc_elec(veh, s->mc_out_max) + s->aux);
     double x;
     if (soc_ab > soc_rb)
-        x = fmax(-s->ess_chg_max, p_ar);
+        x = hev_fmax(-s->ess_chg_max, p_ar);
     else if (p_rb_dis > 0.0)
-        x = fmax(-s->ess_chg_max, fmin(p_ar, fmax(p_rb_dis, want)));
+        x = hev_fmax(-s->ess_chg_max, hev_fmin(p_ar, hev_fmax(p_rb_dis, want)));
     else if (p_ab_chg > 0.0)
-        x = fmax(-s->ess_chg_max, fmax(-p_rb_chg, fmin(-p_ab_chg, want)));
+        x = hev_fmax(-s->ess_chg_max, hev_fmax(-p_rb_chg, hev_fmin(-p_ab_chg, want)));
     else if (want > 0.0)
-        x = fmax(-s->ess_chg_max, fmin(want, p_ab_dis));
+        x = hev_fmax(-s->ess_chg_max, hev_fmin(want, p_ab_dis));
     else
-        x = fmax(-s->ess_chg_max, fmax(want, -p_rb_chg));
-    return fmin(cap, x);
+        x = hev_fmax(-s->ess_chg_max, hev_fmax(want, -p_rb_chg));
+    return hev_fmin(cap, x);
 }
 
 /* The motor's mechanical power when FASTSim's minimum on time holds the
@@ -201,7 +201,7 @@ static hev_status fastsim_decide(const hev_vehicle *veh, const hev_ems_params *p
     step_values(veh, pst, d, st, &s);
     double soc_rb, soc_ab, p_ar, p_rb_dis, p_rb_chg, p_ab_chg, p_ab_dis;
     buffers(veh, &s, &soc_rb, &soc_ab, &p_ar, &p_rb_dis, &p_rb_chg, &p_ab_chg, &p_ab_dis);
-    const double elec_req = s.p_in > 0.0 ? mc_elec(veh, fmin(s.p_in, s.mc_max)) + s.aux : 0.0;
+    const double elec_req = s.p_in > 0.0 ? mc_elec(veh, hev_fmin(s.p_in, s.mc_max)) + s.aux : 0.0;
     const bool all_elec = soc_ab < s.soc && s.p_in - 1e-3 <= s.mc_out_max &&
                           elec_req < s.ess_out_max - s.aux && s.v - 1e-9 <= p->v_engine_on &&
                           elec_req <= p->p_on_threshold;
@@ -211,23 +211,23 @@ static hev_status fastsim_decide(const hev_vehicle *veh, const hev_ems_params *p
     if (forced && all_elec) {
         mc = forced_motor(veh, &s);
     } else if (s.p_in <= 0.0) {
-        double regen = -fmin(s.mc_in_max, -s.p_in);
+        double regen = -hev_fmin(s.mc_in_max, -s.p_in);
         if (all_elec) {
             mc = regen;
         } else {
             double e = ess_if_engine(veh, &s, soc_rb, soc_ab, p_ar, p_rb_dis, p_rb_chg, p_ab_chg,
                                      p_ab_dis);
-            mc = fmin(regen, fmax(-s.fc_max, mc_mech_for_elec(veh, e - s.aux)));
+            mc = hev_fmin(regen, hev_fmax(-s.fc_max, mc_mech_for_elec(veh, e - s.aux)));
         }
     } else if (all_elec) {
         mc = s.p_in;
     } else {
         double e = ess_if_engine(veh, &s, soc_rb, soc_ab, p_ar, p_rb_dis, p_rb_chg, p_ab_chg,
                                  p_ab_dis);
-        double help = fmax(s.p_in - s.fc_max, -s.mc_in_max);
-        mc = fmax(help, mc_mech_for_elec(veh, e - s.aux));
+        double help = hev_fmax(s.p_in - s.fc_max, -s.mc_in_max);
+        mc = hev_fmax(help, mc_mech_for_elec(veh, e - s.aux));
     }
-    double fc = fmin(s.fc_max, fmax(0.0, s.p_in - mc));
+    double fc = hev_fmin(s.fc_max, hev_fmax(0.0, s.p_in - mc));
     const bool off = all_elec && !forced && fc == 0.0;
     st->scratch[0] = off ? 0.0 : t_prev + s.dt;
     *p_engine = off ? -1.0 : fc;

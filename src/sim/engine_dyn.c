@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "hevsim/motor.h"
+#include "hevsim/numerics.h"
 
 /* Example 3.1's cranking torque, N*m (the seed's motor/generator). */
 #define CRANK_TORQUE_SEED 50.0
@@ -63,10 +64,10 @@ void dyn_engine_init(dyn_engine *de, const hev_vehicle *veh, double temp)
     const hev_engine_def *e = &veh->engine;
     const double t_hot = e->t_thermostat;
     /* to turn, it must beat the breakaway torque; to fire, the drag up to w_fire */
-    const double drag = fmax(hev_engine_breakaway_torque(e, t_hot),
+    const double drag = hev_fmax(hev_engine_breakaway_torque(e, t_hot),
                              hev_engine_cct(e, e->w_fire, t_hot) +
                                  hev_engine_access_torque(e, e->w_fire));
-    de->crank_torque = fmax(CRANK_TORQUE_SEED, CRANK_MARGIN * drag);
+    de->crank_torque = hev_fmax(CRANK_TORQUE_SEED, CRANK_MARGIN * drag);
     de->starter_eff = STARTER_EFF;
     hev_engine_state_init(&de->def, &de->st, temp);
 }
@@ -137,7 +138,7 @@ static double crank_electric(const dyn_engine *de, double tau, double wm, double
     if (!de->crank_motor)
         return tau * wm * h / de->starter_eff;
     const double p = hev_motor_elec_power(de->crank_motor, tau / de->k_crank, wm * de->k_crank);
-    return fmax(p, tau * wm) * h; /* a map never gives more than it takes */
+    return hev_fmax(p, tau * wm) * h; /* a map never gives more than it takes */
 }
 
 /*
@@ -159,13 +160,13 @@ static void crank_split(const dyn_engine *de, const hev_vehicle *veh, double tau
     const double ts = tau / de->k_crank, wr = de->ring_speed;
     const double ws = wm * de->k_crank - set->n_ring / set->n_sun * wr;
     const double p1 = hev_motor_elec_power(de->crank_motor, ts, ws);
-    s->crank_elec_j += fmax(p1, ts * ws) * h;
+    s->crank_elec_j += hev_fmax(p1, ts * ws) * h;
     const double tr = ts * set->n_ring / set->n_sun, t2 = tr / set->mg2_ratio;
     const double w2 = wr * set->mg2_ratio, t0 = de->mg2_torque;
     const double dp2 = hev_motor_elec_power(&veh->motor, t0 + t2, w2) -
                        hev_motor_elec_power(&veh->motor, t0, w2);
     s->react_mech_j += tr * wr * h;
-    s->react_elec_j += fmax(dp2, tr * wr) * h;
+    s->react_elec_j += hev_fmax(dp2, tr * wr) * h;
 }
 
 /*
@@ -209,7 +210,7 @@ static hev_status run_free(dyn_engine *de, const hev_vehicle *veh, bool want_on,
             /* the clutch passes the crank torque at the motor's speed (at
             ** least the engine's: at rest the motor turns with it, the
             ** gearbox in neutral); the slip tau (w_mot - w) is its loss */
-            const double wc = fmax(de->crank_w_mot, wm);
+            const double wc = hev_fmax(de->crank_w_mot, wm);
             s->crank_mech_j += tau_c * wm * h;
             s->crank_elec_j += crank_electric(de, tau_c, wc, h);
             s->slip_j += tau_c * (wc - wm) * h;
@@ -304,13 +305,13 @@ static void run_on(dyn_engine *de, const hev_vehicle *veh, double p_batt_min, do
     ** generator / MG1 gives from the bus (deficit d, at the machine's map
     ** efficiency neglected: documented). A geared engine lags instead. */
     const bool on_line = veh->arch == HEV_ARCH_SERIES || veh->arch == HEV_ARCH_POWER_SPLIT;
-    double ta = on_line ? fmin(want, 0.5 * (tmax - acc)) : fmin(want, tmax - te - acc);
-    ta = fmax(ta, -(te + acc)); /* the shaft's energy feeds the load, never the map below 0 */
+    double ta = on_line ? hev_fmin(want, 0.5 * (tmax - acc)) : hev_fmin(want, tmax - te - acc);
+    ta = hev_fmax(ta, -(te + acc)); /* the shaft's energy feeds the load, never the map below 0 */
     double d = on_line && te + acc + ta > tmax ? (te + acc + ta - tmax) * wt : 0.0;
     const double room = ev->p_batt - p_batt_min; /* what the store can still give, W */
     if (d > 0.0 && d > 0.99 * room) { /* no more than the store can give: the speed lags */
         d = room > 0.0 ? 0.99 * room : 0.0;
-        ta = tmax - te - acc + d / fmax(wt, 1e-9);
+        ta = tmax - te - acc + d / hev_fmax(wt, 1e-9);
     }
     double w1 = w0 + ta * dt / J;
     if (w1 < 0.0) {
@@ -318,7 +319,7 @@ static void run_on(dyn_engine *de, const hev_vehicle *veh, double p_batt_min, do
         ta = -J * w0 / dt;
     }
     double g[HEV_SPECIES_COUNT];
-    if (hev_engine_emission_rates_lam(e, te + acc + ta - d / fmax(wt, 1e-9), wt, veh->lambda_hot,
+    if (hev_engine_emission_rates_lam(e, te + acc + ta - d / hev_fmax(wt, 1e-9), wt, veh->lambda_hot,
                                       g) &
         HEV_LOOKUP_INFEASIBLE) { /* no fuel defined there: the speed holds */
         w1 = w0;
@@ -355,7 +356,7 @@ static void run_on(dyn_engine *de, const hev_vehicle *veh, double p_batt_min, do
 */
 static double clutch_crank_torque(const dyn_engine *de, const hev_vehicle *veh, double room)
 {
-    const double wc = fmax(fmax(de->crank_w_mot, veh->engine.w_fire), de->st.speed);
+    const double wc = hev_fmax(hev_fmax(de->crank_w_mot, veh->engine.w_fire), de->st.speed);
     const double tau = de->crank_torque;
     if (hev_motor_elec_power(de->crank_motor, tau, wc) <= room)
         return tau;
