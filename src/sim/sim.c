@@ -721,6 +721,8 @@ typedef struct step_vals {
     double t_move;           /* s, the time the vehicle moved: dt unless it stopped within */
     double acc_shed;         /* W, accessory load the store could not feed (shed_accessories) */
     const pre_step *pre;     /* the trace's precomputed step while on the trace, else NULL */
+    const pre_step *trace;   /* the same for its road loads, which the step's mass (pre NULL
+                                when the gear adds rotating mass) does not change */
     hev_demand d;
     double p_eng;            /* W, the energy manager's engine power (< 0: its own choice) */
     bool want_on;            /* the energy manager wants the engine running (dynamic) */
@@ -857,6 +859,7 @@ static hev_status phase_ems(hev_sim *sim, run_state *rs, step_vals *st, hev_erro
     const hev_vehicle *veh = sim->veh;
     const bool fwd = sim->opt.mode != HEV_SIM_BACKWARD;
     st->pre = !fwd && rs->v == st->vr0 ? &sim->pre[st->k] : NULL;
+    st->trace = st->pre;
     if (st->pre)
         st->d = st->pre->d;
     else
@@ -1030,10 +1033,10 @@ static void phase_dynamics(const hev_sim *sim, run_state *rs, const step_vals *s
 {
     const hev_vehicle *veh = sim->veh;
     double ea, er, eg;
-    if (st->pre && !st->behind && st->v1 == st->vr1) { /* the step stayed on the trace */
-        ea = st->pre->aero;
-        er = st->pre->rolling;
-        eg = st->pre->grade;
+    if (st->trace && !st->behind && st->v1 == st->vr1) { /* the step stayed on the trace */
+        ea = st->trace->aero;
+        er = st->trace->rolling;
+        eg = st->trace->grade;
     } else {
         road_energies(&veh->body, st->d.v, st->grade, st->t_move, &ea, &er, &eg);
     }
