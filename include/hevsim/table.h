@@ -52,7 +52,8 @@ typedef struct hev_table2d {
     double y[HEV_TABLE2D_MAX];                        /* second axis */
     double z[HEV_TABLE2D_MAX][HEV_TABLE2D_MAX];       /* z[i][j] at (x[i], y[j]) */
     unsigned char infeasible[HEV_TABLE2D_MAX][HEV_TABLE2D_MAX]; /* 1 = not reachable */
-    int n_infeasible;                                 /* count of marked cells */
+    int n_infeasible;                                 /* count of marked cells (look-ups
+                                                         check the marks only when > 0) */
     hev_oor x_rule, y_rule;                           /* out-of-range rule per axis */
 } hev_table2d;
 

@@ -242,11 +242,13 @@ unsigned hev_table2d_lookup(const hev_table2d *t, double x, double y, double *ou
     int i = locate(t->x, t->nx, x, t->x_rule, &u, &flags);
     int j = locate(t->y, t->ny, y, t->y_rule, &v, &flags);
     int i1 = t->nx > 1 ? i + 1 : i, j1 = t->ny > 1 ? j + 1 : j;
-    /* Weights of the four corners; a corner with zero weight may be infeasible. */
+    /* Weights of the four corners; a corner with zero weight may be infeasible
+    ** (a table without marked cells, n_infeasible = 0, has none to check). */
     const double w00 = (1.0 - u) * (1.0 - v), w10 = u * (1.0 - v);
     const double w01 = (1.0 - u) * v, w11 = u * v;
-    if ((w00 != 0.0 && t->infeasible[i][j]) || (w10 != 0.0 && t->infeasible[i1][j]) ||
-        (w01 != 0.0 && t->infeasible[i][j1]) || (w11 != 0.0 && t->infeasible[i1][j1])) {
+    if (t->n_infeasible > 0 &&
+        ((w00 != 0.0 && t->infeasible[i][j]) || (w10 != 0.0 && t->infeasible[i1][j]) ||
+         (w01 != 0.0 && t->infeasible[i][j1]) || (w11 != 0.0 && t->infeasible[i1][j1]))) {
         *out = 0.0;
         return flags | HEV_LOOKUP_INFEASIBLE;
     }
