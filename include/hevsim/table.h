@@ -95,6 +95,21 @@ unsigned hev_table2d_lookup(const hev_table2d *t, double x, double y, double *ou
 ** the axis whose breakpoint is given (0 <= j < ny, 0 <= i < nx). */
 unsigned hev_table2d_lookup_row(const hev_table2d *t, double x, int j, double *out);
 unsigned hev_table2d_lookup_col(const hev_table2d *t, int i, double y, double *out);
+/* Where a query falls on one axis (performance, load time): the interval lo,
+** the weight w of x[lo+1] and the HEV_LOOKUP_OUT_OF_RANGE flag, exactly as
+** the look-ups above find them. hint is an interval found for a smaller
+** query (a walk forward from it); any hint (e.g. -1) falls back to the
+** search, so the result never depends on it. */
+typedef struct hev_table_at {
+    int lo;
+    double w;
+    unsigned flags;
+} hev_table_at;
+hev_table_at hev_table_axis_at(const double *x, int n, double q, hev_oor rule, int hint);
+/* hev_table2d_lookup(t, x, y, out) bit for bit, given ax and ay, the
+** locations of x on t->x and of y on t->y (hev_table_axis_at). */
+unsigned hev_table2d_lookup_at(const hev_table2d *t, hev_table_at ax, hev_table_at ay,
+                               double *out);
 /* Convenience: the value, or `fallback` when infeasible. */
 double hev_table2d_eval(const hev_table2d *t, double x, double y, double fallback);
 

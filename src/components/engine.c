@@ -560,17 +560,10 @@ static bool segment_ok(const hev_engine_def *d, double p0, double w0, double p1,
 
 #define OL_SPEEDS 256
 
-hev_status hev_engine_operating_line(const hev_engine_def *d, hev_table1d *out)
+/* The candidate speeds: a uniform grid on [wlo, whi] plus the fuel map's own
+** breakpoints inside it, sorted. Returns how many. */
+static int ol_speeds(const hev_engine_def *d, double wlo, double whi, double *ws)
 {
-    double wlo = d->w_idle, whi = d->w_max;
-    if (d->fuel_model == HEV_FUEL_MODEL_TABLE) { /* stay on measured data */
-        wlo = fmax(wlo, d->fuel_map.y[0]);
-        whi = fmin(whi, d->fuel_map.y[d->fuel_map.ny - 1]);
-    }
-    if (!(whi > wlo))
-        return HEV_ERR_TABLE;
-    /* Candidate speeds: a uniform grid plus the map's own breakpoints, sorted. */
-    double ws[OL_SPEEDS + HEV_TABLE2D_MAX];
     int nw = 0;
     for (int k = 0; k < OL_SPEEDS; ++k)
         ws[nw++] = wlo + (whi - wlo) * k / (OL_SPEEDS - 1);
@@ -586,26 +579,104 @@ hev_status hev_engine_operating_line(const hev_engine_def *d, hev_table1d *out)
             }
             ws[k] = wj;
         }
+    return nw;
+}
+
+/*
+** The best fuel of every power level p[0..n-1] (rising) over the speeds
+** ws[0..nw-1], as best[i]/wbest[i] (best INFINITY: no feasible speed).
+** The same comparisons as trying every (level, speed) pair with
+** fuel_at_power, level by level over the speeds in order: the loops are
+** swapped (each level still sees the speeds in the same order), and per
+** speed what depends only on the speed is found once: the torque limit
+** tmax[k], the Willans friction or the map's speed interval, and the map's
+** torque interval walked forward as the levels rise (hev_table_axis_at, the same interval a search finds).
+** Torque p/w rises with p, so past the torque limit every higher level is
+** infeasible at that speed too.
+*/
+static void ol_best(const hev_engine_def *d, const double *ws, const double *tmax, int nw,
+                    const double *p, int n, double *best, double *wbest)
+{
+    const hev_table2d *fm = &d->fuel_map;
+    const bool table = d->fuel_model == HEV_FUEL_MODEL_TABLE;
+    const bool by_power = d->fuel_axis == HEV_FUEL_AXIS_POWER;
+    const double xe = table ? fm->x[fm->nx - 1] : 0.0;
+    for (int i = 0; i < n; ++i) {
+        best[i] = INFINITY;
+        wbest[i] = 0.0;
+    }
+    for (int k = 0; k < nw; ++k) {
+        const double w = ws[k];
+        /* hev_engine_fuel_rate's speed checks (fuel_at_power: w > 0) */
+        if (!(w > 0.0) || w > d->w_max * (1.0 + 1e-12))
+            continue;
+        const double tlim = tmax[k] * (1.0 + 1e-12);
+        const hev_table_at ay = table ? hev_table_axis_at(fm->y, fm->ny, w, fm->y_rule, -1)
+                                      : (hev_table_at){0, 0.0, HEV_LOOKUP_OK};
+        const double fric = table ? 0.0 : willans_friction(d, w);
+        int hint = -1;
+        for (int i = 0; i < n; ++i) {
+            const double tb = p[i] / w;
+            double m;
+            if (!isfinite(tb))
+                continue;
+            if (tb > tlim)
+                break; /* and every higher level */
+            if (!(tb >= 0.0)) {
+                if (!fuel_at_power(d, p[i], w, &m))
+                    continue;
+            } else if (!table) { /* fuel_hot_raw's Willans line */
+                const double pf = (tb + fric) * w / d->willans_eta;
+                m = pf > 0.0 ? pf / d->fuel.lhv : 0.0;
+            } else {
+                /* fuel_hot_raw on the map, located from the hints */
+                double x = by_power ? tb * w : tb;
+                if (x > xe && x <= xe + 1e-12 * fabs(xe))
+                    x = xe;
+                const hev_table_at ax = hev_table_axis_at(fm->x, fm->nx, x, fm->x_rule, hint);
+                hint = ax.lo;
+                double z = 0.0;
+                if (hev_table2d_lookup_at(fm, ax, ay, &z) & HEV_LOOKUP_INFEASIBLE)
+                    continue;
+                m = z > 0.0 ? z : 0.0;
+            }
+            if (m < best[i] * (1.0 - 1e-12)) {
+                best[i] = m;
+                wbest[i] = w;
+            }
+        }
+    }
+}
+
+hev_status hev_engine_operating_line(const hev_engine_def *d, hev_table1d *out)
+{
+    double wlo = d->w_idle, whi = d->w_max;
+    if (d->fuel_model == HEV_FUEL_MODEL_TABLE) { /* stay on measured data */
+        wlo = fmax(wlo, d->fuel_map.y[0]);
+        whi = fmin(whi, d->fuel_map.y[d->fuel_map.ny - 1]);
+    }
+    if (!(whi > wlo))
+        return HEV_ERR_TABLE;
+    double ws[OL_SPEEDS + HEV_TABLE2D_MAX], tmax[OL_SPEEDS + HEV_TABLE2D_MAX];
+    const int nw = ol_speeds(d, wlo, whi, ws);
     double pmax = 0.0;
-    for (int k = 0; k < nw; ++k)
-        pmax = fmax(pmax, hev_engine_max_torque(d, ws[k]) * ws[k]);
+    for (int k = 0; k < nw; ++k) {
+        tmax[k] = hev_engine_max_torque(d, ws[k]);
+        pmax = fmax(pmax, tmax[k] * ws[k]);
+    }
     const int n = HEV_TABLE1D_MAX;
+    double p[HEV_TABLE1D_MAX], best[HEV_TABLE1D_MAX], wbest[HEV_TABLE1D_MAX];
+    for (int i = 0; i < n; ++i) /* the top level just below pmax: one speed reaches it */
+        p[i] = pmax * (1.0 - 1e-9) * i / (n - 1);
+    ol_best(d, ws, tmax, nw, p, n, best, wbest);
     hev_table1d t;
     memset(&t, 0, sizeof t);
     t.rule = HEV_OOR_CLAMP;
     for (int i = 0; i < n; ++i) {
-        /* the top level just below pmax so that at least one speed reaches it */
-        const double p = pmax * (1.0 - 1e-9) * i / (n - 1);
-        double best = INFINITY, wbest = 0.0, m;
-        for (int k = 0; k < nw; ++k)
-            if (fuel_at_power(d, p, ws[k], &m) && m < best * (1.0 - 1e-12)) {
-                best = m;
-                wbest = ws[k];
-            }
-        if (!isfinite(best))
+        if (!isfinite(best[i]))
             continue; /* no feasible speed for this power */
-        t.x[t.n] = p;
-        t.y[t.n] = wbest;
+        t.x[t.n] = p[i];
+        t.y[t.n] = wbest[i];
         ++t.n;
     }
     if (t.n < 2)

@@ -260,6 +260,59 @@ unsigned hev_table2d_lookup(const hev_table2d *t, double x, double y, double *ou
 }
 
 /*
+** locate with a hint. Inside the range, x[lo] <= q < x[lo+1] has exactly one
+** solution, so walking forward from any interval at or below it finds the
+** same lo that the bisection finds, and t is then computed by the same
+** expression. Outside the range, a hint past q, or no hint: locate itself.
+** Used where queries rise monotonically (the engine's operating line).
+*/
+hev_table_at hev_table_axis_at(const double *x, int n, double q, hev_oor rule, int hint)
+{
+    hev_table_at a = {0, 0.0, HEV_LOOKUP_OK};
+    if (n < 2 || hint < 0 || hint > n - 2 || !(q > x[0] && q < x[n - 1]) ||
+        !(x[hint] <= q)) {
+        a.lo = locate(x, n, q, rule, &a.w, &a.flags);
+        return a;
+    }
+    int lo = hint;
+    while (x[lo + 1] <= q) /* stops at lo <= n-2: q < x[n-1] */
+        ++lo;
+    double t = (q - x[lo]) / (x[lo + 1] - x[lo]);
+    if (t < 0.0 || t > 1.0) { /* as locate (cannot happen inside the range) */
+        a.flags |= HEV_LOOKUP_OUT_OF_RANGE;
+        if (rule == HEV_OOR_CLAMP)
+            t = t < 0.0 ? 0.0 : 1.0;
+    }
+    a.lo = lo;
+    a.w = t;
+    return a;
+}
+
+/* hev_table2d_lookup's arithmetic from given locations (see table.h). */
+unsigned hev_table2d_lookup_at(const hev_table2d *t, hev_table_at ax, hev_table_at ay,
+                               double *out)
+{
+    const unsigned flags = ax.flags | ay.flags;
+    const int i = ax.lo, j = ay.lo;
+    const double u = ax.w, v = ay.w;
+    int i1 = t->nx > 1 ? i + 1 : i, j1 = t->ny > 1 ? j + 1 : j;
+    const double w00 = (1.0 - u) * (1.0 - v), w10 = u * (1.0 - v);
+    const double w01 = (1.0 - u) * v, w11 = u * v;
+    if ((w00 != 0.0 && t->infeasible[i][j]) || (w10 != 0.0 && t->infeasible[i1][j]) ||
+        (w01 != 0.0 && t->infeasible[i][j1]) || (w11 != 0.0 && t->infeasible[i1][j1])) {
+        *out = 0.0;
+        return flags | HEV_LOOKUP_INFEASIBLE;
+    }
+    double z = 0.0;
+    if (w00 != 0.0) z += w00 * t->z[i][j];
+    if (w10 != 0.0) z += w10 * t->z[i1][j];
+    if (w01 != 0.0) z += w01 * t->z[i][j1];
+    if (w11 != 0.0) z += w11 * t->z[i1][j1];
+    *out = z;
+    return flags;
+}
+
+/*
 ** At y = y[j] the y-location of hev_table2d_lookup gives weight v = 0 on
 ** row j (j < ny-1: x[j] <= q < x[j+1], or the single row) or v = 1 on row
 ** ny-1 (q >= x[ny-1]: lo = ny-2, t = 1 exactly), and no flag; the corner

@@ -1,0 +1,233 @@
+/*
+** test_load_speed.c - the load-time shortcuts (docs/performance.md, "Loading
+** (us_load)") give exactly the results of the plain evaluations they replace:
+**   - hev_table_axis_at + hev_table2d_lookup_at = hev_table2d_lookup, for
+**     rising queries walked from the previous interval, for stale or bad
+**     hints, outside the breakpoints and on infeasible cells;
+**   - hev_engine_operating_line = the plain search its header describes (every
+**     power level against every candidate speed through hev_engine_fuel_rate,
+**     then the feasibility pass), written out here independently, for every
+**     shipped engine and for map variants (torque axis, extrapolation).
+** "Exactly" is bit for bit.
+*/
+#include "hev_test.h"
+
+#include <string.h>
+
+#include "hevsim/engine.h"
+#include "hevsim/table.h"
+
+static bool same_bits(double a, double b) { return memcmp(&a, &b, sizeof a) == 0; }
+
+/* ---- table location helpers ------------------------------------------------ */
+
+/* a deterministic pseudo-random number in [0, 1) */
+static double rnd(unsigned *s)
+{
+    *s = *s * 1103515245u + 12345u;
+    return (double)((*s >> 8) & 0xffffu) / 65536.0;
+}
+
+static void fill_table(hev_table2d *t, unsigned *s, hev_oor xr, hev_oor yr)
+{
+    memset(t, 0, sizeof *t);
+    t->nx = 7;
+    t->ny = 5;
+    for (int i = 0; i < t->nx; ++i)
+        t->x[i] = i == 0 ? -1.0 : t->x[i - 1] + 0.2 + rnd(s);
+    for (int j = 0; j < t->ny; ++j)
+        t->y[j] = j == 0 ? 10.0 : t->y[j - 1] + 1.0 + 3.0 * rnd(s);
+    for (int i = 0; i < t->nx; ++i)
+        for (int j = 0; j < t->ny; ++j) {
+            t->infeasible[i][j] = rnd(s) < 0.15;
+            t->n_infeasible += t->infeasible[i][j];
+            t->z[i][j] = t->infeasible[i][j] ? 0.0 : 5.0 * rnd(s) - 1.0;
+        }
+    t->x_rule = xr;
+    t->y_rule = yr;
+}
+
+/* One query both ways: same flags, same value. */
+static void check_at(const hev_table2d *t, double x, double y, int hint)
+{
+    double z0 = 0.0, z1 = 0.0;
+    const unsigned f0 = hev_table2d_lookup(t, x, y, &z0);
+    const hev_table_at ax = hev_table_axis_at(t->x, t->nx, x, t->x_rule, hint);
+    const hev_table_at ay = hev_table_axis_at(t->y, t->ny, y, t->y_rule, -1);
+    const unsigned f1 = hev_table2d_lookup_at(t, ax, ay, &z1);
+    if (f0 != f1 || !same_bits(z0, z1))
+        fail_msg("at (%.17g, %.17g) hint %d: lookup %u %.17g, lookup_at %u %.17g", x, y,
+                 hint, f0, z0, f1, z1);
+}
+
+static void axis_at_equals_lookup(void **state)
+{
+    (void)state;
+    unsigned s = 12345u;
+    const hev_oor rules[2] = {HEV_OOR_CLAMP, HEV_OOR_EXTRAPOLATE};
+    hev_table2d *t = malloc(sizeof *t);
+    assert_non_null(t);
+    for (int r = 0; r < 4; ++r) {
+        fill_table(t, &s, rules[r & 1], rules[r >> 1]);
+        const double x0 = t->x[0] - 1.0, x1 = t->x[t->nx - 1] + 1.0;
+        for (int col = 0; col < 12; ++col) {
+            const double y = t->y[0] - 2.0 + (t->y[t->ny - 1] - t->y[0] + 4.0) * rnd(&s);
+            /* rising x from below the range to above it, walked from the
+            ** last interval as the engine's operating line does */
+            int hint = -1;
+            for (int k = 0; k <= 400; ++k) {
+                const double x = x0 + (x1 - x0) * k / 400.0;
+                check_at(t, x, y, hint);
+                hint = hev_table_axis_at(t->x, t->nx, x, t->x_rule, hint).lo;
+            }
+            /* on every breakpoint, with hints below, at and past it */
+            for (int i = 0; i < t->nx; ++i)
+                for (int h = -2; h <= t->nx; ++h)
+                    check_at(t, t->x[i], t->y[col % t->ny], h);
+            /* random queries with random (often wrong) hints */
+            for (int k = 0; k < 200; ++k)
+                check_at(t, x0 + (x1 - x0) * rnd(&s), y, (int)(rnd(&s) * 9.0) - 1);
+        }
+        check_at(t, NAN, t->y[1], 3);
+        check_at(t, t->x[2], NAN, 1);
+    }
+    free(t);
+}
+
+/* ---- the engine's operating line ------------------------------------------- */
+
+/* The plain search, level by level over every speed (engine.h). */
+static bool plain_fuel(const hev_engine_def *d, double p, double w, double *m)
+{
+    if (!(w > 0.0))
+        return false;
+    return !(hev_engine_fuel_rate(d, p / w, w, m) & HEV_LOOKUP_INFEASIBLE);
+}
+
+static bool plain_segment(const hev_engine_def *d, double p0, double w0, double p1, double w1)
+{
+    double m;
+    for (int k = 1; k < 16; ++k) {
+        const double t = k / 16.0;
+        if (!plain_fuel(d, p0 + t * (p1 - p0), w0 + t * (w1 - w0), &m))
+            return false;
+    }
+    return true;
+}
+
+static hev_status plain_line(const hev_engine_def *d, hev_table1d *out)
+{
+    double wlo = d->w_idle, whi = d->w_max;
+    const bool table = d->fuel_model == HEV_FUEL_MODEL_TABLE;
+    if (table) {
+        wlo = fmax(wlo, d->fuel_map.y[0]);
+        whi = fmin(whi, d->fuel_map.y[d->fuel_map.ny - 1]);
+    }
+    if (!(whi > wlo))
+        return HEV_ERR_TABLE;
+    double ws[256 + HEV_TABLE2D_MAX];
+    int nw = 0;
+    for (int k = 0; k < 256; ++k)
+        ws[nw++] = wlo + (whi - wlo) * k / 255;
+    for (int j = 0; table && j < d->fuel_map.ny; ++j)
+        if (d->fuel_map.y[j] > wlo && d->fuel_map.y[j] < whi)
+            ws[nw++] = d->fuel_map.y[j];
+    for (int a = 1; a < nw; ++a) /* sorted by a plain insertion sort */
+        for (int b = a; b > 0 && ws[b - 1] > ws[b]; --b) {
+            const double tmp = ws[b];
+            ws[b] = ws[b - 1];
+            ws[b - 1] = tmp;
+        }
+    double pmax = 0.0;
+    for (int k = 0; k < nw; ++k)
+        pmax = fmax(pmax, hev_engine_max_torque(d, ws[k]) * ws[k]);
+    memset(out, 0, sizeof *out);
+    out->rule = HEV_OOR_CLAMP;
+    for (int i = 0; i < HEV_TABLE1D_MAX; ++i) {
+        const double p = pmax * (1.0 - 1e-9) * i / (HEV_TABLE1D_MAX - 1);
+        double best = INFINITY, wbest = 0.0, m;
+        for (int k = 0; k < nw; ++k)
+            if (plain_fuel(d, p, ws[k], &m) && m < best * (1.0 - 1e-12)) {
+                best = m;
+                wbest = ws[k];
+            }
+        if (isfinite(best)) {
+            out->x[out->n] = p;
+            out->y[out->n++] = wbest;
+        }
+    }
+    if (out->n < 2)
+        return HEV_ERR_INFEASIBLE;
+    for (int i = out->n - 2; i >= 0; --i) {
+        double m;
+        if (plain_segment(d, out->x[i], out->y[i], out->x[i + 1], out->y[i + 1]))
+            continue;
+        if (!plain_fuel(d, out->x[i], out->y[i + 1], &m) ||
+            !plain_segment(d, out->x[i], out->y[i + 1], out->x[i + 1], out->y[i + 1]))
+            return HEV_ERR_INFEASIBLE;
+        out->y[i] = out->y[i + 1];
+    }
+    return HEV_OK;
+}
+
+static void check_line(const hev_engine_def *d, const char *what)
+{
+    hev_table1d *a = calloc(1, sizeof *a), *b = calloc(1, sizeof *b);
+    assert_non_null(a);
+    assert_non_null(b);
+    const hev_status sa = hev_engine_operating_line(d, a);
+    const hev_status sb = plain_line(d, b);
+    if (sa != sb)
+        fail_msg("%s: status %d, plain search %d", what, (int)sa, (int)sb);
+    if (sa == HEV_OK) {
+        assert_true(a->n >= 2);
+        if (a->n != b->n || a->rule != b->rule)
+            fail_msg("%s: %d levels, plain search %d", what, a->n, b->n);
+        for (int i = 0; i < a->n; ++i)
+            if (!same_bits(a->x[i], b->x[i]) || !same_bits(a->y[i], b->y[i]))
+                fail_msg("%s: level %d (%.17g W, %.17g rad/s), plain (%.17g, %.17g)", what,
+                         i, a->x[i], a->y[i], b->x[i], b->y[i]);
+    }
+    free(a);
+    free(b);
+}
+
+static void operating_line_equals_plain_search(void **state)
+{
+    (void)state;
+    static const char *const files[] = {
+        "engines/seed_diesel_1p8.yaml", "engines/prius_2zr_fxe_1p8.yaml",
+        "engines/si_2p0_conventional.yaml", "engines/si_2p0_mapped.yaml"};
+    hev_engine_def *d = malloc(sizeof *d);
+    assert_non_null(d);
+    int n_table = 0;
+    for (size_t f = 0; f < sizeof files / sizeof files[0]; ++f) {
+        hev_error err;
+        assert_int_equal(hev_engine_def_load(files[f], d, &err), HEV_OK);
+        check_line(d, files[f]);
+        if (d->fuel_model != HEV_FUEL_MODEL_TABLE)
+            continue;
+        ++n_table;
+        /* the same map extrapolated in power, then read as a torque map */
+        d->fuel_map.x_rule = HEV_OOR_EXTRAPOLATE;
+        check_line(d, "extrapolated map");
+        d->fuel_axis = HEV_FUEL_AXIS_TORQUE;
+        check_line(d, "torque-axis map");
+        /* an idle speed inside the map's speed range, a lower torque curve */
+        d->w_idle = 0.5 * (d->fuel_map.y[0] + d->fuel_map.y[1]);
+        for (int i = 0; i < d->max_torque.n; ++i)
+            d->max_torque.y[i] *= 0.6;
+        check_line(d, "raised idle, lower torque curve");
+    }
+    assert_true(n_table >= 1); /* the map path was exercised */
+    free(d);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(axis_at_equals_lookup),
+        cmocka_unit_test(operating_line_equals_plain_search),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
