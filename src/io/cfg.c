@@ -214,14 +214,20 @@ static hev_status diag_error(struct fy_diag *diag, hev_error *err, const char *n
 ** Nodes n stands for once its aliases are expanded, counted up to budget
 ** (the walk stops there, so an alias bomb costs at most budget steps); a
 ** cycle of aliases or nesting deeper than HEV_CFG_MAX_DEPTH counts as over.
+** *resolve is set when fy_document_resolve has work to do: an alias, or a
+** key spelled "<<" (a merge key, which libfyaml resolves or refuses). With
+** neither, resolving changes nothing: no alias to follow, no reference
+** loop, no merge, and duplicate keys were refused while the document was
+** built.
 */
-static long expanded_nodes(struct fy_node *n, long budget, int depth)
+static long expanded_nodes(struct fy_node *n, long budget, int depth, bool *resolve)
 {
     if (!n)
         return 0;
     if (depth > HEV_CFG_MAX_DEPTH)
         return budget + 1;
     if (fy_node_is_alias(n)) {
+        *resolve = true;
         n = fy_node_resolve_alias(n);
         if (!n)
             return 1; /* an undefined alias: resolving reports it */
@@ -231,14 +237,20 @@ static long expanded_nodes(struct fy_node *n, long budget, int depth)
         void *it = NULL;
         struct fy_node *e;
         while (count <= budget && (e = fy_node_sequence_iterate(n, &it)) != NULL)
-            count += expanded_nodes(e, budget - count, depth + 1);
+            count += expanded_nodes(e, budget - count, depth + 1, resolve);
     } else if (fy_node_is_mapping(n)) {
         void *it = NULL;
         struct fy_node_pair *p;
         while (count <= budget && (p = fy_node_mapping_iterate(n, &it)) != NULL) {
-            count += expanded_nodes(fy_node_pair_key(p), budget - count, depth + 1);
+            struct fy_node *k = fy_node_pair_key(p);
+            size_t klen = 0;
+            const char *kt = k && fy_node_is_scalar(k) ? fy_node_get_scalar(k, &klen) : NULL;
+            if (!kt || (klen == 2 && kt[0] == '<' && kt[1] == '<'))
+                *resolve = true; /* a merge key, or a key that is not a scalar */
+            count += expanded_nodes(k, budget - count, depth + 1, resolve);
             if (count <= budget)
-                count += expanded_nodes(fy_node_pair_value(p), budget - count, depth + 1);
+                count += expanded_nodes(fy_node_pair_value(p), budget - count, depth + 1,
+                                        resolve);
         }
     }
     return count;
@@ -303,13 +315,15 @@ static hev_status parse_one(char *text, size_t len, const char *name, const char
         s = diag_error(diag, err, name, key, "not valid YAML");
     if (s == HEV_OK)
         s = expect_stream_end(fyp, diag, name, key, err);
+    bool resolve = false;
     if (s == HEV_OK &&
-        expanded_nodes(fy_document_root(doc), HEV_CFG_MAX_NODES, 0) > HEV_CFG_MAX_NODES)
+        expanded_nodes(fy_document_root(doc), HEV_CFG_MAX_NODES, 0, &resolve) >
+            HEV_CFG_MAX_NODES)
         s = hev_error_set(err, HEV_ERR_RESOURCE, name, 0, 0, key,
                           "its aliases expand to more than %ld nodes or nest more than %d "
                           "deep (the limit for one file: write the repeated parts out)",
                           HEV_CFG_MAX_NODES, HEV_CFG_MAX_DEPTH);
-    if (s == HEV_OK && fy_document_resolve(doc) != 0)
+    if (s == HEV_OK && resolve && fy_document_resolve(doc) != 0)
         s = diag_error(diag, err, name, key, "cannot resolve its aliases");
     if (s == HEV_OK)
         *out = doc;

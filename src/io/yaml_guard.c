@@ -141,6 +141,10 @@ static bool check_bytes(const unsigned char *s, const unsigned char *e, int line
                         hev_yaml_flaw *flaw)
 {
     for (const unsigned char *p = s; p < e;) {
+        if ((*p >= 0x20 && *p < 0x7F) || *p == '\t' || *p == '\r') {
+            ++p; /* printable ASCII, tab, CR: valid and printable (the common case) */
+            continue;
+        }
         char what[160];
         int col = (int)(p - s) + 1;
         if (*p == 0)
