@@ -7,7 +7,12 @@
 **   - hev_engine_operating_line = the plain search its header describes (every
 **     power level against every candidate speed through hev_engine_fuel_rate,
 **     then the feasibility pass), written out here independently, for every
-**     shipped engine and for map variants (torque axis, extrapolation).
+**     shipped engine and for map variants (torque axis, extrapolation);
+**   - the motor's loss fit (hev_motor_def_prepare) = the plain non-negative
+**     least squares motor.h describes, each of the 15 subsets of free
+**     coefficients with its normal equations summed point by point and
+**     solved by Gaussian elimination, written out here, for every shipped
+**     motor and the default one, both quadrants.
 ** "Exactly" is bit for bit.
 */
 #include "hev_test.h"
@@ -15,6 +20,7 @@
 #include <string.h>
 
 #include "hevsim/engine.h"
+#include "hevsim/motor.h"
 #include "hevsim/table.h"
 
 static bool same_bits(double a, double b) { return memcmp(&a, &b, sizeof a) == 0; }
@@ -223,11 +229,154 @@ static void operating_line_equals_plain_search(void **state)
     free(d);
 }
 
+/* ---- the motor's loss fit ---------------------------------------------------- */
+
+/* loss implied by the map at p = tau*w (motor.h: eta = P/(P+L) motoring,
+** (P-L)/P regenerating) */
+static double plain_loss(double p, double eta, bool regen)
+{
+    return regen ? p * (1.0 - eta) : p * (1.0 / eta - 1.0);
+}
+
+/* a*x = b by Gaussian elimination with partial pivoting (n <= 4) */
+static bool plain_solve(int n, double a[4][4], double *b, double *x)
+{
+    for (int k = 0; k < n; ++k) {
+        int p = k;
+        for (int i = k + 1; i < n; ++i)
+            if (fabs(a[i][k]) > fabs(a[p][k]))
+                p = i;
+        if (!(fabs(a[p][k]) > 1e-12))
+            return false;
+        for (int j = 0; j < n && p != k; ++j) {
+            const double t = a[k][j];
+            a[k][j] = a[p][j];
+            a[p][j] = t;
+        }
+        if (p != k) {
+            const double t = b[k];
+            b[k] = b[p];
+            b[p] = t;
+        }
+        for (int i = k + 1; i < n; ++i) {
+            const double f = a[i][k] / a[k][k];
+            for (int j = k; j < n; ++j)
+                a[i][j] -= f * a[k][j];
+            b[i] -= f * b[k];
+        }
+    }
+    for (int i = n - 1; i >= 0; --i) {
+        double v = b[i];
+        for (int j = i + 1; j < n; ++j)
+            v -= a[i][j] * x[j];
+        x[i] = v / a[i][i];
+    }
+    return true;
+}
+
+/* phi_k(t, w) = basis function k over P = t*w: t^2, w, w^3, 1 */
+static void plain_phi(double t, double w, double *phi)
+{
+    const double p = t * w;
+    phi[0] = t * t / p;
+    phi[1] = w / p;
+    phi[2] = w * w * w / p;
+    phi[3] = 1.0 / p;
+}
+
+/* The plain fit: coef[4] and the residual of the best admissible subset. */
+static void plain_fit(const hev_table2d *m, bool regen, double *best)
+{
+    double scale[4] = {0, 0, 0, 0}, phi[4];
+    for (int i = 0; i < m->nx; ++i)
+        for (int j = 0; j < m->ny; ++j) {
+            plain_phi(m->y[j], m->x[i], phi);
+            for (int k = 0; k < 4; ++k)
+                scale[k] = fmax(scale[k], fabs(phi[k]));
+        }
+    double best_res = INFINITY;
+    for (int mask = 1; mask < 16; ++mask) {
+        int idx[4], n = 0;
+        for (int k = 0; k < 4; ++k)
+            if (mask & (1 << k))
+                idx[n++] = k;
+        double a[4][4] = {{0}}, b[4] = {0}, x[4] = {0}, coef[4] = {0, 0, 0, 0};
+        for (int i = 0; i < m->nx; ++i)
+            for (int j = 0; j < m->ny; ++j) {
+                const double w = m->x[i], t = m->y[j], p = t * w;
+                plain_phi(t, w, phi);
+                const double rhs = plain_loss(p, m->z[i][j], regen) / p;
+                for (int r = 0; r < n; ++r) {
+                    const double pr = phi[idx[r]] / scale[idx[r]];
+                    b[r] += pr * rhs;
+                    for (int c = 0; c < n; ++c)
+                        a[r][c] += pr * phi[idx[c]] / scale[idx[c]];
+                }
+            }
+        if (!plain_solve(n, a, b, x))
+            continue;
+        bool ok = true;
+        for (int r = 0; r < n; ++r) {
+            coef[idx[r]] = x[r] / scale[idx[r]];
+            ok = ok && coef[idx[r]] >= 0.0;
+        }
+        if (!ok)
+            continue;
+        double res = 0.0;
+        for (int i = 0; i < m->nx; ++i)
+            for (int j = 0; j < m->ny; ++j) {
+                const double w = m->x[i], t = m->y[j], p = t * w;
+                const double e = (coef[0] * t * t + coef[1] * w + coef[2] * w * w * w +
+                                  coef[3] - plain_loss(p, m->z[i][j], regen)) / p;
+                res += e * e;
+            }
+        if (res < best_res) {
+            best_res = res;
+            memcpy(best, coef, sizeof coef);
+        }
+    }
+    assert_true(isfinite(best_res));
+}
+
+static void check_fit(const hev_table2d *m, bool regen, const hev_motor_loss_fit *f,
+                      const char *what)
+{
+    double c[4];
+    plain_fit(m, regen, c);
+    const double got[4] = {f->k_c, f->k_i, f->k_w, f->c};
+    assert_true(f->valid);
+    for (int k = 0; k < 4; ++k)
+        if (!same_bits(got[k], c[k]))
+            fail_msg("%s (%s): coefficient %d = %.17g, plain fit %.17g", what,
+                     regen ? "regen" : "motor", k, got[k], c[k]);
+}
+
+static void motor_fit_equals_plain_nnls(void **state)
+{
+    (void)state;
+    static const char *const files[] = {
+        "motors/bev_leaf_em61.yaml", "motors/p2_tmed_35kw.yaml", "motors/prius_mg1.yaml",
+        "motors/prius_mg2.yaml", "motors/seed_table32.yaml"};
+    hev_motor_def *d = malloc(sizeof *d);
+    assert_non_null(d);
+    *d = hev_motor_def_default();
+    check_fit(&d->eff_motor, false, &d->fit_motor, "default motor");
+    check_fit(&d->eff_regen, true, &d->fit_regen, "default motor");
+    for (size_t f = 0; f < sizeof files / sizeof files[0]; ++f) {
+        hev_error err;
+        assert_int_equal(hev_motor_def_load(files[f], d, &err), HEV_OK);
+        check_fit(&d->eff_motor, false, &d->fit_motor, files[f]);
+        check_fit(&d->eff_regen, true, &d->fit_regen, files[f]);
+    }
+    free(d);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(axis_at_equals_lookup),
         cmocka_unit_test(operating_line_equals_plain_search),
+        cmocka_unit_test(motor_fit_equals_plain_nnls),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -238,6 +238,26 @@ static hev_status fit_losses(const hev_table2d *m, bool regen, hev_motor_loss_fi
             for (int k = 0; k < 4; ++k)
                 scale[k] = fmax(scale[k], fabs(phi[k]));
         }
+    /* The normal equations of every subset sum the same per-point terms in
+    ** the same (grid) order, whichever subset: a subset's a[r][c] and b[r]
+    ** are the entries [idx[r]][idx[c]] and [idx[r]] of the full 4 x 4 sums,
+    ** so those are accumulated once (each entry the same additions), with
+    ** the map's losses the residuals reuse. */
+    double a_all[4][4] = {{0}}, b_all[4] = {0};
+    double loss[HEV_TABLE2D_MAX * HEV_TABLE2D_MAX]; /* the map's loss per point */
+    for (int i = 0; i < m->nx; ++i)
+        for (int j = 0; j < m->ny; ++j) {
+            double w = m->x[i], t = m->y[j], p = t * w;
+            double phi[4] = {t * t / p, w / p, w * w * w / p, 1.0 / p};
+            loss[i * m->ny + j] = map_loss(p, m->z[i][j], regen);
+            double rhs = loss[i * m->ny + j] / p;
+            for (int r = 0; r < 4; ++r) {
+                double pr = phi[r] / scale[r];
+                b_all[r] += pr * rhs;
+                for (int c = 0; c < 4; ++c)
+                    a_all[r][c] += pr * phi[c] / scale[c];
+            }
+        }
     double best_res = INFINITY, best[4] = {0, 0, 0, 0};
     for (int mask = 1; mask < 16; ++mask) {
         int idx[4], n = 0;
@@ -245,18 +265,11 @@ static hev_status fit_losses(const hev_table2d *m, bool regen, hev_motor_loss_fi
             if (mask & (1 << k))
                 idx[n++] = k;
         double a[4][4] = {{0}}, b[4] = {0}, x[4] = {0};
-        for (int i = 0; i < m->nx; ++i)
-            for (int j = 0; j < m->ny; ++j) {
-                double w = m->x[i], t = m->y[j], p = t * w;
-                double phi[4] = {t * t / p, w / p, w * w * w / p, 1.0 / p};
-                double rhs = map_loss(p, m->z[i][j], regen) / p;
-                for (int r = 0; r < n; ++r) {
-                    double pr = phi[idx[r]] / scale[idx[r]];
-                    b[r] += pr * rhs;
-                    for (int c = 0; c < n; ++c)
-                        a[r][c] += pr * phi[idx[c]] / scale[idx[c]];
-                }
-            }
+        for (int r = 0; r < n; ++r) {
+            b[r] = b_all[idx[r]];
+            for (int c = 0; c < n; ++c)
+                a[r][c] = a_all[idx[r]][idx[c]];
+        }
         if (!solve_small(n, a, b, x))
             continue;
         double coef[4] = {0, 0, 0, 0};
@@ -273,7 +286,7 @@ static hev_status fit_losses(const hev_table2d *m, bool regen, hev_motor_loss_fi
             for (int j = 0; j < m->ny; ++j) {
                 double w = m->x[i], t = m->y[j], p = t * w;
                 double e = (coef[0] * t * t + coef[1] * w + coef[2] * w * w * w + coef[3] -
-                            map_loss(p, m->z[i][j], regen)) / p;
+                            loss[i * m->ny + j]) / p;
                 res += e * e;
             }
         if (res < best_res) {
