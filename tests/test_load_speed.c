@@ -12,13 +12,17 @@
 **     least squares motor.h describes, each of the 15 subsets of free
 **     coefficients with its normal equations summed point by point and
 **     solved by Gaussian elimination, written out here, for every shipped
-**     motor and the default one, both quadrants.
+**     motor and the default one, both quadrants;
+**   - hev_cycle_epa_band_series = hev_cycle_epa_band at each time, for the
+**     shipped cycles at the steps runs use and for a made-up trace with
+**     uneven samples, times before and past its span and a zero step.
 ** "Exactly" is bit for bit.
 */
 #include "hev_test.h"
 
 #include <string.h>
 
+#include "hevsim/cycle.h"
 #include "hevsim/engine.h"
 #include "hevsim/motor.h"
 #include "hevsim/table.h"
@@ -371,12 +375,61 @@ static void motor_fit_equals_plain_nnls(void **state)
     free(d);
 }
 
+/* ---- the EPA band over a run's times ---------------------------------------- */
+
+static void check_band(const hev_cycle *c, double t0, double dt, size_t n)
+{
+    double *lo = malloc(2 * n * sizeof *lo);
+    assert_non_null(lo);
+    double *hi = lo + n;
+    hev_cycle_epa_band_series(c, t0, dt, n, lo, hi);
+    for (size_t j = 0; j < n; ++j) {
+        double l, h;
+        hev_cycle_epa_band(c, t0 + (double)j * dt, &l, &h);
+        if (!same_bits(l, lo[j]) || !same_bits(h, hi[j]))
+            fail_msg("%s, dt %g, t %.17g: band [%.17g, %.17g], series [%.17g, %.17g]",
+                     c->name, dt, t0 + (double)j * dt, l, h, lo[j], hi[j]);
+    }
+    free(lo);
+}
+
+static void epa_band_series_equals_band(void **state)
+{
+    (void)state;
+    static const char *const cycles[] = {"udds", "hwfet", "us06", "nycc", "wltc_class3b"};
+    static const double dts[] = {1.0, 0.1, 0.37, 2.5};
+    for (size_t k = 0; k < sizeof cycles / sizeof cycles[0]; ++k) {
+        hev_cycle c = {0};
+        hev_error err;
+        assert_int_equal(hev_cycle_load(cycles[k], &c, &err), HEV_OK);
+        const double span = c.t[c.n - 1] - c.t[0];
+        for (size_t d = 0; d < sizeof dts / sizeof dts[0]; ++d)
+            check_band(&c, c.t[0], dts[d], (size_t)(span / dts[d]) + 1);
+        hev_cycle_free(&c);
+    }
+    /* uneven samples, a trace starting after 0, times outside its span */
+    double t[40], v[40];
+    unsigned s = 777u;
+    for (int i = 0; i < 40; ++i) {
+        t[i] = i == 0 ? 3.0 : t[i - 1] + 0.05 + 2.0 * rnd(&s);
+        v[i] = 20.0 * rnd(&s);
+    }
+    hev_cycle c = {0};
+    hev_error err;
+    assert_int_equal(hev_cycle_from_arrays(40, t, v, NULL, "uneven", &c, &err), HEV_OK);
+    check_band(&c, 0.0, 0.25, (size_t)((t[39] + 5.0) / 0.25));
+    check_band(&c, t[5], 0.0, 7); /* a zero step: one time, seven times */
+    check_band(&c, t[39] + 0.5, 1.0, 4);
+    hev_cycle_free(&c);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(axis_at_equals_lookup),
         cmocka_unit_test(operating_line_equals_plain_search),
         cmocka_unit_test(motor_fit_equals_plain_nnls),
+        cmocka_unit_test(epa_band_series_equals_band),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

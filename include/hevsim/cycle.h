@@ -154,6 +154,11 @@ hev_status hev_cycle_stats(const hev_cycle *c, hev_cycle_summary *s);
 /* Band at time t, m/s (lower may be negative near stops). */
 void hev_cycle_epa_band(const hev_cycle *trace, double t, double *lower,
                         double *upper);
+/* The band at n rising times t0 + j*dt (j = 0..n-1; dt >= 0) into lower[j]
+** and upper[j]: hev_cycle_epa_band at each, bit for bit, with the trace's
+** segments found by walking forward instead of a search per time. */
+void hev_cycle_epa_band_series(const hev_cycle *trace, double t0, double dt, size_t n,
+                               double *lower, double *upper);
 
 typedef struct hev_trace_check {
     int points;             /* actual samples checked */

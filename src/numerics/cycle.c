@@ -224,6 +224,75 @@ void hev_cycle_epa_band(const hev_cycle *c, double t, double *lower, double *upp
         *upper = hi + HEV_EPA_SPEED_TOL_MPS;
 }
 
+/*
+** seg_index from a hint: the index seg_index returns is the unique j with
+** t[j] <= x < t[j+1] inside the span (0 below it, n-2 above), so a walk
+** forward from any j at or below it finds the same one. A hint past x (or
+** none, -1) falls back to the search.
+*/
+static int seg_index_from(const hev_cycle *c, double x, int hint)
+{
+    if (x <= c->t[0])
+        return 0;
+    if (x >= c->t[c->n - 1])
+        return c->n - 2;
+    if (hint < 0 || hint > c->n - 2 || !(c->t[hint] <= x))
+        return seg_index(c, x);
+    while (c->t[hint + 1] <= x) /* stops below n-1: x < t[n-1] */
+        ++hint;
+    return hint;
+}
+
+/* interp with the segment from seg_index_from (*hint updated). */
+static double interp_from(const hev_cycle *c, const double *y, double x, int *hint)
+{
+    if (c->n < 1)
+        return 0.0;
+    if (c->n == 1 || x <= c->t[0])
+        return y[0];
+    if (x >= c->t[c->n - 1])
+        return y[c->n - 1];
+    int j = *hint = seg_index_from(c, x, *hint);
+    double f = (x - c->t[j]) / (c->t[j + 1] - c->t[j]);
+    return y[j] + f * (y[j + 1] - y[j]);
+}
+
+/* hev_cycle_epa_band's body with the window ends' segments walked from
+** *ha and *hb (the same arithmetic, the same segments). */
+static void band_from(const hev_cycle *c, double t, int *ha, int *hb, double *lower,
+                      double *upper)
+{
+    double a = t - HEV_EPA_TIME_TOL_S, b = t + HEV_EPA_TIME_TOL_S;
+    double t0 = c->t[0], t1 = c->t[c->n - 1];
+    if (a < t0)
+        a = t0;
+    if (b > t1)
+        b = t1;
+    if (a > b)
+        a = b = (t < t0 ? t0 : t1);
+    double va = interp_from(c, c->v, a, ha), vb = interp_from(c, c->v, b, hb);
+    double lo = va < vb ? va : vb, hi = va > vb ? va : vb;
+    *ha = seg_index_from(c, a, *ha);
+    for (int i = *ha; i < c->n && c->t[i] <= b; ++i) {
+        if (c->t[i] < a)
+            continue;
+        if (c->v[i] < lo)
+            lo = c->v[i];
+        if (c->v[i] > hi)
+            hi = c->v[i];
+    }
+    *lower = lo - HEV_EPA_SPEED_TOL_MPS;
+    *upper = hi + HEV_EPA_SPEED_TOL_MPS;
+}
+
+void hev_cycle_epa_band_series(const hev_cycle *c, double t0, double dt, size_t n,
+                               double *lower, double *upper)
+{
+    int ha = -1, hb = -1;
+    for (size_t j = 0; j < n; ++j)
+        band_from(c, t0 + (double)j * dt, &ha, &hb, &lower[j], &upper[j]);
+}
+
 /* Exact integral of the piecewise-linear trace speed over [a, b], m. */
 static double trace_integral(const hev_cycle *c, double a, double b)
 {

@@ -327,9 +327,7 @@ hev_status hev_sim_create(const hev_vehicle *veh, const hev_cycle *cycle,
     ** on the trace as given (its breakpoints are the extremes of the
     ** piecewise-linear speed over any window; the resampled one would scan
     ** ~2 s / dt samples for each sample) */
-    for (size_t j = 0; j < n; ++j)
-        hev_cycle_epa_band(cycle, sim->cyc.t[0] + (double)j * opt.dt, &sim->band_lo[j],
-                           &sim->band_hi[j]);
+    hev_cycle_epa_band_series(cycle, sim->cyc.t[0], opt.dt, n, sim->band_lo, sim->band_hi);
     { /* backward: the steps' demands; forward: the driver's feed-forward reference */
         const hev_cycle *c = &sim->cyc;
         for (int k = 0; k < sim->steps; ++k) {
