@@ -110,9 +110,14 @@ hev_status hev_csv_text_load(const char *path, hev_csv_text *t)
 
 /* ---- lines and fields ---------------------------------------------------- */
 
-static bool in_set(const char *set, char c)
+/* c != '\0' && strchr(set, c) != NULL, without the call: the dialects' sets
+** are a few bytes and this runs for every byte at a field's ends. */
+static inline bool in_set(const char *set, char c)
 {
-    return c != '\0' && strchr(set, c) != NULL;
+    for (; *set; ++set)
+        if (*set == c)
+            return true;
+    return false;
 }
 
 void hev_csv_reader_init(hev_csv_reader *r, const char *file, const char *text, size_t len,
