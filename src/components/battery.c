@@ -2,6 +2,7 @@
 #include "hevsim/battery.h"
 
 #include <math.h>
+#include <pthread.h>
 #include <string.h>
 
 #include "hevsim/numerics.h"
@@ -37,7 +38,11 @@ static void cell_table(hev_table2d *t, const double *pack, double factor)
                      "table3.3", NULL);
 }
 
-hev_battery_def hev_battery_def_default(void)
+/* The default pack, built once (constants only, the same every time). */
+static hev_battery_def default_battery;
+static pthread_once_t default_battery_once = PTHREAD_ONCE_INIT;
+
+static void default_battery_build(void)
 {
     hev_battery_def d;
     memset(&d, 0, sizeof d);
@@ -69,7 +74,15 @@ hev_battery_def hev_battery_def_default(void)
     d.h_bat = 10.0;
     d.t_coolant = 25.0 + HEV_CELSIUS_K;
     d.d_entropy = 0.0;
-    return d;
+    default_battery = d;
+}
+
+/* A copy of the one default_battery_build fills: every vehicle and store
+** file starts from it, and its eight cell tables cost more than the copy. */
+hev_battery_def hev_battery_def_default(void)
+{
+    pthread_once(&default_battery_once, default_battery_build);
+    return default_battery;
 }
 
 hev_battery_state hev_battery_state_init(double soc, double temperature)

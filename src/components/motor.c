@@ -2,6 +2,7 @@
 #include "hevsim/motor.h"
 
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -64,7 +65,11 @@ hev_motor_def hev_motor_def_blank(void)
     return d;
 }
 
-hev_motor_def hev_motor_def_default(void)
+/* The default motor, built once (constants only, the same every time). */
+static hev_motor_def default_motor;
+static pthread_once_t default_motor_once = PTHREAD_ONCE_INIT;
+
+static void default_motor_build(void)
 {
     hev_motor_def d = hev_motor_def_blank();
     snprintf(d.name, sizeof d.name, "seed Table 3.2 / Fig. 3.16 motor");
@@ -86,7 +91,16 @@ hev_motor_def hev_motor_def_default(void)
                            "motor.efficiency", NULL);
     d.eff_regen = d.eff_motor;
     (void)hev_motor_def_prepare(&d, NULL);
-    return d;
+    default_motor = d;
+}
+
+/* A copy of the one built by default_motor_build: each vehicle and motor
+** file starts from it (twice per hybrid), and its map fits cost far more
+** than the copy. */
+hev_motor_def hev_motor_def_default(void)
+{
+    pthread_once(&default_motor_once, default_motor_build);
+    return default_motor;
 }
 
 static hev_status check_envelope(const hev_table1d *t, const char *key, hev_error *err)
