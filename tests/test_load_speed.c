@@ -8,6 +8,9 @@
 **     power level against every candidate speed through hev_engine_fuel_rate,
 **     then the feasibility pass), written out here independently, for every
 **     shipped engine and for map variants (torque axis, extrapolation);
+**   - hev_engine_curve_best_efficiency = the best hev_engine_brake_efficiency
+**     on the max-torque curve over the same speeds, taken one by one;
+**   - hev_table1d_eval_from = hev_table1d_eval for rising and other queries;
 **   - the motor's loss fit (hev_motor_def_prepare) = the plain non-negative
 **     least squares motor.h describes, each of the 15 subsets of free
 **     coefficients with its normal equations summed point by point and
@@ -233,6 +236,62 @@ static void operating_line_equals_plain_search(void **state)
     free(d);
 }
 
+static void curve_best_equals_plain_scan(void **state)
+{
+    (void)state;
+    static const char *const files[] = {
+        "engines/seed_diesel_1p8.yaml", "engines/prius_2zr_fxe_1p8.yaml",
+        "engines/si_2p0_conventional.yaml", "engines/si_2p0_mapped.yaml"};
+    static const int ns[] = {2000, 7, 1};
+    hev_engine_def *d = malloc(sizeof *d);
+    assert_non_null(d);
+    for (size_t f = 0; f < sizeof files / sizeof files[0]; ++f) {
+        hev_error err;
+        assert_int_equal(hev_engine_def_load(files[f], d, &err), HEV_OK);
+        for (int pass = 0; pass < 2; ++pass) {
+            if (pass == 1) /* a speed range past the torque curve's ends */
+                d->w_idle = 0.5 * d->max_torque.x[0];
+            for (size_t k = 0; k < sizeof ns / sizeof ns[0]; ++k) {
+                double best = 0.0;
+                for (int i = 0; i <= ns[k]; ++i) {
+                    const double w = d->w_idle + (d->w_max - d->w_idle) * i / (double)ns[k];
+                    best = fmax(best,
+                                hev_engine_brake_efficiency(d, hev_engine_max_torque(d, w), w));
+                }
+                const double got = hev_engine_curve_best_efficiency(d, ns[k]);
+                if (!same_bits(got, best))
+                    fail_msg("%s, n %d: %.17g, plain scan %.17g", files[f], ns[k], got, best);
+            }
+        }
+    }
+    free(d);
+}
+
+static void table1d_eval_from_equals_eval(void **state)
+{
+    (void)state;
+    unsigned s = 99u;
+    hev_table1d *t = calloc(1, sizeof *t);
+    assert_non_null(t);
+    for (int r = 0; r < 6; ++r) {
+        t->n = 1 + r * 5;
+        t->rule = r & 1 ? HEV_OOR_EXTRAPOLATE : HEV_OOR_CLAMP;
+        for (int i = 0; i < t->n; ++i) {
+            t->x[i] = i == 0 ? -2.0 : t->x[i - 1] + 0.1 + rnd(&s);
+            t->y[i] = 10.0 * rnd(&s) - 5.0;
+        }
+        const double x0 = t->x[0] - 1.0, x1 = t->x[t->n - 1] + 1.0;
+        int hint = -1;
+        for (int k = 0; k <= 300; ++k) { /* rising, then random with stale hints */
+            const double x = k < 200 ? x0 + (x1 - x0) * k / 199.0 : x0 + (x1 - x0) * rnd(&s);
+            const double a = hev_table1d_eval(t, x), b = hev_table1d_eval_from(t, x, &hint);
+            if (!same_bits(a, b))
+                fail_msg("n %d at %.17g: eval %.17g, eval_from %.17g", t->n, x, a, b);
+        }
+    }
+    free(t);
+}
+
 /* ---- the motor's loss fit ---------------------------------------------------- */
 
 /* loss implied by the map at p = tau*w (motor.h: eta = P/(P+L) motoring,
@@ -428,6 +487,8 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(axis_at_equals_lookup),
         cmocka_unit_test(operating_line_equals_plain_search),
+        cmocka_unit_test(curve_best_equals_plain_scan),
+        cmocka_unit_test(table1d_eval_from_equals_eval),
         cmocka_unit_test(motor_fit_equals_plain_nnls),
         cmocka_unit_test(epa_band_series_equals_band),
     };

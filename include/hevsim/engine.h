@@ -217,6 +217,13 @@ double hev_engine_brake_efficiency(const hev_engine_def *def, double torque_nm, 
 */
 hev_status hev_engine_operating_line(const hev_engine_def *def, hev_table1d *speed_vs_power);
 
+/* Load time (calibrating a Willans engine to its peak brake efficiency):
+** the highest hev_engine_brake_efficiency(def, T(w), w) over w = w_idle +
+** (w_max - w_idle) * k / n, k = 0..n, T = hev_engine_max_torque, bit for
+** bit, with the torque curve read forward and its limit found once per
+** speed. */
+double hev_engine_curve_best_efficiency(const hev_engine_def *def, int n);
+
 /* ---- dynamic model: the 4-state step ------------------------------------- */
 
 typedef enum hev_engine_mode {

@@ -106,6 +106,9 @@ typedef struct hev_table_at {
     unsigned flags;
 } hev_table_at;
 hev_table_at hev_table_axis_at(const double *x, int n, double q, hev_oor rule, int hint);
+/* hev_table1d_eval(t, x) bit for bit, the interval walked forward from
+** *hint (-1: none) and left there for the next, larger x. */
+double hev_table1d_eval_from(const hev_table1d *t, double x, int *hint);
 /* hev_table2d_lookup(t, x, y, out) bit for bit, given ax and ay, the
 ** locations of x on t->x and of y on t->y (hev_table_axis_at). */
 unsigned hev_table2d_lookup_at(const hev_table2d *t, hev_table_at ax, hev_table_at ay,

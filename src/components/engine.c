@@ -535,6 +535,45 @@ double hev_engine_brake_efficiency(const hev_engine_def *d, double tb, double w)
     return p / (m * d->fuel.lhv);
 }
 
+/* hev_engine_fuel_rate with the torque limit at w given (tmax =
+** hev_engine_max_torque(d, w)): the same checks and the same fuel. */
+static unsigned fuel_rate_tmax(const hev_engine_def *d, double tb, double w, double tmax,
+                               double *kg_s)
+{
+    *kg_s = 0.0;
+    if (!(w >= 0.0) || w > d->w_max * (1.0 + 1e-12) || !isfinite(tb))
+        return HEV_LOOKUP_INFEASIBLE;
+    if (w == 0.0)
+        return HEV_LOOKUP_OK;
+    if (tb > tmax * (1.0 + 1e-12))
+        return HEV_LOOKUP_INFEASIBLE;
+    if (tb >= 0.0 || d->fuel_model == HEV_FUEL_MODEL_WILLANS)
+        return fuel_hot_raw(d, tb, w, kg_s);
+    return hev_engine_fuel_rate(d, tb, w, kg_s); /* partly fuelled: the full path */
+}
+
+double hev_engine_curve_best_efficiency(const hev_engine_def *d, int n)
+{
+    double best = 0.0;
+    const double w0 = d->w_idle, w1 = d->w_max;
+    int hint = -1;
+    for (int k = 0; k <= n; ++k) {
+        const double w = w0 + (w1 - w0) * k / (double)n;
+        /* hev_engine_max_torque, the rising speeds read forward */
+        const double t = !(w >= 0.0) || w > d->w_max
+                             ? 0.0
+                             : hev_table1d_eval_from(&d->max_torque, w, &hint);
+        /* hev_engine_brake_efficiency(d, t, w) */
+        double m;
+        const unsigned f = fuel_rate_tmax(d, t, w, t, &m);
+        const double p = t * w;
+        const double eta =
+            (f & HEV_LOOKUP_INFEASIBLE) || !(m > 0.0) || !(p > 0.0) ? 0.0 : p / (m * d->fuel.lhv);
+        best = fmax(best, eta);
+    }
+    return best;
+}
+
 /* ---- operating line --------------------------------------------------------- */
 
 /* Fuel for power p at speed w if feasible (torque limit, map); false otherwise. */
@@ -660,9 +699,12 @@ hev_status hev_engine_operating_line(const hev_engine_def *d, hev_table1d *out)
     double ws[OL_SPEEDS + HEV_TABLE2D_MAX], tmax[OL_SPEEDS + HEV_TABLE2D_MAX];
     const int nw = ol_speeds(d, wlo, whi, ws);
     double pmax = 0.0;
-    for (int k = 0; k < nw; ++k) {
-        tmax[k] = hev_engine_max_torque(d, ws[k]);
-        pmax = fmax(pmax, tmax[k] * ws[k]);
+    int hint = -1;
+    for (int k = 0; k < nw; ++k) { /* hev_engine_max_torque, the rising speeds read forward */
+        const double w = ws[k];
+        tmax[k] = !(w >= 0.0) || w > d->w_max ? 0.0
+                                               : hev_table1d_eval_from(&d->max_torque, w, &hint);
+        pmax = fmax(pmax, tmax[k] * w);
     }
     const int n = HEV_TABLE1D_MAX;
     double p[HEV_TABLE1D_MAX], best[HEV_TABLE1D_MAX], wbest[HEV_TABLE1D_MAX];

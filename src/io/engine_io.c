@@ -180,13 +180,8 @@ static hev_status read_willans(hev_cfg *c, hev_node *root, hev_engine_def *d)
         return s;
     /* ratio bmep/(bmep+fmep) on the max-torque curve: BTE = eta_i * ratio */
     d->willans_eta = 1.0;
-    double best = 0.0;
-    const double w0 = d->w_idle, w1 = d->w_max;
-    for (int k = 0; k <= 2000; ++k) {
-        const double w = w0 + (w1 - w0) * k / 2000.0;
-        const double t = hev_engine_max_torque(d, w);
-        best = fmax(best, hev_engine_brake_efficiency(d, t, w)); /* = ratio at eta_i = 1 */
-    }
+    /* = the ratio at eta_i = 1, its best over 2001 speeds */
+    const double best = hev_engine_curve_best_efficiency(d, 2000);
     if (!(best > 0.0))
         return hev_cfg_error_at(c, hev_cfg_get(c, m, "peak_brake_efficiency"), HEV_ERR_VALUE,
                                 "cannot calibrate: no positive brake power on the max-torque curve");

@@ -288,6 +288,16 @@ hev_table_at hev_table_axis_at(const double *x, int n, double q, hev_oor rule, i
     return a;
 }
 
+/* hev_table1d_eval's arithmetic at the interval hev_table_axis_at finds. */
+double hev_table1d_eval_from(const hev_table1d *t, double x, int *hint)
+{
+    if (t->n == 1)
+        return t->y[0];
+    const hev_table_at a = hev_table_axis_at(t->x, t->n, x, t->rule, *hint);
+    *hint = a.lo;
+    return t->y[a.lo] + a.w * (t->y[a.lo + 1] - t->y[a.lo]);
+}
+
 /* hev_table2d_lookup's arithmetic from given locations (see table.h). */
 unsigned hev_table2d_lookup_at(const hev_table2d *t, hev_table_at ax, hev_table_at ay,
                                double *out)
