@@ -11,6 +11,12 @@
 **   - hev_engine_curve_best_efficiency = the best hev_engine_brake_efficiency
 **     on the max-torque curve over the same speeds, taken one by one;
 **   - hev_table1d_eval_from = hev_table1d_eval for rising and other queries;
+**   - a YAML number (hev_cfg_node_num, its digits-only fast path) = strtod
+**     of its text, bit for bit, and the same texts refused as before
+**     (signs alone, hex, inf, tiny, trailing junk);
+**   - the YAML guard's 8-byte ASCII step: every byte value at every offset
+**     of a line (so at each place in a word and in the byte-wise tail) is
+**     accepted or refused, at its column, as YAML's printable set says;
 **   - the motor's loss fit (hev_motor_def_prepare) = the plain non-negative
 **     least squares motor.h describes, each of the 15 subsets of free
 **     coefficients with its normal equations summed point by point and
@@ -29,6 +35,8 @@
 #include "hevsim/engine.h"
 #include "hevsim/motor.h"
 #include "hevsim/table.h"
+#include "io/cfg.h"
+#include "io/yaml_guard.h"
 
 static bool same_bits(double a, double b) { return memcmp(&a, &b, sizeof a) == 0; }
 
@@ -482,6 +490,101 @@ static void epa_band_series_equals_band(void **state)
     hev_cycle_free(&c);
 }
 
+/* ---- YAML numbers ------------------------------------------------------------- */
+
+/* The number under key x of the text "x: <num>": its status and value. */
+static hev_status cfg_number(const char *num, double *v)
+{
+    char text[160];
+    snprintf(text, sizeof text, "x: %s\n", num);
+    hev_cfg c;
+    hev_error err;
+    hev_error_clear(&err);
+    hev_status s = hev_cfg_open_string(&c, "num.yaml", text, &err);
+    if (s != HEV_OK)
+        return s; /* not YAML at all ("x: -" starts a list) */
+    s = hev_cfg_node_num(&c, hev_cfg_get(&c, hev_cfg_root(&c), "x"), v);
+    hev_cfg_close(&c);
+    return s;
+}
+
+static void cfg_numbers_equal_strtod(void **state)
+{
+    (void)state;
+    static const char *const good[] = {
+        "0", "-0", "+0", "12.5", "-0.0", "5.", ".5", "+.5", "-.25", "0.1", "0.7447",
+        "123456789012345", "1234567890123456", "0.12345678901234567890", "1e3", "2.5E-3",
+        "007", "1.8", "4.4e-9", "99999999999999999999999", "0.0000000000000000000000001",
+        "3.14159265358979323846"};
+    static const char *const bad[] = {"+", "-", ".", "1-2", "--5", "0x10", "inf", "nan",
+                                      "1e999", "1e-320", "5 kg", "1.2.3", "+-1"};
+    for (size_t i = 0; i < sizeof good / sizeof good[0]; ++i) {
+        double v = -1.0;
+        assert_int_equal(cfg_number(good[i], &v), HEV_OK);
+        const double ref = strtod(good[i], NULL);
+        if (!same_bits(v, ref))
+            fail_msg("'%s' read as %.17g, strtod %.17g", good[i], v, ref);
+    }
+    unsigned s = 4242u; /* random decimals of 1..18 digits, point anywhere */
+    for (int k = 0; k < 3000; ++k) {
+        char num[40];
+        int n = 0;
+        if (rnd(&s) < 0.3)
+            num[n++] = '-';
+        const int digits = 1 + (int)(rnd(&s) * 18.0), point = (int)(rnd(&s) * (digits + 1));
+        for (int d = 0; d < digits; ++d) {
+            if (d == point)
+                num[n++] = '.';
+            num[n++] = (char)('0' + (int)(rnd(&s) * 10.0));
+        }
+        num[n] = '\0';
+        double v = -1.0;
+        assert_int_equal(cfg_number(num, &v), HEV_OK);
+        if (!same_bits(v, strtod(num, NULL)))
+            fail_msg("'%s' read as %.17g, strtod %.17g", num, v, strtod(num, NULL));
+    }
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; ++i) {
+        double v = 0.0;
+        if (cfg_number(bad[i], &v) == HEV_OK)
+            fail_msg("'%s' accepted as %.17g", bad[i], v);
+    }
+}
+
+/* ---- the YAML guard's ASCII fast path ---------------------------------------- */
+
+static void guard_bytes_at_every_offset(void **state)
+{
+    (void)state;
+    char line[40];
+    const char base[] = "key: some value with text 0123456789."; /* 37 bytes */
+    const int n = (int)strlen(base);
+    for (int pos = 0; pos < n; ++pos)
+        for (int b = 0; b < 256; ++b) {
+            if (b == '\n' || (pos == 0 && b == '%'))
+                continue; /* a line break, a directive: other rules */
+            memcpy(line, base, (size_t)n + 1);
+            line[pos] = (char)b;
+            hev_yaml_flaw f;
+            memset(&f, 0, sizeof f);
+            const bool ok = hev_yaml_guard(line, (size_t)n, false, &f);
+            /* YAML 1.2 c-printable in ASCII: tab, CR, 0x20..0x7E; any byte
+            ** >= 0x80 alone is not UTF-8 */
+            const bool want = b == '\t' || b == '\r' || (b >= 0x20 && b < 0x7F);
+            if (ok != want)
+                fail_msg("byte 0x%02x at %d: guard says %s", b, pos, ok ? "ok" : f.what);
+            if (!ok && (f.line != 1 || f.col != pos + 1))
+                fail_msg("byte 0x%02x at %d: flaw at %d:%d", b, pos, f.line, f.col);
+        }
+    /* a two-byte UTF-8 letter at every offset is text */
+    for (int pos = 0; pos + 1 < n; ++pos) {
+        memcpy(line, base, (size_t)n + 1);
+        line[pos] = (char)0xC3;
+        line[pos + 1] = (char)0xA9;
+        hev_yaml_flaw f;
+        assert_true(hev_yaml_guard(line, (size_t)n, false, &f));
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -491,6 +594,8 @@ int main(void)
         cmocka_unit_test(table1d_eval_from_equals_eval),
         cmocka_unit_test(motor_fit_equals_plain_nnls),
         cmocka_unit_test(epa_band_series_equals_band),
+        cmocka_unit_test(cfg_numbers_equal_strtod),
+        cmocka_unit_test(guard_bytes_at_every_offset),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

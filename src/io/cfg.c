@@ -713,6 +713,20 @@ hev_status hev_cfg_node_num(hev_cfg *c, hev_node *n, double *out)
     if (!scalar_text(n, b, sizeof b))
         return hev_cfg_error_at(c, n, HEV_ERR_VALUE, "expected a number (of at most %zu "
                                 "characters)", sizeof b - 1);
+    /* The common case first: only signs, digits and a point, which
+    ** hev_csv_number reads as strtod does (exactly; strtod itself past its
+    ** fast path) and accepts only when every check below would pass (the
+    ** whole text a finite decimal number, not tiny). Anything else, or any
+    ** doubt, takes the path below with its messages. */
+    const size_t blen = strlen(b);
+    if (blen > 0 && b[strspn(b, "+-.0123456789")] == '\0') {
+        const hev_csv_field f = {b, (int)blen, 1};
+        double x;
+        if (hev_csv_number(&f, &x) == HEV_CSV_NUM_OK) {
+            *out = x;
+            return HEV_OK;
+        }
+    }
     char *end;
     errno = 0;
     double v = strtod(b, &end);
