@@ -1,6 +1,7 @@
 /* yaml_guard.c - YAML text checked before libfyaml parses it (see yaml_guard.h). */
 #include "io/yaml_guard.h"
 
+#include <stdint.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -136,11 +137,34 @@ static bool flaw_at(hev_yaml_flaw *f, int line, int col, const char *what)
     return false;
 }
 
+/*
+** Whether the 8 bytes at p are all printable ASCII (0x20..0x7E), as eight
+** checks of the loop below would find: no byte with the high bit; then per
+** byte b, (b | 0x80) - 0x20 = b + 0x60 has bit 7 set exactly when b >= 0x20,
+** and b + 1 has it set exactly when b = 0x7F, neither borrowing nor carrying
+** into the next byte.
+*/
+static bool ascii8(const unsigned char *p)
+{
+    uint64_t x;
+    memcpy(&x, p, sizeof x);
+    const uint64_t hi = 0x8080808080808080u;
+    if (x & hi)
+        return false;
+    const uint64_t ge20 = ((x | hi) - 0x2020202020202020u) & hi;
+    const uint64_t is7f = (x + 0x0101010101010101u) & hi;
+    return ge20 == hi && is7f == 0;
+}
+
 /* The bytes of one line [s, e): each one UTF-8 and YAML-printable. */
 static bool check_bytes(const unsigned char *s, const unsigned char *e, int line,
                         hev_yaml_flaw *flaw)
 {
     for (const unsigned char *p = s; p < e;) {
+        if (e - p >= 8 && ascii8(p)) {
+            p += 8; /* eight printable ASCII bytes at once */
+            continue;
+        }
         if ((*p >= 0x20 && *p < 0x7F) || *p == '\t' || *p == '\r') {
             ++p; /* printable ASCII, tab, CR: valid and printable (the common case) */
             continue;
