@@ -879,8 +879,9 @@ static hev_status read_seq(hev_cfg *c, hev_node *n, const char *key, double scal
     if (len > max)
         return hev_cfg_error_at(c, n, HEV_ERR_TABLE, "%d values; at most %d are allowed", len, max);
     const key_range *r = range_of(key);
+    void *it = NULL; /* the items in order (by index would walk the list each time) */
     for (int i = 0; i < len; ++i) {
-        hev_node *e = fy_node_sequence_get_by_index(n, i);
+        hev_node *e = fy_node_sequence_iterate(n, &it);
         if (bad && is_null_scalar(e)) {
             bad[i] = 1;
             out[i] = 0.0;

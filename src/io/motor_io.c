@@ -74,13 +74,15 @@ static hev_status read_map(hev_cfg *c, hev_node *map, const char *key, bool requ
                                 "the fitted loss model applies)");
     for (int i = 0; i < t->nx; ++i)
         for (int j = 0; j < t->ny; ++j) {
-            hev_node *cell = seq_node(c, m, "efficiency_pct", i, j);
+            /* the cell's node is looked up only for a message */
             if (t->infeasible[i][j])
-                return hev_cfg_error_at(c, cell, HEV_ERR_TABLE,
+                return hev_cfg_error_at(c, seq_node(c, m, "efficiency_pct", i, j),
+                                        HEV_ERR_TABLE,
                                         "an efficiency map may not have empty cells");
             if (!(t->z[i][j] > 0.0 && t->z[i][j] <= 1.0))
-                return hev_cfg_error_at(c, cell, HEV_ERR_VALUE,
-                                        "efficiency %g %% is outside (0, 100]", 100.0 * t->z[i][j]);
+                return hev_cfg_error_at(c, seq_node(c, m, "efficiency_pct", i, j),
+                                        HEV_ERR_VALUE, "efficiency %g %% is outside (0, 100]",
+                                        100.0 * t->z[i][j]);
         }
     return HEV_OK;
 }
