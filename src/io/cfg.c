@@ -214,11 +214,11 @@ static hev_status diag_error(struct fy_diag *diag, hev_error *err, const char *n
 ** Nodes n stands for once its aliases are expanded, counted up to budget
 ** (the walk stops there, so an alias bomb costs at most budget steps); a
 ** cycle of aliases or nesting deeper than HEV_CFG_MAX_DEPTH counts as over.
-** *resolve is set when fy_document_resolve has work to do: an alias, or a
-** key spelled "<<" (a merge key, which libfyaml resolves or refuses). With
-** neither, resolving changes nothing: no alias to follow, no reference
-** loop, no merge, and duplicate keys were refused while the document was
-** built.
+** *resolve is set when the document holds an alias or a key that is not a
+** scalar (parse_one also sets it when the text holds "<<", a possible merge
+** key, which libfyaml resolves or refuses). With none of these, resolving
+** changes nothing: no alias to follow, no reference loop, no merge, and
+** duplicate keys were refused while the document was built.
 */
 static long expanded_nodes(struct fy_node *n, long budget, int depth, bool *resolve)
 {
@@ -243,10 +243,8 @@ static long expanded_nodes(struct fy_node *n, long budget, int depth, bool *reso
         struct fy_node_pair *p;
         while (count <= budget && (p = fy_node_mapping_iterate(n, &it)) != NULL) {
             struct fy_node *k = fy_node_pair_key(p);
-            size_t klen = 0;
-            const char *kt = k && fy_node_is_scalar(k) ? fy_node_get_scalar(k, &klen) : NULL;
-            if (!kt || (klen == 2 && kt[0] == '<' && kt[1] == '<'))
-                *resolve = true; /* a merge key, or a key that is not a scalar */
+            if (!k || !fy_node_is_scalar(k))
+                *resolve = true; /* a key that is not a scalar */
             count += expanded_nodes(k, budget - count, depth + 1, resolve);
             if (count <= budget)
                 count += expanded_nodes(fy_node_pair_value(p), budget - count, depth + 1,
@@ -289,6 +287,12 @@ static hev_status parse_one(char *text, size_t len, const char *name, const char
                             struct fy_document **out, hev_error *err)
 {
     *out = NULL;
+    /* a merge key "<<" can only be where the text holds "<<" (parse_one's
+    ** caller NUL-terminates text; the parser owns it from here on) */
+    bool resolve = false;
+    for (const char *q = memchr(text, '<', len); q && !resolve;
+         q = memchr(q + 1, '<', len - (size_t)(q + 1 - text)))
+        resolve = (size_t)(q + 1 - text) < len && q[1] == '<';
     struct fy_diag *diag = NULL;
     struct fy_parser *fyp = new_parser(&diag);
     if (!fyp) {
@@ -315,7 +319,6 @@ static hev_status parse_one(char *text, size_t len, const char *name, const char
         s = diag_error(diag, err, name, key, "not valid YAML");
     if (s == HEV_OK)
         s = expect_stream_end(fyp, diag, name, key, err);
-    bool resolve = false;
     if (s == HEV_OK &&
         expanded_nodes(fy_document_root(doc), HEV_CFG_MAX_NODES, 0, &resolve) >
             HEV_CFG_MAX_NODES)
