@@ -2,6 +2,7 @@
 #include "hevsim/engine.h"
 
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -110,7 +111,11 @@ static void const_vs_temp(hev_table1d *t, double temp_c, double v)
     t->x[0] = temp_c + HEV_CELSIUS_K;
 }
 
-hev_engine_def hev_engine_def_default(void)
+/* The default engine, built once (constants only, the same every time). */
+static hev_engine_def default_engine;
+static pthread_once_t default_engine_once = PTHREAD_ONCE_INIT;
+
+static void default_engine_build(void)
 {
     hev_engine_def d;
     memset(&d, 0, sizeof d);
@@ -195,7 +200,15 @@ hev_engine_def hev_engine_def_default(void)
     d.gov_kd = 0.001;
     d.gov_ts = 0.01;
     d.gov_feedforward = true; /* Eq. 3.8 */
-    return d;
+    default_engine = d;
+}
+
+/* A copy of the one default_engine_build fills (every vehicle and engine
+** file starts from it). */
+hev_engine_def hev_engine_def_default(void)
+{
+    pthread_once(&default_engine_once, default_engine_build);
+    return default_engine;
 }
 
 /* ---- validation ---------------------------------------------------------- */
