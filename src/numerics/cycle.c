@@ -230,7 +230,7 @@ void hev_cycle_epa_band(const hev_cycle *c, double t, double *lower, double *upp
 ** forward from any j at or below it finds the same one. A hint past x (or
 ** none, -1) falls back to the search.
 */
-static int seg_index_from(const hev_cycle *c, double x, int hint)
+static inline int seg_index_from(const hev_cycle *c, double x, int hint)
 {
     if (x <= c->t[0])
         return 0;
@@ -243,8 +243,8 @@ static int seg_index_from(const hev_cycle *c, double x, int hint)
     return hint;
 }
 
-/* interp with the segment from seg_index_from (*hint updated). */
-static double interp_from(const hev_cycle *c, const double *y, double x, int *hint)
+/* interp at x given j = seg_index(c, x) (the same value and arithmetic). */
+static inline double interp_seg(const hev_cycle *c, const double *y, double x, int j)
 {
     if (c->n < 1)
         return 0.0;
@@ -252,13 +252,13 @@ static double interp_from(const hev_cycle *c, const double *y, double x, int *hi
         return y[0];
     if (x >= c->t[c->n - 1])
         return y[c->n - 1];
-    int j = *hint = seg_index_from(c, x, *hint);
     double f = (x - c->t[j]) / (c->t[j + 1] - c->t[j]);
     return y[j] + f * (y[j + 1] - y[j]);
 }
 
 /* hev_cycle_epa_band's body with the window ends' segments walked from
-** *ha and *hb (the same arithmetic, the same segments). */
+** *ha and *hb (the same arithmetic, the same segments; the segment of a
+** serves both its speed and the start of the scan, as there). */
 static void band_from(const hev_cycle *c, double t, int *ha, int *hb, double *lower,
                       double *upper)
 {
@@ -270,9 +270,10 @@ static void band_from(const hev_cycle *c, double t, int *ha, int *hb, double *lo
         b = t1;
     if (a > b)
         a = b = (t < t0 ? t0 : t1);
-    double va = interp_from(c, c->v, a, ha), vb = interp_from(c, c->v, b, hb);
-    double lo = va < vb ? va : vb, hi = va > vb ? va : vb;
     *ha = seg_index_from(c, a, *ha);
+    *hb = seg_index_from(c, b, *hb);
+    double va = interp_seg(c, c->v, a, *ha), vb = interp_seg(c, c->v, b, *hb);
+    double lo = va < vb ? va : vb, hi = va > vb ? va : vb;
     for (int i = *ha; i < c->n && c->t[i] <= b; ++i) {
         if (c->t[i] < a)
             continue;
