@@ -576,9 +576,19 @@ double hev_engine_curve_best_efficiency(const hev_engine_def *d, int n)
         const double t = !(w >= 0.0) || w > d->w_max
                              ? 0.0
                              : hev_table1d_eval_from(&d->max_torque, w, &hint);
-        /* hev_engine_brake_efficiency(d, t, w) */
+        /* hev_engine_brake_efficiency(d, t, w); a Willans engine's fuel as
+        ** fuel_hot_raw computes it, inline (t is the limit: t >= 0, feasible
+        ** when w is in range and t finite) */
         double m;
-        const unsigned f = fuel_rate_tmax(d, t, w, t, &m);
+        unsigned f;
+        if (d->fuel_model == HEV_FUEL_MODEL_WILLANS && w > 0.0 &&
+            !(w > d->w_max * (1.0 + 1e-12)) && isfinite(t) && t >= 0.0) {
+            const double pf = (t + willans_friction(d, w)) * w / d->willans_eta;
+            m = pf > 0.0 ? pf / d->fuel.lhv : 0.0;
+            f = HEV_LOOKUP_OK;
+        } else {
+            f = fuel_rate_tmax(d, t, w, t, &m);
+        }
         const double p = t * w;
         const double eta =
             (f & HEV_LOOKUP_INFEASIBLE) || !(m > 0.0) || !(p > 0.0) ? 0.0 : p / (m * d->fuel.lhv);
