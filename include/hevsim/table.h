@@ -106,6 +106,10 @@ typedef struct hev_table_at {
     unsigned flags;
 } hev_table_at;
 hev_table_at hev_table_axis_at(const double *x, int n, double q, hev_oor rule, int hint);
+/* hev_table2d_lookup_at for n queries x[0..n-1] (rising, for speed) at
+** the y location ay: z[i] and flags[i], bit for bit. */
+void hev_table2d_lookup_rising(const hev_table2d *t, const double *x, int n, hev_table_at ay,
+                               double *z, unsigned *flags);
 /* hev_table1d_eval(t, x) bit for bit, the interval walked forward from
 ** *hint (-1: none) and left there for the next, larger x. */
 double hev_table1d_eval_from(const hev_table1d *t, double x, int *hint);

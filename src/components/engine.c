@@ -652,7 +652,8 @@ static int ol_speeds(const hev_engine_def *d, double wlo, double whi, double *ws
 ** swapped (each level still sees the speeds in the same order), and per
 ** speed what depends only on the speed is found once: the torque limit
 ** tmax[k], the Willans friction or the map's speed interval, and the map's
-** torque interval walked forward as the levels rise (hev_table_axis_at, the same interval a search finds).
+** torque interval walked forward as the levels rise (hev_table2d_lookup_rising:
+** the same intervals a search finds).
 ** Torque p/w rises with p, so past the torque limit every higher level is
 ** infeasible at that speed too.
 */
@@ -676,8 +677,11 @@ static void ol_best(const hev_engine_def *d, const double *ws, const double *tma
         const hev_table_at ay = table ? hev_table_axis_at(fm->y, fm->ny, w, fm->y_rule, -1)
                                       : (hev_table_at){0, 0.0, HEV_LOOKUP_OK};
         const double fric = table ? 0.0 : willans_friction(d, w);
-        int hint = -1;
-        for (int i = 0; i < n; ++i) {
+        /* the map's queries of this speed, looked up together (rising) */
+        double xs[HEV_TABLE1D_MAX], zs[HEV_TABLE1D_MAX];
+        unsigned fl[HEV_TABLE1D_MAX];
+        int at[HEV_TABLE1D_MAX], nq = 0;
+        for (int i = 0; i < n && i < HEV_TABLE1D_MAX; ++i) {
             const double tb = p[i] / w;
             double m;
             if (!isfinite(tb))
@@ -690,18 +694,27 @@ static void ol_best(const hev_engine_def *d, const double *ws, const double *tma
             } else if (!table) { /* fuel_hot_raw's Willans line */
                 const double pf = (tb + fric) * w / d->willans_eta;
                 m = pf > 0.0 ? pf / d->fuel.lhv : 0.0;
-            } else {
-                /* fuel_hot_raw on the map, located from the hints */
+            } else { /* fuel_hot_raw on the map: its query, for below */
                 double x = by_power ? tb * w : tb;
                 if (x > xe && x <= xe + 1e-12 * fabs(xe))
                     x = xe;
-                const hev_table_at ax = hev_table_axis_at(fm->x, fm->nx, x, fm->x_rule, hint);
-                hint = ax.lo;
-                double z = 0.0;
-                if (hev_table2d_lookup_at(fm, ax, ay, &z) & HEV_LOOKUP_INFEASIBLE)
-                    continue;
-                m = z > 0.0 ? z : 0.0;
+                xs[nq] = x;
+                at[nq++] = i;
+                continue;
             }
+            if (m < best[i] * (1.0 - 1e-12)) {
+                best[i] = m;
+                wbest[i] = w;
+            }
+        }
+        /* each level is compared once per speed, so doing the map's ones
+        ** after the others of this speed keeps every level's order */
+        hev_table2d_lookup_rising(fm, xs, nq, ay, zs, fl);
+        for (int q = 0; q < nq; ++q) {
+            if (fl[q] & HEV_LOOKUP_INFEASIBLE)
+                continue;
+            const double m = zs[q] > 0.0 ? zs[q] : 0.0;
+            const int i = at[q];
             if (m < best[i] * (1.0 - 1e-12)) {
                 best[i] = m;
                 wbest[i] = w;

@@ -266,7 +266,7 @@ unsigned hev_table2d_lookup(const hev_table2d *t, double x, double y, double *ou
 ** expression. Outside the range, a hint past q, or no hint: locate itself.
 ** Used where queries rise monotonically (the engine's operating line).
 */
-hev_table_at hev_table_axis_at(const double *x, int n, double q, hev_oor rule, int hint)
+static inline hev_table_at axis_at(const double *x, int n, double q, hev_oor rule, int hint)
 {
     hev_table_at a = {0, 0.0, HEV_LOOKUP_OK};
     if (n < 2 || hint < 0 || hint > n - 2 || !(q > x[0] && q < x[n - 1]) ||
@@ -288,19 +288,24 @@ hev_table_at hev_table_axis_at(const double *x, int n, double q, hev_oor rule, i
     return a;
 }
 
+hev_table_at hev_table_axis_at(const double *x, int n, double q, hev_oor rule, int hint)
+{
+    return axis_at(x, n, q, rule, hint);
+}
+
 /* hev_table1d_eval's arithmetic at the interval hev_table_axis_at finds. */
 double hev_table1d_eval_from(const hev_table1d *t, double x, int *hint)
 {
     if (t->n == 1)
         return t->y[0];
-    const hev_table_at a = hev_table_axis_at(t->x, t->n, x, t->rule, *hint);
+    const hev_table_at a = axis_at(t->x, t->n, x, t->rule, *hint);
     *hint = a.lo;
     return t->y[a.lo] + a.w * (t->y[a.lo + 1] - t->y[a.lo]);
 }
 
 /* hev_table2d_lookup's arithmetic from given locations (see table.h). */
-unsigned hev_table2d_lookup_at(const hev_table2d *t, hev_table_at ax, hev_table_at ay,
-                               double *out)
+static inline unsigned lookup_at(const hev_table2d *t, hev_table_at ax, hev_table_at ay,
+                                 double *out)
 {
     const unsigned flags = ax.flags | ay.flags;
     const int i = ax.lo, j = ay.lo;
@@ -320,6 +325,24 @@ unsigned hev_table2d_lookup_at(const hev_table2d *t, hev_table_at ax, hev_table_
     if (w11 != 0.0) z += w11 * t->z[i1][j1];
     *out = z;
     return flags;
+}
+
+unsigned hev_table2d_lookup_at(const hev_table2d *t, hev_table_at ax, hev_table_at ay,
+                               double *out)
+{
+    return lookup_at(t, ax, ay, out);
+}
+
+/* lookup_at down one column of rising queries, each walked from the last. */
+void hev_table2d_lookup_rising(const hev_table2d *t, const double *x, int n, hev_table_at ay,
+                               double *z, unsigned *flags)
+{
+    int hint = -1;
+    for (int i = 0; i < n; ++i) {
+        const hev_table_at ax = axis_at(t->x, t->nx, x[i], t->x_rule, hint);
+        hint = ax.lo;
+        flags[i] = lookup_at(t, ax, ay, &z[i]);
+    }
 }
 
 /*
