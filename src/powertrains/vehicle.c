@@ -180,14 +180,12 @@ static hev_status check_given_line(hev_vehicle *veh, double p_top, hev_error *er
         double p = p_top * i / 1000.0;
         double w = hev_table1d_eval(&veh->op_line, p);
         double tau = w > 0.0 ? p / w : 0.0;
-        double tmax = hev_engine_max_torque(&veh->engine, w) -
-                      hev_engine_access_torque(&veh->engine, w);
+        const double acc = hev_engine_access_torque(&veh->engine, w); /* used twice */
+        double tmax = hev_engine_max_torque(&veh->engine, w) - acc;
         if (tau > tmax)
             break;
         double kg;
-        unsigned f = hev_engine_fuel_rate(&veh->engine,
-                                          tau + hev_engine_access_torque(&veh->engine, w),
-                                          w, &kg);
+        unsigned f = hev_engine_fuel_rate(&veh->engine, tau + acc, w, &kg);
         if (f & HEV_LOOKUP_INFEASIBLE)
             return hev_error_set(err, HEV_ERR_INFEASIBLE, veh->path, 0, 0,
                                  "operating_line",
