@@ -1,7 +1,8 @@
 /*
 ** test_load_speed.c - the load-time shortcuts (docs/performance.md, "Loading
 ** (us_load)") give exactly the results of the plain evaluations they replace:
-**   - hev_table_axis_at + hev_table2d_lookup_at = hev_table2d_lookup, for
+**   - hev_table_axis_at + hev_table2d_lookup_at (and hev_table2d_lookup_rising
+**     down a column) = hev_table2d_lookup, for
 **     rising queries walked from the previous interval, for stale or bad
 **     hints, outside the breakpoints and on infeasible cells;
 **   - hev_engine_operating_line = the plain search its header describes (every
@@ -100,6 +101,20 @@ static void axis_at_equals_lookup(void **state)
                 const double x = x0 + (x1 - x0) * k / 400.0;
                 check_at(t, x, y, hint);
                 hint = hev_table_axis_at(t->x, t->nx, x, t->x_rule, hint).lo;
+            }
+            /* the same rising queries as one column */
+            double xs[64], zs[64];
+            unsigned fl[64];
+            for (int k = 0; k < 64; ++k)
+                xs[k] = x0 + (x1 - x0) * k / 63.0;
+            hev_table2d_lookup_rising(t, xs, 64, hev_table_axis_at(t->y, t->ny, y, t->y_rule, -1),
+                                      zs, fl);
+            for (int k = 0; k < 64; ++k) {
+                double z0 = 0.0;
+                const unsigned f0 = hev_table2d_lookup(t, xs[k], y, &z0);
+                if (f0 != fl[k] || !same_bits(z0, zs[k]))
+                    fail_msg("column at (%.17g, %.17g): lookup %u %.17g, rising %u %.17g", xs[k],
+                             y, f0, z0, fl[k], zs[k]);
             }
             /* on every breakpoint, with hints below, at and past it */
             for (int i = 0; i < t->nx; ++i)
