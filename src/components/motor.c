@@ -295,8 +295,11 @@ static hev_status fit_losses(const hev_table2d *m, bool regen, hev_motor_loss_fi
         }
         if (!ok)
             continue;
+        /* the residual; a partial sum of squares never decreases, so once it
+        ** reaches the best so far this subset cannot win and the rest is
+        ** skipped (the choice below is the same) */
         double res = 0.0;
-        for (int i = 0; i < m->nx; ++i)
+        for (int i = 0; i < m->nx && res < best_res; ++i)
             for (int j = 0; j < m->ny; ++j) {
                 double w = m->x[i], t = m->y[j], p = t * w;
                 double e = (coef[0] * t * t + coef[1] * w + coef[2] * w * w * w + coef[3] -
