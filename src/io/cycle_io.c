@@ -255,14 +255,22 @@ static hev_status check_columns(cycle_reading *c, const hev_csv_reader *r, int n
     return HEV_OK;
 }
 
-/* The row's numbers as written: time, speed[, grade]. */
+/* The row's numbers as written: time, speed[, grade]. res0 >= 0: field 0
+** already read (field_num's result res0, its value x0). */
 static hev_status row_numbers(const cycle_reading *c, const hev_csv_reader *r, double val[3],
-                              hev_error *err)
+                              int res0, double x0, hev_error *err)
 {
     static const char *const keys[] = {"time", "speed", "grade"};
     for (int k = 0; k < r->nfield; ++k) {
         const hev_csv_field *f = &r->field[k];
-        int res = field_num(f, &val[k]);
+        int res;
+        if (k == 0 && res0 >= 0) {
+            res = res0;
+            if (res == 0)
+                val[0] = x0;
+        } else {
+            res = field_num(f, &val[k]);
+        }
         if (res == 1)
             return hev_error_set(err, HEV_ERR_PARSE, c->file, r->line, f->col, keys[k],
                                  "'%.*s' is not a number", f->len > 40 ? 40 : f->len, f->s);
@@ -317,15 +325,15 @@ static hev_status add_sample(cycle_reading *c, const hev_csv_reader *r, const do
 }
 
 /* A data row: layout (at the first), columns, numbers, sample. */
-static hev_status take_data_row(cycle_reading *c, const hev_csv_reader *r, int nf,
-                                hev_error *err)
+static hev_status take_data_row(cycle_reading *c, const hev_csv_reader *r, int nf, int res0,
+                                double x0, hev_error *err)
 {
     hev_status st = c->have_layout ? HEV_OK : settle_layout(c, err);
     if (st == HEV_OK)
         st = check_columns(c, r, nf, err);
     double val[3] = {0.0, 0.0, 0.0};
     if (st == HEV_OK)
-        st = row_numbers(c, r, val, err);
+        st = row_numbers(c, r, val, res0, x0, err);
     if (st == HEV_OK)
         st = add_sample(c, r, val, err);
     return st;
@@ -359,12 +367,13 @@ hev_status hev_cycle_parse(const char *file, const char *text, hev_cycle *out,
     hev_status st = HEV_OK;
     while (st == HEV_OK && hev_csv_next(&r, err)) {
         int nf = r.empty_col ? -r.empty_col : r.nfield;
-        double x0;
-        int first_numeric = nf > 0 && field_num(&r.field[0], &x0) != 1;
+        double x0 = 0.0;
+        const int res0 = nf > 0 ? field_num(&r.field[0], &x0) : -1; /* -1: not read */
+        int first_numeric = nf > 0 && res0 != 1;
         if (!first_numeric && c.b.n == 0)
             st = take_header_line(&c, &r, nf, err);
         else
-            st = take_data_row(&c, &r, nf, err);
+            st = take_data_row(&c, &r, nf, res0, x0, err);
     }
     if (st == HEV_OK)
         st = r.status;
