@@ -214,14 +214,20 @@ static hev_status diag_error(struct fy_diag *diag, hev_error *err, const char *n
 ** Nodes n stands for once its aliases are expanded, counted up to budget
 ** (the walk stops there, so an alias bomb costs at most budget steps); a
 ** cycle of aliases or nesting deeper than HEV_CFG_MAX_DEPTH counts as over.
+** *resolve is set when the document holds an alias or a key that is not a
+** scalar (parse_one also sets it when the text holds "<<", a possible merge
+** key, which libfyaml resolves or refuses). With none of these, resolving
+** changes nothing: no alias to follow, no reference loop, no merge, and
+** duplicate keys were refused while the document was built.
 */
-static long expanded_nodes(struct fy_node *n, long budget, int depth)
+static long expanded_nodes(struct fy_node *n, long budget, int depth, bool *resolve)
 {
     if (!n)
         return 0;
     if (depth > HEV_CFG_MAX_DEPTH)
         return budget + 1;
     if (fy_node_is_alias(n)) {
+        *resolve = true;
         n = fy_node_resolve_alias(n);
         if (!n)
             return 1; /* an undefined alias: resolving reports it */
@@ -231,14 +237,18 @@ static long expanded_nodes(struct fy_node *n, long budget, int depth)
         void *it = NULL;
         struct fy_node *e;
         while (count <= budget && (e = fy_node_sequence_iterate(n, &it)) != NULL)
-            count += expanded_nodes(e, budget - count, depth + 1);
+            count += expanded_nodes(e, budget - count, depth + 1, resolve);
     } else if (fy_node_is_mapping(n)) {
         void *it = NULL;
         struct fy_node_pair *p;
         while (count <= budget && (p = fy_node_mapping_iterate(n, &it)) != NULL) {
-            count += expanded_nodes(fy_node_pair_key(p), budget - count, depth + 1);
+            struct fy_node *k = fy_node_pair_key(p);
+            if (!k || !fy_node_is_scalar(k))
+                *resolve = true; /* a key that is not a scalar */
+            count += expanded_nodes(k, budget - count, depth + 1, resolve);
             if (count <= budget)
-                count += expanded_nodes(fy_node_pair_value(p), budget - count, depth + 1);
+                count += expanded_nodes(fy_node_pair_value(p), budget - count, depth + 1,
+                                        resolve);
         }
     }
     return count;
@@ -277,6 +287,12 @@ static hev_status parse_one(char *text, size_t len, const char *name, const char
                             struct fy_document **out, hev_error *err)
 {
     *out = NULL;
+    /* a merge key "<<" can only be where the text holds "<<" (parse_one's
+    ** caller NUL-terminates text; the parser owns it from here on) */
+    bool resolve = false;
+    for (const char *q = memchr(text, '<', len); q && !resolve;
+         q = memchr(q + 1, '<', len - (size_t)(q + 1 - text)))
+        resolve = (size_t)(q + 1 - text) < len && q[1] == '<';
     struct fy_diag *diag = NULL;
     struct fy_parser *fyp = new_parser(&diag);
     if (!fyp) {
@@ -304,12 +320,13 @@ static hev_status parse_one(char *text, size_t len, const char *name, const char
     if (s == HEV_OK)
         s = expect_stream_end(fyp, diag, name, key, err);
     if (s == HEV_OK &&
-        expanded_nodes(fy_document_root(doc), HEV_CFG_MAX_NODES, 0) > HEV_CFG_MAX_NODES)
+        expanded_nodes(fy_document_root(doc), HEV_CFG_MAX_NODES, 0, &resolve) >
+            HEV_CFG_MAX_NODES)
         s = hev_error_set(err, HEV_ERR_RESOURCE, name, 0, 0, key,
                           "its aliases expand to more than %ld nodes or nest more than %d "
                           "deep (the limit for one file: write the repeated parts out)",
                           HEV_CFG_MAX_NODES, HEV_CFG_MAX_DEPTH);
-    if (s == HEV_OK && fy_document_resolve(doc) != 0)
+    if (s == HEV_OK && resolve && fy_document_resolve(doc) != 0)
         s = diag_error(diag, err, name, key, "cannot resolve its aliases");
     if (s == HEV_OK)
         *out = doc;
@@ -699,6 +716,20 @@ hev_status hev_cfg_node_num(hev_cfg *c, hev_node *n, double *out)
     if (!scalar_text(n, b, sizeof b))
         return hev_cfg_error_at(c, n, HEV_ERR_VALUE, "expected a number (of at most %zu "
                                 "characters)", sizeof b - 1);
+    /* The common case first: only signs, digits and a point, which
+    ** hev_csv_number reads as strtod does (exactly; strtod itself past its
+    ** fast path) and accepts only when every check below would pass (the
+    ** whole text a finite decimal number, not tiny). Anything else, or any
+    ** doubt, takes the path below with its messages. */
+    const size_t blen = strlen(b);
+    if (blen > 0 && b[strspn(b, "+-.0123456789")] == '\0') {
+        const hev_csv_field f = {b, (int)blen, 1};
+        double x;
+        if (hev_csv_number(&f, &x) == HEV_CSV_NUM_OK) {
+            *out = x;
+            return HEV_OK;
+        }
+    }
     char *end;
     errno = 0;
     double v = strtod(b, &end);
@@ -851,8 +882,9 @@ static hev_status read_seq(hev_cfg *c, hev_node *n, const char *key, double scal
     if (len > max)
         return hev_cfg_error_at(c, n, HEV_ERR_TABLE, "%d values; at most %d are allowed", len, max);
     const key_range *r = range_of(key);
+    void *it = NULL; /* the items in order (by index would walk the list each time) */
     for (int i = 0; i < len; ++i) {
-        hev_node *e = fy_node_sequence_get_by_index(n, i);
+        hev_node *e = fy_node_sequence_iterate(n, &it);
         if (bad && is_null_scalar(e)) {
             bad[i] = 1;
             out[i] = 0.0;
