@@ -108,6 +108,15 @@ struct hev_vehicle {
     double ip_w, ip_p_drive, ip_p_regen, ip_e_drive, ip_e_regen, ip_regen_for_acc;
 };
 
+/* While on, loads keep the component files they read (the definition read
+** from each, by file, the overrides applied to it and the definition it
+** started from) for later loads in this process: a study that loads one
+** vehicle many times with different overrides reads each unchanged
+** component file once (`hevsim sweep` and `optimize` turn it on). Results
+** are the same; a file that changed is read again. Off (the default) frees
+** what is held. Thread-safe. */
+void hev_vehicle_cache(bool on);
+
 /* Reads a `kind: vehicle` file (path, or a name under data/vehicles/ via
 ** hev_find_data) and prepares it. Errors are located (file:line:col: key). */
 hev_status hev_vehicle_load(const char *path, hev_vehicle **out, hev_error *err);

@@ -29,6 +29,7 @@ void study_init(study *st)
     memset(st, 0, sizeof *st);
     st->dt = -1.0;
     st->seed = 1;
+    hev_vehicle_cache(true); /* the variants' loads share the unchanged component files */
 }
 
 void study_free(study *st)
@@ -38,6 +39,7 @@ void study_free(study *st)
     for (int i = 0; i < st->n_buffers; ++i)
         free(st->buffers[i]);
     st->n_buffers = 0;
+    hev_vehicle_cache(false);
 }
 
 /*

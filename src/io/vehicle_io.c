@@ -17,6 +17,7 @@
 #include "hevsim/scale.h"
 #include "hevsim/units.h"
 #include "io/cfg.h"
+#include "io/comp_cache.h"
 #include "io/loaders.h"
 #include "io/yaml_guard.h"
 
@@ -235,9 +236,9 @@ static hev_status apply_component_overrides(hev_cfg *c, hev_cfg *sub, const char
 ** cannot be opened, has no kind: or is of another kind. Errors inside a
 ** file of the right kind are located in that file.
 */
-static hev_status read_component_file(hev_cfg *c, hev_node *ref, const char *key,
-                                      const char *path, const char *const *kinds,
-                                      hev_def_read_fn rd, void *def)
+static hev_status read_component_file_once(hev_cfg *c, hev_node *ref, const char *key,
+                                           const char *path, const char *const *kinds,
+                                           hev_def_read_fn rd, void *def)
 {
     hev_cfg sub;
     hev_error e;
@@ -278,6 +279,50 @@ static hev_status read_component_file(hev_cfg *c, hev_node *ref, const char *key
     return s;
 }
 
+/* The overrides of c that reach into the component file of `key`, as
+** "key=value" lines (comp_cache.h); false when they do not fit in out. */
+static bool component_overrides_text(const hev_cfg *c, const char *key, char *out, size_t size)
+{
+    size_t n = strlen(key), used = 0;
+    out[0] = '\0';
+    for (int i = 0; i < c->n_sub_ov; ++i) {
+        const hev_override *o = &c->sub_ov[i];
+        if (component_prefix(o->key) != n || strncmp(o->key, key, n))
+            continue;
+        int w = snprintf(out + used, size - used, "%s=%s\n", o->key, o->value);
+        if (w < 0 || (size_t)w >= size - used)
+            return false;
+        used += (size_t)w;
+    }
+    return true;
+}
+
+/*
+** read_component_file_once through the study's cache (comp_cache.h) when it
+** is on: the same file, overrides and starting definition (size bytes at
+** def) give the definition held from an earlier load; a successful read is
+** held for the next. Off, or with overrides too long to key: just the read.
+*/
+static hev_status read_component_file(hev_cfg *c, hev_node *ref, const char *key,
+                                      const char *path, const char *const *kinds,
+                                      hev_def_read_fn rd, void *def, size_t size)
+{
+    char ovs[2048];
+    if (!comp_cache_enabled() || !component_overrides_text(c, key, ovs, sizeof ovs))
+        return read_component_file_once(c, ref, key, path, kinds, rd, def);
+    unsigned char *before = malloc(size);
+    if (!before)
+        return read_component_file_once(c, ref, key, path, kinds, rd, def);
+    memcpy(before, def, size);
+    comp_cache_key k = {.rd = rd, .path = path, .overrides = ovs, .before = before, .size = size};
+    hev_status s = HEV_OK;
+    if (!comp_cache_get(&k, def) &&
+        (s = read_component_file_once(c, ref, key, path, kinds, rd, def)) == HEV_OK)
+        comp_cache_put(&k, def);
+    free(before);
+    return s;
+}
+
 /*
 ** A component given as a file name (resolved as hev_cfg_find_ref says) or
 ** as an inline mapping. *present tells whether the key was there. Errors
@@ -285,7 +330,7 @@ static hev_status read_component_file(hev_cfg *c, hev_node *ref, const char *key
 */
 static hev_status read_component(hev_cfg *c, hev_node *root, const char *key,
                                  const char *const *kinds, hev_def_read_fn rd, void *def,
-                                 bool *present)
+                                 size_t size, bool *present)
 {
     hev_node *n = hev_cfg_get(c, root, key);
     *present = n != NULL;
@@ -300,7 +345,7 @@ static hev_status read_component(hev_cfg *c, hev_node *root, const char *key,
     hev_status s = hev_cfg_find_ref(c, n, name, path, sizeof path);
     if (s != HEV_OK)
         return s;
-    return read_component_file(c, n, key, path, kinds, rd, def);
+    return read_component_file(c, n, key, path, kinds, rd, def, size);
 }
 
 static const char *const archs[] = {"conventional", "series", "parallel", "power_split", "bev",
@@ -355,19 +400,22 @@ static hev_status read_components(hev_cfg *c, hev_node *root, hev_vehicle *v,
     bool tc_given;
     hev_status s;
     if ((s = read_component(c, root, "engine", k_engine, rd_engine, &v->engine,
-                            &p->engine)) ||
+                            sizeof v->engine, &p->engine)) ||
         (s = read_component(c, root, "generator", k_motor, rd_motor, &v->generator,
-                            &p->generator)) ||
-        (s = read_component(c, root, "motor", k_motor, rd_motor, &v->motor, &p->motor)) ||
-        (s = read_component(c, root, "store", k_store, rd_store, &v->store, &p->store)) ||
+                            sizeof v->generator, &p->generator)) ||
+        (s = read_component(c, root, "motor", k_motor, rd_motor, &v->motor, sizeof v->motor,
+                            &p->motor)) ||
+        (s = read_component(c, root, "store", k_store, rd_store, &v->store, sizeof v->store,
+                            &p->store)) ||
         (s = read_component(c, root, "gearbox", k_gearbox, rd_gearbox, &v->gearbox,
-                            &p->gearbox)) ||
-        (s = read_component(c, root, "shift", k_shift, rd_shift, &v->shift, &opt)) ||
-        (s = read_component(c, root, "torque_converter", k_tc, rd_tc, &v->torque_converter,
-                            &tc_given)) ||
-        (s = read_component(c, root, "planetary", k_pg, rd_planetary, &v->planetary,
+                            sizeof v->gearbox, &p->gearbox)) ||
+        (s = read_component(c, root, "shift", k_shift, rd_shift, &v->shift, sizeof v->shift,
                             &opt)) ||
-        (s = read_component(c, root, "ecvt", k_ecvt, rd_ecvt, &v->ecvt, &opt)))
+        (s = read_component(c, root, "torque_converter", k_tc, rd_tc, &v->torque_converter,
+                            sizeof v->torque_converter, &tc_given)) ||
+        (s = read_component(c, root, "planetary", k_pg, rd_planetary, &v->planetary,
+                            sizeof v->planetary, &opt)) ||
+        (s = read_component(c, root, "ecvt", k_ecvt, rd_ecvt, &v->ecvt, sizeof v->ecvt, &opt)))
         return s;
     if (v->arch == HEV_ARCH_CONVENTIONAL || v->arch == HEV_ARCH_P2) /* a launch clutch without */
         v->has_torque_converter = tc_given;
