@@ -446,8 +446,8 @@ static double regen_torque_for_power(const hev_motor_def *m, double wm, double t
 static void motor_drive(const hev_vehicle *veh, const hev_demand *d, double regen_elec_max,
                         hev_eval *ev);
 
-/* The drive memo's entry for (veh, d, regen room), or NULL: braking reads
-** the room, propelling does not. */
+/* True when the drive memo holds the point of (veh, d, regen room):
+** braking reads the room, propelling does not. */
 static bool drive_memo_hit(const hev_pt_drive_memo *m, const hev_vehicle *veh,
                            const hev_demand *d, double regen_elec_max)
 {
