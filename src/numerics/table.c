@@ -235,17 +235,18 @@ void hev_table2d_constant(hev_table2d *t, double v)
     t->z[0][0] = v;
 }
 
-unsigned hev_table2d_lookup(const hev_table2d *t, double x, double y, double *out)
+/* hev_table2d_lookup's arithmetic from given locations (see table.h). */
+static inline unsigned lookup_at(const hev_table2d *t, hev_table_at ax, hev_table_at ay,
+                                 double *out)
 {
-    unsigned flags = HEV_LOOKUP_OK;
-    double u, v;
-    int i = locate(t->x, t->nx, x, t->x_rule, &u, &flags);
-    int j = locate(t->y, t->ny, y, t->y_rule, &v, &flags);
+    const unsigned flags = ax.flags | ay.flags;
+    const int i = ax.lo, j = ay.lo;
+    const double u = ax.w, v = ay.w;
     int i1 = t->nx > 1 ? i + 1 : i, j1 = t->ny > 1 ? j + 1 : j;
-    /* Weights of the four corners; a corner with zero weight may be infeasible
-    ** (a table without marked cells, n_infeasible = 0, has none to check). */
     const double w00 = (1.0 - u) * (1.0 - v), w10 = u * (1.0 - v);
     const double w01 = (1.0 - u) * v, w11 = u * v;
+    /* a corner with zero weight may be infeasible (a table without marked
+    ** cells, n_infeasible = 0, has none to check) */
     if (t->n_infeasible > 0 &&
         ((w00 != 0.0 && t->infeasible[i][j]) || (w10 != 0.0 && t->infeasible[i1][j]) ||
          (w01 != 0.0 && t->infeasible[i][j1]) || (w11 != 0.0 && t->infeasible[i1][j1]))) {
@@ -259,6 +260,14 @@ unsigned hev_table2d_lookup(const hev_table2d *t, double x, double y, double *ou
     if (w11 != 0.0) z += w11 * t->z[i1][j1];
     *out = z;
     return flags;
+}
+
+unsigned hev_table2d_lookup(const hev_table2d *t, double x, double y, double *out)
+{
+    hev_table_at ax = {0, 0.0, HEV_LOOKUP_OK}, ay = {0, 0.0, HEV_LOOKUP_OK};
+    ax.lo = locate(t->x, t->nx, x, t->x_rule, &ax.w, &ax.flags);
+    ay.lo = locate(t->y, t->ny, y, t->y_rule, &ay.w, &ay.flags);
+    return lookup_at(t, ax, ay, out);
 }
 
 /*
@@ -305,29 +314,6 @@ double hev_table1d_eval_from(const hev_table1d *t, double x, int *hint)
     return t->y[a.lo] + a.w * (t->y[a.lo + 1] - t->y[a.lo]);
 }
 
-/* hev_table2d_lookup's arithmetic from given locations (see table.h). */
-static inline unsigned lookup_at(const hev_table2d *t, hev_table_at ax, hev_table_at ay,
-                                 double *out)
-{
-    const unsigned flags = ax.flags | ay.flags;
-    const int i = ax.lo, j = ay.lo;
-    const double u = ax.w, v = ay.w;
-    int i1 = t->nx > 1 ? i + 1 : i, j1 = t->ny > 1 ? j + 1 : j;
-    const double w00 = (1.0 - u) * (1.0 - v), w10 = u * (1.0 - v);
-    const double w01 = (1.0 - u) * v, w11 = u * v;
-    if ((w00 != 0.0 && t->infeasible[i][j]) || (w10 != 0.0 && t->infeasible[i1][j]) ||
-        (w01 != 0.0 && t->infeasible[i][j1]) || (w11 != 0.0 && t->infeasible[i1][j1])) {
-        *out = 0.0;
-        return flags | HEV_LOOKUP_INFEASIBLE;
-    }
-    double z = 0.0;
-    if (w00 != 0.0) z += w00 * t->z[i][j];
-    if (w10 != 0.0) z += w10 * t->z[i1][j];
-    if (w01 != 0.0) z += w01 * t->z[i][j1];
-    if (w11 != 0.0) z += w11 * t->z[i1][j1];
-    *out = z;
-    return flags;
-}
 
 unsigned hev_table2d_lookup_at(const hev_table2d *t, hev_table_at ax, hev_table_at ay,
                                double *out)
