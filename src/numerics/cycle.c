@@ -95,7 +95,9 @@ static int seg_index(const hev_cycle *c, double x)
     return lo;
 }
 
-static double interp(const hev_cycle *c, const double *y, double x)
+/* y at time x by linear interpolation, given j = seg_index(c, x) when x is
+** inside the trace (the ends hold their values). */
+static inline double interp_seg(const hev_cycle *c, const double *y, double x, int j)
 {
     if (c->n < 1)
         return 0.0;
@@ -103,9 +105,14 @@ static double interp(const hev_cycle *c, const double *y, double x)
         return y[0];
     if (x >= c->t[c->n - 1])
         return y[c->n - 1];
-    int j = seg_index(c, x);
     double f = (x - c->t[j]) / (c->t[j + 1] - c->t[j]);
     return y[j] + f * (y[j + 1] - y[j]);
+}
+
+static double interp(const hev_cycle *c, const double *y, double x)
+{
+    const bool inside = c->n > 1 && x > c->t[0] && x < c->t[c->n - 1];
+    return interp_seg(c, y, x, inside ? seg_index(c, x) : 0);
 }
 
 double hev_cycle_speed_at(const hev_cycle *c, double t)
@@ -243,18 +250,6 @@ static inline int seg_index_from(const hev_cycle *c, double x, int hint)
     return hint;
 }
 
-/* interp at x given j = seg_index(c, x) (the same value and arithmetic). */
-static inline double interp_seg(const hev_cycle *c, const double *y, double x, int j)
-{
-    if (c->n < 1)
-        return 0.0;
-    if (c->n == 1 || x <= c->t[0])
-        return y[0];
-    if (x >= c->t[c->n - 1])
-        return y[c->n - 1];
-    double f = (x - c->t[j]) / (c->t[j + 1] - c->t[j]);
-    return y[j] + f * (y[j + 1] - y[j]);
-}
 
 /* hev_cycle_epa_band's body with the window ends' segments walked from
 ** *ha and *hb (the same arithmetic, the same segments; the segment of a
