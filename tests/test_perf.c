@@ -26,7 +26,10 @@
 **   - the traction motor's drive memo (series) answers only for its demand
 **     and, when braking, its regeneration room;
 **   - hev_fmax / hev_fmin = libm's fmax / fmin on every pair of special
-**     values (signed zeros, infinities, NaN, denormals).
+**     values (signed zeros, infinities, NaN, denormals);
+**   - hev_tc_steady_seg with any segment hint = hev_tc_steady of the
+**     unprepared converter, for a converter whose residual falls along its
+**     breakpoints and for one made not to (where the hint must be ignored).
 ** "Exactly" is bit for bit: the shortcuts are meant to change nothing.
 */
 #include "hev_test.h"
@@ -42,6 +45,7 @@
 #include "hevsim/sim.h"
 #include "hevsim/store.h"
 #include "hevsim/table.h"
+#include "hevsim/torque_converter.h"
 #include "hevsim/vehicle.h"
 
 /* bitwise equality of two doubles (NaN payloads aside, which never occur here) */
@@ -655,6 +659,45 @@ static void fmax_fmin_equal_libm(void **state)
         }
 }
 
+/* The steady point with hints (every segment, none, out of range) equals
+** the plain solve of the same converter unprepared, bit for bit, over
+** turbine speeds and loads; on the generic converter, and on one whose
+** torque ratio rises at one breakpoint (not monotone: the hint is ignored). */
+static void tc_segment_hint_changes_nothing(void **state)
+{
+    (void)state;
+    for (int variant = 0; variant < 2; ++variant) {
+        hev_tc_def plain = hev_tc_def_default();
+        if (variant == 1)
+            plain.torque_ratio.y[5] = plain.torque_ratio.y[3]; /* rises from [4] to [5] */
+        hev_tc_def prep = plain;
+        hev_tc_def_prepare(&prep);
+        assert_true(prep.prepared);
+        assert_int_equal(prep.seg_monotone, variant == 0);
+        const int n = plain.k_factor.n;
+        int used = 0;
+        for (int iw = 0; iw < 40; ++iw) {
+            const double w_t = 5.0 + 15.0 * iw; /* rad/s */
+            for (int it = 0; it < 40; ++it) {
+                const double tau = 1.0 + 12.0 * it; /* N*m */
+                double wp0, tp0, s0;
+                hev_tc_steady(&plain, w_t, tau, &wp0, &tp0, &s0);
+                for (int h = -2; h <= n + 1; ++h) {
+                    double wp, tp, sr;
+                    int seg = h;
+                    hev_tc_steady_seg(&prep, w_t, tau, &wp, &tp, &sr, &seg);
+                    assert_same(wp, wp0);
+                    assert_same(tp, tp0);
+                    assert_same(sr, s0);
+                    used += seg == h && h >= 0;
+                }
+            }
+        }
+        if (variant == 0)
+            assert_true(used > 0); /* hints were taken */
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -672,6 +715,7 @@ int main(void)
         cmocka_unit_test(sim_step_memo_changes_nothing),
         cmocka_unit_test(drive_memo_changes_nothing),
         cmocka_unit_test(fmax_fmin_equal_libm),
+        cmocka_unit_test(tc_segment_hint_changes_nothing),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

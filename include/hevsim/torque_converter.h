@@ -48,11 +48,20 @@ typedef struct hev_tc_def {
     double w_coast;           /* pump speed below which the converter coasts, rad/s, >= 0 */
     double j_tc;              /* converter (turbine side) inertia J_tc, kg*m^2, >= 0 */
     double eta_locked;        /* efficiency when locked, (0, 1], default 1 */
+    /* precomputed by hev_tc_def_prepare (0: not prepared; refreshed by preparing
+    ** the vehicle): the coupling ratio smax = min(1, last K breakpoint) with K and
+    ** the gain there, and whether the steady residual falls along the K
+    ** breakpoints for every load (gain non-increasing, K non-decreasing, ratios
+    ** >= 0), which lets hev_tc_steady_seg try a previous solve's segment */
+    bool prepared, seg_monotone;
+    double prep_smax, prep_k, prep_gain;
 } hev_tc_def;
 
 /* The preset data/transmissions/tc_generic.yaml, built in (same numbers). */
 hev_tc_def hev_tc_def_default(void);
 hev_status hev_tc_def_validate(const hev_tc_def *def, hev_error *err);
+/* Fills def's precomputed fields (above) from its tables. */
+void hev_tc_def_prepare(hev_tc_def *def);
 /* Reads a file of kind `torque_converter`. */
 hev_status hev_tc_def_load(const char *path, hev_tc_def *def, hev_error *err);
 
@@ -118,6 +127,16 @@ double hev_tc_gain(const hev_tc_def *def, double s_r);
 */
 void hev_tc_steady(const hev_tc_def *def, double w_t, double tau_t, double *w_p, double *tau_p,
                    double *s);
+/* hev_tc_steady, bit for bit, with a segment hint: *seg (in: an index of
+** the capacity table's axis to try first, a previous solve's; -1: none; out:
+** the segment of this solve, -1 when none was searched). Only a prepared
+** converter whose residual falls along its breakpoints (seg_monotone) uses
+** the hint: then the segment with F(x[i]) > 0 >= F(x[i+1]) is the one the
+** bisection over the break points finds, checked with two evaluations. A
+** search over loads at one turbine speed (the conventional car's deliverable
+** share) mostly stays on one segment. */
+void hev_tc_steady_seg(const hev_tc_def *def, double w_t, double tau_t, double *w_p,
+                       double *tau_p, double *s, int *seg);
 hev_status hev_tc_solve_pump_speed(const hev_tc_def *def, double w_turbine, double tau_pump,
                                    double *w_pump, double *s_r);
 

@@ -317,13 +317,21 @@ static bool steady_newton(const hev_tc_def *tc, int lo, const struct steady_ctx 
 ** bisection of [1e-6, smax] took 48 evaluations; the root differs from its
 ** midpoint by its 2^-48 width (~1e-15 relative). Never below 1e-6.
 */
-static double steady_ratio(const hev_tc_def *tc, double w_t, double tau_t, double smax)
+static double steady_ratio(const hev_tc_def *tc, double w_t, double tau_t, double smax,
+                           int *seg)
 {
     struct steady_ctx c = {tc, w_t * w_t, tau_t};
     const double *x = tc->k_factor.x;
     int lo = 0, hi = tc->k_factor.n - 1; /* F(x[lo]) > 0 >= F(min(x[hi], smax)) */
     while (hi > 0 && x[hi - 1] >= smax)
         --hi;
+    const int h = seg ? *seg : -1, hi0 = hi;
+    if (tc->seg_monotone && h >= 0 && h < hi0 &&
+        (h == 0 || steady_residual(x[h], &c) > 0.0) &&
+        (h + 1 == hi0 || !(steady_residual(x[h + 1], &c) > 0.0))) {
+        lo = h; /* F falls along x: the bisection below ends on this segment too */
+        hi = h + 1;
+    }
     while (hi - lo > 1) {
         const int mid = (lo + hi) / 2;
         if (steady_residual(x[mid], &c) > 0.0)
@@ -331,6 +339,8 @@ static double steady_ratio(const hev_tc_def *tc, double w_t, double tau_t, doubl
         else
             hi = mid;
     }
+    if (seg)
+        *seg = lo;
     const double a = x[lo] > 1e-6 ? x[lo] : 1e-6;
     const double b = x[hi] < smax ? x[hi] : smax;
     const double fa = steady_residual(a, &c);
@@ -343,8 +353,8 @@ static double steady_ratio(const hev_tc_def *tc, double w_t, double tau_t, doubl
     return s;
 }
 
-void hev_tc_steady(const hev_tc_def *tc, double w_t, double tau_t, double *w_p, double *tau_p,
-                   double *s_out)
+void hev_tc_steady_seg(const hev_tc_def *tc, double w_t, double tau_t, double *w_p,
+                       double *tau_p, double *s_out, int *seg)
 {
     double smax = tc->k_factor.x[tc->k_factor.n - 1];
     if (smax > 1.0)
@@ -353,15 +363,54 @@ void hev_tc_steady(const hev_tc_def *tc, double w_t, double tau_t, double *w_p, 
         *s_out = 0.0;
         *tau_p = tau_t / hev_tc_gain(tc, 0.0);
         *w_p = hev_tc_k_factor(tc, 0.0) * sqrt(*tau_p);
+        if (seg)
+            *seg = -1;
         return;
     }
     /* turbine torque at ratio s: gain(s) * (w_t/(s K(s)))^2, falling in s */
     double k_s, g_s;
-    tc_k_gain(tc, smax, &k_s, &g_s);
+    if (tc->prepared && tc->prep_smax == smax) {
+        k_s = tc->prep_k; /* tc_k_gain(tc, smax), hev_tc_def_prepare's */
+        g_s = tc->prep_gain;
+    } else {
+        tc_k_gain(tc, smax, &k_s, &g_s);
+    }
     const double kt = w_t / (smax * k_s);
     /* lighter than the converter's coupling point can slip: coupled */
-    const double s = g_s * kt * kt >= tau_t ? smax : steady_ratio(tc, w_t, tau_t, smax);
+    const bool coupled = g_s * kt * kt >= tau_t;
+    if (coupled && seg)
+        *seg = -1;
+    const double s = coupled ? smax : steady_ratio(tc, w_t, tau_t, smax, seg);
     *s_out = s;
     *w_p = w_t / s;
     *tau_p = tau_t / hev_tc_gain(tc, s);
+}
+
+void hev_tc_steady(const hev_tc_def *tc, double w_t, double tau_t, double *w_p, double *tau_p,
+                   double *s_out)
+{
+    hev_tc_steady_seg(tc, w_t, tau_t, w_p, tau_p, s_out, NULL);
+}
+
+void hev_tc_def_prepare(hev_tc_def *tc)
+{
+    double smax = tc->k_factor.x[tc->k_factor.n - 1];
+    if (smax > 1.0)
+        smax = 1.0;
+    tc->prep_smax = smax;
+    tc_k_gain(tc, smax, &tc->prep_k, &tc->prep_gain);
+    /* the residual at the breakpoints, gain_i w^2 - tau s_i^2 K_i^2, falls in
+    ** i for every w^2, tau >= 0 when gain_i does not rise and s_i, K_i >= 0
+    ** do not fall (each rounded product and the difference are monotone) */
+    bool mono = tc->k_factor.x[0] >= 0.0;
+    double k_prev = 0.0, g_prev = 0.0;
+    for (int i = 0; mono && i < tc->k_factor.n; ++i) {
+        double k, g;
+        tc_k_gain(tc, tc->k_factor.x[i], &k, &g);
+        mono = k >= 0.0 && (i == 0 || (k >= k_prev && g <= g_prev));
+        k_prev = k;
+        g_prev = g;
+    }
+    tc->seg_monotone = mono;
+    tc->prepared = true;
 }

@@ -52,7 +52,8 @@ static double alt_torque(const hev_vehicle *veh, double w)
 
 /* The converter between the engine and the gearbox input (w_in, tau_in > 0):
 ** pump speed and torque, the turbine torque it gives. */
-static void converter_point(const hev_vehicle *veh, const hev_pt_state *st, gear_pt *gp)
+static void converter_point(const hev_vehicle *veh, const hev_pt_state *st, gear_pt *gp,
+                            int *seg)
 {
     const hev_tc_def *tc = &veh->torque_converter;
     const double w_idle = veh->engine.w_idle;
@@ -66,7 +67,7 @@ static void converter_point(const hev_vehicle *veh, const hev_pt_state *st, gear
         return;
     }
     double s;
-    hev_tc_steady(tc, gp->w_in, gp->tau_in, &gp->w_e, &gp->tau_p, &s);
+    hev_tc_steady_seg(tc, gp->w_in, gp->tau_in, &gp->w_e, &gp->tau_p, &s, seg);
     gp->tau_t = gp->tau_in;
     if (gp->w_e < w_idle) { /* the engine idles: the converter passes its creep */
         const double sr = gp->w_in / w_idle;
@@ -76,9 +77,10 @@ static void converter_point(const hev_vehicle *veh, const hev_pt_state *st, gear
     }
 }
 
-/* The operating point of gear g for the final-drive input w_fd, tau_fd. */
-static void gear_point(const hev_vehicle *veh, const hev_pt_state *st, int g, double w_fd,
-                       double tau_fd, gear_pt *gp)
+/* The operating point of gear g for the final-drive input w_fd, tau_fd;
+** seg: the converter solve's segment hint (hev_tc_steady_seg), NULL: none. */
+static void gear_point_seg(const hev_vehicle *veh, const hev_pt_state *st, int g, double w_fd,
+                           double tau_fd, gear_pt *gp, int *seg)
 {
     const hev_engine_def *eng = &veh->engine;
     gp->ok = false;
@@ -87,7 +89,7 @@ static void gear_point(const hev_vehicle *veh, const hev_pt_state *st, int g, do
     if (hev_gearbox_backward(&veh->gearbox, g, w_fd, tau_fd, &gp->w_in, &gp->tau_in) != HEV_OK)
         return;
     if (veh->has_torque_converter && gp->tau_in > 0.0) {
-        converter_point(veh, st, gp);
+        converter_point(veh, st, gp, seg);
     } else { /* launch clutch */
         gp->locked = true;
         gp->w_e = gp->w_in > eng->w_idle ? gp->w_in : eng->w_idle;
@@ -106,6 +108,12 @@ static void gear_point(const hev_vehicle *veh, const hev_pt_state *st, int g, do
     }
 }
 
+static void gear_point(const hev_vehicle *veh, const hev_pt_state *st, int g, double w_fd,
+                       double tau_fd, gear_pt *gp)
+{
+    gear_point_seg(veh, st, g, w_fd, tau_fd, gp, NULL);
+}
+
 /*
 ** The largest share f of tau_fd that gear g delivers (gear_point's ok),
 ** with its point in *gp. Where the limit is the engine's torque, the margin
@@ -121,13 +129,14 @@ static double deliverable_share(const hev_vehicle *veh, const hev_pt_state *st, 
     double lo = 0.0, hi = 1.0, m_lo = 0.0, m_hi = 0.0;
     bool have = false; /* margins at both ends, of the signs ok gave them */
     int side = 0;      /* the end the last trial replaced: -1 lo, +1 hi */
+    int seg = -1;      /* the converter's segment, carried from trial to trial */
     for (int i = 0; i < 100 && hi - lo > 0x1p-50; ++i) {
         double f = 0.5 * (lo + hi);
         if (have)
             f = lo + (hi - lo) * m_lo / (m_lo - m_hi);
         if (!(f > lo && f < hi))
             f = 0.5 * (lo + hi);
-        gear_point(veh, st, g, w_fd, f * tau_fd, gp);
+        gear_point_seg(veh, st, g, w_fd, f * tau_fd, gp, &seg);
         const double m = gp->margin;
         if (gp->ok) {
             lo = f;
@@ -146,7 +155,7 @@ static double deliverable_share(const hev_vehicle *veh, const hev_pt_state *st, 
         }
         have = m_lo > 0.0 && m_hi < 0.0 && (gp->ok == (m >= 0.0));
     }
-    gear_point(veh, st, g, w_fd, lo * tau_fd, gp);
+    gear_point_seg(veh, st, g, w_fd, lo * tau_fd, gp, &seg);
     return lo;
 }
 

@@ -301,6 +301,7 @@ hev_status hev_vehicle_prepare(hev_vehicle *veh, hev_error *err)
         return s;
     prepare_inertia(veh);
     prepare_traction(veh);
+    hev_tc_def_prepare(&veh->torque_converter); /* (the default one without a converter) */
     if ((s = prepare_engine(veh, err)) != HEV_OK || (s = prepare_store(veh, err)) != HEV_OK)
         return s;
     return ops->prepare ? ops->prepare(veh, err) : HEV_OK;
