@@ -205,32 +205,6 @@ hev_status hev_cycle_stats(const hev_cycle *c, hev_cycle_summary *s)
 
 /* ---- EPA speed tolerance ------------------------------------------------ */
 
-void hev_cycle_epa_band(const hev_cycle *c, double t, double *lower, double *upper)
-{
-    double a = t - HEV_EPA_TIME_TOL_S, b = t + HEV_EPA_TIME_TOL_S;
-    double t0 = c->t[0], t1 = c->t[c->n - 1];
-    if (a < t0)
-        a = t0;
-    if (b > t1)
-        b = t1;
-    if (a > b) /* t entirely outside the trace: use the nearest end */
-        a = b = (t < t0 ? t0 : t1);
-    double va = hev_cycle_speed_at(c, a), vb = hev_cycle_speed_at(c, b);
-    double lo = va < vb ? va : vb, hi = va > vb ? va : vb;
-    for (int i = seg_index(c, a); i < c->n && c->t[i] <= b; ++i) {
-        if (c->t[i] < a)
-            continue;
-        if (c->v[i] < lo)
-            lo = c->v[i];
-        if (c->v[i] > hi)
-            hi = c->v[i];
-    }
-    if (lower)
-        *lower = lo - HEV_EPA_SPEED_TOL_MPS;
-    if (upper)
-        *upper = hi + HEV_EPA_SPEED_TOL_MPS;
-}
-
 /*
 ** seg_index from a hint: the index seg_index returns is the unique j with
 ** t[j] <= x < t[j+1] inside the span (0 below it, n-2 above), so a walk
@@ -250,10 +224,12 @@ static inline int seg_index_from(const hev_cycle *c, double x, int hint)
     return hint;
 }
 
-
-/* hev_cycle_epa_band's body with the window ends' segments walked from
-** *ha and *hb (the same arithmetic, the same segments; the segment of a
-** serves both its speed and the start of the scan, as there). */
+/* The EPA band at t: the window t -+ HEV_EPA_TIME_TOL_S within the trace,
+** the speeds at its ends and every sample inside it, widened by
+** HEV_EPA_SPEED_TOL_MPS (cycle.h); the
+** ends' segments walked from *ha and *hb (-1: seg_index's search; the same
+** segments either way), the segment of a serving both its speed and the
+** start of the scan. */
 static void band_from(const hev_cycle *c, double t, int *ha, int *hb, double *lower,
                       double *upper)
 {
@@ -279,6 +255,17 @@ static void band_from(const hev_cycle *c, double t, int *ha, int *hb, double *lo
     }
     *lower = lo - HEV_EPA_SPEED_TOL_MPS;
     *upper = hi + HEV_EPA_SPEED_TOL_MPS;
+}
+
+void hev_cycle_epa_band(const hev_cycle *c, double t, double *lower, double *upper)
+{
+    int ha = -1, hb = -1; /* no hints: seg_index's segments */
+    double lo, hi;
+    band_from(c, t, &ha, &hb, &lo, &hi);
+    if (lower)
+        *lower = lo;
+    if (upper)
+        *upper = hi;
 }
 
 void hev_cycle_epa_band_series(const hev_cycle *c, double t0, double dt, size_t n,
