@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "hevsim/units.h"
 #include "plot.h"
 
 hev_status plot_table_read(const char *path, plot_table *t, hev_error *err)
@@ -172,7 +173,7 @@ void plot_headline(const plot_table *t, char *buf, size_t size)
         n += (size_t)snprintf(buf + n, size - n, ", %.2f L/100 km%s", fuel / km * 100.0,
                               sc ? " (not SOC-corrected)" : "");
     else if (n < size && km > 0.0 && pc)
-        n += (size_t)snprintf(buf + n, size - n, ", %.1f Wh/km", e_out / 3600.0 / km);
+        n += (size_t)snprintf(buf + n, size - n, ", %.1f Wh/km", e_out / HEV_WH_J / km);
     if (n < size && sc)
         snprintf(buf + n, size - n, ", SOC %.1f -> %.1f %%", 100.0 * sc->v[0],
                  100.0 * sc->v[t->nrow - 1]);

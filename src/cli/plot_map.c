@@ -266,7 +266,7 @@ static double map_value(const plot_map_fig *f, double rpm, double tq, int *src)
         *src = (fl & HEV_LOOKUP_INFEASIBLE) ? SRC_INFEASIBLE
                : (fl & HEV_LOOKUP_OUT_OF_RANGE) ? SRC_OUTSIDE : SRC_MAP;
         double p = tq * w;
-        return p > 0.0 && kg_s > 0.0 ? fmin(kg_s * 3.6e9 / p, 2000.0) : 2000.0;
+        return p > 0.0 && kg_s > 0.0 ? fmin(kg_s * (1e3 * HEV_KWH_J) / p, 2000.0) : 2000.0;
     }
     *src = motor_in_box(f->mot, tq, w) ? SRC_MAP : SRC_OUTSIDE;
     return 100.0 * hev_motor_efficiency(f->mot, tq, w);

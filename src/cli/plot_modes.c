@@ -15,6 +15,7 @@
 
 #include "cli.h"
 #include "hevsim/powertrain.h"
+#include "hevsim/units.h"
 #include "plot.h"
 
 struct plot_modes_fig {
@@ -105,8 +106,8 @@ static void draw_speed(const plot_modes_fig *f, double x0, double x1)
     const plot_table *t = f->t;
     double hi = 1.0;
     for (int i = 0; i < t->nrow; ++i) {
-        hi = fmax(hi, 3.6 * (f->speed ? f->speed->v[i] : 0.0));
-        hi = fmax(hi, 3.6 * (f->trace ? f->trace->v[i] : 0.0));
+        hi = fmax(hi, HEV_MPS_TO_KMH * (f->speed ? f->speed->v[i] : 0.0));
+        hi = fmax(hi, HEV_MPS_TO_KMH * (f->trace ? f->trace->v[i] : 0.0));
     }
     plwind(x0, x1, 0.0, 1.08 * hi);
     plcol0(PLOT_C_GRID);
@@ -121,7 +122,7 @@ static void draw_speed(const plot_modes_fig *f, double x0, double x1)
         return;
     }
     for (int i = 0; i < t->nrow; ++i)
-        y[i] = 3.6 * c->v[i];
+        y[i] = HEV_MPS_TO_KMH * c->v[i];
     plcol0(PLOT_C_SERIES + 1);
     plwidth(1.4);
     plline(t->nrow, f->time->v, y);

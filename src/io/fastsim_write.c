@@ -35,7 +35,6 @@ static const double k_large_eff[11] = {0.83, 0.85, 0.87, 0.89, 0.90, 0.91,
 static const double k_small_eff[11] = {0.12, 0.16, 0.21, 0.29, 0.35, 0.42,
                                        0.75, 0.92, 0.93, 0.93, 0.92};
 static const double k_modern_max = 0.95;
-#define MPH_TO_MPS 0.44704
 #define FS_BUS_V 200.0 /* the store's open-circuit voltage (docs/fastsim.md) */
 #define FS_MOTOR_RPM_MAX 10000.0
 #define FS_ENGINE_RPM 3000.0
@@ -346,7 +345,7 @@ static void put_engine(FILE *f, const fs_spec *s)
     fprintf(f, "  max_torque:\n    source: \"fc_max_kw at every speed from 1000 rpm\"\n");
     fprintf(f, "    speed_rpm: [1000, 2000, 3000, 4000, 5000, 6000]\n    torque_nm: [");
     for (int i = 1; i <= 6; ++i)
-        fprintf(f, "%s%.8g", i > 1 ? ", " : "", s->fc_kw * 1e3 / (i * 1000.0 * HEV_PI / 30.0));
+        fprintf(f, "%s%.8g", i > 1 ? ", " : "", s->fc_kw * 1e3 / (i * 1000.0 * HEV_RPM_TO_RADS));
     fprintf(f, "]\n  fuel_model: table\n");
     fprintf(f, "  closed_throttle:\n    temp_c: [20, 90]\n    static_nm: [0, 0]\n"
                "    coulomb_nm: [0, 0]\n    viscous_nm: [0, 0]\n    compression_nm: [0, 0]\n");
@@ -369,7 +368,7 @@ static void put_engine(FILE *f, const fs_spec *s)
 /* The motor: efficiency by output-power fraction at every speed. */
 static void put_motor(FILE *f, const char *key, const fs_spec *s, double p_kw, bool lossless)
 {
-    const double wmax = FS_MOTOR_RPM_MAX * HEV_PI / 30.0;
+    const double wmax = FS_MOTOR_RPM_MAX * HEV_RPM_TO_RADS;
     const double w_corner = 0.05 * wmax; /* constant power from 500 rpm */
     const double t_peak = p_kw * 1e3 / w_corner;
     fprintf(f, "%s:\n  name: ", key);
@@ -395,7 +394,7 @@ static void put_motor(FILE *f, const char *key, const fs_spec *s, double p_kw, b
     ** curve is exact at that speed; one more torque covers full power at
     ** the corner speed (elsewhere: bilinear in the fraction tau*w/P) */
     const double rpm[6] = {500, 1000, 2500, 5000, 7500, 10000};
-    const double w5 = 0.5 * FS_MOTOR_RPM_MAX * HEV_PI / 30.0;
+    const double w5 = 0.5 * FS_MOTOR_RPM_MAX * HEV_RPM_TO_RADS;
     double tq[HEV_FS_MAX_LIST + 1];
     int nt = 0;
     for (int j = 1; j < s->n_mc; ++j) /* without the 0 point: torques must be > 0 */
@@ -408,7 +407,7 @@ static void put_motor(FILE *f, const char *key, const fs_spec *s, double p_kw, b
     for (int i = 0; i < 6; ++i) {
         fprintf(f, "      - [");
         for (int j = 0; j < nt; ++j) {
-            double frac = tq[j] * rpm[i] * HEV_PI / 30.0 / (p_kw * 1e3);
+            double frac = tq[j] * rpm[i] * HEV_RPM_TO_RADS / (p_kw * 1e3);
             double e = lossless ? 1.0 : interp(s->mc_x, s->mc_e, s->n_mc, frac);
             fprintf(f, "%s%.6g", j ? ", " : "", 100.0 * e);
         }
@@ -503,7 +502,7 @@ static void put_vehicle(FILE *f, const hev_fs_vehicle *v, const fs_spec *s)
     ** its top at 5.28 mph: a linear fade to 2 x 5.28 mph has that midpoint */
     fprintf(f, "brakes:\n  max_torque_nm: 20000\n  blending: parallel\n"
                "  regen_share: %.10g\n  regen_fade_speed_kmh: %.6g\n",
-            s->max_regen, 2.0 * (log(500.0) / 0.99 - 1.0) * MPH_TO_MPS * 3.6);
+            s->max_regen, 2.0 * (log(500.0) / 0.99 - 1.0) * HEV_MPH_TO_MPS * HEV_MPS_TO_KMH);
     if (s->conv) {
         put_engine(f, s);
         fprintf(f, "operating_line: {power_kw: [0, %.10g], speed_rpm: [%g, %g]}\n", s->fc_kw,
@@ -514,7 +513,7 @@ static void put_vehicle(FILE *f, const hev_fs_vehicle *v, const fs_spec *s)
         return;
     }
     if (s->bev) {
-        fprintf(f, "motor_ratio: %.8g\n", 0.8 * FS_MOTOR_RPM_MAX * HEV_PI / 30.0 * s->r_wheel / 45.0);
+        fprintf(f, "motor_ratio: %.8g\n", 0.8 * FS_MOTOR_RPM_MAX * HEV_RPM_TO_RADS * s->r_wheel / 45.0);
         put_motor(f, "motor", s, s->mc_kw, false);
         put_store(f, s);
         fprintf(f, "accessory_power_w: %.10g\n", s->aux_kw * 1e3);
@@ -528,7 +527,7 @@ static void put_vehicle(FILE *f, const hev_fs_vehicle *v, const fs_spec *s)
         put_motor(f, "generator", s, s->fc_kw, true);
         /* the traction motor geared so 45 m/s turns it at 80 % of its maximum */
         fprintf(f, "generator_ratio: 1\nmotor_ratio: %.8g\n",
-                0.8 * FS_MOTOR_RPM_MAX * HEV_PI / 30.0 * s->r_wheel / 45.0);
+                0.8 * FS_MOTOR_RPM_MAX * HEV_RPM_TO_RADS * s->r_wheel / 45.0);
     }
     put_motor(f, "motor", s, s->mc_kw, false);
     put_store(f, s);
@@ -544,7 +543,7 @@ static void put_vehicle(FILE *f, const hev_fs_vehicle *v, const fs_spec *s)
             s->soc_max - 0.05 * (s->soc_max - s->soc_min), s->soc_min + 0.1 * (s->soc_max - s->soc_min));
     fprintf(f, "  v_engine_on_kmh: %.10g\n  p_on_threshold_kw: %.10g\n  p_off_threshold_kw: %.10g\n"
                "  t_min_on_s: %.10g\n  k_soc_kw: %.10g\n",
-            s->mph_fc_on * MPH_TO_MPS * 3.6, s->kw_fc_on, 0.5 * s->kw_fc_on, s->t_min_on,
+            s->mph_fc_on * HEV_MPH_TO_MPS * HEV_MPS_TO_KMH, s->kw_fc_on, 0.5 * s->kw_fc_on, s->t_min_on,
             s->fc_kw * 2.0);
     fprintf(f, "  fastsim:\n    accel_buffer_mph: %.10g\n    accel_buffer_soc_share: %.10g\n"
                "    high_acc_buffer_soc: %.10g\n    chg_to_fc_max_eff: %.10g\n"

@@ -82,7 +82,7 @@ static hev_status read_ems_fastsim(hev_cfg *c, hev_node *ems, hev_ems_fastsim *f
     bool ss = f->stop_start != 0;
     hev_status s;
     if ((s = hev_cfg_check_keys(c, m, keys)) ||
-        (s = hev_cfg_num(c, m, "accel_buffer_mph", 0.44704, 0.0, 1e3, false,
+        (s = hev_cfg_num(c, m, "accel_buffer_mph", HEV_MPH_TO_MPS, 0.0, 1e3, false,
                          &f->accel_buffer_speed)) ||
         (s = hev_cfg_num(c, m, "accel_buffer_soc_share", 1.0, 0.0, 1.0, false,
                          &f->accel_buffer_share)) ||
@@ -97,7 +97,7 @@ static hev_status read_ems_fastsim(hev_cfg *c, hev_node *ems, hev_ems_fastsim *f
         (s = hev_cfg_bool(c, m, "stop_start", false, &ss)) ||
         (s = hev_cfg_num(c, m, "max_fc_eff_kw", HEV_KW, 0.0, 1e4, false, &f->max_fc_eff)) ||
         (s = hev_cfg_num(c, m, "mc_peak_eff", 1.0, 0.0, 1.0, false, &f->mc_peak_eff)) ||
-        (s = hev_cfg_num(c, m, "ess_max_kwh", 3.6e6, 0.0, 1e5, false, &f->ess_energy)))
+        (s = hev_cfg_num(c, m, "ess_max_kwh", HEV_KWH_J, 0.0, 1e5, false, &f->ess_energy)))
         return s;
     f->stop_start = ss ? 1 : 0;
     return HEV_OK;

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "hevsim/numerics.h"
+#include "hevsim/units.h"
 
 hev_soc_corr_options hev_soc_corr_options_default(void)
 {
@@ -242,7 +243,7 @@ static void linear_fit(const lin_sums *L, const hev_results *best, hev_soc_corre
         out->lin_ok = fmax(fabs(L->demin), fabs(L->demax)) < 1e-3 * scale;
     } else {
         double b = (L->sxy / n - mx * my) / vxx;
-        out->lin_slope = b * 3.6e6; /* per kWh */
+        out->lin_slope = b * HEV_KWH_J; /* per kWh */
         out->lin_fuel_l_per_100km = my - b * mx;
         out->lin_ok = isfinite(out->lin_fuel_l_per_100km);
     }
