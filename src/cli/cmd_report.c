@@ -181,11 +181,7 @@ static void draw_report(const hev_vehicle *veh, const hev_results *r, const plot
 static int report_run(const report_args *a, const hev_vehicle *veh, const hev_cycle *cyc,
                       const char *dest)
 {
-    hev_sim_options opt = hev_sim_options_default();
-    opt.mode = cli_mode(a->forward, a->dynamic);
-    opt.dt = a->dt > 0.0 ? a->dt : cli_default_dt(opt.mode);
-    opt.ems = a->ems;
-    opt.soc_initial = a->soc;
+    hev_sim_options opt = cli_sim_options(a->forward, a->dynamic, a->dt, a->ems, a->soc);
     hev_sim *sim = NULL;
     hev_results res;
     char csv[1200];

@@ -331,6 +331,17 @@ static void run_warnings(const char *cmd, const cli_run_args *a, const hev_vehic
                 cmd, a->dt);
 }
 
+hev_sim_options cli_sim_options(bool forward, bool dynamic, double dt, const char *ems,
+                                double soc)
+{
+    hev_sim_options opt = hev_sim_options_default();
+    opt.mode = cli_mode(forward, dynamic);
+    opt.dt = dt > 0.0 ? dt : cli_default_dt(opt.mode);
+    opt.ems = ems;
+    opt.soc_initial = soc;
+    return opt;
+}
+
 int cli_run_begin(int argc, char **argv, const char *cmd, cli_run_args *a, hev_vehicle **veh,
                   hev_cycle *cyc, hev_sim_options *opt)
 {
@@ -348,11 +359,7 @@ int cli_run_begin(int argc, char **argv, const char *cmd, cli_run_args *a, hev_v
         return cli_fail_lookup(&err, CLI_NAME_CYCLE, a->cycle);
     }
     run_warnings(cmd, a, *veh, cyc);
-    *opt = hev_sim_options_default();
-    opt->mode = cli_mode(a->forward, a->dynamic);
-    opt->dt = a->dt > 0.0 ? a->dt : cli_default_dt(opt->mode);
-    opt->ems = a->ems;
-    opt->soc_initial = a->soc;
+    *opt = cli_sim_options(a->forward, a->dynamic, a->dt, a->ems, a->soc);
     if (a->cold)
         opt->engine_start_temp = (*veh)->temperature; /* the vehicle's ambient_temp_c */
     else if (a->has_engine_temp)

@@ -125,10 +125,7 @@ static int check_point(const study *st, const hev_override *ov, int n, bool crea
             cli_did_you_mean(CLI_NAME_EMS, st->ems[e]);
             break;
         }
-        hev_sim_options opt = hev_sim_options_default();
-        opt.mode = study_mode(st);
-        opt.dt = st->dt > 0.0 ? st->dt : cli_default_dt(opt.mode);
-        opt.ems = st->ems[e];
+        hev_sim_options opt = cli_sim_options(st->forward, st->dynamic, st->dt, st->ems[e], -1.0);
         hev_sim *sim = NULL;
         if (create && hev_sim_create(v, &st->cycle[0], &opt, &sim, &err) != HEV_OK)
             rc = cli_fail(&err);

@@ -53,6 +53,10 @@ cli_optspec cli_vehicle_spec(const char *cmd, const cli_opt *opts);
 hev_sim_mode cli_mode(bool forward, bool dynamic);
 const char *cli_mode_name(hev_sim_mode mode);
 double cli_default_dt(hev_sim_mode mode);
+/* The simulation options of --forward / --dynamic, --dt (<= 0: the mode's
+** default), --ems (NULL: the vehicle's) and --soc (< 0: the vehicle's). */
+hev_sim_options cli_sim_options(bool forward, bool dynamic, double dt, const char *ems,
+                                double soc);
 /* The start of run, balance and bench (cmd): parses the options into a,
 ** loads the vehicle and the cycle, fills the simulation options. Returns -1
 ** on success (free *veh and *cyc), else the exit code (message printed;

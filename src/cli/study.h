@@ -76,11 +76,6 @@ typedef struct study_values {
 /* An empty study (grid, seed 1, vehicle's strategy, udds once parsed). */
 void study_init(study *st);
 
-/* The study's simulation mode (--forward / --dynamic). */
-static inline hev_sim_mode study_mode(const study *st)
-{
-    return st->dynamic ? HEV_SIM_DYNAMIC : st->forward ? HEV_SIM_FORWARD : HEV_SIM_BACKWARD;
-}
 void study_free(study *st);
 
 /* Option handlers (message printed, exit status returned; CLI_EXIT_OK). */

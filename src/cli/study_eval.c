@@ -43,10 +43,7 @@ void study_eval(const study *st, const hev_override *ov, int n, const hev_cycle 
     }
     snprintf(out->ems, sizeof out->ems, "%s", cli_ems_name(veh, ems));
     out->mass_kg = veh->body.mass;
-    hev_sim_options opt = hev_sim_options_default();
-    opt.mode = study_mode(st);
-    opt.dt = st->dt > 0.0 ? st->dt : cli_default_dt(opt.mode);
-    opt.ems = ems;
+    hev_sim_options opt = cli_sim_options(st->forward, st->dynamic, st->dt, ems, -1.0);
     hev_sim *sim = NULL;
     if (hev_sim_create(veh, cyc, &opt, &sim, &err) != HEV_OK)
         fail(out, &err, false);

@@ -74,7 +74,7 @@ char *sweep_header(const study *st, sweep_fmt f)
         for (int i = 0; i < st->n_ems; ++i)
             snprintf(ems + strlen(ems), sizeof ems - strlen(ems), "%s%s", i ? "," : "",
                      st->ems[i] ? st->ems[i] : "the vehicle's own");
-        const hev_sim_mode mode = study_mode(st);
+        const hev_sim_mode mode = cli_mode(st->forward, st->dynamic);
         const hev_csv_meta m = {st->vehicle, cycles, cli_mode_name(mode), ems,
                                 st->dt > 0.0 ? st->dt : cli_default_dt(mode)};
         hev_csv_write_meta(t.f, &m);
@@ -170,7 +170,7 @@ static char *json_row(const study *st, long k, const char *cycle, const study_va
 {
     cJSON *o;
     if (r->status == CLI_EXIT_OK && veh) {
-        o = cli_results_json(veh, cycle, r->ems, study_mode(st), &r->r);
+        o = cli_results_json(veh, cycle, r->ems, cli_mode(st->forward, st->dynamic), &r->r);
         cli_json_num(o, "mass_kg", r->mass_kg);
         if (r->has_perf) {
             cJSON *p = cJSON_AddObjectToObject(o, "perf");
