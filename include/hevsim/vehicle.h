@@ -100,12 +100,12 @@ struct hev_vehicle {
     ** temperature (hev_engine_temp_factor), -, used by every engine
     ** evaluation; like the fields above, refreshed by preparing the vehicle */
     double lambda_hot[HEV_SPECIES_COUNT];
-    /* ideal_parallel with a motor: its fixed speed (half the maximum), the
-    ** envelope's motoring and braking mechanical powers there, the
+    /* ideal_parallel with a motor, at its fixed speed (half the maximum): the
+    ** envelope's motoring and braking mechanical powers, the
     ** electrical powers at them (drawn; fed, as a magnitude) and the braking
     ** power whose output feeds the accessories (pt_ideal_parallel.c); 0
     ** otherwise */
-    double ip_w, ip_p_drive, ip_p_regen, ip_e_drive, ip_e_regen, ip_regen_for_acc;
+    double ip_p_drive, ip_p_regen, ip_e_drive, ip_e_regen, ip_regen_for_acc;
 };
 
 /* While on, loads keep the component files they read (the definition read

@@ -93,9 +93,10 @@ static void motor_limits(const hev_vehicle *veh, const hev_pt_state *st, double 
         return;
     const double p_acc = veh->accessory_power;
     /* the envelope and its electrical powers at the fixed speed: ip_prepare's */
-    *up = drive_mech_for_draw(veh, veh->ip_w, veh->ip_p_drive, st->p_store_discharge_max - p_acc,
+    const double wm = motor_speed(veh);
+    *up = drive_mech_for_draw(veh, wm, veh->ip_p_drive, st->p_store_discharge_max - p_acc,
                               veh->ip_e_drive);
-    *dn = regen_mech_for_room(veh, veh->ip_w, veh->ip_p_regen, st->p_store_charge_max + p_acc,
+    *dn = regen_mech_for_room(veh, wm, veh->ip_p_regen, st->p_store_charge_max + p_acc,
                               veh->ip_e_regen);
 }
 
@@ -312,7 +313,6 @@ static hev_status ip_prepare(hev_vehicle *veh, hev_error *err)
                              "ideal_parallel runs the motor at half its maximum speed, where "
                              "its envelope must give torque");
     /* what every step asks of the motor at its fixed speed, once */
-    veh->ip_w = wm;
     veh->ip_p_drive = hev_motor_max_torque(&veh->motor, wm) * wm;
     veh->ip_p_regen = hev_motor_max_regen_torque(&veh->motor, wm) * wm;
     veh->ip_e_drive = motor_elec(veh, veh->ip_p_drive, wm);
