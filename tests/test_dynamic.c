@@ -372,6 +372,41 @@ static void test_shift_ramp_hysteresis(void **state)
     hev_vehicle_free(veh);
 }
 
+/*
+** A store at its SOC floor can give nothing, so it cannot crank an engine its
+** machines start (power split, series, seed-parallel, P2): the run goes on
+** without error (the crank is limited to what the store can give: none), the
+** engine never runs (no fuel), the vehicle stays at rest (no traction either),
+** and the SOC never goes below the floor.
+*/
+static void test_store_floor_no_crank(void **state)
+{
+    (void)state;
+    static const char *const names[] = {"power-split", "seed-series", "seed-parallel", "p2"};
+    hev_cycle cyc;
+    hev_test_stop_go_cycle(1, &cyc);
+    for (int i = 0; i < 4; ++i) {
+        hev_vehicle *veh = hev_test_vehicle(names[i]);
+        assert_int_equal(veh->store.kind, HEV_STORE_BATTERY);
+        const double floor = veh->store.def.battery.soc_min;
+        hev_sim_options o = hev_sim_options_default();
+        o.soc_balance = false;
+        o.mode = HEV_SIM_DYNAMIC;
+        o.dt = 0.01;
+        o.soc_initial = floor;
+        hev_results r;
+        hev_error err;
+        if (hev_simulate(veh, &cyc, &o, &r, &err) != HEV_OK)
+            fail_msg("%s from SOC %g: %s", names[i], floor, err.message);
+        assert_true(r.fuel_kg == 0.0);
+        assert_true(r.distance_m < 1e-9);
+        assert_true(r.soc_min >= floor - 1e-12);
+        assert_true(r.audit.residual_rel <= HEV_AUDIT_TOL);
+        hev_vehicle_free(veh);
+    }
+    hev_cycle_free(&cyc);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -384,6 +419,7 @@ int main(void)
         cmocka_unit_test(test_converter_stall),
         cmocka_unit_test(test_coastdown_rotating_inertia),
         cmocka_unit_test(test_shift_ramp_hysteresis),
+        cmocka_unit_test(test_store_floor_no_crank),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

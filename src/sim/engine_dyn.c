@@ -117,6 +117,11 @@ double dyn_engine_gate(dyn_engine *de, const hev_vehicle *veh, double p_req, dou
     return -1.0;
 }
 
+bool dyn_engine_starting(const dyn_engine *de)
+{
+    return de->active && de->starting;
+}
+
 bool dyn_engine_cranks(const dyn_engine *de, bool want_on)
 {
     return de->active && want_on &&
@@ -169,6 +174,12 @@ static void crank_split(const dyn_engine *de, const hev_vehicle *veh, double tau
     s->react_elec_j += hev_fmax(dp2, tr * wr) * h;
 }
 
+/* run_free's sub-steps over dt: of at most the governor's sample time. */
+static int sub_steps(const hev_engine_def *d, double dt)
+{
+    return dt <= d->gov_ts * (1.0 + 1e-9) ? 1 : (int)ceil(dt / d->gov_ts - 1e-9);
+}
+
 /*
 ** The machine unloaded (off, cranking, idle) or idling against load_torque,
 ** in sub-steps of at most the governor's sample time, each booked from the
@@ -184,12 +195,12 @@ static hev_status run_free(dyn_engine *de, const hev_vehicle *veh, bool want_on,
         de->state_s[HEV_ENGINE_OFF] += dt; /* at rest and left there: nothing moves */
         return HEV_OK;
     }
-    const int n = dt <= d->gov_ts * (1.0 + 1e-9) ? 1 : (int)ceil(dt / d->gov_ts - 1e-9);
+    const int n = sub_steps(d, dt);
     const double h = dt / n;
     hev_engine_inputs in;
     memset(&in, 0, sizeof in);
     in.run = want_on;
-    const double tau_c = de->crank_clutch ? de->crank_tau_step : de->crank_torque;
+    const double tau_c = de->crank_motor ? de->crank_tau_step : de->crank_torque;
     in.starter_torque = tau_c;
     in.ambient_temp = veh->temperature;
     in.idle_load = load_torque;
@@ -215,11 +226,11 @@ static hev_status run_free(dyn_engine *de, const hev_vehicle *veh, bool want_on,
             s->crank_elec_j += crank_electric(de, tau_c, wc, h);
             s->slip_j += tau_c * (wc - wm) * h;
         } else if (cranked) {
-            s->crank_mech_j += de->crank_torque * wm * h;
+            s->crank_mech_j += tau_c * wm * h;
             if (veh->arch == HEV_ARCH_POWER_SPLIT && de->crank_motor)
-                crank_split(de, veh, de->crank_torque, wm, h, s);
+                crank_split(de, veh, tau_c, wm, h, s);
             else
-                s->crank_elec_j += crank_electric(de, de->crank_torque, wm, h);
+                s->crank_elec_j += crank_electric(de, tau_c, wm, h);
         }
         s->fuel_kg += o.fuel_rate * h;
         s->fuel_j += o.fuel_power * h;
@@ -348,22 +359,46 @@ static void run_on(dyn_engine *de, const hev_vehicle *veh, double p_batt_min, do
 }
 
 /*
-** P2: the crank torque of the step, the full crank torque unless the motor's
-** extra draw for it at the clutch's drive speed (the motor's, at least the
-** engine's: its speed now or the firing speed it reaches) would take the store beyond what it can
-** give (room, W): then the largest torque within it (bisection; the start
-** takes longer).
+** The crank's electrical draw, W, at crank torque tau (crankshaft) with the
+** engine at speed w: P2 through its slipping clutch at the motor's speed
+** (at least the engine's); the power split's MG1 and MG2 as crank_split
+** books them; else the crank machine at its geared speed (crank_electric).
 */
-static double clutch_crank_torque(const dyn_engine *de, const hev_vehicle *veh, double room)
+static double crank_draw(const dyn_engine *de, const hev_vehicle *veh, double tau, double w)
 {
-    const double wc = hev_fmax(hev_fmax(de->crank_w_mot, veh->engine.w_fire), de->st.speed);
+    if (de->crank_clutch)
+        return hev_motor_elec_power(de->crank_motor, tau, hev_fmax(de->crank_w_mot, w));
+    if (veh->arch == HEV_ARCH_POWER_SPLIT) {
+        sub_sums s;
+        memset(&s, 0, sizeof s);
+        crank_split(de, veh, tau, w, 1.0, &s);
+        return s.crank_elec_j + s.react_elec_j;
+    }
+    return crank_electric(de, tau, w, 1.0);
+}
+
+/*
+** The crank torque of the step: the full crank torque unless its draw would
+** take the store beyond what it can give (room, W); then the largest torque
+** within it (bisection; the start takes longer; none with no room: the
+** engine waits). The draw is taken at the highest speed a cranked sub-step
+** can average: the firing speed (or the engine's, if higher), plus, but for
+** P2 whose clutch sets the speed, half a sub-step's rise under the full
+** torque (h = dt/n of run_free).
+*/
+static double crank_torque_within(const dyn_engine *de, const hev_vehicle *veh, double room,
+                                  double h)
+{
     const double tau = de->crank_torque;
-    if (hev_motor_elec_power(de->crank_motor, tau, wc) <= room)
+    double wc = hev_fmax(veh->engine.w_fire, de->st.speed);
+    if (!de->crank_clutch)
+        wc += 0.5 * tau * h / de->def.inertia;
+    if (crank_draw(de, veh, tau, wc) <= room)
         return tau;
     double lo = 0.0, hi = tau;
     for (int i = 0; i < 40; ++i) {
         const double mid = 0.5 * (lo + hi);
-        if (hev_motor_elec_power(de->crank_motor, mid, wc) <= room)
+        if (crank_draw(de, veh, mid, wc) <= room)
             lo = mid;
         else
             hi = mid;
@@ -412,17 +447,18 @@ hev_status dyn_engine_apply(dyn_engine *de, const hev_vehicle *veh, bool want_on
     }
     sub_sums s;
     memset(&s, 0, sizeof s);
-    if (de->crank_clutch) {
+    if (de->crank_clutch)
         de->crank_w_mot = fabs(ev->mot_speed);
-        de->crank_tau_step = clutch_crank_torque(de, veh, ev->p_batt - p_batt_min);
-    }
+    if (de->crank_motor && dyn_engine_cranks(de, want_on))
+        de->crank_tau_step = crank_torque_within(de, veh, ev->p_batt - p_batt_min,
+                                                 dt / sub_steps(&de->def, dt));
     hev_status st = run_free(de, veh, want_on, load, dt, &s);
     if (st != HEV_OK)
         return st;
     book_free(de, veh, &s, load, eval_on, dt, ev, bk);
     if (split && s.crank_mech_j > 0.0) { /* the machines as they crank (the record) */
         const hev_ecvt_def *set = &veh->ecvt;
-        const double ts = de->crank_torque / de->k_crank;
+        const double ts = de->crank_tau_step / de->k_crank;
         ev->gen_torque = ts;
         ev->gen_speed = de->st.speed * de->k_crank - set->n_ring / set->n_sun * de->ring_speed;
         ev->mot_torque += ts * set->n_ring / set->n_sun / set->mg2_ratio;

@@ -43,7 +43,7 @@ typedef struct dyn_engine {
     bool crank_clutch;         /* P2: it cranks through the slipping disconnect clutch at
                                   its own speed crank_w_mot (the step's motor speed) */
     double crank_w_mot;        /* rad/s */
-    double crank_tau_step;     /* P2: the crank torque of this step, N*m (crank_torque, less
+    double crank_tau_step;     /* the crank torque of this step, N*m (crank_torque, less
                                   where the store cannot also feed it) */
     double crank_torque;       /* N*m at the crankshaft while cranking */
     double starter_eff;        /* 12 V starter efficiency (conventional), - */
@@ -74,6 +74,9 @@ void dyn_engine_init(dyn_engine *de, const hev_vehicle *veh, double temp);
 ** the line's at the speed it reaches; slowing down, the request stands and
 ** the shaft runs down on its own. */
 double dyn_engine_gate(dyn_engine *de, const hev_vehicle *veh, double p_req, double dt);
+
+/* Is a start under way (cranked, not yet run up to speed)? */
+bool dyn_engine_starting(const dyn_engine *de);
 
 /* Will a step that wants the engine on crank it (off or cranking now)? */
 bool dyn_engine_cranks(const dyn_engine *de, bool want_on);
