@@ -33,6 +33,8 @@ typedef struct hev_ems_state {
     bool engine_on;      /* decision of the previous step */
     double t_on;         /* time the engine has been on (since last start), s */
     double t_off;        /* time it has been off, s */
+    bool prev_on;        /* engine_on and t_on before the last decision (hev_ems_keep_on) */
+    double prev_t_on;
     double integral;     /* integrator for SOC feedback (strategy-defined) */
     double s;            /* current equivalence factor (ECMS), - */
     long step;           /* index of the step being decided */
@@ -106,6 +108,11 @@ hev_status hev_ems_init_limited(const hev_ems_strategy *s, const hev_vehicle *ve
 hev_status hev_ems_decide(const hev_vehicle *veh, const hev_ems_params *p,
                           hev_ems_state *st, const hev_pt_state *pst,
                           const hev_demand *d, double *p_engine);
+/* The last decision was off, but the engine stays on over its step (dt, s):
+** a dynamic run's start under way runs to its end. The on/off timers are
+** those an "on" decision would have left, so the strategy's minimum on
+** time counts from the start. No effect when the decision was on. */
+void hev_ems_keep_on(hev_ems_state *st, double dt);
 /* Releases strategy-owned memory (safe to call twice). */
 void hev_ems_release(hev_ems_state *st);
 

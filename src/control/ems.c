@@ -255,6 +255,8 @@ hev_status hev_ems_decide(const hev_vehicle *veh, const hev_ems_params *p, hev_e
     if (st->eval_valid && st->eval_p != *p_engine)
         st->eval_valid = false; /* kept for another power than decided */
     bool on = *p_engine >= 0.0;
+    st->prev_on = st->engine_on;
+    st->prev_t_on = st->t_on;
     if (on) {
         st->t_on = st->engine_on ? st->t_on + d->dt : d->dt;
         st->t_off = 0.0;
@@ -265,6 +267,15 @@ hev_status hev_ems_decide(const hev_vehicle *veh, const hev_ems_params *p, hev_e
     st->engine_on = on;
     st->step++;
     return HEV_OK;
+}
+
+void hev_ems_keep_on(hev_ems_state *st, double dt)
+{
+    if (st->engine_on)
+        return;
+    st->t_on = st->prev_on ? st->prev_t_on + dt : dt;
+    st->t_off = 0.0;
+    st->engine_on = true;
 }
 
 void hev_ems_release(hev_ems_state *st)

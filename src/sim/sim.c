@@ -886,7 +886,13 @@ static hev_status phase_ems(hev_sim *sim, run_state *rs, step_vals *st, hev_erro
     /* dynamic: the decision goes through the engine's states (a start
     ** takes the time it takes: the engine off until it runs) */
     st->want_on = st->p_eng >= 0.0;
-    if (sim->opt.mode == HEV_SIM_DYNAMIC)
+    if (dyn && !st->want_on && dyn_engine_starting(&sim->dyn)) {
+        /* a start under way runs to its end (an engine controller does not
+        ** abort a crank): on, for the energy manager's hold times too */
+        st->want_on = true;
+        hev_ems_keep_on(&sim->ems, sim->opt.dt);
+    }
+    if (dyn)
         st->p_eng = dyn_engine_gate(&sim->dyn, veh, st->p_eng, sim->opt.dt);
     /* seed-parallel cranks in 110, which takes the ring off the wheels */
     rs->ps.cranking = dyn && veh->arch == HEV_ARCH_PARALLEL &&
