@@ -334,6 +334,48 @@ static void test_no_nan(void **state)
     }
 }
 
+/*
+** Nothing feasible: the admissible candidates are those with the smallest
+** shortfall of all; a miss due to the motor alone is preferred only among
+** those (a motor-only miss that is larger is not taken: an engine-off EV
+** point beyond the motor's speed delivers nothing).
+*/
+static hev_eval miss_eval(double shortfall, unsigned flags)
+{
+    hev_eval e;
+    memset(&e, 0, sizeof e);
+    e.feasible = false;
+    e.flags = flags | HEV_PT_SHORTFALL;
+    e.shortfall_force = shortfall;
+    return e;
+}
+
+static void test_admissible_smallest_miss(void **state)
+{
+    (void)state;
+    int adm[4];
+    /* the motor-only miss (EV at zero traction) is the largest: not taken */
+    hev_eval a[3] = {miss_eval(2232.0, HEV_PT_MOTOR_LIMIT), miss_eval(948.0, HEV_PT_ENGINE_LIMIT),
+                     miss_eval(485.0, HEV_PT_ENGINE_LIMIT)};
+    assert_int_equal(hev_ems_admissible(a, 3, adm), 1);
+    assert_int_equal(adm[0], 0);
+    assert_int_equal(adm[1], 0);
+    assert_int_equal(adm[2], 1);
+    /* equal smallest misses: the motor-only ones among them */
+    hev_eval b[3] = {miss_eval(100.0, HEV_PT_MOTOR_LIMIT), miss_eval(100.0, HEV_PT_ENGINE_LIMIT),
+                     miss_eval(300.0, HEV_PT_MOTOR_LIMIT)};
+    assert_int_equal(hev_ems_admissible(b, 3, adm), 1);
+    assert_int_equal(adm[0], 1);
+    assert_int_equal(adm[1], 0);
+    assert_int_equal(adm[2], 0);
+    /* a feasible candidate: only the feasible ones */
+    hev_eval c[2] = {miss_eval(1.0, HEV_PT_MOTOR_LIMIT), miss_eval(0.0, 0)};
+    c[1].feasible = true;
+    c[1].flags = 0;
+    assert_int_equal(hev_ems_admissible(c, 2, adm), 1);
+    assert_int_equal(adm[1], 1);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -344,6 +386,7 @@ int main(void)
         cmocka_unit_test(test_ecms_monotone),
         cmocka_unit_test(test_dp_grid_convergence),
         cmocka_unit_test(test_no_nan),
+        cmocka_unit_test(test_admissible_smallest_miss),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }

@@ -29,13 +29,40 @@ static hev_status ecms_init(const hev_vehicle *veh, const hev_ems_params *p,
 }
 
 /*
+** Nothing admissible: the candidate with the smallest shortfall among those
+** the store delivers that keep the SOC window, so a demand no candidate
+** meets is not met from the store's last reserve (the engine then cannot be
+** started in a dynamic run: the vehicle would be stranded); none such:
+** fallback, the smallest shortfall of all.
+*/
+static double least_within(const hev_store_pt *sp, double soc, double win_lo, double win_hi,
+                           double dt, const hev_eval *ev, const int *ok, const double *pe,
+                           int n, double fallback)
+{
+    double least = INFINITY, p = fallback;
+    for (int u = 0; u < n; ++u) {
+        double cur, pchem, dsoc;
+        if (!ok[u] || !hev_store_pt_power(sp, ev[u].p_batt, dt, &cur, &pchem, &dsoc))
+            continue;
+        if ((dsoc < 0.0 && soc + dsoc < win_lo) || (dsoc > 0.0 && u != 0 && soc + dsoc > win_hi))
+            continue;
+        if (ev[u].shortfall_force < least) {
+            least = ev[u].shortfall_force;
+            p = pe[u];
+        }
+    }
+    return p;
+}
+
+/*
 ** One decision. Candidates: off, then HEV_ECMS_LEVELS powers over the
 ** engine's range. Infeasible candidates (demand not met, limits) are skipped;
 ** so are those the store model cannot deliver and those that would take the
 ** SOC out of the vehicle's window [soc_min, soc_max], kept 0.005 inside the
 ** store's own hard window (regen with the engine off excepted). Minimum on/off times exclude
 ** switching unless nothing else is feasible. When no candidate is feasible
-** the one with the smallest shortfall is taken (the sim reports the miss).
+** the one with the smallest shortfall is taken (the sim reports the miss),
+** within the SOC window if any is (least_within).
 */
 static hev_status ecms_decide(const hev_vehicle *veh, const hev_ems_params *p,
                               hev_ems_state *st, const hev_pt_state *pst,
@@ -107,7 +134,7 @@ static hev_status ecms_decide(const hev_vehicle *veh, const hev_ems_params *p,
     else if (isfinite(forced_j))
         *p_engine = forced_p;
     else
-        *p_engine = least_p;
+        *p_engine = least_within(&sp, pst->soc, win_lo, win_hi, d->dt, ev, ok, pe, n, least_p);
     /* integral of the SOC error (anti-windup: only while s stays positive) */
     double e = p->soc_target - pst->soc;
     double integral = st->integral + e * d->dt;

@@ -173,11 +173,12 @@ int hev_ems_admissible(const hev_eval *ev, int n, int *adm)
     }
     if (count > 0)
         return count;
-    /* prefer misses due to the motor alone; else the smallest miss of any kind */
-    const int any = !isfinite(smin);
-    const double lim = (any ? smin_any : smin) * (1.0 + 1e-9) + 1e-6;
+    /* the smallest miss; among those, the misses due to the motor alone if
+    ** one is (a motor-only miss larger than the smallest is not taken) */
+    const double lim = smin_any * (1.0 + 1e-9) + 1e-6;
     if (!isfinite(lim))
         return 0;
+    const int any = !(smin <= lim);
     for (int i = 0; i < n; ++i) {
         if (ev[i].feasible || ev[i].flags == ~0u || (ev[i].flags & HEV_EMS_BEYOND_STORE) ||
             !isfinite(ev[i].fuel_kg_s) || !isfinite(ev[i].p_batt))

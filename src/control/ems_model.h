@@ -67,8 +67,8 @@ void hev_ems_check_store(const hev_pt_state *pst, hev_eval *ev);
 ** Which of n evaluated candidates of one step an optimiser may pick:
 ** feasible ones; or, when none is (the demand cannot be met whatever the
 ** engine does), those with the step's smallest shortfall force (+1e-9
-** relative, +1e-6 N) -- among those whose only limit is the motor's if there
-** are any, else among all. The simulation then reports the trace miss.
+** relative, +1e-6 N) of all -- of those, the ones whose only limit is the
+** motor's if there are any. The simulation then reports the trace miss.
 ** Candidates with flags == ~0u (not evaluated) or HEV_EMS_BEYOND_STORE never
 ** qualify. adm[i] = 0/1.
 ** Returns the number admissible.
