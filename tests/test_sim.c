@@ -118,6 +118,38 @@ static void backward_forward_agree(void **state)
     }
 }
 
+/*
+** Forward at the backward step (1 s, FASTSim's own step): the driver's
+** gains are tuned for 0.1 s, so at 1 s its feedback is held within one
+** step's reach (sim.c, driver_gain_bound) and it still follows the trace:
+** fuel (BEV: Wh/km) within 2 % of the backward run at the same step, the
+** distance within 1 %, inside the EPA band. (Unbounded, the driver rang
+** between full throttle and full brake: UDDS at 12.1 L/100 km for
+** seed-parallel against 3.8 backward, 246 samples off the trace.)
+*/
+static void forward_at_backward_step(void **state)
+{
+    (void)state;
+    const char *vs[] = {"seed-series", "seed-parallel", "power-split", "p2", "conventional",
+                        "bev"};
+    hev_cycle c;
+    hev_test_cycle("udds", &c);
+    for (int i = 0; i < 6; ++i) {
+        hev_vehicle *v = hev_test_vehicle(vs[i]);
+        hev_results b = run(v, &c, HEV_SIM_BACKWARD, 1.0, NULL);
+        hev_results f = run(v, &c, HEV_SIM_FORWARD, 1.0, NULL);
+        if (f.trace_miss)
+            fail_msg("%s: forward at 1 s leaves the EPA band", vs[i]);
+        if (v->has_engine)
+            assert_rel(f.fuel_kg, b.fuel_kg, 0.02);
+        else
+            assert_rel(f.elec_wh_per_km, b.elec_wh_per_km, 0.02);
+        assert_rel(f.distance_m, b.distance_m, 0.01);
+        hev_vehicle_free(v);
+    }
+    hev_cycle_free(&c);
+}
+
 /* Results converge as dt halves (backward 0.5, 0.25, 0.125 s; forward 0.1,
 ** 0.05, 0.025 s): successive changes shrink or are already below 0.1 %.
 ** Backward starts at 0.5 s: from 1 s to 0.5 s the conventional car's gear
@@ -386,6 +418,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(audit_closes_everywhere),
         cmocka_unit_test(backward_forward_agree),
+        cmocka_unit_test(forward_at_backward_step),
         cmocka_unit_test(converges_with_dt),
         cmocka_unit_test(example_3_3),
         cmocka_unit_test(example_3_4),

@@ -828,6 +828,25 @@ static void phase_cycle(const hev_sim *sim, int k, step_vals *st)
 ** trace's own demand over the largest force at this speed) as a force, and
 ** the body dynamics under that force.
 */
+/*
+** The driver's feedback within one step's reach: a unit of u changes the
+** end speed by up to g = F*dt/m (F the larger of the drive force fm and the
+** brake force it commands per unit of u), so a proportional gain above 1/g
+** overshoots the error within the step and, at twice that, diverges (the
+** gains are tuned for 0.1 s steps: a 1 s forward run rang between full
+** throttle and full brake). Beyond 1/g both gains are scaled to it (the PI's
+** zero is kept); at the defaults and 0.1 s steps the bound is far away.
+*/
+static void driver_gain_bound(hev_driver_def *d, double m, double fm, double fb, double dt)
+{
+    const double g = hev_fmax(fm, d->brake_scale * fb) * dt / m;
+    if (!(g > 0.0) || !(d->kp * g > 1.0))
+        return;
+    const double r = 1.0 / (d->kp * g);
+    d->kp *= r;
+    d->ki *= r;
+}
+
 static void phase_driver(const hev_sim *sim, run_state *rs, step_vals *st)
 {
     if (sim->opt.mode == HEV_SIM_BACKWARD) {
@@ -841,7 +860,9 @@ static void phase_driver(const hev_sim *sim, run_state *rs, step_vals *st)
                                           : dref->wheel_force / rs->f_brake_max;
     hev_driver_in din = {st->vr0, st->vr1, rs->v, uff};
     hev_driver_out dout;
-    hev_driver_step(&rs->drv_def, &rs->drv, &din, dt, &dout);
+    hev_driver_def dd = rs->drv_def;
+    driver_gain_bound(&dd, sim->veh->m_eff, fm, rs->f_brake_max, dt);
+    hev_driver_step(&dd, &rs->drv, &din, dt, &dout);
     double f = dout.accel > 0.0 ? dout.accel * fm : -dout.brake * rs->f_brake_max;
     st->v1 = end_speed_for_force(sim->veh, sim->veh->m_eff, rs->v, f, st->grade, dt);
     if (st->v1 < 0.0)

@@ -152,7 +152,7 @@ static hev_status iterate_soc(hev_sim *sim, const hev_soc_corr_options *opt,
         if (*runs >= opt->max_runs || q.x1 == q.x0)
             break; /* out of runs, or pinned at the window's edge */
         hev_results r;
-        double g1, xn;
+        double g1 = 0.0, xn = 0.0; /* (run_at sets g1 on success) */
         hev_status s = run_at(sim, q.x1, &r, &g1, err);
         if (s != HEV_OK)
             return run_failed(sim, nom->soc_initial, s, out) ? s : HEV_OK;
