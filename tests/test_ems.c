@@ -350,30 +350,35 @@ static hev_eval miss_eval(double shortfall, unsigned flags)
     return e;
 }
 
+/* hev_ems_admissible on n candidates admits exactly those marked in want. */
+static void expect_admitted(const hev_eval *ev, int n, const int *want)
+{
+    int adm[4], count = 0;
+    for (int i = 0; i < n; ++i)
+        count += want[i];
+    assert_int_equal(hev_ems_admissible(ev, n, adm), count);
+    for (int i = 0; i < n; ++i)
+        assert_int_equal(adm[i], want[i]);
+}
+
 static void test_admissible_smallest_miss(void **state)
 {
     (void)state;
-    int adm[4];
     /* the motor-only miss (EV at zero traction) is the largest: not taken */
-    hev_eval a[3] = {miss_eval(2232.0, HEV_PT_MOTOR_LIMIT), miss_eval(948.0, HEV_PT_ENGINE_LIMIT),
-                     miss_eval(485.0, HEV_PT_ENGINE_LIMIT)};
-    assert_int_equal(hev_ems_admissible(a, 3, adm), 1);
-    assert_int_equal(adm[0], 0);
-    assert_int_equal(adm[1], 0);
-    assert_int_equal(adm[2], 1);
+    const hev_eval a[3] = {miss_eval(2232.0, HEV_PT_MOTOR_LIMIT),
+                           miss_eval(948.0, HEV_PT_ENGINE_LIMIT),
+                           miss_eval(485.0, HEV_PT_ENGINE_LIMIT)};
+    expect_admitted(a, 3, (const int[]){0, 0, 1});
     /* equal smallest misses: the motor-only ones among them */
-    hev_eval b[3] = {miss_eval(100.0, HEV_PT_MOTOR_LIMIT), miss_eval(100.0, HEV_PT_ENGINE_LIMIT),
-                     miss_eval(300.0, HEV_PT_MOTOR_LIMIT)};
-    assert_int_equal(hev_ems_admissible(b, 3, adm), 1);
-    assert_int_equal(adm[0], 1);
-    assert_int_equal(adm[1], 0);
-    assert_int_equal(adm[2], 0);
+    const hev_eval b[3] = {miss_eval(100.0, HEV_PT_MOTOR_LIMIT),
+                           miss_eval(100.0, HEV_PT_ENGINE_LIMIT),
+                           miss_eval(300.0, HEV_PT_MOTOR_LIMIT)};
+    expect_admitted(b, 3, (const int[]){1, 0, 0});
     /* a feasible candidate: only the feasible ones */
     hev_eval c[2] = {miss_eval(1.0, HEV_PT_MOTOR_LIMIT), miss_eval(0.0, 0)};
     c[1].feasible = true;
     c[1].flags = 0;
-    assert_int_equal(hev_ems_admissible(c, 2, adm), 1);
-    assert_int_equal(adm[1], 1);
+    expect_admitted(c, 2, (const int[]){0, 1});
 }
 
 int main(void)
