@@ -85,7 +85,7 @@ static void dynamic_run(const hev_vehicle *v, const hev_cycle *c, const char *em
     hev_sim_options o = hev_sim_options_default();
     o.soc_balance = false;
     o.mode = HEV_SIM_DYNAMIC;
-    o.dt = 0.02; /* the audit is exact at any step */
+    o.dt = 0.05; /* the audit is exact at any step; the faults this catches showed at 10 to 50 ms */
     o.ems = ems;
     hev_sim *sim = NULL;
     hev_error err;
@@ -130,6 +130,8 @@ static void causal_strategies_run_dynamic(void **state)
                 const hev_ems_strategy *s = ems[k] ? hev_ems_find(ems[k]) : NULL;
                 if (s && !(s->archs & (1u << v->arch)))
                     continue;
+                if (!s && (v->ems.kind == HEV_EMS_RULE || v->ems.kind == HEV_EMS_ECMS))
+                    continue; /* its own is run by name */
                 dynamic_run(v, &c, ems[k]);
                 ++runs;
             }
@@ -137,7 +139,7 @@ static void causal_strategies_run_dynamic(void **state)
         }
         hev_vehicle_free(v);
     }
-    assert_true(runs >= 6 * 13);
+    assert_true(runs >= 6 * 13); /* each vehicle at least once on every cycle */
 }
 
 int main(void)
