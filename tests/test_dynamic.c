@@ -407,6 +407,43 @@ static void test_store_floor_no_crank(void **state)
     hev_cycle_free(&cyc);
 }
 
+/*
+** A heavy power-split car with a small engine and a small pack on US06 (a
+** design-study corner): at the pack's floor MG1 would motor (the engine
+** slow on its line at high ring speed) with MG2 unable to feed it, so the
+** step is taken with the engine off instead. Backward and dynamic runs end,
+** with the trace missed, the audit closed and the SOC never below the
+** battery's floor (before: "store refuses ... (internal error)").
+*/
+static void test_underpowered_store_floor(void **state)
+{
+    (void)state;
+    const hev_override ov[] = {{"body.mass_kg", "3095.871966"},
+                               {"scale.engine_power_kw", "34.00623965"},
+                               {"scale.motor_power_kw", "187.3504049"},
+                               {"scale.cells_series", "43"}};
+    hev_vehicle *veh = NULL;
+    hev_error err;
+    assert_int_equal(hev_vehicle_load_with("power-split", ov, 4, &veh, &err), HEV_OK);
+    hev_cycle cyc;
+    hev_test_cycle("us06", &cyc);
+    for (int m = 0; m < 2; ++m) {
+        hev_sim_options o = hev_sim_options_default();
+        o.soc_balance = false;
+        o.mode = m ? HEV_SIM_DYNAMIC : HEV_SIM_BACKWARD;
+        o.dt = m ? 0.01 : 1.0;
+        o.ems = "ecms";
+        hev_results r;
+        if (hev_simulate(veh, &cyc, &o, &r, &err) != HEV_OK)
+            fail_msg("%s: %s", m ? "dynamic" : "backward", err.message);
+        assert_true(r.trace_miss);
+        assert_true(r.audit.residual_rel <= HEV_AUDIT_TOL);
+        assert_true(r.soc_min >= veh->store.def.battery.soc_min - 1e-12);
+    }
+    hev_cycle_free(&cyc);
+    hev_vehicle_free(veh);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -420,6 +457,7 @@ int main(void)
         cmocka_unit_test(test_coastdown_rotating_inertia),
         cmocka_unit_test(test_shift_ramp_hysteresis),
         cmocka_unit_test(test_store_floor_no_crank),
+        cmocka_unit_test(test_underpowered_store_floor),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

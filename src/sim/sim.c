@@ -969,6 +969,16 @@ static double fit_store_limits(const hev_vehicle *veh, const hev_pt_state *ps, h
     return cut;
 }
 
+/* Is ev's store power beyond the discharge limit by more than the
+** accessories fit_store_limits may shed (the store's own acceptance test)? */
+static bool beyond_store_shed(const hev_vehicle *veh, const hev_pt_state *ps, const hev_eval *ev)
+{
+    if (!veh->has_store)
+        return false;
+    const double pd = ps->p_store_discharge_max;
+    return ev->p_batt + veh->accessory_power < -(pd * (1.0 + 1e-12) + 1e-12);
+}
+
 /* A shift in progress (dynamic): the input speed of the gear being engaged,
 ** at least idle, that the clutches bring the engine to; 0 otherwise. */
 static double sync_speed(const hev_vehicle *veh, const hev_pt_state *ps, const hev_demand *d)
@@ -984,8 +994,21 @@ static double sync_speed(const hev_vehicle *veh, const hev_pt_state *ps, const h
 ** accessories shed when the store cannot feed them, fit_store_limits). */
 static hev_status phase_powertrain(hev_sim *sim, run_state *rs, step_vals *st, hev_error *err)
 {
+    const double v1 = st->v1;
+    const hev_demand d = st->d;
     const step_ctx c = {sim->veh, &rs->ps, st->t, sim->opt.dt, rs->v, st->grade, st->p_eng, st->m};
     hev_status s = eval_step(&c, &st->v1, &st->d, &sim->ems, &st->ev, &st->behind, &st->t_move);
+    if (s == HEV_OK && st->p_eng >= 0.0 && beyond_store_shed(sim->veh, &rs->ps, &st->ev)) {
+        /* an engine point whose machines need more than the store can give
+        ** even with the accessories shed (a generator motoring at a store's
+        ** floor): the step is taken with the engine off instead, from the
+        ** same target (the powertrain meets the store's limits then) */
+        st->v1 = v1;
+        st->d = d;
+        st->p_eng = -1.0;
+        const step_ctx off = {sim->veh, &rs->ps, st->t, sim->opt.dt, rs->v, st->grade, -1.0, st->m};
+        s = eval_step(&off, &st->v1, &st->d, &sim->ems, &st->ev, &st->behind, &st->t_move);
+    }
     if (s == HEV_OK && sim->opt.mode == HEV_SIM_DYNAMIC)
         s = dyn_engine_apply(&sim->dyn, sim->veh, st->want_on, sync_speed(sim->veh, &rs->ps, &st->d),
                              sim->veh->has_store ? -rs->ps.p_store_discharge_max : 0.0,
