@@ -28,6 +28,14 @@ static hev_status ecms_init(const hev_vehicle *veh, const hev_ems_params *p,
     return HEV_OK;
 }
 
+/* Does candidate u's SOC change dsoc keep the vehicle's window [lo, hi]
+** (a hard constraint, as in DP; engine off (u = 0) may charge beyond hi:
+** its regen excess goes to the friction brakes)? */
+static bool keeps_window(double soc, double dsoc, int u, double lo, double hi)
+{
+    return !((dsoc < 0.0 && soc + dsoc < lo) || (dsoc > 0.0 && u != 0 && soc + dsoc > hi));
+}
+
 /*
 ** Nothing admissible: the candidate with the smallest shortfall among those
 ** the store delivers that keep the SOC window, so a demand no candidate
@@ -44,7 +52,7 @@ static double least_within(const hev_store_pt *sp, double soc, double win_lo, do
         double cur, pchem, dsoc;
         if (!ok[u] || !hev_store_pt_power(sp, ev[u].p_batt, dt, &cur, &pchem, &dsoc))
             continue;
-        if ((dsoc < 0.0 && soc + dsoc < win_lo) || (dsoc > 0.0 && u != 0 && soc + dsoc > win_hi))
+        if (!keeps_window(soc, dsoc, u, win_lo, win_hi))
             continue;
         if (ev[u].shortfall_force < least) {
             least = ev[u].shortfall_force;
@@ -114,8 +122,7 @@ static hev_status ecms_decide(const hev_vehicle *veh, const hev_ems_params *p,
         if (!hev_store_pt_power(&sp, ev[u].p_batt, d->dt, &cur, &pchem, &dsoc) && u != 0)
             continue; /* engine off keeps regen: excess goes to the friction brakes */
         /* the vehicle's SOC window is a hard constraint (as in DP) */
-        if ((dsoc < 0.0 && pst->soc + dsoc < win_lo) ||
-            (dsoc > 0.0 && u != 0 && pst->soc + dsoc > win_hi))
+        if (!keeps_window(pst->soc, dsoc, u, win_lo, win_hi))
             continue;
         double j = ev[u].fuel_kg_s * lhv - sf * pchem; /* equivalent fuel power, W */
         if (!isfinite(j))
