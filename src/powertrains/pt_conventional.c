@@ -130,6 +130,8 @@ static double deliverable_share(const hev_vehicle *veh, const hev_pt_state *st, 
     bool have = false; /* margins at both ends, of the signs ok gave them */
     int side = 0;      /* the end the last trial replaced: -1 lo, +1 hi */
     int seg = -1;      /* the converter's segment, carried from trial to trial */
+    gear_pt at_lo;     /* the point at lo, once a trial delivered */
+    bool have_lo = false;
     for (int i = 0; i < 100 && hi - lo > 0x1p-50; ++i) {
         double f = 0.5 * (lo + hi);
         if (have)
@@ -141,6 +143,8 @@ static double deliverable_share(const hev_vehicle *veh, const hev_pt_state *st, 
         if (gp->ok) {
             lo = f;
             m_lo = m;
+            at_lo = *gp;
+            have_lo = true;
             if (m == 0.0)
                 break; /* on the engine's limit exactly */
             if (side == -1)
@@ -155,7 +159,11 @@ static double deliverable_share(const hev_vehicle *veh, const hev_pt_state *st, 
         }
         have = m_lo > 0.0 && m_hi < 0.0 && (gp->ok == (m >= 0.0));
     }
-    gear_point_seg(veh, st, g, w_fd, lo * tau_fd, gp, &seg);
+    /* the point at lo: the trial's own (the segment hint changes no bit) */
+    if (have_lo)
+        *gp = at_lo;
+    else
+        gear_point_seg(veh, st, g, w_fd, lo * tau_fd, gp, &seg);
     return lo;
 }
 
@@ -237,9 +245,9 @@ static int full_load_gear(const hev_vehicle *veh, const hev_pt_state *st, double
         if (f > best_f) {
             best_f = f;
             best = k;
+            *gp = q;
         }
     }
-    deliverable_share(veh, st, best, w_fd, tau_fd, gp);
     return best;
 }
 
