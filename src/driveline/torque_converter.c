@@ -263,7 +263,7 @@ static double steady_residual(double s, void *vctx)
 ** share the segment (Brent then).
 */
 static bool steady_newton(const hev_tc_def *tc, int lo, const struct steady_ctx *c, double a,
-                          double b, double fa, double *root)
+                          double b, double fa, double fb, double *root)
 {
     const hev_table1d *ts[3] = {&tc->k_factor, &tc->torque_ratio, &tc->eta};
     const double x0 = ts[0]->x[lo], x1 = ts[0]->x[lo + 1];
@@ -280,7 +280,6 @@ static bool steady_newton(const hev_tc_def *tc, int lo, const struct steady_ctx 
         dy[i] = (t->y[lo + 1] - t->y[lo]) / (x1 - x0);
         y0[i] = t->y[lo];
     }
-    double fb = steady_residual(b, (void *)(uintptr_t)c);
     if (!(fb <= 0.0))
         return false;
     double s = a + (b - a) * fa / (fa - fb);
@@ -326,28 +325,42 @@ static double steady_ratio(const hev_tc_def *tc, double w_t, double tau_t, doubl
     while (hi > 0 && x[hi - 1] >= smax)
         --hi;
     const int h = seg ? *seg : -1, hi0 = hi;
-    if (tc->seg_monotone && h >= 0 && h < hi0 &&
-        (h == 0 || steady_residual(x[h], &c) > 0.0) &&
-        (h + 1 == hi0 || !(steady_residual(x[h + 1], &c) > 0.0))) {
-        lo = h; /* F falls along x: the bisection below ends on this segment too */
-        hi = h + 1;
+    /* F at x[lo] and x[hi] once evaluated (NaN: not yet): a pure function,
+    ** so the bracket's ends are not evaluated twice */
+    double f_lo = NAN, f_hi = NAN;
+    if (tc->seg_monotone && h >= 0 && h < hi0) {
+        const double r0 = h == 0 ? NAN : steady_residual(x[h], &c);
+        if (h == 0 || r0 > 0.0) {
+            const double r1 = h + 1 == hi0 ? NAN : steady_residual(x[h + 1], &c);
+            if (h + 1 == hi0 || !(r1 > 0.0)) {
+                lo = h; /* F falls along x: the bisection below ends on this segment too */
+                hi = h + 1;
+                f_lo = r0;
+                f_hi = r1;
+            }
+        }
     }
     while (hi - lo > 1) {
         const int mid = (lo + hi) / 2;
-        if (steady_residual(x[mid], &c) > 0.0)
+        const double r = steady_residual(x[mid], &c);
+        if (r > 0.0) {
             lo = mid;
-        else
+            f_lo = r;
+        } else {
             hi = mid;
+            f_hi = r;
+        }
     }
     if (seg)
         *seg = lo;
     const double a = x[lo] > 1e-6 ? x[lo] : 1e-6;
     const double b = x[hi] < smax ? x[hi] : smax;
-    const double fa = steady_residual(a, &c);
+    const double fa = a == x[lo] && !isnan(f_lo) ? f_lo : steady_residual(a, &c);
     if (!(fa > 0.0))
         return a;
     double s = b;
-    if (!steady_newton(tc, lo, &c, a, b, fa, &s) &&
+    const double fb = b == x[hi] && !isnan(f_hi) ? f_hi : steady_residual(b, &c);
+    if (!steady_newton(tc, lo, &c, a, b, fa, fb, &s) &&
         hev_root_brent(steady_residual, &c, a, b, 1e-15, 100, &s) != HEV_OK)
         s = b;
     return s;
