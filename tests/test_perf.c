@@ -10,7 +10,8 @@
 **     including a stale prep (another state) and an over-limit request;
 **   - hev_store_prepare / hev_store_step_power_prepared for a battery store;
 **   - the motor's zero-torque shortcut (+0 W) is the limit of the full model;
-**   - hev_engine_emission_rates_lam = hev_engine_emission_rates;
+**   - hev_engine_emission_rates_lam = hev_engine_emission_rates, and its
+**     memo (hev_engine_rates_memo) answers only for the query it holds;
 **   - a row look-up on the first / last speed breakpoint is the map's corner
 **     value itself (the motor's out-of-map loss reads corners directly);
 **   - a powertrain evaluation with the envelope memo (hev_pt_state.memo,
@@ -224,6 +225,47 @@ static void engine_rates_with_factors_equal_plain(void **state)
             }
     }
     assert_true(n > 100);
+}
+
+/* One rates memo carried through queries that repeat and that differ from
+** the held one only in the torque, the speed, the factors or the engine:
+** every answer equals the plain call's, flags included. */
+static void engine_rates_memo_changes_nothing(void **state)
+{
+    (void)state;
+    hev_engine_def e[2] = {hev_engine_def_default(), hev_engine_def_default()};
+    for (int i = 0; i < e[1].fuel_map.nx; ++i) /* a second engine: another fuel map */
+        for (int j = 0; j < e[1].fuel_map.ny; ++j)
+            e[1].fuel_map.z[i][j] *= 1.25;
+    double lam[2][HEV_SPECIES_COUNT];
+    for (int k = 0; k < HEV_SPECIES_COUNT; ++k) {
+        lam[0][k] = hev_engine_temp_factor(&e[0], (hev_species)k, e[0].t_thermostat);
+        lam[1][k] = hev_engine_temp_factor(&e[0], (hev_species)k, 260.0);
+    }
+    hev_engine_rates_memo m;
+    memset(&m, 0, sizeof m);
+    int fuelled = 0, ti = 5, wi = 7, li = 0, di = 0;
+    for (int n = 0; n < 4000; ++n) {
+        /* each query differs from the one before in one part (torque, speed,
+        ** factors, engine) or, every third, not at all */
+        if (n % 3) {
+            const int part = (n / 3) % 4;
+            ti = part == 0 ? (ti + 7) % 23 : ti;
+            wi = part == 1 ? (wi + 5) % 13 : wi;
+            li ^= part == 2;
+            di ^= part == 3;
+        }
+        const double w = e[0].w_idle + (e[0].w_max - e[0].w_idle) * wi / 12.0;
+        const double tb = 0.9 * hev_engine_max_torque(&e[0], e[0].w_idle) * (ti - 2) / 20.0;
+        double g1[HEV_SPECIES_COUNT], g2[HEV_SPECIES_COUNT];
+        const unsigned f1 = hev_engine_emission_rates_lam(&e[di], tb, w, lam[li], g1);
+        const unsigned f2 = hev_engine_emission_rates_memo(&e[di], tb, w, lam[li], g2, &m);
+        assert_int_equal(f1, f2);
+        for (int k = 0; k < HEV_SPECIES_COUNT; ++k)
+            assert_same(g1[k], g2[k]);
+        fuelled += g1[HEV_SPECIES_FUEL] > 0.0;
+    }
+    assert_true(fuelled > 1000);
 }
 
 static void assert_same_out(const hev_store_out *a, const hev_store_out *b)
@@ -706,6 +748,7 @@ int main(void)
         cmocka_unit_test(table1d_eval_many_equals_eval),
         cmocka_unit_test(motor_zero_torque_draws_nothing),
         cmocka_unit_test(engine_rates_with_factors_equal_plain),
+        cmocka_unit_test(engine_rates_memo_changes_nothing),
         cmocka_unit_test(battery_prepared_step_equals_plain),
         cmocka_unit_test(store_prepared_step_equals_plain),
         cmocka_unit_test(table2d_row_on_edge_is_corner),

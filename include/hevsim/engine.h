@@ -195,6 +195,28 @@ unsigned hev_engine_emission_rates(const hev_engine_def *def, double torque_nm, 
 unsigned hev_engine_emission_rates_lam(const hev_engine_def *def, double torque_nm, double w,
                                        const double lam[HEV_SPECIES_COUNT],
                                        double g_s[HEV_SPECIES_COUNT]);
+
+/*
+** Memo of one hev_engine_emission_rates_lam query. The key is the engine,
+** the query's bit patterns and the factors' bits; the value is the rates
+** and the flags, so a hit is what the call computes. Zeroed = empty; the
+** engine must not change while the memo holds it. (A dynamic run asks the
+** powertrain's point again when the engine's speed holds.)
+*/
+typedef struct hev_engine_rates_memo {
+    const hev_engine_def *def;        /* NULL: empty */
+    unsigned long long tb, w;         /* bit patterns of torque_nm and w */
+    double lam[HEV_SPECIES_COUNT];
+    unsigned flags;
+    double g[HEV_SPECIES_COUNT];
+} hev_engine_rates_memo;
+
+/* hev_engine_emission_rates_lam through the memo m (NULL: none): a hit is
+** copied out, a miss is computed and held. */
+unsigned hev_engine_emission_rates_memo(const hev_engine_def *def, double torque_nm, double w,
+                                        const double lam[HEV_SPECIES_COUNT],
+                                        double g_s[HEV_SPECIES_COUNT],
+                                        hev_engine_rates_memo *m);
 /* Lumped coolant warm-up model over dt (s) from temp (K) with fuel power
 ** fuel_power (W, the fuel actually burnt) and ambient_temp (K):
 ** C dT/dt = f_cool * P_fuel - UA (T - T_amb), integrated exactly for constant

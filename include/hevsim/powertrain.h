@@ -100,6 +100,9 @@ typedef struct hev_pt_memo {
     struct hev_pt_drive_memo *drive; /* the traction motor's point of a step (series, BEV:
                                         the estimate and the evaluation ask for the same
                                         one), NULL: none */
+    hev_engine_rates_memo *rates; /* the engine's last fuel and emission query (series and
+                                     power split: a dynamic run's engine asks it again),
+                                     NULL: none */
 } hev_pt_memo;
 
 void hev_pt_memo_clear(hev_pt_memo *m);

@@ -240,12 +240,19 @@ double hev_pt_op_speed(const hev_vehicle *veh, double p)
 
 unsigned hev_pt_engine_run(const hev_vehicle *veh, double w, double tau_load, hev_eval *ev)
 {
+    return hev_pt_engine_run_m(veh, NULL, w, tau_load, ev);
+}
+
+unsigned hev_pt_engine_run_m(const hev_vehicle *veh, hev_pt_memo *memo, double w,
+                             double tau_load, hev_eval *ev)
+{
     const hev_engine_def *eng = &veh->engine;
     double tau_acc = hev_engine_access_torque(eng, w); /* Eq. 3.10 */
     double tau_map = tau_load + tau_acc;
     double g[HEV_SPECIES_COUNT];
     /* Eqs. 3.15-3.19 with the hot factors lambda_x (cold starts: sim.c) */
-    unsigned f = hev_engine_emission_rates_lam(eng, tau_map, w, veh->lambda_hot, g);
+    unsigned f = hev_engine_emission_rates_memo(eng, tau_map, w, veh->lambda_hot, g,
+                                                memo ? memo->rates : NULL);
     if (f & HEV_LOOKUP_INFEASIBLE)
         return f;
     double fuel = g[HEV_SPECIES_FUEL] * 1e-3; /* g/s -> kg/s */

@@ -150,7 +150,7 @@ static void ps_engine_off(const hev_vehicle *veh, double w_r, ps_engine *e)
 ** set): only those are written, with the full fill's numbers.
 */
 static hev_status ps_fill(const hev_vehicle *veh, const hev_demand *d, const ps_engine *e,
-                          double t2, bool fuel, hev_eval *ev)
+                          double t2, bool fuel, hev_pt_memo *memo, hev_eval *ev)
 {
     const hev_driveline_def *dl = &veh->driveline;
     const hev_ecvt_def *set = &veh->ecvt;
@@ -179,7 +179,7 @@ static hev_status ps_fill(const hev_vehicle *veh, const hev_demand *d, const ps_
     ev->flags = keep;
     ev->loss.accessory = acc;
     if (e->fuelled) {
-        unsigned f = hev_pt_engine_run(veh, e->w, e->tau, ev);
+        unsigned f = hev_pt_engine_run_m(veh, memo, e->w, e->tau, ev);
         if (f & HEV_LOOKUP_INFEASIBLE)
             return HEV_ERR_INFEASIBLE; /* callers choose feasible torques */
     } else {
@@ -290,7 +290,7 @@ static hev_status ps_point(const hev_vehicle *veh, const hev_demand *d, double p
         ps_engine_off(veh, w_r, e);
     double t2 = ps_mg2_torque(veh, d, e, t2reg_cap, t2drv_cap, memo, &flags);
     ev->flags = flags;
-    return ps_fill(veh, d, e, t2, fuel, ev);
+    return ps_fill(veh, d, e, t2, fuel, memo, ev);
 }
 
 static hev_status ps_eval_x(const hev_vehicle *veh, const hev_pt_state *st, const hev_demand *d,

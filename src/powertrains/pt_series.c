@@ -18,7 +18,8 @@
 /* Generator electrical power (W, < 0 generating) for engine load power p;
 ** fills ev's engine/generator fields when ev != NULL. Returns false when
 ** the engine map is infeasible there. */
-static bool gen_point(const hev_vehicle *veh, double p, hev_eval *ev, double *p_elec)
+static bool gen_point(const hev_vehicle *veh, double p, hev_pt_memo *memo, hev_eval *ev,
+                      double *p_elec)
 {
     double we = hev_pt_op_speed(veh, p);
     double wg = veh->gen_ratio * we;
@@ -27,7 +28,7 @@ static bool gen_point(const hev_vehicle *veh, double p, hev_eval *ev, double *p_
     if (!ev)
         return true;
     double tau_e = we > 0.0 ? p / we : 0.0;
-    unsigned f = hev_pt_engine_run(veh, we, tau_e, ev);
+    unsigned f = hev_pt_engine_run_m(veh, memo, we, tau_e, ev);
     if (f & HEV_LOOKUP_INFEASIBLE)
         return false;
     ev->gen_speed = wg;
@@ -63,7 +64,7 @@ static double gen_power_for_elec(const hev_vehicle *veh, double p, double pmax)
     if (pmax >= p) /* a generator never gives more than its shaft power */
         return p;
     double pe;
-    gen_point(veh, p, NULL, &pe);
+    gen_point(veh, p, NULL, NULL, &pe);
     if (-pe <= pmax)
         return p;
     if (pmax <= 0.0)
@@ -71,7 +72,7 @@ static double gen_power_for_elec(const hev_vehicle *veh, double p, double pmax)
     double lo = 0.0, hi = p;
     for (int i = 0; i < 50; ++i) {
         double mid = 0.5 * (lo + hi);
-        gen_point(veh, mid, NULL, &pe);
+        gen_point(veh, mid, NULL, NULL, &pe);
         if (-pe <= pmax)
             lo = mid;
         else
@@ -113,7 +114,7 @@ static hev_status series_eval(const hev_vehicle *veh, const hev_pt_state *st,
             ev->feasible = false;
         }
         double pe;
-        if (!gen_point(veh, p, ev, &pe)) {
+        if (!gen_point(veh, p, st->memo, ev, &pe)) {
             ev->feasible = false; /* the operating line never gives this */
             ev->flags |= HEV_PT_ENGINE_LIMIT;
         }
@@ -162,7 +163,7 @@ static double series_zero_store(const hev_vehicle *veh, const hev_pt_state *st,
     double p = need / 0.9, pe;
     if (p > veh->p_engine_max)
         p = veh->p_engine_max;
-    gen_point(veh, p, NULL, &pe);
+    gen_point(veh, p, NULL, NULL, &pe);
     double eta = p > 0.0 ? -pe / p : 0.9;
     if (eta <= 0.05)
         eta = 0.05;

@@ -330,8 +330,8 @@ static void run_on(dyn_engine *de, const hev_vehicle *veh, double p_batt_min, do
         ta = -J * w0 / dt;
     }
     double g[HEV_SPECIES_COUNT];
-    if (hev_engine_emission_rates_lam(e, te + acc + ta - d / hev_fmax(wt, 1e-9), wt, veh->lambda_hot,
-                                      g) &
+    if (hev_engine_emission_rates_memo(e, te + acc + ta - d / hev_fmax(wt, 1e-9), wt,
+                                       veh->lambda_hot, g, de->rates) &
         HEV_LOOKUP_INFEASIBLE) { /* no fuel defined there: the speed holds */
         w1 = w0;
         ta = 0.0;

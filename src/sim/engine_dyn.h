@@ -50,6 +50,8 @@ typedef struct dyn_engine {
     bool starting;             /* a start is under way (until the engine first runs on) */
     double ring_speed;         /* power split: the ring's speed this step, rad/s (the wheels') */
     double mg2_torque;         /* power split: MG2's torque of the evaluation this step, N*m */
+    hev_engine_rates_memo *rates; /* the run's memo of the last fuel query (the powertrain's
+                                     point, asked again when the speed holds), NULL: none */
     /* counters of the run */
     int starts;
     double start_fuel_kg, start_energy_j;

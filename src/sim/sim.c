@@ -690,6 +690,8 @@ typedef struct run_state {
     hev_pt_state ps;
     hev_pt_memo memo;       /* envelope look-ups shared by a step's evaluations (powertrain.h) */
     hev_pt_drive_memo drive;/* the traction motor's point, shared the same way (memo.drive) */
+    hev_engine_rates_memo rates; /* dynamic: the engine's last fuel query, which its speed
+                                    state asks again when the speed holds (memo.rates) */
     hev_store_prep prep;    /* the store's limits for the step ahead, reused by its step */
     hev_driver_state drv;
     hev_driver_def drv_def; /* the vehicle's driver without its own feed-forward */
@@ -787,8 +789,11 @@ static hev_status run_begin(hev_sim *sim, run_state *rs, hev_results *res, hev_e
     if (veh->has_engine)
         rs->t_cool = sim->opt.engine_start_temp > 0.0 ? sim->opt.engine_start_temp : rs->t_hot;
     res->cold_start = veh->has_engine && rs->t_cool < rs->t_hot;
-    if (sim->opt.mode == HEV_SIM_DYNAMIC)
+    if (sim->opt.mode == HEV_SIM_DYNAMIC) {
         dyn_engine_init(&sim->dyn, veh, rs->t_hot);
+        rs->memo.rates = &rs->rates; /* (empty: rs was zeroed) */
+        sim->dyn.rates = &rs->rates;
+    }
     shift_ctl_init(&rs->sc, veh);
     res->engine_temp_initial = rs->t_cool;
     rs->f_brake_max = veh->brakes.max_torque / veh->driveline.wheel_radius;
