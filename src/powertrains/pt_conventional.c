@@ -118,10 +118,11 @@ static void gear_point(const hev_vehicle *veh, const hev_pt_state *st, int g, do
 ** The largest share f of tau_fd that gear g delivers (gear_point's ok),
 ** with its point in *gp. Where the limit is the engine's torque, the margin
 ** tmax - tau_e falls smoothly with f, so regula falsi on it (the Illinois
-** variant, which shrinks both ends) finds the boundary in ~10 points instead
-** of bisection's 50; a point whose ok disagrees with its margin's sign (a
-** speed limit, a hole in the fuel map) makes the next trial a bisection.
-** Either way the bracket closes to the old bisection's 2^-50.
+** variant, which shrinks both ends) from the margins at f = 1 and f = 0
+** finds the boundary in ~8 points instead of bisection's 50; a point whose
+** ok disagrees with its margin's sign (a speed limit, a hole in the fuel
+** map) makes the next trial a bisection. Either way the bracket closes to
+** the old bisection's 2^-50.
 */
 static double deliverable_share(const hev_vehicle *veh, const hev_pt_state *st, int g,
                                 double w_fd, double tau_fd, gear_pt *gp)
@@ -132,6 +133,21 @@ static double deliverable_share(const hev_vehicle *veh, const hev_pt_state *st, 
     int seg = -1;      /* the converter's segment, carried from trial to trial */
     gear_pt at_lo;     /* the point at lo, once a trial delivered */
     bool have_lo = false;
+    /* both ends first, so the first trial is the secant's rather than a
+    ** halving: at 10 ms steps a step's demand (reach the trace now) can be
+    ** thousands of times what the engine gives, and halvings from 1/2 took
+    ** a dozen trials to reach such a share */
+    gear_point_seg(veh, st, g, w_fd, tau_fd, gp, &seg);
+    if (!gp->ok && gp->margin < 0.0) {
+        m_hi = gp->margin;
+        gear_point_seg(veh, st, g, w_fd, 0.0, gp, &seg);
+        if (gp->ok && gp->margin > 0.0) {
+            m_lo = gp->margin;
+            at_lo = *gp;
+            have_lo = true;
+            have = true;
+        }
+    }
     for (int i = 0; i < 100 && hi - lo > 0x1p-50; ++i) {
         double f = 0.5 * (lo + hi);
         if (have)
