@@ -599,7 +599,7 @@ void plot_map_draw(const plot_map_fig *f, const plot_area *a, const char *title,
     snprintf(lab, sizeof lab, "%s torque (N·m)", f->engine ? "brake" : "shaft");
     plmtex("l", 5.0, 0.5, 0.5, lab);
     plot_text(lab, sizeof lab, f->what);
-    plmtex("t", 0.6, 0.0, 0.0, lab);
+    plmtex("t", 1.0, 0.0, 0.0, lab); /* clear of the frame, descenders included */
     draw_key(f, a, vx1 + 0.02 * w, vy1 - 0.01 * h, best, rmax);
     plot_area ta = *a;
     ta.x0 = vx0;
