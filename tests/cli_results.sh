@@ -86,6 +86,18 @@ col_values() { # file column -> the distinct values of that column
 [ "$(col_values "$TMP/b.csv" fuel_cum_l)" = "|" ] || fail "bev CSV fuel_cum_l not empty"
 [ "$(col_values "$TMP/b.csv" engine_temp_c)" = "|" ] || fail "bev CSV engine_temp_c not empty"
 [ "$(col_values "$TMP/b.csv" soc)" != "|" ] || fail "bev CSV soc is empty"
+# and in a sweep's rows (a conventional car once printed -0.0000 Wh/km and SOC 0)
+"$BIN" sweep conventional --set body.mass_kg=1400 --out "$TMP/sc.csv" > /dev/null
+"$BIN" sweep bev --set body.mass_kg=1500 --out "$TMP/sb.csv" > /dev/null
+for k in elec_wh_per_km soc_initial soc_final; do
+    [ "$(col_values "$TMP/sc.csv" $k)" = "|" ] || fail "conventional sweep $k: $(col_values "$TMP/sc.csv" $k)"
+done
+for k in fuel_l_per_100km fuel_l_per_100km_soc_corrected mpg_us co2_g_per_km mpgge engine_starts \
+         engine_start_fuel_g; do
+    [ "$(col_values "$TMP/sb.csv" $k)" = "|" ] || fail "bev sweep $k: $(col_values "$TMP/sb.csv" $k)"
+done
+[ "$(col_values "$TMP/sc.csv" fuel_l_per_100km)" != "|" ] || fail "conventional sweep: no fuel"
+[ "$(col_values "$TMP/sb.csv" elec_wh_per_km)" != "|" ] || fail "bev sweep: no Wh/km"
 
 # 3. every CSV opens with the comment lines; plot reads hevsim's own CSVs
 "$BIN" run power-split --cycle us06 --forward --out "$TMP/r.csv" > /dev/null

@@ -122,6 +122,7 @@ typedef struct study_result {
     bool has_perf;
     hev_perf perf;
     double mass_kg;      /* the vehicle's test mass (after any scaling) */
+    bool has_engine, has_store; /* what the vehicle has (a row leaves the rest empty) */
     double mpgge;        /* hev_results_mpgge of r with the vehicle (NAN without fuel) */
     char ems[32];        /* the strategy's name */
 } study_result;

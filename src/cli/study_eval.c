@@ -43,6 +43,8 @@ void study_eval(const study *st, const hev_override *ov, int n, const hev_cycle 
     }
     snprintf(out->ems, sizeof out->ems, "%s", cli_ems_name(veh, ems));
     out->mass_kg = veh->body.mass;
+    out->has_engine = veh->has_engine;
+    out->has_store = veh->has_store;
     hev_sim_options opt = cli_sim_options(st->forward, st->dynamic, st->dt, ems, -1.0);
     hev_sim *sim = NULL;
     if (hev_sim_create(veh, cyc, &opt, &sim, &err) != HEV_OK)

@@ -107,6 +107,14 @@ static double t_reached(double t)
     return t; /* < 0: not reached in 60 s, written as -1 */
 }
 
+/* ",value" when the vehicle has it, else "," (an empty field). */
+static void field(FILE *f, bool has, const char *fmt, double v)
+{
+    fputc(',', f);
+    if (has)
+        fprintf(f, fmt, v);
+}
+
 static void csv_row(FILE *f, const study *st, long k, const char *cycle,
                     const study_values *v, const study_result *r)
 {
@@ -122,18 +130,37 @@ static void csv_row(FILE *f, const study *st, long k, const char *cycle,
         return;
     }
     const hev_results *x = &r->r;
-    fprintf(f, ",%.3f,%.6f,%.6f,%.6f,%.4f,%.4f,%.4f,%.6f,%.6f,%d,%.4f,%.3e,", r->mass_kg,
-            x->distance_m / 1000.0, x->fuel_l_per_100km, x->fuel_l_per_100km_soc_corrected,
-            x->mpg_us, x->co2_g_per_km, x->elec_wh_per_km, x->soc_initial, x->soc_final,
-            x->trace_miss ? 1 : 0, x->max_speed_shortfall_mps, x->audit.residual_rel);
-    if (isfinite(r->mpgge)) /* empty without fuel (csv.h: what a vehicle lacks) */
-        fprintf(f, "%.4f", r->mpgge);
-    fprintf(f, ",%d,%.4f,%d", x->engine_starts, x->engine_start_fuel_g, x->gear_shifts);
+    /* what the vehicle lacks is an empty field (docs/cli.md): a BEV's fuel
+    ** and engine figures, a conventional car's store figures */
+    const bool e = r->has_engine, s = r->has_store;
+    fprintf(f, ",%.3f,%.6f", r->mass_kg, x->distance_m / 1000.0);
+    field(f, e, "%.6f", x->fuel_l_per_100km);
+    field(f, e, "%.6f", x->fuel_l_per_100km_soc_corrected);
+    field(f, e, "%.4f", x->mpg_us);
+    field(f, e, "%.4f", x->co2_g_per_km);
+    field(f, s, "%.4f", x->elec_wh_per_km);
+    field(f, s, "%.6f", x->soc_initial);
+    field(f, s, "%.6f", x->soc_final);
+    fprintf(f, ",%d,%.4f,%.3e", x->trace_miss ? 1 : 0, x->max_speed_shortfall_mps,
+            x->audit.residual_rel);
+    field(f, isfinite(r->mpgge), "%.4f", r->mpgge);
+    field(f, e, "%.0f", (double)x->engine_starts);
+    field(f, e, "%.4f", x->engine_start_fuel_g);
+    fprintf(f, ",%d", x->gear_shifts);
     if (st->perf)
         fprintf(f, ",%.3f,%.3f,%.2f,%.3f", t_reached(r->perf.t_0_60mph_s),
                 t_reached(r->perf.t_0_100kmh_s), r->perf.top_speed_mps * HEV_MPS_TO_KMH,
                 r->perf.gradeability * 100.0);
     fprintf(f, ",\n");
+}
+
+/* A table cell of width w: the value, or "-" for what the vehicle lacks. */
+static void cell(FILE *f, bool has, int w, int prec, double v)
+{
+    if (has)
+        fprintf(f, " %*.*f", w, prec, v);
+    else
+        fprintf(f, " %*s", w, "-");
 }
 
 static void table_row(FILE *f, const study *st, const char *cycle, const study_values *v,
@@ -147,9 +174,13 @@ static void table_row(FILE *f, const study *st, const char *cycle, const study_v
         return;
     }
     const hev_results *x = &r->r;
-    fprintf(f, " %10.3f %10.3f %9.1f %9.1f %8.4f %6s", x->fuel_l_per_100km,
-            x->fuel_l_per_100km_soc_corrected, x->co2_g_per_km, x->elec_wh_per_km,
-            x->soc_final, x->trace_miss ? "yes" : "no");
+    const bool e = r->has_engine, s = r->has_store;
+    cell(f, e, 10, 3, x->fuel_l_per_100km);
+    cell(f, e, 10, 3, x->fuel_l_per_100km_soc_corrected);
+    cell(f, e, 9, 1, x->co2_g_per_km);
+    cell(f, s, 9, 1, x->elec_wh_per_km);
+    cell(f, s, 8, 4, x->soc_final);
+    fprintf(f, " %6s", x->trace_miss ? "yes" : "no");
     if (st->perf)
         fprintf(f, " %8.2f", r->perf.t_0_60mph_s);
     fputc('\n', f);
