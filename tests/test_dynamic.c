@@ -9,6 +9,7 @@
 #include <math.h>
 
 #include "hevsim/sim.h"
+#include "hevsim/units.h"
 
 static const char *const vehicles[] = {"bev", "conventional", "power-split", "seed-parallel",
                                        "seed-series"};
@@ -444,6 +445,66 @@ static void test_underpowered_store_floor(void **state)
     hev_vehicle_free(veh);
 }
 
+/*
+** The generator turns with the engine: MG1 by Willis' relation with the
+** ring, w_g = ((N_S + N_R) w_e - N_R w_r) / N_S, w_r = w_MG2 / k_MG2
+** (Eq. 3.50), written out here; the series generator by its gear. A
+** dynamic UDDS puts the engine off the operating line's speed whenever it
+** runs down, spins down after a stop or runs up to idle (before: 15 % of
+** the power split's running samples were off by up to 4 700 rpm). Only
+** steps where the store cannot take the generator's point may keep the
+** line's speed: at most 0.5 % of the samples, and then within 300 rpm.
+*/
+static void check_generator_kinematics(const char *name)
+{
+    hev_vehicle *veh = hev_test_vehicle(name);
+    hev_cycle cyc;
+    hev_test_cycle("udds", &cyc);
+    hev_sim_options o = hev_sim_options_default();
+    o.soc_balance = false;
+    o.mode = HEV_SIM_DYNAMIC;
+    o.dt = 0.01;
+    hev_sim *sim = NULL;
+    hev_error err;
+    hev_results r;
+    assert_int_equal(hev_sim_create(veh, &cyc, &o, &sim, &err), HEV_OK);
+    if (hev_sim_run(sim, &r, &err) != HEV_OK)
+        fail_msg("%s: %s", name, err.message);
+    const hev_sim_series ss = hev_sim_get_series(sim);
+    const bool split = veh->arch == HEV_ARCH_POWER_SPLIT;
+    const double ns = veh->ecvt.n_sun, nr = veh->ecvt.n_ring;
+    int running = 0, off = 0;
+    double worst = 0.0;
+    for (int j = 0; j < ss.n; ++j) {
+        const double we = ss.eng_speed[j];
+        if (!(we > 0.0))
+            continue;
+        const double wg = split ? ((ns + nr) * we - nr * ss.mot_speed[j] / veh->ecvt.mg2_ratio) / ns
+                                : veh->gen_ratio * we;
+        const double e = fabs(ss.gen_speed[j] - wg);
+        ++running;
+        if (e > 1e-9 * (fabs(wg) + 100.0)) {
+            ++off;
+            worst = fmax(worst, e);
+        }
+    }
+    assert_true(running > 10000);
+    if (off > 0.005 * running || worst > 300.0 * HEV_RPM_TO_RADS)
+        fail_msg("%s: %d of %d running samples off the generator's kinematics, worst %.0f rpm",
+                 name, off, running, worst / HEV_RPM_TO_RADS);
+    assert_true(r.audit.residual_rel <= HEV_AUDIT_TOL);
+    hev_sim_free(sim);
+    hev_cycle_free(&cyc);
+    hev_vehicle_free(veh);
+}
+
+static void test_generator_kinematics(void **state)
+{
+    (void)state;
+    check_generator_kinematics("power-split");
+    check_generator_kinematics("seed-series");
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -458,6 +519,7 @@ int main(void)
         cmocka_unit_test(test_shift_ramp_hysteresis),
         cmocka_unit_test(test_store_floor_no_crank),
         cmocka_unit_test(test_underpowered_store_floor),
+        cmocka_unit_test(test_generator_kinematics),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -295,6 +295,53 @@ static void book_free(dyn_engine *de, const hev_vehicle *veh, const sub_sums *s,
         bk->starter_j += veh->accessory_power * dt;
 }
 
+/* The generator's (MG1's) speed with the engine at w_e: Willis' relation
+** with the ring, which turns with MG2 (power split, Eq. 3.50), or its gear
+** (series). */
+static double generator_speed(const hev_vehicle *veh, double w_e, const hev_eval *ev)
+{
+    if (veh->arch == HEV_ARCH_POWER_SPLIT)
+        return hev_ecvt_mg1_speed(&veh->ecvt, w_e, ev->mot_speed / veh->ecvt.mg2_ratio);
+    return veh->gen_ratio * w_e;
+}
+
+/*
+** The generator (MG1) of an engine on the operating line whose speed is not
+** the line's (series, power split): the evaluation put it at the line's
+** speed for the engine's point, but the engine ends the step at w1 (running
+** down: faster; lagging a rise: slower). The engine's shaft keeps the
+** evaluation's torque, so the ring and MG2 (or the traction motor) keep
+** theirs, and the generator turns at the speed the engine gives it. Its
+** electrical power there replaces the evaluation's, so a run-down's kinetic
+** energy is generated instead of lost in the engine. False (ev unchanged)
+** where the machine's envelope or the store's window [p_lo, p_hi] (W, > 0
+** charges) cannot take that point.
+*/
+static bool off_line_generator(const hev_vehicle *veh, double w1, double p_lo, double p_hi,
+                               hev_eval *ev)
+{
+    const hev_motor_def *g = &veh->generator;
+    const double tg = ev->gen_torque;
+    const double wg = generator_speed(veh, w1, ev);
+    if (tg == 0.0) { /* unloaded: it draws nothing at any speed */
+        ev->gen_speed = wg;
+        return true;
+    }
+    const double lim =
+        tg * wg < 0.0 ? hev_motor_max_regen_torque(g, wg) : hev_motor_max_torque(g, wg);
+    if (!(fabs(tg) <= lim))
+        return false;
+    const double pe = hev_motor_drive_power(g, tg, wg);
+    const double pb = ev->p_batt - (pe - ev->p_gen_elec);
+    if (!isfinite(pe) || !(pb >= p_lo && pb <= p_hi))
+        return false;
+    ev->gen_speed = wg;
+    ev->p_gen_elec = pe;
+    ev->loss.generator = pe - tg * wg;
+    ev->p_batt = pb;
+    return true;
+}
+
 /*
 ** On (Eqs. 3.10-3.14) at the powertrain's point (speed wt, brake torque te):
 ** the inertia torque tau_a = J (w1 - w0)/dt is asked of the engine on top
@@ -303,8 +350,8 @@ static void book_free(dyn_engine *de, const hev_vehicle *veh, const sub_sums *s,
 ** whole torque. The rotating energy 1/2 J (w1^2 - w0^2) is booked; the
 ** engine's loss is the map's fuel power less the work it delivers.
 */
-static void run_on(dyn_engine *de, const hev_vehicle *veh, double p_batt_min, double dt,
-                   hev_eval *ev, dyn_engine_book *bk)
+static void run_on(dyn_engine *de, const hev_vehicle *veh, double p_batt_min, double p_batt_max,
+                   double dt, hev_eval *ev, dyn_engine_book *bk)
 {
     const hev_engine_def *e = &veh->engine;
     const double J = de->def.inertia, w0 = de->st.speed;
@@ -345,10 +392,18 @@ static void run_on(dyn_engine *de, const hev_vehicle *veh, double p_batt_min, do
     if (ta < want || d > 0.0)
         ev->flags |= HEV_PT_ENGINE_LIMIT;
     const double rot = 0.5 * J * (w1 * w1 - w0 * w0);
-    ev->loss.engine = ev->p_fuel - (te + acc) * wt - rot / dt + d;
     ev->p_batt -= d;
     bk->rotating_j += rot;
-    if (on_line && w1 > 0.0) { /* its speed is the state: the same power at that speed */
+    /* off the line's speed: the shaft delivers the evaluation's torque at
+    ** its own speed, the generator takes the difference */
+    const bool off_line = on_line && w1 != wt && w1 > 0.0 &&
+                          off_line_generator(veh, w1, p_batt_min, p_batt_max, ev);
+    ev->loss.engine = ev->p_fuel - (te + acc) * wt - rot / dt + d;
+    if (off_line) {
+        ev->loss.engine -= te * (w1 - wt);
+        ev->eng_speed = w1;
+        ev->p_engine = te * w1;
+    } else if (on_line && w1 > 0.0) { /* its speed is the state: the same power at that speed */
         ev->eng_torque = te * wt / w1;
         ev->eng_speed = w1;
     }
@@ -407,7 +462,8 @@ static double crank_torque_within(const dyn_engine *de, const hev_vehicle *veh, 
 }
 
 hev_status dyn_engine_apply(dyn_engine *de, const hev_vehicle *veh, bool want_on, double w_sync,
-                            double p_batt_min, double dt, hev_eval *ev, dyn_engine_book *bk)
+                            double p_batt_min, double p_batt_max, double dt, hev_eval *ev,
+                            dyn_engine_book *bk)
 {
     memset(bk, 0, sizeof *bk);
     if (!de->active)
@@ -426,11 +482,11 @@ hev_status dyn_engine_apply(dyn_engine *de, const hev_vehicle *veh, bool want_on
         ev->loss.accessory += hev_engine_access_torque(&veh->engine, w_sync) * w_sync +
                               load * (w_sync - we);
         ev->flags &= ~(unsigned)HEV_PT_ENGINE_IDLE;
-        run_on(de, veh, p_batt_min, dt, ev, bk);
+        run_on(de, veh, p_batt_min, p_batt_max, dt, ev, bk);
         return HEV_OK;
     }
     if (ev->engine_on && !(ev->flags & HEV_PT_ENGINE_IDLE)) {
-        run_on(de, veh, p_batt_min, dt, ev, bk);
+        run_on(de, veh, p_batt_min, p_batt_max, dt, ev, bk);
         return HEV_OK;
     }
     double load = 0.0;
@@ -462,6 +518,12 @@ hev_status dyn_engine_apply(dyn_engine *de, const hev_vehicle *veh, bool want_on
         ev->gen_torque = ts;
         ev->gen_speed = de->st.speed * de->k_crank - set->n_ring / set->n_sun * de->ring_speed;
         ev->mot_torque += ts * set->n_ring / set->n_sun / set->mg2_ratio;
+    } else if ((veh->arch == HEV_ARCH_POWER_SPLIT || veh->arch == HEV_ARCH_SERIES) &&
+               ev->gen_torque == 0.0 && de->st.speed > 0.0) {
+        /* an unloaded generator turns with the engine (spinning down after
+        ** a stop, up to idle after it fires); at zero torque it draws nothing,
+        ** so only the record's kinematics change */
+        ev->gen_speed = generator_speed(veh, de->st.speed, ev);
     }
     return HEV_OK;
 }

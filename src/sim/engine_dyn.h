@@ -90,12 +90,14 @@ bool dyn_engine_cranks(const dyn_engine *de, bool want_on);
 ** speed w_sync, so an idle point runs on at that speed instead of under the
 ** governor (its inertia pays or returns the difference). p_batt_min: the
 ** lowest store power of the step (minus its discharge limit, W): what the
-** generator / MG1 may draw to spin the engine up. Fills ev's engine fields,
+** generator / MG1 may draw to spin the engine up; p_batt_max: the highest
+** (its charge limit), what the generator may add while the engine runs down. Fills ev's engine fields,
 ** fuel, emissions and losses from the machine, adds the crank machine's
 ** electrical power to ev->p_batt, and returns in bk what the audit needs
 ** beyond ev. HEV_ERR_NUMERIC if the engine step fails.
 */
 hev_status dyn_engine_apply(dyn_engine *de, const hev_vehicle *veh, bool want_on, double w_sync,
-                            double p_batt_min, double dt, hev_eval *ev, dyn_engine_book *bk);
+                            double p_batt_min, double p_batt_max, double dt, hev_eval *ev,
+                            dyn_engine_book *bk);
 
 #endif /* HEVSIM_SIM_ENGINE_DYN_H */

@@ -1019,6 +1019,7 @@ static hev_status phase_powertrain(hev_sim *sim, run_state *rs, step_vals *st, h
     if (s == HEV_OK && sim->opt.mode == HEV_SIM_DYNAMIC)
         s = dyn_engine_apply(&sim->dyn, sim->veh, st->want_on, sync_speed(sim->veh, &rs->ps, &st->d),
                              sim->veh->has_store ? -rs->ps.p_store_discharge_max : 0.0,
+                             sim->veh->has_store ? rs->ps.p_store_charge_max : 0.0,
                              sim->opt.dt, &st->ev, &st->dyn);
     else
         memset(&st->dyn, 0, sizeof st->dyn);
