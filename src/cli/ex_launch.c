@@ -106,8 +106,9 @@ static int one_launch(const char *vehicle, double v_kmh, double ramp_s, const ch
         }
         char png[1024], title[160];
         snprintf(png, sizeof png, "%.*s.png", (int)(strlen(csv) - 4), csv);
-        snprintf(title, sizeof title, "%s: a launch, dynamic run (engine states, converter, shifts)",
-                 vehicle);
+        snprintf(title, sizeof title, "%s: a launch, dynamic run (%s)", vehicle,
+                 veh->has_torque_converter ? "engine states, converter, shifts"
+                                           : "engine start by MG1, engine states");
         const plot_opts po = {png, NULL, "time_s", panels, title};
         rc = cli_plot_csv(csv, &po);
     }

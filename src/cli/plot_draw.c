@@ -254,15 +254,19 @@ void plot_legend_row(const plot_key *k, int n, double x0, double x1, double y, d
         plschr(0.0, c);
         plgchr(&def, &cur);
         double th = ph > 0.0 ? cur / ph : 0.01, sw = pw > 0.0 ? 4.0 * cur / pw : 0.02;
+        /* text_len is an average letter's width: the row is laid out with
+        ** room for wider ones, so its end stays inside x1 */
         double total = 0.0;
         for (int i = 0; i < n; ++i)
-            total += 1.2 * sw + text_len(esc[i], c) + (i ? 1.2 * sw : 0.0);
+            total += 1.2 * sw + 1.15 * text_len(esc[i], c) + (i ? 1.2 * sw : 0.0);
         if (total <= x1 - x0 || pass == 7) {
             double x = x1 - total;
             if (x < x0)
                 x = x0;
+            /* the letters are centred on their y: half a letter up clears
+            ** the frame below the row */
             for (int i = 0; i < n; ++i)
-                x = draw_key(&k[i], esc[i], x, y, sw, c, th) + 1.2 * sw;
+                x = draw_key(&k[i], esc[i], x, y + 0.5 * th, sw, c, th) + 1.2 * sw;
             break;
         }
         c *= 0.9 * (x1 - x0) / total;
