@@ -295,38 +295,40 @@ static void book_free(dyn_engine *de, const hev_vehicle *veh, const sub_sums *s,
         bk->starter_j += veh->accessory_power * dt;
 }
 
+/* Power split: the ring's speed, which turns with MG2 through its gear. */
+static double ring_speed_of(const hev_vehicle *veh, const hev_eval *ev)
+{
+    return ev->mot_speed / veh->ecvt.mg2_ratio;
+}
+
 /* The generator's (MG1's) speed with the engine at w_e: Willis' relation
-** with the ring, which turns with MG2 (power split, Eq. 3.50), or its gear
-** (series). */
+** with the ring (power split, Eq. 3.50), or its gear (series). */
 static double generator_speed(const hev_vehicle *veh, double w_e, const hev_eval *ev)
 {
     if (veh->arch == HEV_ARCH_POWER_SPLIT)
-        return hev_ecvt_mg1_speed(&veh->ecvt, w_e, ev->mot_speed / veh->ecvt.mg2_ratio);
+        return hev_ecvt_mg1_speed(&veh->ecvt, w_e, ring_speed_of(veh, ev));
     return veh->gen_ratio * w_e;
 }
 
 /*
-** The generator (MG1) of an engine on the operating line whose speed is not
-** the line's (series, power split): the evaluation put it at the line's
-** speed for the engine's point, but the engine ends the step at w1 (running
-** down: faster; lagging a rise: slower). The engine's shaft keeps the
-** evaluation's torque, so the ring and MG2 (or the traction motor) keep
-** theirs, and the generator turns at the speed the engine gives it. Its
-** electrical power there replaces the evaluation's, so a run-down's kinetic
-** energy is generated instead of lost in the engine. False (ev unchanged)
-** where the machine's envelope or the store's window [p_lo, p_hi] (W, > 0
-** charges) cannot take that point.
+** The generator (MG1) of an engine on the operating line (series, power
+** split) at the engine's own speed w1 where the evaluation put it at
+** another: the line's speed (the engine runs down, faster, or lags a rise,
+** slower), or the engine-off point's (the engine spins down after a stop,
+** or up to idle after it fires). The generator keeps the evaluation's torque,
+** so the ring and MG2 (or the traction motor) keep theirs, and turns at the
+** speed the engine gives it; its electrical power there (spin loss
+** included) replaces the evaluation's, so a run-down's kinetic energy is
+** generated instead of lost in the engine. False (ev unchanged) where the
+** machine's envelope or the store's window [p_lo, p_hi] (W, > 0 charges)
+** cannot take that point.
 */
-static bool off_line_generator(const hev_vehicle *veh, double w1, double p_lo, double p_hi,
-                               hev_eval *ev)
+static bool generator_follows(const hev_vehicle *veh, double w1, double p_lo, double p_hi,
+                              hev_eval *ev)
 {
     const hev_motor_def *g = &veh->generator;
     const double tg = ev->gen_torque;
     const double wg = generator_speed(veh, w1, ev);
-    if (tg == 0.0) { /* unloaded: it draws nothing at any speed */
-        ev->gen_speed = wg;
-        return true;
-    }
     const double lim =
         tg * wg < 0.0 ? hev_motor_max_regen_torque(g, wg) : hev_motor_max_torque(g, wg);
     if (!(fabs(tg) <= lim))
@@ -397,7 +399,7 @@ static void run_on(dyn_engine *de, const hev_vehicle *veh, double p_batt_min, do
     /* off the line's speed: the shaft delivers the evaluation's torque at
     ** its own speed, the generator takes the difference */
     const bool off_line = on_line && w1 != wt && w1 > 0.0 &&
-                          off_line_generator(veh, w1, p_batt_min, p_batt_max, ev);
+                          generator_follows(veh, w1, p_batt_min, p_batt_max, ev);
     ev->loss.engine = ev->p_fuel - (te + acc) * wt - rot / dt + d;
     if (off_line) {
         ev->loss.engine -= te * (w1 - wt);
@@ -498,7 +500,7 @@ hev_status dyn_engine_apply(dyn_engine *de, const hev_vehicle *veh, bool want_on
     }
     const bool split = veh->arch == HEV_ARCH_POWER_SPLIT && de->crank_motor;
     if (split) { /* the ring turns with the wheels: crank_split */
-        de->ring_speed = ev->mot_speed / veh->ecvt.mg2_ratio;
+        de->ring_speed = ring_speed_of(veh, ev);
         de->mg2_torque = ev->mot_torque;
     }
     sub_sums s;
@@ -520,10 +522,14 @@ hev_status dyn_engine_apply(dyn_engine *de, const hev_vehicle *veh, bool want_on
         ev->mot_torque += ts * set->n_ring / set->n_sun / set->mg2_ratio;
     } else if ((veh->arch == HEV_ARCH_POWER_SPLIT || veh->arch == HEV_ARCH_SERIES) &&
                ev->gen_torque == 0.0 && de->st.speed > 0.0) {
-        /* an unloaded generator turns with the engine (spinning down after
-        ** a stop, up to idle after it fires); at zero torque it draws nothing,
-        ** so only the record's kinematics change */
-        ev->gen_speed = generator_speed(veh, de->st.speed, ev);
+        /* the generator turns with the engine: a series crank's (book_free
+        ** booked its power), or an unloaded one (the engine spinning down
+        ** after a stop, up to idle after it fires; without spin loss it
+        ** draws nothing there either, so only the record's kinematics change) */
+        if (s.crank_mech_j > 0.0)
+            ev->gen_speed = generator_speed(veh, de->st.speed, ev);
+        else
+            generator_follows(veh, de->st.speed, p_batt_min, p_batt_max, ev);
     }
     return HEV_OK;
 }
