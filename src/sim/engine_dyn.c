@@ -518,7 +518,7 @@ hev_status dyn_engine_apply(dyn_engine *de, const hev_vehicle *veh, bool want_on
         const hev_ecvt_def *set = &veh->ecvt;
         const double ts = de->crank_tau_step / de->k_crank;
         ev->gen_torque = ts;
-        ev->gen_speed = de->st.speed * de->k_crank - set->n_ring / set->n_sun * de->ring_speed;
+        ev->gen_speed = generator_speed(veh, de->st.speed, ev);
         ev->mot_torque += ts * set->n_ring / set->n_sun / set->mg2_ratio;
     } else if ((veh->arch == HEV_ARCH_POWER_SPLIT || veh->arch == HEV_ARCH_SERIES) &&
                ev->gen_torque == 0.0 && de->st.speed > 0.0) {

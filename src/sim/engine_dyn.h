@@ -91,8 +91,9 @@ bool dyn_engine_cranks(const dyn_engine *de, bool want_on);
 ** governor (its inertia pays or returns the difference). p_batt_min: the
 ** lowest store power of the step (minus its discharge limit, W): what the
 ** generator / MG1 may draw to spin the engine up; p_batt_max: the highest
-** (its charge limit), what the generator may add while the engine runs down. Fills ev's engine fields,
-** fuel, emissions and losses from the machine, adds the crank machine's
+** (its charge limit), what the generator may add while the engine runs
+** down. Fills ev's engine fields, fuel, emissions and losses from the
+** machine, adds the crank machine's
 ** electrical power to ev->p_batt, and returns in bk what the audit needs
 ** beyond ev. HEV_ERR_NUMERIC if the engine step fails.
 */
