@@ -16,6 +16,8 @@
 #ifndef HEVSIM_BODY_H
 #define HEVSIM_BODY_H
 
+#include <math.h>
+
 #include "hevsim/status.h"
 
 #ifdef __cplusplus
@@ -102,6 +104,20 @@ double hev_body_road_force(const hev_body_def *b, double v, double theta);
 double hev_body_rolling_force(const hev_body_def *b, double v, double theta);
 double hev_body_aero_force(const hev_body_def *b, double v);
 double hev_body_grade_force(const hev_body_def *b, double theta);
+
+/* cos and sin of a grade angle theta (rad) without libm's calls on a level
+** road: glibc's cos(+-0) is 1 and sin(+-0) is +-0 exactly, so these are
+** libm's values (most of a cycle is level, and road load is asked several
+** times per step). */
+static inline double hev_grade_cos(double theta)
+{
+    return theta == 0.0 ? 1.0 : cos(theta);
+}
+
+static inline double hev_grade_sin(double theta)
+{
+    return theta == 0.0 ? theta : sin(theta);
+}
 
 /*
 ** Equivalent (translational) mass, kg: m*(1 + rotating_mass_factor) +

@@ -27,22 +27,9 @@ hev_body_def hev_body_def_default(void)
     return b;
 }
 
-/* cos and sin of a level road without libm's calls: glibc's cos(+-0) is 1
-** and sin(+-0) is +-0 exactly, so these are libm's values (most of a cycle
-** is level, and road load is asked several times per step). */
-static double cos_grade(double theta)
-{
-    return theta == 0.0 ? 1.0 : cos(theta);
-}
-
-static double sin_grade(double theta)
-{
-    return theta == 0.0 ? theta : sin(theta);
-}
-
 double hev_body_traction_limit(const hev_body_def *b, double theta)
 {
-    const double w = b->mass * HEV_G0 * cos_grade(theta), k = b->mu * b->cg_height / b->wheelbase;
+    const double w = b->mass * HEV_G0 * hev_grade_cos(theta), k = b->mu * b->cg_height / b->wheelbase;
     switch (b->driven_axle) {
     case HEV_AXLE_ALL:
         return b->mu * w;
@@ -99,7 +86,7 @@ hev_status hev_body_def_validate(const hev_body_def *b, hev_error *err)
 double hev_body_rolling_force(const hev_body_def *b, double v, double theta)
 {
     double crr = b->crr + b->crr_speed * fabs(v);
-    double f = b->mass * HEV_G0 * crr * cos_grade(theta);
+    double f = b->mass * HEV_G0 * crr * hev_grade_cos(theta);
     return v < 0.0 ? -f : f;
 }
 
@@ -110,7 +97,7 @@ double hev_body_aero_force(const hev_body_def *b, double v)
 
 double hev_body_grade_force(const hev_body_def *b, double theta)
 {
-    return b->mass * HEV_G0 * sin_grade(theta);
+    return b->mass * HEV_G0 * hev_grade_sin(theta);
 }
 
 double hev_body_road_force(const hev_body_def *b, double v, double theta)

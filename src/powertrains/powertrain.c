@@ -94,7 +94,7 @@ hev_status hev_pt_eval(const hev_vehicle *veh, const hev_pt_state *st, const hev
     if (!ops)
         return HEV_ERR_MODE;
     /* the tyres: traction on the driven axle, braking on all four (body.h) */
-    const double c = d->grade == 0.0 ? 1.0 : cos(d->grade); /* (vehicle.h: level limits) */
+    const double c = hev_grade_cos(d->grade); /* (vehicle.h: level limits) */
     const double f_drive = veh->f_traction_flat * c, f_brake = veh->f_brake_flat * c;
     hev_demand dc = *d;
     const bool capped = d->wheel_force > f_drive || d->wheel_force < -f_brake;

@@ -136,8 +136,7 @@ static double end_speed_for_force(const hev_vehicle *veh, double m, double v0, d
 {
     const hev_body_def *b = &veh->body;
     double mg = b->mass * HEV_G0;
-    /* level: libm's cos(+-0) = 1 and sin(+-0) = +-0 without the calls */
-    const double cg = grade == 0.0 ? 1.0 : cos(grade), sg = grade == 0.0 ? grade : sin(grade);
+    const double cg = hev_grade_cos(grade), sg = hev_grade_sin(grade);
     double A = mg * (b->crr * cg + sg);
     double B = mg * b->crr_speed * cg;
     double C = 0.5 * b->air_density * b->cd * b->frontal_area;
