@@ -20,6 +20,16 @@
 extern "C" {
 #endif
 
+/* The stores' acceptance tolerance: the limit flags and a power request's
+** check take a power within p_max (1 + HEV_STORE_TOL) + HEV_STORE_TOL W of a
+** limit p_max as at it (hev_store_limit_edge). */
+#define HEV_STORE_TOL 1e-12
+
+static inline double hev_store_limit_edge(double p_max)
+{
+    return p_max * (1.0 + HEV_STORE_TOL) + HEV_STORE_TOL;
+}
+
 typedef enum hev_store_kind {
     HEV_STORE_BATTERY = 0,
     HEV_STORE_ULTRACAP = 1

@@ -17,10 +17,8 @@
 #include <string.h>
 
 #include "hevsim/status.h"
+#include "hevsim/store.h" /* HEV_STORE_TOL, hev_store_limit_edge */
 #include "hevsim/store_out.h"
-
-/* Relative tolerance of the limit flags and of a power request's check. */
-#define HEV_STORE_TOL 1e-12
 
 /* A step's input (current, power, voltage or state) and dt cannot be used. */
 static inline bool hev_store_bad_input(double v, double dt)
@@ -81,7 +79,7 @@ static inline unsigned hev_store_vi_flags(double v_start, double v_end, double v
 ** round-off. */
 static inline bool hev_store_beyond(double power, double p_max)
 {
-    return fabs(power) > p_max * (1.0 + HEV_STORE_TOL) + HEV_STORE_TOL;
+    return fabs(power) > hev_store_limit_edge(p_max);
 }
 
 /* The output of a step refused by a limit: nothing flows, the state (SOC,

@@ -932,7 +932,7 @@ static hev_status phase_ems(hev_sim *sim, run_state *rs, step_vals *st, hev_erro
 /*
 ** The step's store power against the store's limits for this step
 ** (docs/simulation.md, "A store that runs empty", "A full store"), with the
-** store's own acceptance test (store_common.h: 1e-12 relative + 1e-12 W),
+** store's own acceptance test (hev_store_limit_edge, store.h),
 ** so a point it would accept is left alone:
 **  - beyond the discharge limit the store cannot feed the bus: the
 **    accessories are fed first and traction gets what is left (the
@@ -953,7 +953,7 @@ static double fit_store_limits(const hev_vehicle *veh, const hev_pt_state *ps, h
     if (!veh->has_store)
         return 0.0;
     const double pd = ps->p_store_discharge_max, pc = ps->p_store_charge_max;
-    if (ev->p_batt > pc * (1.0 + 1e-12) + 1e-12) {
+    if (ev->p_batt > hev_store_limit_edge(pc)) {
         const double surplus = ev->p_batt - pc;
         ev->p_batt = pc;
         if (ev->p_gen_elec < 0.0)
@@ -963,7 +963,7 @@ static double fit_store_limits(const hev_vehicle *veh, const hev_pt_state *ps, h
         ev->flags |= HEV_PT_STORE_LIMIT | HEV_PT_BUS_IMBALANCE;
         return 0.0;
     }
-    if (!(ev->p_batt < -(pd * (1.0 + 1e-12) + 1e-12)))
+    if (!(ev->p_batt < -hev_store_limit_edge(pd)))
         return 0.0;
     double cut = -pd - ev->p_batt;
     if (cut > veh->accessory_power)
@@ -982,7 +982,7 @@ static bool beyond_store_shed(const hev_vehicle *veh, const hev_pt_state *ps, co
     if (!veh->has_store)
         return false;
     const double pd = ps->p_store_discharge_max;
-    return ev->p_batt + veh->accessory_power < -(pd * (1.0 + 1e-12) + 1e-12);
+    return ev->p_batt + veh->accessory_power < -hev_store_limit_edge(pd);
 }
 
 /* A shift in progress (dynamic): the input speed of the gear being engaged,
