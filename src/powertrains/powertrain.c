@@ -238,13 +238,8 @@ double hev_pt_op_speed(const hev_vehicle *veh, double p)
     return hev_table1d_eval(&veh->op_line, p);
 }
 
-unsigned hev_pt_engine_run(const hev_vehicle *veh, double w, double tau_load, hev_eval *ev)
-{
-    return hev_pt_engine_run_m(veh, NULL, w, tau_load, ev);
-}
-
-unsigned hev_pt_engine_run_m(const hev_vehicle *veh, hev_pt_memo *memo, double w,
-                             double tau_load, hev_eval *ev)
+unsigned hev_pt_engine_run(const hev_vehicle *veh, hev_pt_memo *memo, double w, double tau_load,
+                           hev_eval *ev)
 {
     const hev_engine_def *eng = &veh->engine;
     double tau_acc = hev_engine_access_torque(eng, w); /* Eq. 3.10 */

@@ -231,7 +231,7 @@ static hev_status conv_idle(const hev_vehicle *veh, const hev_pt_state *st, cons
     ev->gear = g;
     double w = eng->w_idle;
     double ta = alt_torque(veh, w);
-    if (hev_pt_engine_run(veh, w, ta, ev) & HEV_LOOKUP_INFEASIBLE) {
+    if (hev_pt_engine_run(veh, st->memo, w, ta, ev) & HEV_LOOKUP_INFEASIBLE) {
         ev->feasible = false;
         ev->flags |= HEV_PT_ENGINE_LIMIT;
     }
@@ -353,7 +353,7 @@ static hev_status conv_eval(const hev_vehicle *veh, const hev_pt_state *st, cons
     hev_gearbox_output go;
     if (hev_gearbox_forward(&veh->gearbox, g, gp.w_in, gp.tau_t, 0.0, &go) != HEV_OK)
         return HEV_ERR_NUMERIC;
-    hev_pt_engine_run(veh, gp.w_e, gp.tau_e, ev); /* gp.ok: the map has it */
+    hev_pt_engine_run(veh, st->memo, gp.w_e, gp.tau_e, ev); /* gp.ok: the map has it */
     ev->loss.accessory += alt_torque(veh, gp.w_e) * gp.w_e;
     if (veh->has_torque_converter) {
         ev->tc_locked = gp.locked;

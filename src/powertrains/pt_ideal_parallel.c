@@ -172,7 +172,7 @@ static void motor_set(const hev_vehicle *veh, double pm, hev_eval *ev)
 static void engine_set(const hev_vehicle *veh, double p, hev_eval *ev)
 {
     double we = hev_pt_op_speed(veh, p);
-    unsigned f = hev_pt_engine_run(veh, we, we > 0.0 ? p / we : 0.0, ev);
+    unsigned f = hev_pt_engine_run(veh, NULL, we, we > 0.0 ? p / we : 0.0, ev);
     if (f & HEV_LOOKUP_INFEASIBLE) {
         ev->flags |= HEV_PT_ENGINE_LIMIT;
         ev->feasible = false;

@@ -122,12 +122,11 @@ static inline double hev_pt_memo_envelope(hev_pt_memo *m, const hev_motor_def *m
 ** and emissions hot, and fills ev's engine fields, fuel, emissions, CO2,
 ** loss.engine and adds the accessory power to loss.accessory. Returns the
 ** HEV_LOOKUP_* flags (INFEASIBLE: fuel not defined there; ev untouched).
+** The rate look-up goes through memo->rates (memo or its rates NULL: none;
+** a hit is the computed value).
 */
-unsigned hev_pt_engine_run(const hev_vehicle *veh, double w, double tau_load, hev_eval *ev);
-/* The same with the rate look-up through memo->rates (memo or its rates NULL:
-** none); bit-identical. */
-unsigned hev_pt_engine_run_m(const hev_vehicle *veh, hev_pt_memo *memo, double w,
-                             double tau_load, hev_eval *ev);
+unsigned hev_pt_engine_run(const hev_vehicle *veh, hev_pt_memo *memo, double w, double tau_load,
+                           hev_eval *ev);
 /* Engine speed on the operating line for a load power p (W). */
 double hev_pt_op_speed(const hev_vehicle *veh, double p);
 

@@ -249,7 +249,7 @@ static void p2_motor_window(const hev_vehicle *veh, const hev_pt_state *st, doub
 static void p2_engine_idle(const hev_vehicle *veh, double p, hev_eval *ev)
 {
     ev->flags |= HEV_PT_ENGINE_IDLE | (p > 0.0 ? HEV_PT_ENGINE_LIMIT : 0u);
-    if (hev_pt_engine_run(veh, veh->engine.w_idle, 0.0, ev) & HEV_LOOKUP_INFEASIBLE) {
+    if (hev_pt_engine_run(veh, NULL, veh->engine.w_idle, 0.0, ev) & HEV_LOOKUP_INFEASIBLE) {
         ev->flags |= HEV_PT_ENGINE_LIMIT;
         ev->feasible = false;
     }
@@ -348,7 +348,7 @@ static hev_status p2_hybrid_drive(const hev_vehicle *veh, const hev_pt_state *st
         p2_motor_window(veh, st, x->w_s, &lo, &hi); /* at the shaft's new speed */
         tau_m = hev_clamp(tau - tau_e, lo, hi);
     }
-    if (hev_pt_engine_run(veh, w_e, tau_e, ev) & HEV_LOOKUP_INFEASIBLE) {
+    if (hev_pt_engine_run(veh, st->memo, w_e, tau_e, ev) & HEV_LOOKUP_INFEASIBLE) {
         /* no fuel there (a map's unreachable cells): EV, the engine idling
         ** declutched; the request is not executed */
         *x = x0;
@@ -379,7 +379,7 @@ static hev_status p2_standstill(const hev_vehicle *veh, const hev_pt_state *st, 
         tau_e = -lo;
         ev->flags |= HEV_PT_STORE_LIMIT;
     }
-    if (hev_pt_engine_run(veh, w, tau_e, ev) & HEV_LOOKUP_INFEASIBLE) {
+    if (hev_pt_engine_run(veh, st->memo, w, tau_e, ev) & HEV_LOOKUP_INFEASIBLE) {
         ev->flags |= HEV_PT_ENGINE_LIMIT;
         ev->feasible = false;
         return HEV_OK;

@@ -300,7 +300,7 @@ static double motor_bus_limit(const hev_motor_def *m, double tau, double w, doub
 static void engine_idle(const hev_vehicle *veh, hev_eval *ev)
 {
     ev->flags |= HEV_PT_ENGINE_IDLE;
-    if (hev_pt_engine_run(veh, veh->engine.w_idle, 0.0, ev) & HEV_LOOKUP_INFEASIBLE) {
+    if (hev_pt_engine_run(veh, NULL, veh->engine.w_idle, 0.0, ev) & HEV_LOOKUP_INFEASIBLE) {
         ev->flags |= HEV_PT_ENGINE_LIMIT;
         ev->feasible = false;
     }
@@ -379,7 +379,7 @@ static hev_status par_standstill_charge(const hev_vehicle *veh, const hev_pt_sta
     hev_status s = par_machines(veh, d, HEV_PG_STATIONARY_CHARGE, w, tau, wm, tm, &r, ev);
     if (s != HEV_OK)
         return s;
-    if (hev_pt_engine_run(veh, w, r.tau_eng, ev) & HEV_LOOKUP_INFEASIBLE)
+    if (hev_pt_engine_run(veh, st->memo, w, r.tau_eng, ev) & HEV_LOOKUP_INFEASIBLE)
         return HEV_ERR_INFEASIBLE;
     ev->loss.transmission = r.p_loss;
     ev->gear = 1;
@@ -562,7 +562,7 @@ static hev_status par_engine_drive(const hev_vehicle *veh, const hev_pt_state *s
     }
     if (s != HEV_OK)
         return s;
-    if (hev_pt_engine_run(veh, w, tau_e, ev) & HEV_LOOKUP_INFEASIBLE)
+    if (hev_pt_engine_run(veh, st->memo, w, tau_e, ev) & HEV_LOOKUP_INFEASIBLE)
         return HEV_ERR_INFEASIBLE;
     par_forward(veh, d, &x, r.tau_tx, r.p_loss, ev);
     return HEV_OK;

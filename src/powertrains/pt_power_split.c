@@ -179,7 +179,7 @@ static hev_status ps_fill(const hev_vehicle *veh, const hev_demand *d, const ps_
     ev->flags = keep;
     ev->loss.accessory = acc;
     if (e->fuelled) {
-        unsigned f = hev_pt_engine_run_m(veh, memo, e->w, e->tau, ev);
+        unsigned f = hev_pt_engine_run(veh, memo, e->w, e->tau, ev);
         if (f & HEV_LOOKUP_INFEASIBLE)
             return HEV_ERR_INFEASIBLE; /* callers choose feasible torques */
     } else {

@@ -28,7 +28,7 @@ static bool gen_point(const hev_vehicle *veh, double p, hev_pt_memo *memo, hev_e
     if (!ev)
         return true;
     double tau_e = we > 0.0 ? p / we : 0.0;
-    unsigned f = hev_pt_engine_run_m(veh, memo, we, tau_e, ev);
+    unsigned f = hev_pt_engine_run(veh, memo, we, tau_e, ev);
     if (f & HEV_LOOKUP_INFEASIBLE)
         return false;
     ev->gen_speed = wg;
