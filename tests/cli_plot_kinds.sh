@@ -126,7 +126,17 @@ longest() { awk '/stroke="#E69F00"/ {c = 1} c && /points=/ {n = 0} c {n += gsub(
 [ "$(longest "$TMP/sc.svg")" -le 20 ] || fail "scatter: a polyline of $(longest "$TMP/sc.svg") points joins them"
 [ "$(longest "$TMP/ln.svg")" -gt 100 ] || fail "the line figure has no long polyline (the check cannot see lines)"
 
-# 7. default names: the kind of figure added, none overwriting another
+# 7. an engine_state panel is ticked with the states' names, and only that
+#    panel (the numbers 0..3 of a gear panel stay numbers)
+"$BIN" run conventional --cycle udds --dynamic --dt 0.1 --out "$TMP/dy.csv" > /dev/null 2>&1 || fail "dynamic run"
+"$BIN" plot "$TMP/dy.csv" --y engine_state --out "$TMP/st.svg" || fail "--y engine_state exit $?"
+for t in off crank idle on; do
+    has_text "$TMP/st.svg" "$t" || fail "engine_state panel: no tick '$t'"
+done
+"$BIN" plot "$TMP/dy.csv" --y gear --out "$TMP/gr.svg" || fail "--y gear exit $?"
+has_text "$TMP/gr.svg" "idle" && fail "gear panel: named like engine states"
+
+# 8. default names: the kind of figure added, none overwriting another
 mkdir "$TMP/d" && cp "$TMP/ps.csv" "$TMP/ps.json" "$TMP/d/"
 "$BIN" plot "$TMP/d/ps.csv" > /dev/null && "$BIN" plot "$TMP/d/ps.csv" --map engine > /dev/null &&
     "$BIN" plot "$TMP/d/ps.csv" --modes > /dev/null && "$BIN" plot "$TMP/d/ps.json" --audit > /dev/null ||

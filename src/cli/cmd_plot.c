@@ -364,6 +364,26 @@ static void fit_mtex_left(const char *label, double ch)
     plschr(0.0, ch);
 }
 
+/* A panel of the engine_state column alone: its ticks are the states. */
+static bool state_panel(const plot_table *t, const plot_panel *q)
+{
+    return q->n == 1 && !strcmp(t->col[q->col[0]].name, "engine_state");
+}
+
+/*
+** PLplot's label callback for the engine_state axis: the whole numbers
+** 0..3 are the dynamic engine's states (hev_engine_mode, engine.h),
+** written short so that "cranking" does not run into the axis label.
+*/
+static void state_tick(PLINT axis, PLFLT value, char *label, PLINT length, PLPointer data)
+{
+    (void)data;
+    static const char *const names[] = {"off", "crank", "idle", "on"};
+    const double k = floor(value + 0.5);
+    const bool named = axis == PL_Y_AXIS && fabs(value - k) < 1e-6 && k >= 0.0 && k <= 3.0;
+    snprintf(label, (size_t)length, "%s", named ? names[(int)k] : "");
+}
+
 /*
 ** One panel: grid, box, label, its series (the first of an overlay wide
 ** underneath, so that a line on top of it stays visible; scatter: points),
@@ -386,7 +406,13 @@ static void draw_panel(series_ctx *c, const panel *q, bool last, double ch)
     plbox("g", 0.0, 0, "g", 0.0, 0);
     plcol0(PLOT_C_AXES);
     plwidth(1.0);
-    plbox(last ? "bcnst" : "bcst", 0.0, 0, "bcnstv", 0.0, 0);
+    if (state_panel(t, q)) { /* one tick per state, named (state_tick) */
+        plslabelfunc(state_tick, NULL);
+        plbox(last ? "bcnst" : "bcst", 0.0, 0, "bcntvo", 1.0, 0);
+        plslabelfunc(NULL, NULL);
+    } else {
+        plbox(last ? "bcnst" : "bcst", 0.0, 0, "bcnstv", 0.0, 0);
+    }
     char ylabel[256], names[PLOT_MAX_SERIES][160];
     panel_label(t, q, ylabel, sizeof ylabel);
     fit_mtex_left(ylabel, ch);
