@@ -150,6 +150,62 @@ static void forward_at_backward_step(void **state)
     hev_cycle_free(&c);
 }
 
+/*
+** The driver's feed-forward is the trace's own force, so wherever the
+** powertrain and the brakes deliver it the vehicle stays on the trace; the
+** PI only corrects what they do not give. A trace that speeds up to 15 m/s
+** at 1.5 m/s^2, cruises and brakes to rest at 1.5 m/s^2 (about 0.15 g,
+** well within every car's brakes and regen blending) is followed within
+** 0.05 m/s from 1 s into the braking to the stop, forward at 0.1 s and
+** dynamic at 0.01 s, by every shipped vehicle (the launch is not held to
+** it: seed-parallel's dynamic start takes the drive off the wheels while
+** it cranks in clutch mode 110, docs/dynamic.md). (The braking feed-forward
+** was once scaled by the brakes' force instead of the driver's braking
+** gain: the vehicle ran 0.45 m/s ahead on every deceleration, UDDS 26-39 m
+** long, inside the EPA band and so never flagged.)
+*/
+static void follows_braking_ramp(void **state)
+{
+    (void)state;
+    enum { N = 31 };
+    double t[N], v[N];
+    for (int k = 0; k < N; ++k) {
+        t[k] = k;
+        v[k] = k <= 10 ? 1.5 * k : k <= 15 ? 15.0 : k <= 25 ? 15.0 - 1.5 * (k - 15) : 0.0;
+    }
+    hev_cycle c;
+    hev_error err;
+    assert_int_equal(hev_cycle_from_arrays(N, t, v, NULL, "brake-ramp", &c, &err), HEV_OK);
+    const char *vs[] = {"seed-series", "seed-parallel", "power-split", "p2", "conventional",
+                        "bev"};
+    for (int i = 0; i < 6; ++i) {
+        hev_vehicle *veh = hev_test_vehicle(vs[i]);
+        for (int m = 0; m < 2; ++m) {
+            hev_sim_options o = hev_sim_options_default();
+            o.mode = m ? HEV_SIM_DYNAMIC : HEV_SIM_FORWARD;
+            o.dt = m ? 0.01 : 0.1;
+            hev_sim *sim = NULL;
+            hev_results r;
+            assert_int_equal(hev_sim_create(veh, &c, &o, &sim, &err), HEV_OK);
+            assert_int_equal(hev_sim_run(sim, &r, &err), HEV_OK);
+            hev_sim_series ser = hev_sim_get_series(sim);
+            double worst = 0.0, at = 0.0;
+            for (int k = 0; k < ser.n; ++k) /* braking, from 1 s into it */
+                if (ser.t[k] >= 16.0 && fabs(ser.v[k] - ser.v_trace[k]) > worst) {
+                    worst = fabs(ser.v[k] - ser.v_trace[k]);
+                    at = ser.t[k];
+                }
+            if (worst > 0.05)
+                fail_msg("%s %s: %.3f m/s off the braking trace at %.2f s", vs[i],
+                         m ? "dynamic" : "forward", worst, at);
+            assert_true(r.audit.residual_rel <= HEV_AUDIT_TOL);
+            hev_sim_free(sim);
+        }
+        hev_vehicle_free(veh);
+    }
+    hev_cycle_free(&c);
+}
+
 /* Results converge as dt halves (backward 0.5, 0.25, 0.125 s; forward 0.1,
 ** 0.05, 0.025 s): successive changes shrink or are already below 0.1 %.
 ** Backward starts at 0.5 s: from 1 s to 0.5 s the conventional car's gear
@@ -419,6 +475,7 @@ int main(void)
         cmocka_unit_test(audit_closes_everywhere),
         cmocka_unit_test(backward_forward_agree),
         cmocka_unit_test(forward_at_backward_step),
+        cmocka_unit_test(follows_braking_ramp),
         cmocka_unit_test(converges_with_dt),
         cmocka_unit_test(example_3_3),
         cmocka_unit_test(example_3_4),

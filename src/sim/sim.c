@@ -862,11 +862,14 @@ static void phase_driver(const hev_sim *sim, run_state *rs, step_vals *st)
     const double dt = sim->opt.dt;
     const hev_demand *dref = &sim->pre[st->k].d; /* the trace's own step */
     double fm = fmax_lookup(sim, rs->v);
+    hev_driver_def dd = rs->drv_def;
+    /* the trace's own force as the driver's command, the inverse of the
+    ** force it commands below: u fm driving, u brake_scale f_brake_max
+    ** braking (hev_driver_step's brake = -u brake_scale) */
     double uff = dref->wheel_force >= 0.0 ? (fm > 0.0 ? dref->wheel_force / fm : 0.0)
-                                          : dref->wheel_force / rs->f_brake_max;
+                                          : dref->wheel_force / (dd.brake_scale * rs->f_brake_max);
     hev_driver_in din = {st->vr0, st->vr1, rs->v, uff};
     hev_driver_out dout;
-    hev_driver_def dd = rs->drv_def;
     driver_gain_bound(&dd, sim->veh->m_eff, fm, rs->f_brake_max, dt);
     hev_driver_step(&dd, &rs->drv, &din, dt, &dout);
     double f = dout.accel > 0.0 ? dout.accel * fm : -dout.brake * rs->f_brake_max;
