@@ -383,6 +383,57 @@ static void test_shift_ramp_hysteresis(void **state)
 }
 
 /*
+** Coasting and braking the conventional car's engine idles and its
+** converter runs in overrun (the turbine faster than the pump): the gear
+** then follows the gearbox input, the turbine's speed w_out g (shift.c,
+** hev_shift_input_speed). A down-shift k -> k-1 while coasting comes only
+** once gear k's turbine speed has fallen to w_dn_min, so right after it the
+** turbine turns at most w_dn_min g_{k-1}/g_k. On a braking ramp from
+** 60 km/h to rest at 1 m/s^2, backward (1 s) and dynamic (10 ms). (With the
+** pump's idle speed as the input, every gear read as lugging and the car
+** cascaded to first: 3970 rpm at 34 km/h on UDDS.)
+*/
+static void test_coast_downshifts(void **state)
+{
+    (void)state;
+    hev_vehicle *veh = hev_test_vehicle("conventional");
+    enum { N = 5 };
+    const double t[N] = {0.0, 20.0, 40.0, 40.0 + 60.0 / 3.6, 60.0 + 60.0 / 3.6};
+    const double v[N] = {0.0, 60.0 / 3.6, 60.0 / 3.6, 0.0, 0.0};
+    hev_cycle c;
+    hev_error err;
+    assert_int_equal(hev_cycle_from_arrays(N, t, v, NULL, "brake-60", &c, &err), HEV_OK);
+    const hev_shift_def *sh = &veh->shift;
+    for (int m = 0; m < 2; ++m) {
+        hev_sim_options o = hev_sim_options_default();
+        o.mode = m ? HEV_SIM_DYNAMIC : HEV_SIM_BACKWARD;
+        o.dt = m ? 0.01 : 1.0;
+        hev_sim *sim = NULL;
+        hev_results r;
+        assert_int_equal(hev_sim_create(veh, &c, &o, &sim, &err), HEV_OK);
+        assert_int_equal(hev_sim_run(sim, &r, &err), HEV_OK);
+        hev_sim_series s = hev_sim_get_series(sim);
+        int coast_dn = 0;
+        for (int i = 1; i < s.n; ++i) {
+            const int a = s.gear[i - 1], b = s.gear[i];
+            if (s.t[i] <= 40.0 || b != a - 1 || !(s.v[i] > 0.1))
+                continue;
+            ++coast_dn;
+            const double lim = sh->w_dn_min * sh->ratio[b - 1] / sh->ratio[a - 1];
+            if (!(s.turbine_speed[i] <= 1.01 * lim))
+                fail_msg("%s: %d -> %d at %.1f km/h with the turbine at %.0f rpm (at most %.0f)",
+                         m ? "dynamic" : "backward", a, b, 3.6 * s.v[i],
+                         s.turbine_speed[i] * HEV_RADS_TO_RPM, lim * HEV_RADS_TO_RPM);
+        }
+        assert_true(coast_dn >= 1); /* it does shift down on the way */
+        assert_true(r.audit.residual_rel <= HEV_AUDIT_TOL);
+        hev_sim_free(sim);
+    }
+    hev_cycle_free(&c);
+    hev_vehicle_free(veh);
+}
+
+/*
 ** A store at its SOC floor can give nothing, so it cannot crank an engine its
 ** machines start (power split, series, seed-parallel, P2): the run goes on
 ** without error (the crank is limited to what the store can give: none), the
@@ -518,6 +569,7 @@ int main(void)
         cmocka_unit_test(test_converter_stall),
         cmocka_unit_test(test_coastdown_rotating_inertia),
         cmocka_unit_test(test_shift_ramp_hysteresis),
+        cmocka_unit_test(test_coast_downshifts),
         cmocka_unit_test(test_store_floor_no_crank),
         cmocka_unit_test(test_underpowered_store_floor),
         cmocka_unit_test(test_generator_kinematics),

@@ -171,6 +171,9 @@ static void timing_and_lockup(void **s)
     /* unlocked: the input speed is w_tc_out/s_r (Eq. 3.78) */
     assert_rel(hev_shift_input_speed(2.0, 100.0, false, 0.8), 250.0, 1e-15);
     assert_rel(hev_shift_input_speed(2.0, 100.0, true, 0.8), 200.0, 1e-15);
+    /* overrun (s_r > 1: the wheels drive, the pump idles): the gearbox input */
+    assert_rel(hev_shift_input_speed(2.0, 100.0, false, 1.5), 200.0, 1e-15);
+    assert_rel(hev_shift_input_speed(2.0, 100.0, false, 1.0), 200.0, 1e-15);
 }
 
 /* ---- drive-cycle check --------------------------------------------------------- */

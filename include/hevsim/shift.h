@@ -5,7 +5,9 @@
 ** Each step, when no shift is in progress (k = current gear, g_k its ratio):
 **  1. Input-speed estimate (3.77-3.79): w_tc_out = g_k*w_out;
 **     w_in = w_tc_out if locked, w_tc_out/s_r if unlocked (s_r given, e.g.
-**     from hev_tc_speed_ratio_from_c; s_r <= 0 is treated as locked).
+**     from hev_tc_speed_ratio_from_c; s_r <= 0 is treated as locked, and
+**     so is overrun, s_r >= 1, where the pump idles on the engine's
+**     governor and the gear's speed is the turbine's).
 **  2. Load rate (3.80): L_r = tau_in / tau_max(w_in), tau_max the motor's
 **     (EV), the engine's (ICE) or their sum (HYBRID), from callbacks.
 **  3. Up-shift (3.81, exact inequality used here):

@@ -92,11 +92,20 @@ void hev_shift_state_init(hev_shift_state *st, int gear)
     st->steps_in_gear = 1L << 40;
 }
 
+/*
+** Eq. 3.78's unlocked form reads s_r from the C-factor, whose domain is the
+** converter driving (s_r < 1). In overrun (s_r > 1: the wheels drive the
+** turbine, the engine idles on its governor) the pump's speed is the
+** governor's, not the gear's, and the rules read the gearbox input, as
+** locked (documented choice, docs/transmission.md): with the pump's idle
+** speed a coasting car lugged below w_dn_min in every gear and cascaded
+** down to first (UDDS: 1st at 34 km/h, the turbine at 3970 rpm).
+*/
 double hev_shift_input_speed(double ratio, double w_out, bool locked, double s_r)
 {
     double w_tc_out = ratio * w_out; /* Eq. 3.77 */
-    if (locked || !(s_r > 0.0))
-        return w_tc_out;             /* Eq. 3.78, locked */
+    if (locked || !(s_r > 0.0 && s_r < 1.0))
+        return w_tc_out;             /* Eq. 3.78, locked (and overrun) */
     return w_tc_out / s_r;           /* Eq. 3.78, unlocked */
 }
 
