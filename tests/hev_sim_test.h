@@ -12,6 +12,7 @@
 
 #include "hevsim/cycle.h"
 #include "hevsim/io.h"
+#include "hevsim/sim.h"
 #include "hevsim/vehicle.h"
 
 /* A shipped vehicle (data/vehicles/NAME.yaml) or a vehicle file. */
@@ -25,6 +26,22 @@ static inline hev_vehicle *hev_test_vehicle(const char *name)
         fail_msg("%s: %s", name, buf);
     }
     return v;
+}
+
+/* A run of veh over c in mode at step dt, one run (no charge balance); the
+** sim is returned for its series (the caller frees it). */
+static inline hev_sim *hev_test_sim(const hev_vehicle *veh, const hev_cycle *c, hev_sim_mode mode,
+                                    double dt, hev_results *r)
+{
+    hev_sim_options o = hev_sim_options_default();
+    o.soc_balance = false;
+    o.mode = mode;
+    o.dt = dt;
+    hev_sim *sim = NULL;
+    hev_error err;
+    if (hev_sim_create(veh, c, &o, &sim, &err) != HEV_OK || hev_sim_run(sim, r, &err) != HEV_OK)
+        fail_msg("%s on %s: %s", veh->name, c->name, err.message);
+    return sim;
 }
 
 /* A cycle of ../shared/cycles, read in place (NAME.csv). */

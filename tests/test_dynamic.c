@@ -28,22 +28,6 @@ static hev_results run_dynamic(const hev_vehicle *veh, const hev_cycle *c, doubl
     return r;
 }
 
-/* A dynamic sim of veh on c at dt, run once (no balance); free it. */
-static hev_sim *run_dynamic_sim(const hev_vehicle *veh, const hev_cycle *c, double dt,
-                                hev_results *r)
-{
-    hev_sim_options o = hev_sim_options_default();
-    o.soc_balance = false;
-    o.mode = HEV_SIM_DYNAMIC;
-    o.dt = dt;
-    hev_sim *sim = NULL;
-    hev_error err;
-    assert_int_equal(hev_sim_create(veh, c, &o, &sim, &err), HEV_OK);
-    if (hev_sim_run(sim, r, &err) != HEV_OK)
-        fail_msg("%s on %s: %s", veh->name, c->name, err.message);
-    return sim;
-}
-
 /* The audit closes (HEV_AUDIT_TOL, checked by the run itself) with the new
 ** terms, and the engine-state times add up to the cycle's duration. */
 static void test_audit_every_vehicle(void **state)
@@ -157,7 +141,7 @@ static void test_parallel_crank_110(void **state)
     hev_test_stop_go_cycle(4, &cyc);
     hev_vehicle *veh = hev_test_vehicle("seed-parallel");
     hev_results r;
-    hev_sim *sim = run_dynamic_sim(veh, &cyc, 0.01, &r);
+    hev_sim *sim = hev_test_sim(veh, &cyc, HEV_SIM_DYNAMIC, 0.01, &r);
     const hev_sim_series ser = hev_sim_get_series(sim);
     int moving_cranks = 0;
     for (int k = 1; k < ser.n; ++k) {
@@ -405,13 +389,9 @@ static void test_coast_downshifts(void **state)
     assert_int_equal(hev_cycle_from_arrays(N, t, v, NULL, "brake-60", &c, &err), HEV_OK);
     const hev_shift_def *sh = &veh->shift;
     for (int m = 0; m < 2; ++m) {
-        hev_sim_options o = hev_sim_options_default();
-        o.mode = m ? HEV_SIM_DYNAMIC : HEV_SIM_BACKWARD;
-        o.dt = m ? 0.01 : 1.0;
-        hev_sim *sim = NULL;
         hev_results r;
-        assert_int_equal(hev_sim_create(veh, &c, &o, &sim, &err), HEV_OK);
-        assert_int_equal(hev_sim_run(sim, &r, &err), HEV_OK);
+        hev_sim *sim =
+            hev_test_sim(veh, &c, m ? HEV_SIM_DYNAMIC : HEV_SIM_BACKWARD, m ? 0.01 : 1.0, &r);
         hev_sim_series s = hev_sim_get_series(sim);
         int coast_dn = 0;
         for (int i = 1; i < s.n; ++i) {
@@ -521,7 +501,7 @@ static void check_generator_kinematics(const char *name)
     hev_cycle cyc;
     hev_test_cycle("udds", &cyc);
     hev_results r;
-    hev_sim *sim = run_dynamic_sim(veh, &cyc, 0.01, &r);
+    hev_sim *sim = hev_test_sim(veh, &cyc, HEV_SIM_DYNAMIC, 0.01, &r);
     const hev_sim_series ss = hev_sim_get_series(sim);
     const bool split = veh->arch == HEV_ARCH_POWER_SPLIT;
     const double ns = veh->ecvt.n_sun, nr = veh->ecvt.n_ring;

@@ -29,22 +29,6 @@ static hev_results run_mode(const hev_vehicle *veh, const hev_cycle *c, hev_sim_
     return r;
 }
 
-/* A run of veh over c in mode at dt with the vehicle's own strategy, its
-** series kept: the caller frees *sim. */
-static hev_sim *run_series(const hev_vehicle *veh, const hev_cycle *c, hev_sim_mode mode,
-                           double dt, hev_results *r)
-{
-    hev_sim_options o = hev_sim_options_default();
-    o.soc_balance = false;
-    o.mode = mode;
-    o.dt = dt;
-    hev_sim *sim = NULL;
-    hev_error err;
-    if (hev_sim_create(veh, c, &o, &sim, &err) != HEV_OK || hev_sim_run(sim, r, &err) != HEV_OK)
-        fail_msg("%s on %s: %s", veh->name, c->name, err.message);
-    return sim;
-}
-
 /* The shipped car with a torque converter instead of the launch clutch
 ** (the generic converter file), through the override API. */
 static hev_vehicle *p2_with_converter(void)
@@ -149,7 +133,7 @@ static void test_ev_clutch_open(void **state)
     hev_error err;
     assert_int_equal(hev_cycle_from_arrays(N, t, v, NULL, "creep", &cyc, &err), HEV_OK);
     hev_results r;
-    hev_sim *sim = run_series(veh, &cyc, HEV_SIM_BACKWARD, 1.0, &r);
+    hev_sim *sim = hev_test_sim(veh, &cyc, HEV_SIM_BACKWARD, 1.0, &r);
     hev_sim_series s = hev_sim_get_series(sim);
     int moving = 0;
     for (int j = 0; j < s.n; ++j) {
@@ -252,7 +236,7 @@ static void test_torque_limits_at_wheels(void **state)
     const double dts[] = {1.0, 0.1, 0.02};
     for (int m = 0; m < 3; ++m) {
         hev_results r;
-        hev_sim *sim = run_series(veh, &us06, modes[m], dts[m], &r);
+        hev_sim *sim = hev_test_sim(veh, &us06, modes[m], dts[m], &r);
         hev_sim_series s = hev_sim_get_series(sim);
         for (int j = 0; j < s.n; ++j) {
             const double we = s.eng_speed[j], wm = s.mot_speed[j];
@@ -282,7 +266,7 @@ static void test_shifts(void **state)
         hev_cycle cyc;
         hev_test_cycle(cycles[c], &cyc);
         hev_results r;
-        hev_sim *sim = run_series(veh, &cyc, HEV_SIM_BACKWARD, 1.0, &r);
+        hev_sim *sim = hev_test_sim(veh, &cyc, HEV_SIM_BACKWARD, 1.0, &r);
         hev_sim_series s = hev_sim_get_series(sim);
         int used[HEV_GEARBOX_MAX_GEARS + 1] = {0}, changes = 0, n_used = 0;
         for (int j = 0; j < s.n; ++j) {

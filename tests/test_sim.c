@@ -181,13 +181,9 @@ static void follows_braking_ramp(void **state)
     for (int i = 0; i < 6; ++i) {
         hev_vehicle *veh = hev_test_vehicle(vs[i]);
         for (int m = 0; m < 2; ++m) {
-            hev_sim_options o = hev_sim_options_default();
-            o.mode = m ? HEV_SIM_DYNAMIC : HEV_SIM_FORWARD;
-            o.dt = m ? 0.01 : 0.1;
-            hev_sim *sim = NULL;
             hev_results r;
-            assert_int_equal(hev_sim_create(veh, &c, &o, &sim, &err), HEV_OK);
-            assert_int_equal(hev_sim_run(sim, &r, &err), HEV_OK);
+            hev_sim *sim =
+                hev_test_sim(veh, &c, m ? HEV_SIM_DYNAMIC : HEV_SIM_FORWARD, m ? 0.01 : 0.1, &r);
             hev_sim_series ser = hev_sim_get_series(sim);
             double worst = 0.0, at = 0.0;
             for (int k = 0; k < ser.n; ++k) /* braking, from 1 s into it */
