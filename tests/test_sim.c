@@ -202,6 +202,48 @@ static void follows_braking_ramp(void **state)
     hev_cycle_free(&c);
 }
 
+/*
+** The transmission controller reads the converter's speed ratio (Eq. 3.78)
+** for its shift rules. In a quasi-static run (backward, forward) that is the
+** converter's steady point for the step's own demand, as the powertrain
+** solves it, so the gears do not depend on the step: backward at 1 s and
+** forward at 10 ms on UDDS spend about as long in each gear (within 30 s;
+** UDDS moves for about 1 000 s), and the conventional car's fuel agrees
+** within 1 %. (With the state of the step before, a 1 s launch step read a
+** ratio far below its own, the estimated pump speed came out high and
+** backward shifted 1 -> 2 at 9.5 km/h: 63 s in first against 174 s, fuel
+** 1.9 % apart.)
+*/
+static void quasi_static_gears_agree(void **state)
+{
+    (void)state;
+    const char *vs[] = {"conventional", "seed-parallel"};
+    hev_cycle c;
+    hev_test_cycle("udds", &c);
+    for (int i = 0; i < 2; ++i) {
+        hev_vehicle *veh = hev_test_vehicle(vs[i]);
+        double t_gear[2][8] = {{0}};
+        hev_results r[2];
+        for (int m = 0; m < 2; ++m) {
+            const double dt = m ? 0.01 : 1.0;
+            hev_sim *sim = hev_test_sim(veh, &c, m ? HEV_SIM_FORWARD : HEV_SIM_BACKWARD, dt, &r[m]);
+            hev_sim_series ser = hev_sim_get_series(sim);
+            for (int k = 0; k < ser.n; ++k)
+                if (ser.v[k] > 0.1 && ser.gear[k] >= 1 && ser.gear[k] <= 7)
+                    t_gear[m][ser.gear[k]] += dt;
+            hev_sim_free(sim);
+        }
+        for (int g = 1; g <= veh->gearbox.n_gears; ++g)
+            if (fabs(t_gear[0][g] - t_gear[1][g]) > 30.0)
+                fail_msg("%s: %.0f s in gear %d backward, %.0f s forward", vs[i], t_gear[0][g], g,
+                         t_gear[1][g]);
+        if (!veh->has_store) /* a hybrid's fuel also follows its SOC, not balanced here */
+            assert_rel(r[1].fuel_kg, r[0].fuel_kg, 0.01);
+        hev_vehicle_free(veh);
+    }
+    hev_cycle_free(&c);
+}
+
 /* Results converge as dt halves (backward 0.5, 0.25, 0.125 s; forward 0.1,
 ** 0.05, 0.025 s): successive changes shrink or are already below 0.1 %.
 ** Backward starts at 0.5 s: from 1 s to 0.5 s the conventional car's gear
@@ -472,6 +514,7 @@ int main(void)
         cmocka_unit_test(backward_forward_agree),
         cmocka_unit_test(forward_at_backward_step),
         cmocka_unit_test(follows_braking_ramp),
+        cmocka_unit_test(quasi_static_gears_agree),
         cmocka_unit_test(converges_with_dt),
         cmocka_unit_test(example_3_3),
         cmocka_unit_test(example_3_4),

@@ -20,10 +20,14 @@ void shift_ctl_init(shift_ctl *sc, const hev_vehicle *veh)
 }
 
 /* Eqs. 3.77-3.79 backward: the torque at the converter input for the step's
-** demand in gear g (0 when not propelling). */
+** demand in gear g (0 when not propelling). *s_r: the speed ratio the
+** estimate reads; quasi-static (steady: backward, forward) the converter's
+** steady point for this demand (hev_tc_steady, as the powertrain will
+** solve it), else the converter's state from the step before. */
 static double input_torque(const shift_ctl *sc, const hev_vehicle *veh, const hev_demand *d,
-                           int g)
+                           int g, bool steady, double *s_r)
 {
+    *s_r = sc->s_r;
     if (!(d->wheel_force > 0.0))
         return 0.0;
     const hev_driveline_def *dl = &veh->driveline;
@@ -33,6 +37,12 @@ static double input_torque(const shift_ctl *sc, const hev_vehicle *veh, const he
     if (hev_gearbox_backward(&veh->gearbox, g, w_fd, tau_fd, &w_in, &tau_in) != HEV_OK)
         return 0.0;
     if (!sc->locked && veh->has_torque_converter) {
+        if (steady && tau_in > 0.0 && w_in > 0.0) {
+            double w_p, tau_p, s;
+            hev_tc_steady(&veh->torque_converter, w_in, tau_in, &w_p, &tau_p, &s);
+            *s_r = s;
+            return tau_p > 0.0 ? tau_p : 0.0;
+        }
         const double tr = hev_tc_torque_ratio(&veh->torque_converter, sc->s_r);
         if (tr > 0.0)
             tau_in /= tr;
@@ -54,13 +64,14 @@ hev_status shift_ctl_step(shift_ctl *sc, const hev_vehicle *veh, const hev_deman
     ** HEV_SHIFT_ACCEL_TAU, as for the lock-up (a driver's step-to-step
     ** corrections must not decide a shift; a step of at least the time
     ** constant takes the raw value) */
-    const double tau = input_torque(sc, veh, d, sc->st.gear);
+    double s_r;
+    const double tau = input_torque(sc, veh, d, sc->st.gear, !interrupt, &s_r);
     const double kf = dt >= HEV_SHIFT_ACCEL_TAU ? 1.0 : dt / HEV_SHIFT_ACCEL_TAU;
     sc->tau_filt = sc->has_tau ? sc->tau_filt + kf * (tau - sc->tau_filt) : tau;
     sc->has_tau = true;
     in.tau_in = sc->tau_filt;
     in.tc_locked = sc->locked || !veh->has_torque_converter;
-    in.s_r = sc->s_r > 0.0 ? sc->s_r : 1.0;
+    in.s_r = s_r > 0.0 ? s_r : 1.0;
     if (hev_shift_step(&sh, &sc->st, &in, dt, &sc->out) != HEV_OK)
         return HEV_ERR_NUMERIC;
     ps->gear_cmd = sc->out.gear;
