@@ -183,6 +183,40 @@ static void every_row_runs(void **state)
         hev_cycle_free(&c[i]);
 }
 
+/*
+** A start the energy manager wants while traction holds the store at its
+** limit (the Mirai's small store on UDDS) is cranked at once: the crank's
+** draw is kept from traction, and the drive gives way for it. The crank at
+** full torque (at least Example 3.1's 50 N*m, docs/dynamic.md) of the fuel
+** cell's placeholder shaft, its inertia and the generator's reflected one,
+** to the firing speed takes J w_fire / 50 N*m with no drag (the fuel cell
+** has none); each start must crank within twice that plus a step. (Before,
+** the crank took what traction left and waited: 3.4 s a start.)
+*/
+static void fuel_cell_starts_under_load(void **state)
+{
+    (void)state;
+    written w = {0};
+    hev_error err;
+    assert_int_equal(hev_fastsim_import(db_csv(), 24, tmp_dir("fastsim_fc_dyn"), on_file, &w,
+                                        &err),
+                     HEV_OK);
+    hev_vehicle *v = load_path(w.path[0]);
+    hev_cycle c;
+    hev_test_cycle("udds", &c);
+    hev_results r;
+    hev_sim_free(hev_test_sim(v, &c, HEV_SIM_DYNAMIC, 0.01, &r));
+    assert_true(r.engine_starts >= 1);
+    const double j = v->engine.inertia + v->gen_ratio * v->gen_ratio * v->generator.inertia;
+    const double t_crank = j * v->engine.w_fire / 50.0;
+    const double per_start = r.engine_state_s[HEV_ENGINE_CRANKING] / r.engine_starts;
+    if (!(per_start <= 2.0 * t_crank + 0.01))
+        fail_msg("%.3f s cranking per start, the crank at full torque %.3f s", per_start, t_crank);
+    assert_true(r.audit.residual_rel <= HEV_AUDIT_TOL);
+    hev_cycle_free(&c);
+    hev_vehicle_free(v);
+}
+
 /* The fuel-cell rows: hydrogen (no CO2, CO, HC, NOx or PM), and their "mpgge" in gasoline
 ** gallons equals the hydrogen mass times its LHV over 33.7 kWh. */
 static void fuel_cell_is_hydrogen(void **state)
@@ -466,6 +500,7 @@ int main(void)
         cmocka_unit_test(engine_curve_is_fastsim),
         cmocka_unit_test(blank_cells_take_defaults),
         cmocka_unit_test(fuel_cell_is_hydrogen),
+        cmocka_unit_test(fuel_cell_starts_under_load),
         cmocka_unit_test(prius_matches_fastsim),
         cmocka_unit_test(every_row_runs),
     };

@@ -325,12 +325,6 @@ static void run_warnings(const char *cmd, const cli_run_args *a, const hev_vehic
     if (a->forward && a->dt > 1.0)
         fprintf(stderr, "hevsim: %s: warning: --dt %g s with --forward: the driver model is "
                         "made for steps of about 0.1 s\n", cmd, a->dt);
-    if (a->dynamic && veh->has_engine && !strcmp(veh->engine.fuel.name, "hydrogen"))
-        fprintf(stderr, "hevsim: %s: warning: %s's engine burns hydrogen: a fuel cell (as "
-                        "`import fastsim` writes one) is cranked like an engine in a dynamic "
-                        "run, and its starts wait while the store is at its limit "
-                        "(docs/fastsim.md)\n",
-                cmd, veh->name);
     if (a->dynamic && a->dt > 0.05)
         fprintf(stderr, "hevsim: %s: warning: --dt %g s with --dynamic: the engine's start "
                         "and the shifts last tenths of a second; steps of 0.01 s resolve them\n",

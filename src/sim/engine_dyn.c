@@ -434,6 +434,16 @@ static double crank_draw(const dyn_engine *de, const hev_vehicle *veh, double ta
     return crank_electric(de, tau, w, 1.0);
 }
 
+/* The speed crank_torque_within takes the draw at (full torque tau, sub-step h). */
+static double crank_draw_speed(const dyn_engine *de, const hev_vehicle *veh, double tau,
+                               double h)
+{
+    double wc = hev_fmax(veh->engine.w_fire, de->st.speed);
+    if (!de->crank_clutch)
+        wc += 0.5 * tau * h / de->def.inertia;
+    return wc;
+}
+
 /*
 ** The crank torque of the step: the full crank torque unless its draw would
 ** take the store beyond what it can give (room, W); then the largest torque
@@ -447,9 +457,7 @@ static double crank_torque_within(const dyn_engine *de, const hev_vehicle *veh, 
                                   double h)
 {
     const double tau = de->crank_torque;
-    double wc = hev_fmax(veh->engine.w_fire, de->st.speed);
-    if (!de->crank_clutch)
-        wc += 0.5 * tau * h / de->def.inertia;
+    const double wc = crank_draw_speed(de, veh, tau, h);
     if (crank_draw(de, veh, tau, wc) <= room)
         return tau;
     double lo = 0.0, hi = tau;
@@ -461,6 +469,17 @@ static double crank_torque_within(const dyn_engine *de, const hev_vehicle *veh, 
             hi = mid;
     }
     return lo;
+}
+
+double dyn_engine_crank_reserve(const dyn_engine *de, const hev_vehicle *veh, bool want_on,
+                                double dt)
+{
+    if (!de->crank_motor || !dyn_engine_cranks(de, want_on))
+        return 0.0;
+    const double tau = de->crank_torque;
+    const double h = dt / sub_steps(&de->def, dt);
+    const double p = crank_draw(de, veh, tau, crank_draw_speed(de, veh, tau, h));
+    return p > 0.0 && isfinite(p) ? p : 0.0;
 }
 
 hev_status dyn_engine_apply(dyn_engine *de, const hev_vehicle *veh, bool want_on, double w_sync,

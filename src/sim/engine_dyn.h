@@ -83,6 +83,15 @@ bool dyn_engine_starting(const dyn_engine *de);
 /* Will a step that wants the engine on crank it (off or cranking now)? */
 bool dyn_engine_cranks(const dyn_engine *de, bool want_on);
 
+/* The store power (W, >= 0) a crank at full torque draws this step: 0 when
+** the step does not crank or a starter on its own battery cranks (the
+** conventional car). sim.c keeps it from traction, so a start that is
+** wanted gets its torque and the drive gives way, rather than the start
+** waiting while traction holds the store at its limit. The machines' speeds
+** are the last step's (those of this step's evaluation are not known yet). */
+double dyn_engine_crank_reserve(const dyn_engine *de, const hev_vehicle *veh, bool want_on,
+                                double dt);
+
 /*
 ** Advances the machine over the step whose evaluation is ev (engine point or
 ** engine off), wanting it running when want_on. w_sync > 0: a gear shift is

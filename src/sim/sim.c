@@ -1005,6 +1005,16 @@ static hev_status phase_powertrain(hev_sim *sim, run_state *rs, step_vals *st, h
 {
     const double v1 = st->v1;
     const hev_demand d = st->d;
+    const double pd = rs->ps.p_store_discharge_max;
+    const bool dyn = sim->opt.mode == HEV_SIM_DYNAMIC;
+    /* a dynamic start keeps its crank's draw from traction (the drive gives
+    ** way for the crank's tenths of a second; dyn_engine_crank_reserve) */
+    const double reserve = dyn ? dyn_engine_crank_reserve(&sim->dyn, sim->veh, st->want_on,
+                                                          sim->opt.dt) : 0.0;
+    if (reserve > 0.0 && sim->veh->has_store) {
+        rs->ps.p_store_discharge_max = pd > reserve ? pd - reserve : 0.0;
+        sim->ems.eval_valid = false; /* its evaluation had the whole store */
+    }
     const step_ctx c = {sim->veh, &rs->ps, st->t, sim->opt.dt, rs->v, st->grade, st->p_eng, st->m};
     hev_status s = eval_step(&c, &st->v1, &st->d, &sim->ems, &st->ev, &st->behind, &st->t_move);
     if (s == HEV_OK && st->p_eng >= 0.0 && beyond_store_shed(sim->veh, &rs->ps, &st->ev)) {
@@ -1018,7 +1028,8 @@ static hev_status phase_powertrain(hev_sim *sim, run_state *rs, step_vals *st, h
         const step_ctx off = {sim->veh, &rs->ps, st->t, sim->opt.dt, rs->v, st->grade, -1.0, st->m};
         s = eval_step(&off, &st->v1, &st->d, &sim->ems, &st->ev, &st->behind, &st->t_move);
     }
-    if (s == HEV_OK && sim->opt.mode == HEV_SIM_DYNAMIC)
+    rs->ps.p_store_discharge_max = pd;
+    if (s == HEV_OK && dyn)
         s = dyn_engine_apply(&sim->dyn, sim->veh, st->want_on, sync_speed(sim->veh, &rs->ps, &st->d),
                              sim->veh->has_store ? -rs->ps.p_store_discharge_max : 0.0,
                              sim->veh->has_store ? rs->ps.p_store_charge_max : 0.0,
