@@ -4,6 +4,8 @@
 #ifndef HEVSIM_NUMERICS_H
 #define HEVSIM_NUMERICS_H
 
+#include <string.h>
+
 #include "hevsim/status.h"
 
 #ifdef __cplusplus
@@ -26,6 +28,16 @@ static inline double hev_fmax(double a, double b)
 static inline double hev_fmin(double a, double b)
 {
     return (a < b || b != b) ? a : b;
+}
+
+/* The bit pattern of x: the key of the memos that must hit only on the very
+** same argument (a -0.0 is not a 0.0 there, and a hit returns what the call
+** would compute). */
+static inline unsigned long long hev_double_bits(double x)
+{
+    unsigned long long u;
+    memcpy(&u, &x, sizeof u);
+    return u;
 }
 
 static inline double hev_sign(double v)

@@ -528,20 +528,13 @@ unsigned hev_engine_emission_rates_lam(const hev_engine_def *d, double tb, doubl
     return f;
 }
 
-static unsigned long long bits_of(double x)
-{
-    unsigned long long u;
-    memcpy(&u, &x, sizeof u);
-    return u;
-}
-
 unsigned hev_engine_emission_rates_memo(const hev_engine_def *d, double tb, double w,
                                         const double lam[HEV_SPECIES_COUNT],
                                         double g_s[HEV_SPECIES_COUNT], hev_engine_rates_memo *m)
 {
     if (!m)
         return hev_engine_emission_rates_lam(d, tb, w, lam, g_s);
-    const unsigned long long kt = bits_of(tb), kw = bits_of(w);
+    const unsigned long long kt = hev_double_bits(tb), kw = hev_double_bits(w);
     if (m->def == d && m->tb == kt && m->w == kw && memcmp(m->lam, lam, sizeof m->lam) == 0) {
         memcpy(g_s, m->g, sizeof m->g);
         return m->flags;

@@ -12,6 +12,7 @@
 
 #include <string.h>
 
+#include "hevsim/numerics.h"
 #include "hevsim/powertrain.h"
 #include "hevsim/vehicle.h"
 
@@ -94,8 +95,7 @@ static inline double hev_pt_memo_envelope(hev_pt_memo *m, const hev_motor_def *m
 {
     if (!m)
         return regen ? hev_motor_max_regen_torque(mot, w) : hev_motor_max_torque(mot, w);
-    unsigned long long bits;
-    memcpy(&bits, &w, sizeof bits);
+    const unsigned long long bits = hev_double_bits(w);
     if (m->motor != mot || m->w != bits) {
         m->motor = mot;
         m->w = bits;
