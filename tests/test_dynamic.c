@@ -382,8 +382,9 @@ static void test_coast_downshifts(void **state)
     (void)state;
     hev_vehicle *veh = hev_test_vehicle("conventional");
     enum { N = 5 };
-    const double t[N] = {0.0, 20.0, 40.0, 40.0 + 60.0 / 3.6, 60.0 + 60.0 / 3.6};
-    const double v[N] = {0.0, 60.0 / 3.6, 60.0 / 3.6, 0.0, 0.0};
+    const double v60 = 60.0 * HEV_KMH_TO_MPS, t_brake = v60 / 1.0; /* 1 m/s^2 */
+    const double t[N] = {0.0, 20.0, 40.0, 40.0 + t_brake, 60.0 + t_brake};
+    const double v[N] = {0.0, v60, v60, 0.0, 0.0};
     hev_cycle c;
     hev_error err;
     assert_int_equal(hev_cycle_from_arrays(N, t, v, NULL, "brake-60", &c, &err), HEV_OK);
@@ -402,7 +403,7 @@ static void test_coast_downshifts(void **state)
             const double lim = sh->w_dn_min * sh->ratio[b - 1] / sh->ratio[a - 1];
             if (!(s.turbine_speed[i] <= 1.01 * lim))
                 fail_msg("%s: %d -> %d at %.1f km/h with the turbine at %.0f rpm (at most %.0f)",
-                         m ? "dynamic" : "backward", a, b, 3.6 * s.v[i],
+                         m ? "dynamic" : "backward", a, b, s.v[i] * HEV_MPS_TO_KMH,
                          s.turbine_speed[i] * HEV_RADS_TO_RPM, lim * HEV_RADS_TO_RPM);
         }
         assert_true(coast_dn >= 1); /* it does shift down on the way */
