@@ -129,6 +129,11 @@ double hev_motor_elec_power(const hev_motor_def *def, double torque, double w);
 ** hev_motor_step's). Equal to hev_motor_elec_power when the spin
 ** coefficients are 0. The powertrains use this one. */
 double hev_motor_drive_power(const hev_motor_def *def, double tau, double w);
+/* The torque tau (N*m) scaled down (same sign, bisection on the share)
+** until the machine at speed w draws at most draw_max and feeds at most
+** feed_max (W) on the bus (hev_motor_drive_power). */
+double hev_motor_bus_torque(const hev_motor_def *def, double tau, double w, double draw_max,
+                            double feed_max);
 
 /* Electrical loss P_elec - P_mech, W (>= 0). */
 double hev_motor_loss_power(const hev_motor_def *def, double torque, double w);

@@ -499,6 +499,24 @@ double hev_motor_drive_power(const hev_motor_def *def, double tau, double w)
     return hev_motor_elec_power(def, tau + spin, w);
 }
 
+double hev_motor_bus_torque(const hev_motor_def *def, double tau, double w, double draw_max,
+                            double feed_max)
+{
+    double pe = hev_motor_drive_power(def, tau, w);
+    if (pe <= draw_max && -pe <= feed_max)
+        return tau;
+    double lo = 0.0, hi = 1.0;
+    for (int i = 0; i < 50; ++i) {
+        double mid = 0.5 * (lo + hi);
+        double q = hev_motor_drive_power(def, mid * tau, w);
+        if (q <= draw_max && -q <= feed_max)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    return lo * tau;
+}
+
 hev_status hev_motor_step(const hev_motor_def *def, hev_motor_state *st,
                           const hev_motor_inputs *in, double dt, hev_motor_outputs *out)
 {

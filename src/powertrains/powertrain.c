@@ -340,24 +340,6 @@ int hev_pt_rule_gear(const hev_vehicle *veh, const hev_pt_state *st, const hev_d
     return out.gear;
 }
 
-double hev_pt_motor_bus_limit(const hev_motor_def *m, double tau, double w, double draw_max,
-                              double feed_max)
-{
-    double pe = hev_motor_drive_power(m, tau, w);
-    if (pe <= draw_max && -pe <= feed_max)
-        return tau;
-    double lo = 0.0, hi = 1.0;
-    for (int i = 0; i < 50; ++i) {
-        double mid = 0.5 * (lo + hi);
-        double q = hev_motor_drive_power(m, mid * tau, w);
-        if (q <= draw_max && -q <= feed_max)
-            lo = mid;
-        else
-            hi = mid;
-    }
-    return lo * tau;
-}
-
 /* Motor at torque tau (N*m) geared to the wheels; friction brake force
 ** f_brake (N, >= 0). Fills the dependent fields. */
 static void motor_set(const hev_vehicle *veh, const hev_demand *d, double tau, double f_brake,

@@ -149,12 +149,6 @@ void hev_pt_motor_drive(const hev_vehicle *veh, hev_pt_memo *memo, const hev_dem
 void hev_pt_motor_limit_draw(const hev_vehicle *veh, const hev_demand *d, double p_elec_max,
                              hev_eval *ev);
 
-/* The motor torque tau (N*m) scaled down (same sign, bisection on the share)
-** until the motor at speed w draws at most draw_max and feeds at most
-** feed_max (W) on the bus (pt_parallel.c, pt_p2.c). */
-double hev_pt_motor_bus_limit(const hev_motor_def *m, double tau, double w, double draw_max,
-                              double feed_max);
-
 /* The shift controller's input for a powertrain (hev_pt_shift_inputs): all
 ** zero but the load-rate source, a locked converter (s_r 1) and the
 ** maximum-torque callbacks (either may be NULL), both with ctx veh. */

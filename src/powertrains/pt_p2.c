@@ -237,9 +237,9 @@ static void p2_motor_window(const hev_vehicle *veh, const hev_pt_state *st, doub
 {
     const hev_motor_def *m = &veh->motor;
     const double p_acc = veh->accessory_power;
-    *hi = hev_pt_motor_bus_limit(m, hev_motor_max_torque(m, w), w,
+    *hi = hev_motor_bus_torque(m, hev_motor_max_torque(m, w), w,
                                  st->p_store_discharge_max - p_acc, INFINITY);
-    *lo = hev_pt_motor_bus_limit(m, -hev_motor_max_regen_torque(m, w), w, INFINITY,
+    *lo = hev_motor_bus_torque(m, -hev_motor_max_regen_torque(m, w), w, INFINITY,
                                  st->p_store_charge_max + p_acc);
     if (*hi < 0.0)
         *hi = 0.0;

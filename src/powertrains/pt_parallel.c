@@ -289,14 +289,6 @@ static double m011_torque(const hev_planetary_def *pg, double tau_tx)
     return -(pg->n_sun / pg->n_ring) * tau_tx;
 }
 
-/* The torque tau scaled down (same sign) until the motor draws at most
-** draw_max and feeds at most feed_max (W) at speed w. */
-static double motor_bus_limit(const hev_motor_def *m, double tau, double w, double draw_max,
-                              double feed_max)
-{
-    return hev_pt_motor_bus_limit(m, tau, w, draw_max, feed_max); /* powertrain.c */
-}
-
 static void engine_idle(const hev_vehicle *veh, hev_eval *ev)
 {
     ev->flags |= HEV_PT_ENGINE_IDLE;
@@ -366,7 +358,7 @@ static hev_status par_standstill_charge(const hev_vehicle *veh, const hev_pt_sta
         tm = -treg;
         ev->flags |= HEV_PT_MOTOR_LIMIT;
     }
-    double tm_bus = motor_bus_limit(&veh->motor, tm, wm, 1e300,
+    double tm_bus = hev_motor_bus_torque(&veh->motor, tm, wm, 1e300,
                                     st->p_store_charge_max + veh->accessory_power);
     if (tm_bus != tm) {
         tm = tm_bus;
@@ -404,7 +396,7 @@ static hev_status par_011(const hev_vehicle *veh, const hev_pt_state *st, const 
             tm = -tmax;
             ev->flags |= HEV_PT_MOTOR_LIMIT;
         }
-        double tb = motor_bus_limit(m, tm, wm, st->p_store_discharge_max - p_acc, 1e300);
+        double tb = hev_motor_bus_torque(m, tm, wm, st->p_store_discharge_max - p_acc, 1e300);
         if (tb != tm) {
             tm = tb;
             ev->flags |= HEV_PT_STORE_LIMIT;
@@ -430,7 +422,7 @@ static hev_status par_011(const hev_vehicle *veh, const hev_pt_state *st, const 
             double t2 = hev_motor_max_torque(m, wm);
             if (-tm > t2)
                 tm = -t2;
-            double tb2 = motor_bus_limit(m, tm, wm, draw_max, 1e300);
+            double tb2 = hev_motor_bus_torque(m, tm, wm, draw_max, 1e300);
             if (tb2 == tm)
                 break; /* within the store's limit at the new speed: done */
             tm = tb2;
@@ -440,7 +432,7 @@ static hev_status par_011(const hev_vehicle *veh, const hev_pt_state *st, const 
         /* regen through the brake blending: regen capacity at the wheels */
         const hev_driveline_def *dl = &veh->driveline;
         double treg = hev_motor_max_regen_torque(m, wm);
-        double tb = motor_bus_limit(m, treg, wm, 1e300, st->p_store_charge_max + p_acc);
+        double tb = hev_motor_bus_torque(m, treg, wm, 1e300, st->p_store_charge_max + p_acc);
         if (tb < treg)
             ev->flags |= HEV_PT_STORE_LIMIT;
         /* tx torque of full regen and the wheel torque it gives (coast direction) */
