@@ -309,6 +309,147 @@ static void test_coastdown_rotating_inertia(void **state)
 }
 
 /*
+** The seed-parallel motor's rotor in the equations of motion: in 011 the
+** clutches tie the sun to the ring, so an electric launch spins the rotor
+** with the wheels (-(N_R/N_S) times the converter's input, Eq. 3.50). On
+** every step in one gear, converter locked, electric and propelling, the
+** demand's force beyond road load and m_eff a does the work that raises the
+** kinetic energy of what the gear ties to the wheels: the motor's rotor and
+** the converter, 1/2 J w^2 at the series' own motor and turbine speeds.
+** Without the rotor the demand carries only the converter's 17 % of it.
+*/
+static void test_parallel_rotor_mass(void **state)
+{
+    (void)state;
+    hev_vehicle *veh = hev_test_vehicle("seed-parallel");
+    enum { N = 3 };
+    const double t[N] = {0.0, 40.0, 60.0};
+    const double v[N] = {0.0, 45.0 * HEV_KMH_TO_MPS, 45.0 * HEV_KMH_TO_MPS};
+    hev_cycle c;
+    hev_error err;
+    assert_int_equal(hev_cycle_from_arrays(N, t, v, NULL, "ev-launch", &c, &err), HEV_OK);
+    hev_results r;
+    hev_sim *sim = hev_test_sim(veh, &c, HEV_SIM_BACKWARD, 1.0, &r);
+    hev_sim_series s = hev_sim_get_series(sim);
+    const double j_m = veh->motor.inertia, j_t = veh->torque_converter.j_tc;
+    int used = 0;
+    double worst = 0.0;
+    for (int i = 1; i < s.n; ++i) {
+        const bool locked = s.pump_speed[i] == s.turbine_speed[i] &&
+                            s.pump_speed[i - 1] == s.turbine_speed[i - 1];
+        if (s.gear[i] != s.gear[i - 1] || !locked || s.clutch[i] != 11 ||
+            s.clutch[i - 1] != 11 || !(s.wheel_force[i] > 0.0) || s.v[i] <= s.v[i - 1])
+            continue;
+        const double dt = s.t[i] - s.t[i - 1], vm = 0.5 * (s.v[i] + s.v[i - 1]);
+        const double a = (s.v[i] - s.v[i - 1]) / dt;
+        const double extra = s.wheel_force[i] - hev_body_road_force(&veh->body, vm, 0.0) -
+                             veh->m_eff * a;
+        /* the series' speeds are the step's, at its mean speed vm: the
+        ** rotors' speeds at its ends scale with the vehicle's in one gear */
+        const double km = s.mot_speed[i] / vm, kt = s.turbine_speed[i] / vm;
+        const double dv2 = s.v[i] * s.v[i] - s.v[i - 1] * s.v[i - 1];
+        const double de = 0.5 * (j_m * km * km + j_t * kt * kt) * dv2;
+        worst = fmax(worst, fabs(extra * vm * dt - de) / de);
+        ++used;
+    }
+    print_message("rotor mass: %d steps, largest error %.2e of the rotating energy\n", used,
+                  worst);
+    assert_true(used >= 10);
+    assert_true(worst < 1e-9);
+    hev_sim_free(sim);
+    hev_cycle_free(&c);
+    hev_vehicle_free(veh);
+}
+
+/* Seed-parallel dynamic runs: the motor's rotor speed per step, its clutch
+** modes and gears (series of a run the caller frees). */
+static hev_sim *parallel_dynamic(const hev_cycle *c, double dt, hev_results *r,
+                                 hev_vehicle **veh)
+{
+    *veh = hev_test_vehicle("seed-parallel");
+    return hev_test_sim(*veh, c, HEV_SIM_DYNAMIC, dt, r);
+}
+
+/*
+** A clutch mode change moves the seed-parallel motor's rotor only as fast
+** as its torque allows: over a dynamic UDDS, wherever the clutch state
+** changes or the motor synchronises (state 1) in one gear, the rotor's
+** speed moves by at most the motor's peak torque over one step, J w' <=
+** tau_peak (with 5 % for the ring's own acceleration in the step). Before
+** the rotor was a state, the speed jumped to each mode's at once: by up to
+** 10 000 rpm in a step.
+*/
+static void test_parallel_rotor_no_jump(void **state)
+{
+    (void)state;
+    hev_cycle c;
+    hev_test_cycle("udds", &c);
+    hev_results r;
+    hev_vehicle *veh;
+    const double dt = 0.01;
+    hev_sim *sim = parallel_dynamic(&c, dt, &r, &veh);
+    hev_sim_series s = hev_sim_get_series(sim);
+    const double reach = hev_motor_max_torque(&veh->motor, 0.0) * dt / veh->motor.inertia;
+    double worst = 0.0;
+    int changes = 0;
+    for (int i = 1; i < s.n; ++i) {
+        if (s.gear[i] != s.gear[i - 1] || (s.clutch[i] == s.clutch[i - 1] && s.clutch[i] != 1))
+            continue;
+        ++changes;
+        worst = fmax(worst, fabs(s.mot_speed[i] - s.mot_speed[i - 1]));
+    }
+    print_message("rotor: %d steps of mode changes, largest move %.1f rad/s, reach %.1f rad/s, "
+                  "%d syncs, %.2f s\n", changes, worst, reach, r.motor_syncs, r.motor_sync_s);
+    assert_true(changes > 100);
+    assert_true(r.motor_syncs > 0);
+    assert_true(worst <= 1.05 * reach);
+    hev_sim_free(sim);
+    hev_cycle_free(&c);
+    hev_vehicle_free(veh);
+}
+
+/*
+** A start on the move: the crank in 110 needs the rotor at rest, so the
+** motor first brings it from EV's -(N_R/N_S) w_ring to 0 at its regenerating
+** limit min(tau_peak, P/w) (Fig. 3.16's envelope), the clutches open. The
+** time of that synchronisation, counted in 1 ms steps, is its closed form
+** J (w0^2 - w_c^2)/(2P) + J w_c/tau_peak from above the corner speed w_c =
+** P/tau_peak (J |w0|/tau_peak below it) within 1 % + 2 steps.
+*/
+static void test_parallel_rotor_sync_time(void **state)
+{
+    (void)state;
+    hev_cycle c;
+    hev_test_stop_go_cycle(1, &c);
+    hev_results r;
+    hev_vehicle *veh;
+    const double dt = 0.001;
+    hev_sim *sim = parallel_dynamic(&c, dt, &r, &veh);
+    hev_sim_series s = hev_sim_get_series(sim);
+    int k = 1;
+    while (k < s.n && !(s.clutch[k] == 1 && s.clutch[k - 1] == 11))
+        ++k;
+    assert_true(k < s.n);
+    int n = 0;
+    while (k + n < s.n && s.clutch[k + n] == 1)
+        ++n;
+    assert_true(k + n < s.n);
+    assert_int_equal(s.clutch[k + n], 110); /* it synchronised for the crank */
+    const hev_motor_def *m = &veh->motor;
+    const double J = m->inertia, w0 = fabs(s.mot_speed[k - 1]);
+    const double tp = hev_motor_max_regen_torque(m, 0.0);
+    const double P = hev_motor_max_regen_torque(m, m->max_speed) * m->max_speed;
+    const double wc = P / tp;
+    const double t_cf = w0 > wc ? J * (w0 * w0 - wc * wc) / (2.0 * P) + J * wc / tp : J * w0 / tp;
+    print_message("sync for the crank from %.1f rad/s: %d steps (%.4f s), closed form %.4f s\n",
+                  w0, n, n * dt, t_cf);
+    assert_true(fabs(n * dt - t_cf) <= 0.01 * t_cf + 2.0 * dt);
+    hev_sim_free(sim);
+    hev_cycle_free(&c);
+    hev_vehicle_free(veh);
+}
+
+/*
 ** Shift sequence on a slow ramp (light load): up 0 -> 120 km/h and back
 ** over 10 min each, every gear passed once up and once down. Up-shifts
 ** k -> k+1 come where gear k+1 turns the gearbox input at the schedule's
@@ -549,6 +690,9 @@ int main(void)
         cmocka_unit_test(test_gradeability_traction),
         cmocka_unit_test(test_converter_stall),
         cmocka_unit_test(test_coastdown_rotating_inertia),
+        cmocka_unit_test(test_parallel_rotor_mass),
+        cmocka_unit_test(test_parallel_rotor_no_jump),
+        cmocka_unit_test(test_parallel_rotor_sync_time),
         cmocka_unit_test(test_shift_ramp_hysteresis),
         cmocka_unit_test(test_coast_downshifts),
         cmocka_unit_test(test_store_floor_no_crank),

@@ -119,7 +119,8 @@ typedef struct hev_pt_state {
     int gear;                     /* gear engaged in the previous step, 1-based (0: none / neutral) */
     double gear_time;             /* time spent in that gear, s */
     bool engine_on;               /* engine was on in the previous step */
-    double engine_speed;          /* engine speed in the previous step, rad/s */
+    double engine_speed;          /* engine speed in the previous step, rad/s (a dynamic run:
+                                     the engine's speed state) */
     hev_pt_memo *memo;            /* look-up memo the evaluations may use (NULL: none; the
                                      caller owns it; a const state still fills it) */
     /* The transmission controller's outputs for this step (Eqs. 3.77-3.84),
@@ -143,6 +144,20 @@ typedef struct hev_pt_state {
                                      3.4's 110, the ring free of the transmission, so the
                                      powertrain gives no traction (the simulation books the
                                      crank itself) */
+    bool syncing;                 /* seed-parallel, a dynamic run: clutch 2 is open while the
+                                     motor brings its rotor to the speed of the clutch mode
+                                     ahead (docs/dynamic.md), so the set passes no torque:
+                                     no traction, a running engine idles declutched (the
+                                     simulation books the rotor) */
+    bool engine_inertial;         /* a dynamic run: engine_speed is the engine's speed state at
+                                     the step's start, and a powertrain that chooses the
+                                     engine's speed (seed-parallel's 111) keeps it within what
+                                     the engine's torque moves its own inertia to over the
+                                     step (Eq. 3.12) */
+    bool rotor_booked;            /* seed-parallel, a dynamic run: the simulation books the
+                                     motor rotor's kinetic energy itself this step (the rotor
+                                     tied to the engine in 111 or 110, or synchronising), so
+                                     hev_pt_rotating_mass leaves it out */
 } hev_pt_state;
 
 /* Reasons a point is infeasible or limited (hev_eval.flags, bitwise OR). */
@@ -284,11 +299,20 @@ hev_status hev_pt_eval(const hev_vehicle *veh, const hev_pt_state *st,
 ** propels through a locked converter (or a launch clutch) unless
 ** engine_external (a dynamic run books the engine's inertia itself); in a
 ** P2 car the motor's while the converter is locked (always without one) and
-** the engine's as well while it propels (st->engine_on); times
-** (g fd / r_w)^2 in the commanded gear (Eqs. 3.71, 3.76). 0 for other
-** architectures (the planetary's free speeds keep engine and motor inertia
-** out, docs/dynamic.md). propelling: the step's demand is positive.
+** the engine's as well while it propels (st->engine_on); in the
+** seed-parallel car the motor's, (N_R/N_S)^2 J_mot at the converter's input
+** while the converter is locked and clutches 2 and 3 tie the sun to the ring
+** (hev_pt_rotor_in_mass: every mode of a quasi-static run, the engine's
+** speed being the EMS's choice in 111; in a dynamic run 011 only, where
+** st->rotor_booked is false); times (g fd / r_w)^2 in
+** the commanded gear (Eqs. 3.50, 3.53, 3.64, 3.71, 3.76). 0 for other
+** architectures (docs/dynamic.md). propelling: the step's demand is
+** positive.
 */
+/* Does hev_pt_rotating_mass hold the seed-parallel motor's rotor in state st
+** (its converter locked, the rotor not booked by the simulation)? */
+bool hev_pt_rotor_in_mass(const hev_vehicle *veh, const hev_pt_state *st);
+
 double hev_pt_rotating_mass(const hev_vehicle *veh, const hev_pt_state *st, bool propelling,
                             bool engine_external);
 /* hev_demand_from_speeds with the equivalent mass m_eff (kg) of the step. */

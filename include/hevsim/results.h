@@ -144,6 +144,13 @@ typedef struct hev_results {
     double engine_state_s[4];     /* time in each engine state: off, cranking, idle, on
                                      (backward / forward: off, -, idle points, on), s */
     int gear_shifts;              /* gear changes of the run (stepped gearboxes) */
+    int motor_syncs;              /* seed-parallel, dynamic runs: clutch mode changes that
+                                     waited for the motor to bring its rotor to the new
+                                     mode's speed (docs/dynamic.md); 0 otherwise */
+    double motor_sync_s;          /* time spent in them (no traction), s */
+    int motor_sync_forced;        /* of them, closed on a speed difference the motor had no
+                                     torque for (a store that cannot spin it up): that jump of
+                                     the rotor's kinetic energy is not booked */
     double bus_demand_min_w;  /* lowest power the traction motor (MG2) and the accessories
                                  draw from the bus (Fig. 3.9's "engine-shaft demand" of the
                                  series car), W; vehicles with a motor */

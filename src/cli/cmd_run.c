@@ -105,6 +105,10 @@ void cli_results_print(const hev_vehicle *veh, const char *cycle, const char *em
                r->bus_demand_min_w / 1e3, r->bus_demand_max_w / 1e3);
     if (veh->has_gearbox)
         printf("  gear shifts         %10d\n", r->gear_shifts);
+    if (r->motor_syncs > 0)
+        printf("  motor syncs         %10d, %.2f s without traction (clutch mode changes)%s\n",
+               r->motor_syncs, r->motor_sync_s,
+               r->motor_sync_forced > 0 ? "; some closed on a speed difference" : "");
     printf("  time in mode       ");
     for (int i = 0; i < HEV_MODE_COUNT; ++i)
         if (r->time_in_mode_s[i] > 0.0)

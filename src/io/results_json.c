@@ -119,6 +119,10 @@ static void add_parts(cJSON *o, const hev_results *r, const hev_vehicle *veh, bo
     num(o, "bus_demand_min_w", r->bus_demand_min_w, veh ? veh->has_motor : true);
     num(o, "bus_demand_max_w", r->bus_demand_max_w, veh ? veh->has_motor : true);
     num(o, "gear_shifts", r->gear_shifts, true);
+    const bool sp = veh ? veh->arch == HEV_ARCH_PARALLEL : true; /* its clutch modes */
+    num(o, "motor_syncs", r->motor_syncs, sp);
+    num(o, "motor_sync_s", r->motor_sync_s, sp);
+    num(o, "motor_sync_forced", r->motor_sync_forced, sp);
     num(o, "map_extrapolated_s", r->map_extrapolated_s, eng);
     if (eng)
         cJSON_AddBoolToObject(o, "cold_start", r->cold_start);

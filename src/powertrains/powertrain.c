@@ -177,6 +177,12 @@ void hev_demand_from_speeds(const hev_vehicle *veh, double t, double dt, double 
     hev_demand_from_speeds_m(veh, veh->m_eff, t, dt, v0, v1, grade, d);
 }
 
+bool hev_pt_rotor_in_mass(const hev_vehicle *veh, const hev_pt_state *st)
+{
+    return veh->arch == HEV_ARCH_PARALLEL && veh->has_motor && veh->has_gearbox &&
+           (veh->has_torque_converter ? st->tc_lockup : true) && !st->rotor_booked;
+}
+
 double hev_pt_rotating_mass(const hev_vehicle *veh, const hev_pt_state *st, bool propelling,
                             bool engine_external)
 {
@@ -194,6 +200,14 @@ double hev_pt_rotating_mass(const hev_vehicle *veh, const hev_pt_state *st, bool
     if (veh->arch == HEV_ARCH_P2 && coupled) /* the motor on the converter's input */
         j += veh->motor.inertia +
              (st->engine_on && propelling && !engine_external ? veh->engine.inertia : 0.0);
+    if (hev_pt_rotor_in_mass(veh, st)) {
+        /* seed-parallel: clutches 2 and 3 tie the motor (sun) to the ring =
+        ** the converter's input in 011 and, at the engine's speed, in 111:
+        ** w_mot = -(N_R/N_S) w_ring (Eqs. 3.50, 3.52-3.53; J_tx_in of
+        ** Eqs. 3.53 and 3.64) */
+        const double kr = veh->planetary.n_ring / veh->planetary.n_sun;
+        j += kr * kr * veh->motor.inertia;
+    }
     const double k = hev_gearbox_ratio(&veh->gearbox, g) * veh->driveline.ratio /
                      veh->driveline.wheel_radius;
     return j * k * k;

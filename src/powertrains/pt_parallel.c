@@ -492,12 +492,25 @@ static hev_status par_engine_drive(const hev_vehicle *veh, const hev_pt_state *s
     if (w < lo || w > hi)
         ev->flags |= HEV_PT_ENGINE_LIMIT;
     w = lo <= hi ? hev_clamp(w, lo, hi) : hi;
+    double top = hi;
+    if (st->engine_inertial && d->dt > 0.0) {
+        /* a dynamic run: the speed is the engine's state; over the step it
+        ** reaches what its torque reserve (rising) or the load and its
+        ** accessories (falling) move its own inertia to (Eq. 3.12) */
+        const double w0 = st->engine_speed, k = d->dt / eng->inertia;
+        const double up = w0 + hev_fmax(eng_tmax(veh, w0) - tau_e, 0.0) * k;
+        const double dn = w0 - (tau_e + hev_engine_access_torque(eng, w0)) * k;
+        if (w < dn || w > up)
+            ev->flags |= HEV_PT_ENGINE_LIMIT;
+        w = hev_clamp(w, dn, up);
+        top = hev_fmin(hi, up);
+    }
     /* torque curve and fuel map (Table 3.1's unreachable cells): the load is
     ** fixed, so a higher speed may be needed */
-    if (!engine_can(veh, w, tau_e)) {
+    if (!engine_can(veh, w, tau_e) && top > w) {
         double wb = w;
         for (int i = 1; i <= 24 && !engine_can(veh, wb, tau_e); ++i)
-            wb = w + (hi - w) * i / 24.0;
+            wb = w + (top - w) * i / 24.0;
         if (engine_can(veh, wb, tau_e)) {
             w = wb;
             ev->flags |= HEV_PT_ENGINE_LIMIT;
@@ -561,18 +574,20 @@ static hev_status par_engine_drive(const hev_vehicle *veh, const hev_pt_state *s
 }
 
 /*
-** Table 3.4's 110 while the motor cranks the engine (st->cranking, a dynamic
-** run): sun -> carrier, the ring stationary and clutch 3 open, so nothing
-** reaches the transmission. The friction brakes take a braking demand, a
-** driving one is not met; the accessories come from the bus. The crank's
-** own energy (the motor at (N_R + N_S)/N_S times the engine speed) is booked
-** by the simulation's engine machine.
+** Nothing reaches the transmission: Table 3.4's 110 while the motor cranks
+** the engine (st->cranking, a dynamic run: sun -> carrier, the ring
+** stationary and clutch 3 open), or clutch 2 open while the motor
+** synchronises its rotor (st->syncing; the sun free, the set passes no
+** torque; a running engine idles declutched). The friction brakes take a
+** braking demand, a driving one is not met; the accessories come from the
+** bus. The crank's own energy (the motor at (N_R + N_S)/N_S times the engine
+** speed) and the rotor's are booked by the simulation.
 */
-static hev_status par_crank_110(const hev_vehicle *veh, const hev_pt_state *st,
-                                const hev_demand *d, hev_eval *ev)
+static hev_status par_declutched(const hev_vehicle *veh, const hev_pt_state *st,
+                                 const hev_demand *d, bool on, hev_eval *ev)
 {
     ev->gear = st->gear_cmd > 0 ? st->gear_cmd : (st->gear > 0 ? st->gear : 1); /* engaged, idle */
-    ev->clutch = 110;
+    ev->clutch = st->syncing ? 1 : 110; /* syncing: clutch 3 alone */
     ev->brake_force = d->wheel_force < 0.0 ? -d->wheel_force : 0.0;
     ev->loss.friction_brake = ev->brake_force * d->v;
     ev->p_batt = -veh->accessory_power;
@@ -581,6 +596,8 @@ static hev_status par_crank_110(const hev_vehicle *veh, const hev_pt_state *st,
         ev->flags |= HEV_PT_SHORTFALL;
         ev->feasible = false;
     }
+    if (on && st->syncing)
+        engine_idle(veh, ev);
     return HEV_OK;
 }
 
@@ -590,8 +607,8 @@ static hev_status par_eval(const hev_vehicle *veh, const hev_pt_state *st, const
     double p_acc = veh->accessory_power;
     bool on = p_engine >= 0.0;
     double p = hev_pt_hybrid_begin(veh, p_engine, ev); /* powertrain.c */
-    if (st->cranking && !on)
-        return par_crank_110(veh, st, d, ev);
+    if ((st->cranking && !on) || st->syncing)
+        return par_declutched(veh, st, d, on, ev);
     hev_status s = HEV_OK;
     if (d->v <= 0.0 && d->wheel_force == 0.0) {
         /* at rest: brakes hold the car; 110 charging or nothing */

@@ -51,6 +51,8 @@ static void crank_machine(dyn_engine *de, const hev_vehicle *veh)
     }
     if (de->crank_motor)
         de->def.inertia += de->k_crank * de->k_crank * de->crank_motor->inertia;
+    if (veh->arch != HEV_ARCH_PARALLEL)
+        de->def_free = de->def;
 }
 
 void dyn_engine_init(dyn_engine *de, const hev_vehicle *veh, double temp)
@@ -59,7 +61,8 @@ void dyn_engine_init(dyn_engine *de, const hev_vehicle *veh, double temp)
     de->active = veh->has_engine;
     if (!de->active)
         return;
-    de->def = veh->engine;
+    de->def = de->def_free = veh->engine;
+    de->tied = true;
     crank_machine(de, veh);
     const hev_engine_def *e = &veh->engine;
     const double t_hot = e->t_thermostat;
@@ -190,12 +193,11 @@ static int sub_steps(const hev_engine_def *d, double dt)
 static hev_status run_free(dyn_engine *de, const hev_vehicle *veh, bool want_on,
                            double load_torque, double dt, sub_sums *s)
 {
-    const hev_engine_def *d = &de->def;
     if (!want_on && de->st.mode == HEV_ENGINE_OFF && de->st.speed == 0.0) {
         de->state_s[HEV_ENGINE_OFF] += dt; /* at rest and left there: nothing moves */
         return HEV_OK;
     }
-    const int n = sub_steps(d, dt);
+    const int n = sub_steps(&de->def, dt);
     const double h = dt / n;
     hev_engine_inputs in;
     memset(&in, 0, sizeof in);
@@ -207,6 +209,8 @@ static hev_status run_free(dyn_engine *de, const hev_vehicle *veh, bool want_on,
     for (int i = 0; i < n; ++i) {
         const double w0 = de->st.speed;
         const hev_engine_mode m0 = de->st.mode;
+        const bool cranked = want_on && (m0 == HEV_ENGINE_OFF || m0 == HEV_ENGINE_CRANKING);
+        const hev_engine_def *d = de->tied ? &de->def : &de->def_free;
         de->st.coolant_temp = d->t_thermostat; /* hot maps: sim.c applies cold factors */
         if (want_on && m0 == HEV_ENGINE_OFF) {
             ++de->starts;
@@ -216,7 +220,6 @@ static hev_status run_free(dyn_engine *de, const hev_vehicle *veh, bool want_on,
         if (hev_engine_step(d, &de->st, &in, h, &o) != HEV_OK)
             return HEV_ERR_NUMERIC;
         const double w1 = de->st.speed, wm = 0.5 * (w0 + w1);
-        const bool cranked = want_on && (m0 == HEV_ENGINE_OFF || m0 == HEV_ENGINE_CRANKING);
         if (cranked && de->crank_clutch) {
             /* the clutch passes the crank torque at the motor's speed (at
             ** least the engine's: at rest the motor turns with it, the
@@ -356,7 +359,8 @@ static void run_on(dyn_engine *de, const hev_vehicle *veh, double p_batt_min, do
                    double dt, hev_eval *ev, dyn_engine_book *bk)
 {
     const hev_engine_def *e = &veh->engine;
-    const double J = de->def.inertia, w0 = de->st.speed;
+    const double J = de->def_free.inertia; /* seed-parallel: rotor_dyn books the motor */
+    const double w0 = de->st.speed;
     const double wt = ev->eng_speed, te = ev->eng_torque;
     const double acc = hev_engine_access_torque(e, wt);
     const double want = J * (wt - w0) / dt, tmax = hev_engine_max_torque(e, wt);

@@ -36,7 +36,15 @@ enum { DYN_ENG_OFF = 0, DYN_ENG_CRANKING, DYN_ENG_IDLE, DYN_ENG_ON, DYN_ENG_NSTA
 typedef struct dyn_engine {
     bool active;               /* the vehicle has an engine */
     hev_engine_def def;        /* the engine, inertia incl. the machine geared to it */
+    hev_engine_def def_free;   /* the same, inertia the engine's own: seed-parallel's motor
+                                  turns with the crankshaft while it cranks (110); on, its
+                                  rotor is the simulation's state (rotor_dyn.h); idling
+                                  declutched and running down, the engine turns alone.
+                                  Other cars: = def (their machine is always geared) */
     hev_engine_state st;       /* the machine's state (mode, speed, governor) */
+    bool tied;                 /* the crank machine turns with the crankshaft this step
+                                  (def's inertia, else def_free's): always but for the
+                                  seed-parallel car outside 110 (the simulation's) */
     const hev_motor_def *crank_motor; /* machine that cranks, NULL: the 12 V starter */
     double k_crank;            /* crank machine speed / engine speed, - */
     bool crank_is_generator;   /* its losses are the generator's (else the motor's) */

@@ -25,6 +25,7 @@
 #include "hevsim/units.h"
 #include "hevsim/vehicle.h"
 #include "sim/engine_dyn.h"
+#include "sim/rotor_dyn.h"
 #include "sim/shift_ctl.h"
 
 #define FMAX_N 91      /* max-force table: 0..90 m/s */
@@ -56,6 +57,7 @@ struct hev_sim {
     hev_store store;          /* working copy */
     hev_ems_state ems;
     dyn_engine dyn;           /* the engine's states (dynamic runs only) */
+    dyn_rotor rotor;          /* seed-parallel's motor rotor (dynamic runs only) */
     bool ran;
 };
 
@@ -726,11 +728,16 @@ typedef struct step_vals {
                                 when the gear adds rotating mass) does not change */
     hev_demand d;
     double p_eng;            /* W, the energy manager's engine power (< 0: its own choice) */
+    double p_eng_ems;        /* W, the same as the engine's states passed it (phase_ems) */
     bool want_on;            /* the energy manager wants the engine running (dynamic) */
     double m;                /* kg, the step's equivalent mass: m_eff + the geared rotating parts */
     hev_eval ev;
     hev_store_out so;
     dyn_engine_book dyn;     /* the engine's states' energies (dynamic runs) */
+    bool crank_waits;        /* a crank waits for the motor's rotor (dynamic seed-parallel) */
+    bool rotor_in_mass;      /* the step's mass holds seed-parallel's motor rotor */
+    double rotor_j;          /* J, the rotor's kinetic energy change the simulation books
+                                (rotor_dyn.h) */
 } step_vals;
 
 /* ---- the run's start --------------------------------------------------------- */
@@ -793,6 +800,7 @@ static hev_status run_begin(hev_sim *sim, run_state *rs, hev_results *res, hev_e
         rs->memo.rates = &rs->rates; /* (empty: rs was zeroed) */
         sim->dyn.rates = &rs->rates;
     }
+    dyn_rotor_init(&sim->rotor, veh, sim->opt.mode == HEV_SIM_DYNAMIC);
     shift_ctl_init(&rs->sc, veh);
     res->engine_temp_initial = rs->t_cool;
     rs->f_brake_max = veh->brakes.max_torque / veh->driveline.wheel_radius;
@@ -880,6 +888,20 @@ static void phase_driver(const hev_sim *sim, run_state *rs, step_vals *st)
         st->v1 = 0.0;
 }
 
+/* The step taken with clutch 2 open while the rotor synchronises
+** (rotor_dyn.h): the rotor leaves the step's mass, which the demand of the
+** same target is computed again with. */
+static void step_declutch(hev_sim *sim, run_state *rs, step_vals *st)
+{
+    const hev_vehicle *veh = sim->veh;
+    rs->ps.syncing = rs->ps.rotor_booked = true;
+    st->rotor_in_mass = false;
+    sim->ems.eval_valid = false; /* its evaluation had the clutches closed */
+    st->m = veh->m_eff + hev_pt_rotating_mass(veh, &rs->ps, st->d.wheel_force > 0.0, true);
+    st->pre = NULL;
+    hev_demand_from_speeds_m(veh, st->m, st->t, sim->opt.dt, rs->v, st->v1, st->grade, &st->d);
+}
+
 /* energy management: the demand of the target (precomputed while backward
 ** and on the trace), and the strategy's decision on it. */
 static hev_status phase_ems(hev_sim *sim, run_state *rs, step_vals *st, hev_error *err)
@@ -893,14 +915,20 @@ static hev_status phase_ems(hev_sim *sim, run_state *rs, step_vals *st, hev_erro
     else
         hev_demand_from_speeds(veh, st->t, sim->opt.dt, rs->v, st->v1, st->grade, &st->d);
     st->p_eng = -1.0;
+    rs->ps.syncing = false; /* the step is taken engaged unless its rotor must synchronise */
+
+    st->crank_waits = false;
     /* the transmission controller samples the step (gear, lock-up, shift) */
     hev_status s = shift_ctl_step(&rs->sc, veh, &st->d, rs->ps.engine_on,
                                   sim->opt.mode == HEV_SIM_DYNAMIC, sim->opt.dt, &rs->ps);
     if (s != HEV_OK)
         return hev_error_set(err, s, NULL, 0, 0, "shift", "transmission controller failed at "
                              "t = %g s", st->t);
-    /* the parts the gear ties to the wheels join the step's mass */
+    /* the parts the gear ties to the wheels join the step's mass (the
+    ** seed-parallel rotor only in 011 while dynamic: rotor_dyn.h) */
     const bool dyn = sim->opt.mode == HEV_SIM_DYNAMIC;
+    rs->ps.rotor_booked = sim->rotor.active && sim->rotor.tie != DYN_ROTOR_RING;
+    st->rotor_in_mass = hev_pt_rotor_in_mass(veh, &rs->ps);
     st->m = veh->m_eff + hev_pt_rotating_mass(veh, &rs->ps, st->d.wheel_force > 0.0, dyn);
     if (st->m != veh->m_eff) {
         st->pre = NULL;
@@ -916,19 +944,31 @@ static hev_status phase_ems(hev_sim *sim, run_state *rs, step_vals *st, hev_erro
     /* dynamic: the decision goes through the engine's states (a start
     ** takes the time it takes: the engine off until it runs) */
     st->want_on = st->p_eng >= 0.0;
-    if (dyn && !st->want_on && dyn_engine_starting(&sim->dyn)) {
+    if (dyn && !st->want_on &&
+        (dyn_engine_starting(&sim->dyn) || dyn_rotor_syncing_for(&sim->rotor, DYN_ROTOR_ENGINE))) {
         /* a start under way runs to its end (an engine controller does not
-        ** abort a crank): on, for the energy manager's hold times too */
+        ** abort a crank, nor the synchronisation it waits for): on, for the
+        ** energy manager's hold times too */
         st->want_on = true;
         hev_ems_keep_on(&sim->ems, sim->opt.dt);
     }
     if (dyn)
         st->p_eng = dyn_engine_gate(&sim->dyn, veh, st->p_eng, sim->opt.dt);
+    st->p_eng_ems = st->p_eng;
     /* seed-parallel cranks in 110, which takes the ring off the wheels */
     rs->ps.cranking = dyn && veh->arch == HEV_ARCH_PARALLEL &&
                       dyn_engine_cranks(&sim->dyn, st->want_on);
+    sim->dyn.tied = veh->arch != HEV_ARCH_PARALLEL || rs->ps.cranking;
     if (rs->ps.cranking)
         sim->ems.eval_valid = false; /* its evaluation had the ring on the wheels */
+    if (rs->ps.cranking &&
+        dyn_rotor_must_sync(&sim->rotor, DYN_ROTOR_ENGINE, sim->dyn.k_crank * sim->dyn.st.speed,
+                            sim->opt.dt)) {
+        /* 110 needs the rotor at the crank's speed first: the crank waits */
+        rs->ps.cranking = sim->dyn.tied = false;
+        st->crank_waits = true;
+        step_declutch(sim, rs, st);
+    }
     return HEV_OK;
 }
 
@@ -988,6 +1028,28 @@ static bool beyond_store_shed(const hev_vehicle *veh, const hev_pt_state *ps, co
     return ev->p_batt + veh->accessory_power < -hev_store_limit_edge(pd);
 }
 
+/*
+** The step's evaluation from the target (v1, d): eval_step, and where an
+** engine point's machines need more than the store can give even with the
+** accessories shed (a generator motoring at a store's floor), the step
+** taken with the engine off instead, from the same target (the powertrain
+** meets the store's limits then).
+*/
+static hev_status powertrain_eval(hev_sim *sim, run_state *rs, step_vals *st, double v1,
+                                  const hev_demand *d)
+{
+    const step_ctx c = {sim->veh, &rs->ps, st->t, sim->opt.dt, rs->v, st->grade, st->p_eng, st->m};
+    hev_status s = eval_step(&c, &st->v1, &st->d, &sim->ems, &st->ev, &st->behind, &st->t_move);
+    if (s == HEV_OK && st->p_eng >= 0.0 && beyond_store_shed(sim->veh, &rs->ps, &st->ev)) {
+        st->v1 = v1;
+        st->d = *d;
+        st->p_eng = -1.0;
+        const step_ctx off = {sim->veh, &rs->ps, st->t, sim->opt.dt, rs->v, st->grade, -1.0, st->m};
+        s = eval_step(&off, &st->v1, &st->d, &sim->ems, &st->ev, &st->behind, &st->t_move);
+    }
+    return s;
+}
+
 /* A shift in progress (dynamic): the input speed of the gear being engaged,
 ** at least idle, that the clutches bring the engine to; 0 otherwise. */
 static double sync_speed(const hev_vehicle *veh, const hev_pt_state *ps, const hev_demand *d)
@@ -1003,44 +1065,65 @@ static double sync_speed(const hev_vehicle *veh, const hev_pt_state *ps, const h
 ** accessories shed when the store cannot feed them, fit_store_limits). */
 static hev_status phase_powertrain(hev_sim *sim, run_state *rs, step_vals *st, hev_error *err)
 {
+    const hev_vehicle *veh = sim->veh;
     const double v1 = st->v1;
     const hev_demand d = st->d;
     const double pd = rs->ps.p_store_discharge_max;
     const bool dyn = sim->opt.mode == HEV_SIM_DYNAMIC;
+    const bool want_on = st->want_on && !st->crank_waits; /* what the engine is told */
     /* a dynamic start keeps its crank's draw from traction (the drive gives
     ** way for the crank's tenths of a second; dyn_engine_crank_reserve) */
-    const double reserve = dyn ? dyn_engine_crank_reserve(&sim->dyn, sim->veh, st->want_on,
+    const double reserve = dyn ? dyn_engine_crank_reserve(&sim->dyn, veh, want_on,
                                                           sim->opt.dt) : 0.0;
-    if (reserve > 0.0 && sim->veh->has_store) {
+    if (reserve > 0.0 && veh->has_store) {
         rs->ps.p_store_discharge_max = pd > reserve ? pd - reserve : 0.0;
         sim->ems.eval_valid = false; /* its evaluation had the whole store */
     }
-    const step_ctx c = {sim->veh, &rs->ps, st->t, sim->opt.dt, rs->v, st->grade, st->p_eng, st->m};
-    hev_status s = eval_step(&c, &st->v1, &st->d, &sim->ems, &st->ev, &st->behind, &st->t_move);
-    if (s == HEV_OK && st->p_eng >= 0.0 && beyond_store_shed(sim->veh, &rs->ps, &st->ev)) {
-        /* an engine point whose machines need more than the store can give
-        ** even with the accessories shed (a generator motoring at a store's
-        ** floor): the step is taken with the engine off instead, from the
-        ** same target (the powertrain meets the store's limits then) */
-        st->v1 = v1;
-        st->d = d;
-        st->p_eng = -1.0;
-        const step_ctx off = {sim->veh, &rs->ps, st->t, sim->opt.dt, rs->v, st->grade, -1.0, st->m};
-        s = eval_step(&off, &st->v1, &st->d, &sim->ems, &st->ev, &st->behind, &st->t_move);
+    /* the strategy chose on free evaluations; the step's own keeps a running
+    ** engine's speed within what its inertia reaches (its state, engine_dyn.h) */
+    const hev_engine_mode em = sim->dyn.st.mode;
+    const bool inertial = dyn && sim->dyn.active && veh->arch == HEV_ARCH_PARALLEL &&
+                          (em == HEV_ENGINE_ON || em == HEV_ENGINE_IDLE);
+    if (inertial) {
+        rs->ps.engine_speed = sim->dyn.st.speed;
+        rs->ps.engine_inertial = true;
+        sim->ems.eval_valid = false; /* its evaluation had the speed free */
+    }
+    hev_status s = powertrain_eval(sim, rs, st, v1, &d);
+    if (s == HEV_OK && sim->rotor.active && !rs->ps.syncing) {
+        /* a clutch mode that moves the rotor's speed waits for it (rotor_dyn.h) */
+        double wk;
+        const dyn_rotor_tie tie = dyn_rotor_tie_of(&st->ev, rs->ps.cranking,
+                                                   sim->dyn.k_crank * sim->dyn.st.speed, &wk);
+        if (dyn_rotor_must_sync(&sim->rotor, tie, wk, sim->opt.dt)) {
+            st->v1 = v1;
+            st->p_eng = st->p_eng_ems;
+            step_declutch(sim, rs, st);
+            const hev_demand dd = st->d;
+            s = powertrain_eval(sim, rs, st, v1, &dd);
+        }
     }
     rs->ps.p_store_discharge_max = pd;
+    rs->ps.engine_inertial = false;
+    const double p_lo = veh->has_store ? -rs->ps.p_store_discharge_max : 0.0;
     if (s == HEV_OK && dyn)
-        s = dyn_engine_apply(&sim->dyn, sim->veh, st->want_on, sync_speed(sim->veh, &rs->ps, &st->d),
-                             sim->veh->has_store ? -rs->ps.p_store_discharge_max : 0.0,
-                             sim->veh->has_store ? rs->ps.p_store_charge_max : 0.0,
-                             sim->opt.dt, &st->ev, &st->dyn);
+        s = dyn_engine_apply(&sim->dyn, veh, want_on, sync_speed(veh, &rs->ps, &st->d), p_lo,
+                             veh->has_store ? rs->ps.p_store_charge_max : 0.0, sim->opt.dt,
+                             &st->ev, &st->dyn);
     else
         memset(&st->dyn, 0, sizeof st->dyn);
     if (s != HEV_OK)
         return hev_error_set(err, s, NULL, 0, 0, "powertrain",
                              "powertrain evaluation failed at t = %g s", st->t);
+    st->rotor_j = 0.0;
+    if (sim->rotor.active) { /* in a crank the rotor turns with the engine (110) */
+        double wk;
+        dyn_rotor_tie_of(&st->ev, rs->ps.cranking, sim->dyn.k_crank * sim->dyn.st.speed, &wk);
+        dyn_rotor_apply(&sim->rotor, wk, st->rotor_in_mass, rs->ps.cranking, p_lo, sim->opt.dt,
+                        &st->ev, &st->rotor_j);
+    }
     shift_ctl_after(&rs->sc, &st->ev);
-    st->acc_shed = fit_store_limits(sim->veh, &rs->ps, &st->ev);
+    st->acc_shed = fit_store_limits(veh, &rs->ps, &st->ev);
     return HEV_OK;
 }
 
@@ -1141,7 +1224,7 @@ static void integrate_totals(const hev_sim *sim, run_state *rs, const step_vals 
     A->loss_brake_j += ev->loss.friction_brake * dt;
     A->accessory_j += ev->loss.accessory * dt;
     A->starter_j += st->dyn.starter_j;
-    A->rotating_j += st->dyn.rotating_j;
+    A->rotating_j += st->dyn.rotating_j + st->rotor_j;
     rs->fuel_kg += ev->fuel_kg_s * dt;
     rs->co2 += ev->co2_g_s * dt;
     for (int i = 0; i < HEV_SPECIES_COUNT; ++i)
@@ -1309,6 +1392,9 @@ static void results_totals(const hev_sim *sim, const run_state *rs, hev_results 
         for (int i = 0; i < DYN_ENG_NSTATES; ++i)
             res->engine_state_s[i] = de->state_s[i];
     }
+    res->motor_syncs = sim->rotor.active ? sim->rotor.syncs : 0;
+    res->motor_sync_s = sim->rotor.active ? sim->rotor.sync_s : 0.0;
+    res->motor_sync_forced = sim->rotor.active ? sim->rotor.forced : 0;
     res->bus_demand_min_w = veh->has_motor && isfinite(rs->pdem_min) ? rs->pdem_min : 0.0;
     res->bus_demand_max_w = veh->has_motor && isfinite(rs->pdem_max) ? rs->pdem_max : 0.0;
     res->engine_power_min_w = isfinite(rs->peng_min) ? rs->peng_min : 0.0;
