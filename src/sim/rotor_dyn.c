@@ -101,19 +101,19 @@ static void sync_step(dyn_rotor *r, double p_lo, double dt, hev_eval *ev, double
         ev->mot_speed = r->w;
         return;
     }
-    double w1 = w0, wm = w0;
     /* the store's floor: what it can still give the motor (a surplus fed
     ** back beyond its charge limit the motor dissipates, fit_store_limits);
     ** the draw is read at the step's mean speed, which the torque moves */
     const double draw_max = ev->p_batt - p_lo;
-    for (int i = 0; i < 4; ++i) {
+    double w1, wm;
+    for (int i = 0;; ++i) {
         const double reach = tau * dt / r->j;
         w1 = fabs(reach) >= fabs(dw) ? r->target : w0 + reach;
         tau = r->j * (w1 - w0) / dt;
         wm = 0.5 * (w0 + w1);
         const double t2 = hev_motor_bus_torque(m, tau, wm, draw_max, INFINITY);
-        if (t2 == tau)
-            break;
+        if (t2 == tau || i == 3)
+            break; /* (a lower torque lowers the mean speed's draw: a few passes) */
         tau = t2;
     }
     const double pe = hev_motor_drive_power(m, tau, wm);
@@ -136,6 +136,22 @@ static double inertia_draw(const hev_motor_def *m, const dyn_rotor *r, double ts
 {
     const double wm = r->w + 0.5 * tj * dt / r->j;
     return hev_motor_drive_power(m, ts + tj, wm) - hev_motor_drive_power(m, ts, wm);
+}
+
+/* The share of inertia torque tj whose added draw fits the store's room
+** (W; bisection): no more than the store can still give, the rotor lags. */
+static double inertia_within(const hev_motor_def *m, const dyn_rotor *r, double ts, double tj,
+                             double dt, double room)
+{
+    double lo = 0.0, hi = 1.0;
+    for (int i = 0; i < 40; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        if (inertia_draw(m, r, ts, mid * tj, dt) > room)
+            hi = mid;
+        else
+            lo = mid;
+    }
+    return lo * tj;
 }
 
 /*
@@ -162,19 +178,9 @@ static void follow_step(dyn_rotor *r, double w_k, double p_lo, double dt, hev_ev
             tj = 0.0; /* the evaluation's own torque at the limit: the rotor holds */
         ev->flags |= HEV_PT_MOTOR_LIMIT;
     }
-    /* no more than the store can still give (its floor p_lo): the share of
-    ** the inertia torque whose added draw fits (bisection), the rotor lagging */
     const double room = ev->p_batt - p_lo;
     if (inertia_draw(m, r, ts, tj, dt) > room) {
-        double lo = 0.0, hi = 1.0;
-        for (int i = 0; i < 40; ++i) {
-            const double mid = 0.5 * (lo + hi);
-            if (inertia_draw(m, r, ts, mid * tj, dt) > room)
-                hi = mid;
-            else
-                lo = mid;
-        }
-        tj *= lo;
+        tj = inertia_within(m, r, ts, tj, dt, room);
         ev->flags |= HEV_PT_STORE_LIMIT;
     }
     const double w1 = tj == r->j * (w_k - w0) / dt ? w_k : w0 + tj * dt / r->j;

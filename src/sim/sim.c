@@ -888,6 +888,12 @@ static void phase_driver(const hev_sim *sim, run_state *rs, step_vals *st)
         st->v1 = 0.0;
 }
 
+/* The seed-parallel rotor's speed while it cranks the engine in 110. */
+static double rotor_crank_speed(const hev_sim *sim)
+{
+    return sim->dyn.k_crank * sim->dyn.st.speed;
+}
+
 /* The step taken with clutch 2 open while the rotor synchronises
 ** (rotor_dyn.h): the rotor leaves the step's mass, which the demand of the
 ** same target is computed again with. */
@@ -962,8 +968,7 @@ static hev_status phase_ems(hev_sim *sim, run_state *rs, step_vals *st, hev_erro
     if (rs->ps.cranking)
         sim->ems.eval_valid = false; /* its evaluation had the ring on the wheels */
     if (rs->ps.cranking &&
-        dyn_rotor_must_sync(&sim->rotor, DYN_ROTOR_ENGINE, sim->dyn.k_crank * sim->dyn.st.speed,
-                            sim->opt.dt)) {
+        dyn_rotor_must_sync(&sim->rotor, DYN_ROTOR_ENGINE, rotor_crank_speed(sim), sim->opt.dt)) {
         /* 110 needs the rotor at the crank's speed first: the crank waits */
         rs->ps.cranking = sim->dyn.tied = false;
         st->crank_waits = true;
@@ -1050,6 +1055,38 @@ static hev_status powertrain_eval(hev_sim *sim, run_state *rs, step_vals *st, do
     return s;
 }
 
+/* Dynamic seed-parallel: the strategy chose on free evaluations; the step's
+** own keeps a running engine's speed within what its inertia reaches (its
+** state, engine_dyn.h; hev_pt_state.engine_inertial, cleared after it). */
+static void engine_speed_state(hev_sim *sim, run_state *rs)
+{
+    const hev_engine_mode em = sim->dyn.st.mode;
+    if (sim->opt.mode != HEV_SIM_DYNAMIC || !sim->dyn.active ||
+        sim->veh->arch != HEV_ARCH_PARALLEL || (em != HEV_ENGINE_ON && em != HEV_ENGINE_IDLE))
+        return;
+    rs->ps.engine_speed = sim->dyn.st.speed;
+    rs->ps.engine_inertial = true;
+    sim->ems.eval_valid = false; /* its evaluation had the speed free */
+}
+
+/* A clutch mode that moves the seed-parallel rotor's speed waits for it
+** (rotor_dyn.h): the step is taken again, declutched, from its target v1. */
+static hev_status rotor_mode_change(hev_sim *sim, run_state *rs, step_vals *st, double v1)
+{
+    if (!sim->rotor.active || rs->ps.syncing)
+        return HEV_OK;
+    double wk;
+    const dyn_rotor_tie tie =
+        dyn_rotor_tie_of(&st->ev, rs->ps.cranking, rotor_crank_speed(sim), &wk);
+    if (!dyn_rotor_must_sync(&sim->rotor, tie, wk, sim->opt.dt))
+        return HEV_OK;
+    st->v1 = v1;
+    st->p_eng = st->p_eng_ems;
+    step_declutch(sim, rs, st);
+    const hev_demand dd = st->d;
+    return powertrain_eval(sim, rs, st, v1, &dd);
+}
+
 /* A shift in progress (dynamic): the input speed of the gear being engaged,
 ** at least idle, that the clutches bring the engine to; 0 otherwise. */
 static double sync_speed(const hev_vehicle *veh, const hev_pt_state *ps, const hev_demand *d)
@@ -1079,30 +1116,10 @@ static hev_status phase_powertrain(hev_sim *sim, run_state *rs, step_vals *st, h
         rs->ps.p_store_discharge_max = pd > reserve ? pd - reserve : 0.0;
         sim->ems.eval_valid = false; /* its evaluation had the whole store */
     }
-    /* the strategy chose on free evaluations; the step's own keeps a running
-    ** engine's speed within what its inertia reaches (its state, engine_dyn.h) */
-    const hev_engine_mode em = sim->dyn.st.mode;
-    const bool inertial = dyn && sim->dyn.active && veh->arch == HEV_ARCH_PARALLEL &&
-                          (em == HEV_ENGINE_ON || em == HEV_ENGINE_IDLE);
-    if (inertial) {
-        rs->ps.engine_speed = sim->dyn.st.speed;
-        rs->ps.engine_inertial = true;
-        sim->ems.eval_valid = false; /* its evaluation had the speed free */
-    }
+    engine_speed_state(sim, rs);
     hev_status s = powertrain_eval(sim, rs, st, v1, &d);
-    if (s == HEV_OK && sim->rotor.active && !rs->ps.syncing) {
-        /* a clutch mode that moves the rotor's speed waits for it (rotor_dyn.h) */
-        double wk;
-        const dyn_rotor_tie tie = dyn_rotor_tie_of(&st->ev, rs->ps.cranking,
-                                                   sim->dyn.k_crank * sim->dyn.st.speed, &wk);
-        if (dyn_rotor_must_sync(&sim->rotor, tie, wk, sim->opt.dt)) {
-            st->v1 = v1;
-            st->p_eng = st->p_eng_ems;
-            step_declutch(sim, rs, st);
-            const hev_demand dd = st->d;
-            s = powertrain_eval(sim, rs, st, v1, &dd);
-        }
-    }
+    if (s == HEV_OK)
+        s = rotor_mode_change(sim, rs, st, v1);
     rs->ps.p_store_discharge_max = pd;
     rs->ps.engine_inertial = false;
     const double p_lo = veh->has_store ? -rs->ps.p_store_discharge_max : 0.0;
@@ -1118,7 +1135,7 @@ static hev_status phase_powertrain(hev_sim *sim, run_state *rs, step_vals *st, h
     st->rotor_j = 0.0;
     if (sim->rotor.active) { /* in a crank the rotor turns with the engine (110) */
         double wk;
-        dyn_rotor_tie_of(&st->ev, rs->ps.cranking, sim->dyn.k_crank * sim->dyn.st.speed, &wk);
+        dyn_rotor_tie_of(&st->ev, rs->ps.cranking, rotor_crank_speed(sim), &wk);
         dyn_rotor_apply(&sim->rotor, wk, st->rotor_in_mass, rs->ps.cranking, p_lo, sim->opt.dt,
                         &st->ev, &st->rotor_j);
     }
