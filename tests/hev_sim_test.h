@@ -28,8 +28,22 @@ static inline hev_vehicle *hev_test_vehicle(const char *name)
     return v;
 }
 
-/* A run of veh over c in mode at step dt, one run (no charge balance); the
-** sim is returned for its series (the caller frees it). */
+/* A run of veh over c with options o; the sim is returned for its series
+** (the caller frees it). A failure fails the test with the located error. */
+static inline hev_sim *hev_test_sim_with(const hev_vehicle *veh, const hev_cycle *c,
+                                         const hev_sim_options *o, hev_results *r)
+{
+    hev_sim *sim = NULL;
+    hev_error err;
+    if (hev_sim_create(veh, c, o, &sim, &err) != HEV_OK || hev_sim_run(sim, r, &err) != HEV_OK) {
+        char buf[1600];
+        hev_error_format(&err, buf, sizeof buf);
+        fail_msg("%s on %s: %s", veh->name, c->name, buf);
+    }
+    return sim;
+}
+
+/* A run of veh over c in mode at step dt, one run (no charge balance). */
 static inline hev_sim *hev_test_sim(const hev_vehicle *veh, const hev_cycle *c, hev_sim_mode mode,
                                     double dt, hev_results *r)
 {
@@ -37,11 +51,16 @@ static inline hev_sim *hev_test_sim(const hev_vehicle *veh, const hev_cycle *c, 
     o.soc_balance = false;
     o.mode = mode;
     o.dt = dt;
-    hev_sim *sim = NULL;
+    return hev_test_sim_with(veh, c, &o, r);
+}
+
+/* A trace of n samples (s, m/s) named name, failing the test if invalid. */
+static inline void hev_test_trace(int n, const double *t, const double *v, const char *name,
+                                  hev_cycle *c)
+{
     hev_error err;
-    if (hev_sim_create(veh, c, &o, &sim, &err) != HEV_OK || hev_sim_run(sim, r, &err) != HEV_OK)
-        fail_msg("%s on %s: %s", veh->name, c->name, err.message);
-    return sim;
+    if (hev_cycle_from_arrays(n, t, v, NULL, name, c, &err) != HEV_OK)
+        fail_msg("trace %s: %s", name, err.message);
 }
 
 /* A cycle of ../shared/cycles, read in place (NAME.csv). */

@@ -326,8 +326,7 @@ static void test_parallel_rotor_mass(void **state)
     const double t[N] = {0.0, 40.0, 60.0};
     const double v[N] = {0.0, 45.0 * HEV_KMH_TO_MPS, 45.0 * HEV_KMH_TO_MPS};
     hev_cycle c;
-    hev_error err;
-    assert_int_equal(hev_cycle_from_arrays(N, t, v, NULL, "ev-launch", &c, &err), HEV_OK);
+    hev_test_trace(N, t, v, "ev-launch", &c);
     hev_results r;
     hev_sim *sim = hev_test_sim(veh, &c, HEV_SIM_BACKWARD, 1.0, &r);
     hev_sim_series s = hev_sim_get_series(sim);

@@ -130,8 +130,7 @@ static void test_ev_clutch_open(void **state)
         v[i] = (i < 20 ? i / 20.0 : (i < 160 ? 1.0 : (N - 1 - i) / 20.0)) * 15.0 / 3.6;
     }
     hev_cycle cyc;
-    hev_error err;
-    assert_int_equal(hev_cycle_from_arrays(N, t, v, NULL, "creep", &cyc, &err), HEV_OK);
+    hev_test_trace(N, t, v, "creep", &cyc);
     hev_results r;
     hev_sim *sim = hev_test_sim(veh, &cyc, HEV_SIM_BACKWARD, 1.0, &r);
     hev_sim_series s = hev_sim_get_series(sim);

@@ -21,17 +21,7 @@ static hev_sim *run_sim(const hev_vehicle *v, const hev_cycle *c, hev_sim_mode m
     o.mode = mode;
     o.dt = dt;
     o.engine_start_temp = t_start;
-    hev_sim *sim = NULL;
-    hev_error err;
-    hev_status s = hev_sim_create(v, c, &o, &sim, &err);
-    if (s == HEV_OK)
-        s = hev_sim_run(sim, r, &err);
-    if (s != HEV_OK) {
-        char buf[1600];
-        hev_error_format(&err, buf, sizeof buf);
-        fail_msg("%s on %s (T0 %g K): %s", v->name, c->name, t_start, buf);
-    }
-    return sim;
+    return hev_test_sim_with(v, c, &o, r);
 }
 
 /* ---- store temperature -------------------------------------------------------- */
