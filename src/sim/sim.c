@@ -735,7 +735,6 @@ typedef struct step_vals {
     hev_store_out so;
     dyn_engine_book dyn;     /* the engine's states' energies (dynamic runs) */
     bool crank_waits;        /* a crank waits for the motor's rotor (dynamic seed-parallel) */
-    bool rotor_in_mass;      /* the step's mass holds seed-parallel's motor rotor */
     double rotor_j;          /* J, the rotor's kinetic energy change the simulation books
                                 (rotor_dyn.h) */
 } step_vals;
@@ -901,7 +900,6 @@ static void step_declutch(hev_sim *sim, run_state *rs, step_vals *st)
 {
     const hev_vehicle *veh = sim->veh;
     rs->ps.syncing = rs->ps.rotor_booked = true;
-    st->rotor_in_mass = false;
     sim->ems.eval_valid = false; /* its evaluation had the clutches closed */
     st->m = veh->m_eff + hev_pt_rotating_mass(veh, &rs->ps, st->d.wheel_force > 0.0, true);
     st->pre = NULL;
@@ -922,7 +920,6 @@ static hev_status phase_ems(hev_sim *sim, run_state *rs, step_vals *st, hev_erro
         hev_demand_from_speeds(veh, st->t, sim->opt.dt, rs->v, st->v1, st->grade, &st->d);
     st->p_eng = -1.0;
     rs->ps.syncing = false; /* the step is taken engaged unless its rotor must synchronise */
-
     st->crank_waits = false;
     /* the transmission controller samples the step (gear, lock-up, shift) */
     hev_status s = shift_ctl_step(&rs->sc, veh, &st->d, rs->ps.engine_on,
@@ -934,7 +931,6 @@ static hev_status phase_ems(hev_sim *sim, run_state *rs, step_vals *st, hev_erro
     ** seed-parallel rotor only in 011 while dynamic: rotor_dyn.h) */
     const bool dyn = sim->opt.mode == HEV_SIM_DYNAMIC;
     rs->ps.rotor_booked = sim->rotor.active && sim->rotor.tie != DYN_ROTOR_RING;
-    st->rotor_in_mass = hev_pt_rotor_in_mass(veh, &rs->ps);
     st->m = veh->m_eff + hev_pt_rotating_mass(veh, &rs->ps, st->d.wheel_force > 0.0, dyn);
     if (st->m != veh->m_eff) {
         st->pre = NULL;
@@ -1136,8 +1132,8 @@ static hev_status phase_powertrain(hev_sim *sim, run_state *rs, step_vals *st, h
     if (sim->rotor.active) { /* in a crank the rotor turns with the engine (110) */
         double wk;
         dyn_rotor_tie_of(&st->ev, rs->ps.cranking, rotor_crank_speed(sim), &wk);
-        dyn_rotor_apply(&sim->rotor, wk, st->rotor_in_mass, rs->ps.cranking, p_lo, sim->opt.dt,
-                        &st->ev, &st->rotor_j);
+        dyn_rotor_apply(&sim->rotor, wk, hev_pt_rotor_in_mass(veh, &rs->ps), rs->ps.cranking,
+                        p_lo, sim->opt.dt, &st->ev, &st->rotor_j);
     }
     shift_ctl_after(&rs->sc, &st->ev);
     st->acc_shed = fit_store_limits(veh, &rs->ps, &st->ev);
