@@ -13,7 +13,9 @@
 ** clutch opens, the set passes no torque (hev_pt_state.syncing: no
 ** traction, a running engine idles declutched) and the motor brings its
 ** rotor to the new mode's speed at the torque its envelope and the store
-** allow. The mode engages in the step after the rotor arrives. Meanwhile
+** allow (documented choice, docs/dynamic.md: the seed lists the clutch
+** states, not how the controller passes between them). The mode engages in
+** the step after the rotor arrives. Meanwhile
 ** the rotor's kinetic energy 1/2 J w^2 changes at the motor's expense: its
 ** electric power from its map at the sub-step's mean speed, the difference
 ** the motor's loss, the kinetic energy the audit's rotating entry.
