@@ -316,7 +316,8 @@ static void test_coastdown_rotating_inertia(void **state)
 ** demand's force beyond road load and m_eff a does the work that raises the
 ** kinetic energy of what the gear ties to the wheels: the motor's rotor and
 ** the converter, 1/2 J w^2 at the series' own motor and turbine speeds.
-** Without the rotor the demand carries only the converter's 17 % of it.
+** Without the rotor it fails: the demand carries only the converter's
+** share, J_tc / (J_tc + (N_R/N_S)^2 J_mot) of that work.
 */
 static void test_parallel_rotor_mass(void **state)
 {
