@@ -377,7 +377,10 @@ static hev_sim *parallel_dynamic(const hev_cycle *c, double dt, hev_results *r,
 ** speed moves by at most the motor's peak torque over one step, J w' <=
 ** tau_peak (with 5 % for the ring's own acceleration in the step). Before
 ** the rotor was a state, the speed jumped to each mode's at once: by up to
-** 10 000 rpm in a step.
+** 10 000 rpm in a step. And every recorded motor torque (the mode's, the
+** rotor's inertia torque on top, a synchronisation's) stays within the
+** motor's envelope at its recorded speed, regenerating or motoring, wherever
+** that speed is within the motor's range.
 */
 static void test_parallel_rotor_no_jump(void **state)
 {
@@ -398,8 +401,20 @@ static void test_parallel_rotor_no_jump(void **state)
         ++changes;
         worst = fmax(worst, fabs(s.mot_speed[i] - s.mot_speed[i - 1]));
     }
+    const hev_motor_def *m = &veh->motor;
+    double over = 0.0;
+    for (int i = 1; i < s.n; ++i) {
+        const double w = s.mot_speed[i], tq = s.mot_torque[i];
+        if (fabs(w) > m->max_speed)
+            continue;
+        const double lim =
+            tq * w < 0.0 ? hev_motor_max_regen_torque(m, w) : hev_motor_max_torque(m, w);
+        over = fmax(over, fabs(tq) - lim);
+    }
     print_message("rotor: %d steps of mode changes, largest move %.1f rad/s, reach %.1f rad/s, "
-                  "%d syncs, %.2f s\n", changes, worst, reach, r.motor_syncs, r.motor_sync_s);
+                  "%d syncs, %.2f s; torque beyond the envelope %.3g N*m\n", changes, worst, reach,
+                  r.motor_syncs, r.motor_sync_s, over);
+    assert_true(over <= 1e-9 * hev_motor_max_torque(m, 0.0));
     assert_true(changes > 100);
     assert_true(r.motor_syncs > 0);
     assert_true(worst <= 1.05 * reach);

@@ -56,6 +56,19 @@ static double path_torque(const hev_motor_def *m, double a, double b)
     return a * b >= 0.0 ? up : hev_fmin(hev_motor_max_regen_torque(m, a), up);
 }
 
+/* The envelope a torque t of fixed sign keeps everywhere on the way from
+** speed a to speed b: regenerating where t opposes the speed, motoring
+** where it drives it, both through zero, each read where the way is
+** fastest (both limits fall with the speed). */
+static double envelope_on_path(const hev_motor_def *m, double t, double a, double b)
+{
+    const double w = hev_fmax(fabs(a), fabs(b));
+    const double regen = hev_motor_max_regen_torque(m, w), drive = hev_motor_max_torque(m, w);
+    if (a * b < 0.0)
+        return hev_fmin(regen, drive);
+    return t * (a + b) < 0.0 ? regen : drive;
+}
+
 bool dyn_rotor_must_sync(dyn_rotor *r, dyn_rotor_tie tie, double w_k, double dt)
 {
     if (!r->active)
@@ -157,7 +170,7 @@ static double inertia_within(const hev_motor_def *m, const dyn_rotor *r, double 
 /*
 ** An engaged step whose mass did not carry the rotor: the motor gives the
 ** rotor's inertia torque J (w_k - w)/dt on top of the evaluation's torque,
-** within its envelope at w_k and what the store can still give (beyond
+** within its envelope over the step's speeds and what the store can still give (beyond
 ** either the rotor lags the mode's speed by what is left, and the step is
 ** flagged); the electric power it adds is read at the step's mean rotor
 ** speed, where its mechanical power is the kinetic energy change over dt.
@@ -170,8 +183,7 @@ static void follow_step(dyn_rotor *r, double w_k, double p_lo, double dt, hev_ev
     w_k = hev_clamp(w_k, -m->max_speed, m->max_speed); /* beyond its range it lags */
     double tj = r->j * (w_k - w0) / dt;
     const double t = ts + tj;
-    const double lim = t * w_k < 0.0 ? hev_motor_max_regen_torque(m, w_k)
-                                     : hev_motor_max_torque(m, w_k);
+    const double lim = envelope_on_path(m, t, w0, w_k);
     if (fabs(t) > lim) {
         tj = copysign(lim, t) - ts;
         if (tj * (w_k - w0) < 0.0)
