@@ -49,6 +49,23 @@ if(HEV_WERROR)
   list(APPEND HEV_WARN -Werror)
 endif()
 add_compile_options(${HEV_WARN} -ffp-contract=off -fno-semantic-interposition)
+# Optimised builds (Release, RelWithDebInfo, the default) with GCC: -O3 and
+# link-time optimisation, which inlines the small component functions across
+# files (docs/performance.md, "Build"). Results are bit for bit those of -O2:
+# -ffp-contract=off and no -ffast-math leave every floating-point operation
+# as written. The library's objects are fat (machine code beside the LTO
+# bytecode), so its static archive links with any toolchain. Not with the
+# sanitizers or libFuzzer, whose builds stay as they are.
+set(HEV_LTO OFF)
+if(CMAKE_C_COMPILER_ID STREQUAL "GNU" AND NOT HEV_SANITIZE AND NOT HEV_FUZZ AND
+   CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo)$")
+  include(CheckIPOSupported)
+  check_ipo_supported(RESULT HEV_LTO LANGUAGES C)
+  string(REPLACE "-O2" "-O3" CMAKE_C_FLAGS_RELWITHDEBINFO "${CMAKE_C_FLAGS_RELWITHDEBINFO}")
+  if(HEV_LTO)
+    set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
+  endif()
+endif()
 if(HEV_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
@@ -96,6 +113,9 @@ target_link_libraries(hevsim_obj PRIVATE ${HEV_LIB_PKG_TARGETS})
 target_compile_definitions(hevsim_obj PRIVATE HEV_REL_BIN_DATA="${HEV_REL_BIN_DATA}"
                                               HEV_REL_LIB_DATA="${HEV_REL_LIB_DATA}")
 set_target_properties(hevsim_obj PROPERTIES POSITION_INDEPENDENT_CODE ON)
+if(HEV_LTO)
+  target_compile_options(hevsim_obj PRIVATE -ffat-lto-objects)
+endif()
 
 # The static library (the command and the tests link it: they use private
 # functions too) and the shared one, which exports the public API only.
@@ -233,6 +253,9 @@ foreach(src ${HEV_TESTS})
                                              ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   target_link_libraries(${name} PRIVATE hevsim_static PkgConfig::CMOCKA)
   target_compile_definitions(${name} PRIVATE ${HEV_TEST_DEFS})
+  # the tests link the archive's machine code (fat objects): checking needs no
+  # link-time optimisation, and it would only lengthen the build
+  set_target_properties(${name} PROPERTIES INTERPROCEDURAL_OPTIMIZATION OFF)
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES
     ENVIRONMENT "HEVSIM_BIN=$<TARGET_FILE:hevsim>;HEV_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/test-tmp"
