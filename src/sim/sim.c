@@ -564,39 +564,67 @@ static hev_status settle_behind(const step_ctx *c, hev_demand *d, hev_eval *ev, 
 ** short target hardly depends on the target within a step (only through
 ** the midpoint speed), so a line through the last two short points' forces
 ** predicts it, and the end speed that force gives (end_speed_for_force, a
-** closed form) is the boundary to second order: try just below it; when
-** that is met, probe just above it, which closes the bracket. A model step
-** that does not halve the bracket is followed by a bisection, so the search
-** never takes more than about twice bisection's evaluations and usually
-** four instead of ~40.
+** closed form) is the boundary to second order in the short points'
+** distances from it: try a quarter of the tolerance below it; when that is
+** met, probe three quarters above it, which closes the bracket. A probe met
+** too says the short points are still too far for the line: the next trial
+** is an eighth of the bracket above the met end, a short point near the
+** boundary (halving the bracket, as before, only halved that distance and
+** the line's error with it: 30 trials a step in the seed-parallel car's
+** starts on the move). A line that puts the boundary at the met end is
+** stuck (the powertrain meets a little more than its full-load force, by its
+** own tolerance on "met"): probes step up from the met end, four times
+** higher each time, and once one overshoots, bisection closes that small
+** bracket. A line beyond the short end is a bisection. Whatever the trial,
+** the bracket stays (met, short), and the search ends when it is within
+** the tolerance, as before; usually four to eight evaluations.
 */
 typedef struct shortfall_search {
     double good, bad;     /* m/s, the bracket */
     double f_bad, v_prev; /* N, the force delivered at bad; m/s, the short point before */
     double f_prev;        /* N, the force delivered there */
     bool have_prev;       /* a second short point is known */
-    int last;             /* the last trial: 0 bisection or short, 1 model met, 2 probe,
-                             3 probe met */
+    int last;             /* the last trial: 0 bisection, near point or short, 1 model met,
+                             2 probe, 3 probe met */
+    bool stuck;           /* the line put the boundary at the met end: probes step up */
+    bool grown;           /* the last probe stepped up from a met one */
+    bool bisect;          /* a step up overshot: bisection to the end */
+    double up;            /* m/s, the last probe's height above the met end */
 } shortfall_search;
 
 static double shortfall_trial(const step_ctx *c, shortfall_search *q, double tol)
 {
     const double mid = 0.5 * (q->good + q->bad);
-    if (q->last == 1 && q->good + 2.0 * tol < q->bad) {
-        q->last = 2; /* the model's point was met: just above it */
-        return q->good + 2.0 * tol;
-    }
-    if (q->last != 0) { /* a model or probe step that did not close: bisect */
-        q->last = 0;
+    if (q->bisect)
         return mid;
+    if (q->last == 1 || (q->last == 3 && q->stuck)) {
+        /* just above the model's met point, or a probe that was met too while
+        ** the line is stuck (the powertrain's own tolerance on "met" lets it
+        ** meet a little more than its full-load force): four times higher */
+        q->grown = q->last == 3;
+        q->up = q->grown ? 4.0 * q->up : 0.75 * tol;
+        q->last = 2;
+        const double v = q->good + q->up;
+        return v < q->bad ? v : mid;
+    }
+    if (q->last == 3) { /* the probe was met too: a short point near the boundary */
+        q->last = 0;
+        return q->good + 0.125 * (q->bad - q->good);
     }
     const double slope = q->have_prev ? (q->f_bad - q->f_prev) / (q->bad - q->v_prev) : 0.0;
     double v = q->bad;
     for (int i = 0; i < 4; ++i)
         v = end_speed_for_force(c->veh, c->m, c->v0, q->f_bad + slope * (v - q->bad), c->grade,
                                 c->dt);
-    v -= tol;
-    if (!(v > q->good && v < q->bad))
+    if (v <= q->good + tol) { /* the boundary within the tolerance above the met end */
+        q->stuck = true;
+        q->grown = false;
+        q->up = 0.75 * tol;
+        q->last = 2;
+        return q->good + q->up;
+    }
+    v -= 0.25 * tol;
+    if (!(v < q->bad))
         return mid;
     q->last = 1;
     return v;
@@ -611,11 +639,13 @@ static void shortfall_update(shortfall_search *q, double v, const hev_eval *em)
         q->have_prev = true;
         q->bad = v;
         q->f_bad = em->wheel_force - em->brake_force;
+        if (q->last == 2 && q->grown)
+            q->bisect = true; /* the bracket is now a few probes wide: the line is no help */
         q->last = 0; /* a model step next (a short probe closed the bracket) */
     } else {
         q->good = v;
         if (q->last == 2)
-            q->last = 3; /* the probe was met too: bisect next */
+            q->last = 3; /* the probe was met too: a near point (or, stuck, a higher probe) */
     }
 }
 
@@ -659,7 +689,7 @@ static hev_status eval_step(const step_ctx *c, double *v1, hev_demand *d,
         return s;
     /* unless nothing can be delivered (then the coast point is kept), the
     ** highest target the powertrain meets, between it and the coast point */
-    shortfall_search q = {good, bad, ev->wheel_force - ev->brake_force, 0.0, 0.0, false, 0};
+    shortfall_search q = {.good = good, .bad = bad, .f_bad = ev->wheel_force - ev->brake_force};
     for (int i = 0; !(eg.flags & HEV_PT_SHORTFALL) && i < 80; ++i) {
         const double tol = 1e-12 * (1.0 + fabs(q.good));
         if (!(fabs(q.bad - q.good) > tol))
