@@ -103,6 +103,9 @@ typedef struct hev_pt_memo {
     hev_engine_rates_memo *rates; /* the engine's last fuel and emission query (series and
                                      power split: a dynamic run's engine asks it again),
                                      NULL: none */
+    int tc_seg;               /* the torque converter's last steady point's capacity-table
+                                 segment (hev_tc_steady_seg's hint: a wrong one costs two
+                                 look-ups, never a bit of the result) */
 } hev_pt_memo;
 
 void hev_pt_memo_clear(hev_pt_memo *m);

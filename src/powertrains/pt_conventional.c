@@ -108,10 +108,13 @@ static void gear_point_seg(const hev_vehicle *veh, const hev_pt_state *st, int g
     }
 }
 
+/* gear_point_seg with the run's converter segment hint (hev_pt_memo.tc_seg:
+** the steady point's segment moves little from step to step; the hint
+** changes no bit). */
 static void gear_point(const hev_vehicle *veh, const hev_pt_state *st, int g, double w_fd,
                        double tau_fd, gear_pt *gp)
 {
-    gear_point_seg(veh, st, g, w_fd, tau_fd, gp, NULL);
+    gear_point_seg(veh, st, g, w_fd, tau_fd, gp, st->memo ? &st->memo->tc_seg : NULL);
 }
 
 /*
@@ -130,7 +133,8 @@ static double deliverable_share(const hev_vehicle *veh, const hev_pt_state *st, 
     double lo = 0.0, hi = 1.0, m_lo = 0.0, m_hi = 0.0;
     bool have = false; /* margins at both ends, of the signs ok gave them */
     int side = 0;      /* the end the last trial replaced: -1 lo, +1 hi */
-    int seg = -1;      /* the converter's segment, carried from trial to trial */
+    int seg = st->memo ? st->memo->tc_seg : -1; /* the converter's segment, carried from
+                                                  ** trial to trial (and from the run's memo) */
     gear_pt at_lo;     /* the point at lo, once a trial delivered */
     bool have_lo = false;
     /* both ends first, so the first trial is the secant's rather than a
@@ -180,6 +184,8 @@ static double deliverable_share(const hev_vehicle *veh, const hev_pt_state *st, 
         *gp = at_lo;
     else
         gear_point_seg(veh, st, g, w_fd, lo * tau_fd, gp, &seg);
+    if (st->memo)
+        st->memo->tc_seg = seg;
     return lo;
 }
 

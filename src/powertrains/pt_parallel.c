@@ -209,7 +209,8 @@ static hev_status par_backward(const hev_vehicle *veh, const hev_pt_state *st,
             x->w_p = x->w_t + st->tc_slip_max;
             x->tau_p = x->tau_t / tc->eta_locked;
         } else if (x->tau_t > 0.0) {
-            hev_tc_steady(tc, x->w_t, x->tau_t, &x->w_p, &x->tau_p, &x->s);
+            hev_tc_steady_seg(tc, x->w_t, x->tau_t, &x->w_p, &x->tau_p, &x->s,
+                              st->memo ? &st->memo->tc_seg : NULL);
         } else {
             x->w_p = x->w_t;
             x->tau_p = 0.0;
