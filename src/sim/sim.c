@@ -575,9 +575,10 @@ static hev_status settle_behind(const step_ctx *c, hev_demand *d, hev_eval *ev, 
 ** stuck (the powertrain meets a little more than its full-load force, by its
 ** own tolerance on "met"): probes step up from the met end, four times
 ** higher each time, and once one overshoots, bisection closes that small
-** bracket. A line beyond the short end is a bisection. Whatever the trial,
-** the bracket stays (met, short), and the search ends when it is within
-** the tolerance, as before; usually four to eight evaluations.
+** bracket. A line beyond the short end, or far below the met end, is a
+** bisection. Whatever the trial, the bracket stays (met, short), and the
+** search ends when it is within the tolerance, as before; usually four to
+** eight evaluations.
 */
 typedef struct shortfall_search {
     double good, bad;     /* m/s, the bracket */
@@ -616,7 +617,10 @@ static double shortfall_trial(const step_ctx *c, shortfall_search *q, double tol
     for (int i = 0; i < 4; ++i)
         v = end_speed_for_force(c->veh, c->m, c->v0, q->f_bad + slope * (v - q->bad), c->grade,
                                 c->dt);
-    if (v <= q->good + tol) { /* the boundary within the tolerance above the met end */
+    if (v <= q->good + tol && v >= q->good - 0.125 * (q->bad - q->good)) {
+        /* the line puts the boundary at the met end (within the tolerance
+        ** above it, or a little below: far below, or no end speed at all, it
+        ** is no guide and the trial is a bisection) */
         q->stuck = true;
         q->grown = false;
         q->up = 0.75 * tol;
@@ -624,7 +628,7 @@ static double shortfall_trial(const step_ctx *c, shortfall_search *q, double tol
         return q->good + q->up;
     }
     v -= 0.25 * tol;
-    if (!(v < q->bad))
+    if (!(v > q->good && v < q->bad))
         return mid;
     q->last = 1;
     return v;
