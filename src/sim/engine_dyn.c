@@ -51,8 +51,6 @@ static void crank_machine(dyn_engine *de, const hev_vehicle *veh)
     }
     if (de->crank_motor)
         de->def.inertia += de->k_crank * de->k_crank * de->crank_motor->inertia;
-    if (veh->arch != HEV_ARCH_PARALLEL)
-        de->def_free = de->def;
 }
 
 void dyn_engine_init(dyn_engine *de, const hev_vehicle *veh, double temp)
@@ -61,9 +59,13 @@ void dyn_engine_init(dyn_engine *de, const hev_vehicle *veh, double temp)
     de->active = veh->has_engine;
     if (!de->active)
         return;
-    de->def = de->def_free = veh->engine;
+    de->def = veh->engine;
+    de->j_free = veh->engine.inertia;
     de->tied = true;
     crank_machine(de, veh);
+    de->j_tied = de->def.inertia;
+    if (veh->arch != HEV_ARCH_PARALLEL)
+        de->j_free = de->j_tied;
     const hev_engine_def *e = &veh->engine;
     const double t_hot = e->t_thermostat;
     /* to turn, it must beat the breakaway torque; to fire, the drag up to w_fire */
@@ -98,7 +100,7 @@ static double line_power_at(const hev_vehicle *veh, double w)
 static double line_limited(const dyn_engine *de, const hev_vehicle *veh, double p_req, double dt)
 {
     const hev_engine_def *e = &veh->engine;
-    const double w0 = de->st.speed, J = de->def.inertia;
+    const double w0 = de->st.speed, J = de->j_tied;
     const double w_req = hev_table1d_eval(&veh->op_line, p_req);
     const double up = 0.5 * (hev_engine_max_torque(e, w0) - hev_engine_access_torque(e, w0));
     const double w_hi = w0 + (up > 0.0 ? up : 0.0) * dt / J;
@@ -210,7 +212,8 @@ static hev_status run_free(dyn_engine *de, const hev_vehicle *veh, bool want_on,
         const double w0 = de->st.speed;
         const hev_engine_mode m0 = de->st.mode;
         const bool cranked = want_on && (m0 == HEV_ENGINE_OFF || m0 == HEV_ENGINE_CRANKING);
-        const hev_engine_def *d = de->tied ? &de->def : &de->def_free;
+        de->def.inertia = de->tied ? de->j_tied : de->j_free;
+        const hev_engine_def *d = &de->def;
         de->st.coolant_temp = d->t_thermostat; /* hot maps: sim.c applies cold factors */
         if (want_on && m0 == HEV_ENGINE_OFF) {
             ++de->starts;
@@ -359,7 +362,7 @@ static void run_on(dyn_engine *de, const hev_vehicle *veh, double p_batt_min, do
                    double dt, hev_eval *ev, dyn_engine_book *bk)
 {
     const hev_engine_def *e = &veh->engine;
-    const double J = de->def_free.inertia; /* seed-parallel: rotor_dyn books the motor */
+    const double J = de->j_free; /* seed-parallel: rotor_dyn books the motor */
     const double w0 = de->st.speed;
     const double wt = ev->eng_speed, te = ev->eng_torque;
     const double acc = hev_engine_access_torque(e, wt);
@@ -444,7 +447,7 @@ static double crank_draw_speed(const dyn_engine *de, const hev_vehicle *veh, dou
 {
     double wc = hev_fmax(veh->engine.w_fire, de->st.speed);
     if (!de->crank_clutch)
-        wc += 0.5 * tau * h / de->def.inertia;
+        wc += 0.5 * tau * h / de->j_tied;
     return wc;
 }
 

@@ -35,15 +35,18 @@ enum { DYN_ENG_OFF = 0, DYN_ENG_CRANKING, DYN_ENG_IDLE, DYN_ENG_ON, DYN_ENG_NSTA
 
 typedef struct dyn_engine {
     bool active;               /* the vehicle has an engine */
-    hev_engine_def def;        /* the engine, inertia incl. the machine geared to it */
-    hev_engine_def def_free;   /* the same, inertia the engine's own: seed-parallel's motor
-                                  turns with the crankshaft while it cranks (110); on, its
-                                  rotor is the simulation's state (rotor_dyn.h); idling
-                                  declutched and running down, the engine turns alone.
-                                  Other cars: = def (their machine is always geared) */
+    hev_engine_def def;        /* the engine; its inertia is the sub-step's (j_tied or
+                                  j_free, run_free) */
+    double j_tied;             /* kg*m^2, the engine's inertia with the crank machine geared
+                                  to it (J_eng + k^2 J_mot, Eqs. 3.57, 3.60) */
+    double j_free;             /* kg*m^2, the engine's own: seed-parallel's motor turns with
+                                  the crankshaft only while it cranks (110); on, its rotor is
+                                  the simulation's state (rotor_dyn.h); idling declutched and
+                                  running down, the engine turns alone. Other cars: = j_tied
+                                  (their machine is always geared) */
     hev_engine_state st;       /* the machine's state (mode, speed, governor) */
     bool tied;                 /* the crank machine turns with the crankshaft this step
-                                  (def's inertia, else def_free's): always but for the
+                                  (j_tied, else j_free): always but for the
                                   seed-parallel car outside 110 (the simulation's) */
     const hev_motor_def *crank_motor; /* machine that cranks, NULL: the 12 V starter */
     double k_crank;            /* crank machine speed / engine speed, - */
