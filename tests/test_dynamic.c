@@ -9,6 +9,7 @@
 #include <math.h>
 
 #include "hevsim/sim.h"
+#include "hevsim/soc_correct.h"
 #include "hevsim/units.h"
 
 static const char *const vehicles[] = {"bev", "conventional", "power-split", "seed-parallel",
@@ -694,6 +695,126 @@ static void test_generator_kinematics(void **state)
     check_generator_kinematics("seed-series");
 }
 
+/*
+** ECMS's restart hold (docs/energy-management.md): a stop before the
+** minimum on time is forced (no candidate with the engine on was
+** admissible), and the next start waits at least that on time. In a
+** dynamic seed-parallel UDDS an engine started in a launch idles too slowly
+** to carry the load in 111 and has to stop; before the hold it was cranked
+** again about a second later, every time (381 starts, the drive off the
+** wheels in each crank; 308 of 326 such stops fail
+** the check below). From the series: a spell from the first step out
+** of "off" to the next "off" that is shorter than t_min_on by more than a
+** second (the crank may wait 0.05-0.1 s for its synchronisation, which the
+** energy manager already counts as on) ends in a forced stop; the next
+** crank begins no earlier than t_min_on after it (within a step), unless
+** only a start meets the demand: in the half second before it the car drove
+** electrically with the motor at (within 0.5 % of) its speed limit or at its
+** torque envelope.
+*/
+/* The motor within 0.5 % of its speed limit or at its torque envelope,
+** driving in 011, in a step of the half second before step j (a crank may
+** first wait for a synchronisation). */
+static bool motor_at_limit(const hev_motor_def *m, const hev_sim_series *ss, int j)
+{
+    for (int i = j - 1; i >= 0 && ss->t[i] >= ss->t[j] - 0.5; --i) {
+        const double w = fabs(ss->mot_speed[i]);
+        if (ss->clutch[i] != 11) /* 011 only: a synchronisation runs at the limit too */
+            continue;
+        if (w >= 0.995 * m->max_speed || /* the next steps pass it */
+            fabs(ss->mot_torque[i]) >= (1.0 - 1e-6) * hev_motor_max_torque(m, w))
+            return true;
+    }
+    return false;
+}
+
+static void test_ecms_restart_hold(void **state)
+{
+    (void)state;
+    hev_vehicle *veh = hev_test_vehicle("seed-parallel");
+    hev_cycle cyc;
+    hev_test_cycle("udds", &cyc);
+    hev_sim_options o = hev_sim_options_default();
+    o.soc_balance = false;
+    o.mode = HEV_SIM_DYNAMIC;
+    o.dt = 0.01;
+    o.ems = "ecms";
+    hev_results r;
+    hev_sim *sim = hev_test_sim_with(veh, &cyc, &o, &r);
+    const hev_sim_series ss = hev_sim_get_series(sim);
+    const double t_min_on = veh->ems.t_min_on, dt = o.dt;
+    assert_true(t_min_on >= 2.0);
+    int forced = 0, early = 0;
+    double t_start = -1.0, t_stop = -1.0, worst = INFINITY;
+    for (int j = 1; j < ss.n; ++j) {
+        const bool was_off = ss.engine_state[j - 1] == 0, off = ss.engine_state[j] == 0;
+        if (was_off && !off) {
+            if (t_stop >= 0.0) {
+                const double wait = ss.t[j] - t_stop;
+                if (wait < t_min_on - 1.5 * dt && !motor_at_limit(&veh->motor, &ss, j))
+                    ++early;
+                worst = fmin(worst, wait);
+                t_stop = -1.0;
+            }
+            t_start = ss.t[j];
+        } else if (!was_off && off && t_start >= 0.0) {
+            if (ss.t[j] - t_start < t_min_on - 1.0) {
+                ++forced;
+                t_stop = ss.t[j];
+            }
+            t_start = -1.0;
+        }
+    }
+    if (forced == 0)
+        fail_msg("no forced stop: the hold was not exercised");
+    if (early > 0)
+        fail_msg("%d of %d forced stops restarted within t_min_on = %g s (shortest wait %.2f s)",
+                 early, forced, t_min_on, worst);
+    assert_true(r.audit.residual_rel <= HEV_AUDIT_TOL);
+    hev_sim_free(sim);
+    hev_cycle_free(&cyc);
+    hev_vehicle_free(veh);
+}
+
+/*
+** A charge balance never takes a stranded run for a balanced one: from the
+** store's SOC floor a dynamic run cannot crank its engine and the car stays
+** at rest (test_store_floor_no_crank), so it burns nothing and ends where it
+** started. A search window at the floor leaves the balance only such trial
+** runs: each is counted as failed (it drives less than 99 % of the nominal
+** run's distance), no result is "balanced" at 0 L/100 km (before: the
+** iterated figure of ECMS's seed-parallel US06 was 0 from SOC 0.3).
+*/
+static void test_balance_not_stranded(void **state)
+{
+    (void)state;
+    hev_vehicle *veh = hev_test_vehicle("power-split");
+    hev_cycle cyc;
+    hev_test_stop_go_cycle(2, &cyc);
+    const double floor = veh->store.def.battery.soc_min;
+    hev_sim_options o = hev_sim_options_default();
+    o.soc_balance = false;
+    o.mode = HEV_SIM_DYNAMIC;
+    o.dt = 0.01;
+    hev_sim *sim = NULL;
+    hev_error err;
+    assert_int_equal(hev_sim_create(veh, &cyc, &o, &sim, &err), HEV_OK);
+    hev_soc_corr_options co = hev_soc_corr_options_default();
+    co.soc_lo = floor;
+    co.soc_hi = floor + 1e-9;
+    hev_soc_corrected c;
+    hev_results b;
+    const hev_status s = hev_sim_soc_corrected(sim, &co, NULL, &c, &b, &err);
+    assert_true(c.failed_runs >= 1);
+    assert_int_equal(c.first_failure, HEV_ERR_INFEASIBLE);
+    assert_false(c.iter_converged);
+    if (s == HEV_OK)
+        assert_true(c.fuel_l_per_100km > 0.0);
+    hev_sim_free(sim);
+    hev_cycle_free(&cyc);
+    hev_vehicle_free(veh);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -713,6 +834,8 @@ int main(void)
         cmocka_unit_test(test_store_floor_no_crank),
         cmocka_unit_test(test_underpowered_store_floor),
         cmocka_unit_test(test_generator_kinematics),
+        cmocka_unit_test(test_ecms_restart_hold),
+        cmocka_unit_test(test_balance_not_stranded),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

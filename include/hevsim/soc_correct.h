@@ -76,7 +76,9 @@ typedef struct hev_soc_corrected {
     double lin_slope;            /* d(fuel)/d(dE), L/100 km per kWh gained by the store */
     double lin_de_min_j, lin_de_max_j; /* range of dE over the runs, J */
     /* runs that failed (their status; e.g. HEV_ERR_LIMIT when the store
-    ** cannot take what the strategy asks from a start at the window's edge):
+    ** cannot take what the strategy asks from a start at the window's edge,
+    ** HEV_ERR_INFEASIBLE when a run drives less than 99 % of the nominal
+    ** run's distance: a car stranded at the SOC floor ends where it started):
     ** (a) stops at the first, (b) leaves such points out */
     int failed_runs;
     hev_status first_failure;

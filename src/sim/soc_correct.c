@@ -21,8 +21,18 @@ hev_soc_corr_options hev_soc_corr_options_default(void)
     return o;
 }
 
-/* One full run at initial SOC s0; *g = final - initial. */
-static hev_status run_at(hev_sim *sim, double s0, hev_results *res, double *g, hev_error *err)
+/* A trial run must drive the nominal run's distance within this share. */
+#define DISTANCE_SHARE 0.99
+
+/*
+** One full run at initial SOC s0; *g = final - initial. A run that drives
+** less than DISTANCE_SHARE of the nominal run's distance d_nom is a failed
+** run, not a point of the balance: a car stranded at the window's floor
+** (in a dynamic run a store at its floor cannot crank the engine) burns
+** nothing and ends where it started, a "balance" at 0 L/100 km.
+*/
+static hev_status run_at(hev_sim *sim, double s0, double d_nom, hev_results *res, double *g,
+                         hev_error *err)
 {
     hev_status s = hev_sim_set_soc_initial(sim, s0);
     if (s != HEV_OK)
@@ -31,6 +41,10 @@ static hev_status run_at(hev_sim *sim, double s0, hev_results *res, double *g, h
     s = hev_sim_run(sim, res, err);
     if (s != HEV_OK)
         return s;
+    if (res->distance_m < DISTANCE_SHARE * d_nom)
+        return hev_error_set(err, HEV_ERR_INFEASIBLE, NULL, 0, 0, "soc_initial",
+                             "the run from SOC %g drove %.3f km of the nominal run's %.3f km",
+                             s0, res->distance_m / 1e3, d_nom / 1e3);
     *g = res->soc_final - res->soc_initial;
     return HEV_OK;
 }
@@ -153,7 +167,7 @@ static hev_status iterate_soc(hev_sim *sim, const hev_soc_corr_options *opt,
             break; /* out of runs, or pinned at the window's edge */
         hev_results r;
         double g1 = 0.0, xn = 0.0; /* (run_at sets g1 on success) */
-        hev_status s = run_at(sim, q.x1, &r, &g1, err);
+        hev_status s = run_at(sim, q.x1, nom->distance_m, &r, &g1, err);
         if (s != HEV_OK)
             return run_failed(sim, nom->soc_initial, s, out) ? s : HEV_OK;
         ++*runs;
@@ -197,9 +211,9 @@ static void lin_add(lin_sums *L, const hev_results *rr)
 ** dE = 0 (interpolation rather than extrapolation); a failed run is left out
 ** of the regression.
 */
-static hev_status linear_points(hev_sim *sim, const hev_soc_corr_options *opt, double s_nom,
-                                const hev_results *best, hev_soc_corrected *out, lin_sums *L,
-                                hev_error *err)
+static hev_status linear_points(hev_sim *sim, const hev_soc_corr_options *opt,
+                                const hev_results *nom, const hev_results *best,
+                                hev_soc_corrected *out, lin_sums *L, hev_error *err)
 {
     memset(L, 0, sizeof *L);
     L->demin = INFINITY;
@@ -215,10 +229,10 @@ static hev_status linear_points(hev_sim *sim, const hev_soc_corr_options *opt, d
         }
         hev_results r;
         double g;
-        hev_status s = run_at(sim, x, &r, &g, err);
+        hev_status s = run_at(sim, x, nom->distance_m, &r, &g, err);
         if (s == HEV_OK)
             lin_add(L, &r);
-        else if (run_failed(sim, s_nom, s, out))
+        else if (run_failed(sim, nom->soc_initial, s, out))
             return s;
     }
     return HEV_OK;
@@ -315,7 +329,7 @@ hev_status hev_sim_soc_corrected(hev_sim *sim, const hev_soc_corr_options *opt_i
         return HEV_OK;
     }
     lin_sums L;
-    if ((s = linear_points(sim, &opt, s_nom, &best, out, &L, err)) != HEV_OK)
+    if ((s = linear_points(sim, &opt, &nom, &best, out, &L, err)) != HEV_OK)
         return s;
     out->lin_runs = L.n;
     if (L.n < 2 && !out->iter_converged) {
