@@ -16,7 +16,10 @@
 ** costs |P_term|/eta_dis and charge credits P_term*eta_chg, with the
 ** instantaneous efficiencies eta_dis = V_t/V_oc, eta_chg = eta_c*V_oc/V_t),
 **     s(SOC) = ecms_s0 + ecms_kp*(soc_target - SOC) + ecms_ki*integral(soc_target - SOC) dt.
-** Minimum on / off times (t_min_on, t_min_off) prevent chattering.
+** Minimum on / off times (t_min_on, t_min_off) prevent chattering: only a
+** candidate that meets the demand may break them, and after a stop before
+** t_min_on a restart waits max(t_min_off, t_min_on) (docs/energy-management.md,
+** "Restart hold").
 **
 ** DP ("dp"): at init, the demands of the whole resampled trace are evaluated
 ** once per step and candidate (hev_pt_eval; fuel and terminal power do not
