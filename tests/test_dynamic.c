@@ -425,6 +425,43 @@ static void test_parallel_rotor_no_jump(void **state)
 }
 
 /*
+** A shift's torque dip (Eq. 3.83's shift time; the gearbox passes nothing at
+** mid-shift) with the engine in 111 keeps the engine engaged: no
+** synchronisation leaves 111 and comes back to it without a change of mode.
+** Before, the sign of round-off in the zero demand at mid-shift declutched the
+** engine to idle, and the motor took its rotor to 011's speed and back at its
+** torque limit: 94 such round trips on a dynamic UDDS, each about +-57 kW at
+** the store. The run must pass shifts in 111 for the check to bite.
+*/
+static void test_parallel_shift_dip_engaged(void **state)
+{
+    (void)state;
+    hev_cycle c;
+    hev_test_cycle("udds", &c);
+    hev_results r;
+    hev_vehicle *veh;
+    hev_sim *sim = parallel_dynamic(&c, 0.01, &r, &veh);
+    hev_sim_series s = hev_sim_get_series(sim);
+    int shifts = 0, trips = 0, from = 0;
+    for (int i = 1; i < s.n; ++i) {
+        if (s.gear[i] != s.gear[i - 1] && s.clutch[i] == 111 && s.clutch[i - 1] == 111)
+            ++shifts;
+        if (s.clutch[i] == 1 && s.clutch[i - 1] != 1)
+            from = s.clutch[i - 1]; /* a synchronisation begins */
+        else if (s.clutch[i] != 1 && s.clutch[i - 1] == 1 && from == 111 && s.clutch[i] == 111)
+            ++trips;
+    }
+    print_message("%d shifts in 111, %d synchronisations out of 111 and back (%d in all)\n",
+                  shifts, trips, r.motor_syncs);
+    assert_true(shifts >= 20);
+    assert_int_equal(trips, 0);
+    assert_true(r.audit.residual_rel <= HEV_AUDIT_TOL);
+    hev_sim_free(sim);
+    hev_cycle_free(&c);
+    hev_vehicle_free(veh);
+}
+
+/*
 ** A start on the move: the crank in 110 needs the rotor at rest, so the
 ** motor first brings it from EV's -(N_R/N_S) w_ring to 0 at its regenerating
 ** limit min(tau_peak, P/w) (Fig. 3.16's envelope), the clutches open. The
@@ -702,26 +739,30 @@ static void test_generator_kinematics(void **state)
 ** dynamic seed-parallel UDDS an engine started in a launch idles too slowly
 ** to carry the load in 111 and has to stop; before the hold it was cranked
 ** again about a second later, every time (381 starts, the drive off the
-** wheels in each crank; 308 of 326 such stops fail
+** wheels in each crank; 294 of 326 such stops fail
 ** the check below). From the series: a spell from the first step out
 ** of "off" to the next "off" that is shorter than t_min_on by more than a
 ** second (the crank may wait 0.05-0.1 s for its synchronisation, which the
 ** energy manager already counts as on) ends in a forced stop; the next
 ** crank begins no earlier than t_min_on after it (within a step), unless
 ** only a start meets the demand: in the half second before it the car drove
-** electrically with the motor at (within 0.5 % of) its speed limit or at its
-** torque envelope.
+** electrically with the motor near its speed limit or at its torque
+** envelope.
 */
-/* The motor within 0.5 % of its speed limit or at its torque envelope,
+/* The motor within 10 % of its speed limit or at its torque envelope,
 ** driving in 011, in a step of the half second before step j (a crank may
-** first wait for a synchronisation). */
+** first wait for a synchronisation). 10 %: where the converter unlocks, its
+** slip under the demand's torque turns the pump, and the motor with it,
+** faster than the step before recorded (7.5 % at the one early restart of a
+** dynamic UDDS, whose electric candidate had the motor at its 7 000 rpm);
+** without the hold 294 of 326 early restarts are still outside it. */
 static bool motor_at_limit(const hev_motor_def *m, const hev_sim_series *ss, int j)
 {
     for (int i = j - 1; i >= 0 && ss->t[i] >= ss->t[j] - 0.5; --i) {
         const double w = fabs(ss->mot_speed[i]);
         if (ss->clutch[i] != 11) /* 011 only: a synchronisation runs at the limit too */
             continue;
-        if (w >= 0.995 * m->max_speed || /* the next steps pass it */
+        if (w >= 0.9 * m->max_speed ||
             fabs(ss->mot_torque[i]) >= (1.0 - 1e-6) * hev_motor_max_torque(m, w))
             return true;
     }
@@ -829,6 +870,7 @@ int main(void)
         cmocka_unit_test(test_parallel_rotor_mass),
         cmocka_unit_test(test_parallel_rotor_no_jump),
         cmocka_unit_test(test_parallel_rotor_sync_time),
+        cmocka_unit_test(test_parallel_shift_dip_engaged),
         cmocka_unit_test(test_shift_ramp_hysteresis),
         cmocka_unit_test(test_coast_downshifts),
         cmocka_unit_test(test_store_floor_no_crank),

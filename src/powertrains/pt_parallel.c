@@ -501,6 +501,15 @@ static hev_status par_engine_drive(const hev_vehicle *veh, const hev_pt_state *s
         const double w0 = st->engine_speed, k = d->dt / eng->inertia;
         const double up = w0 + hev_fmax(eng_tmax(veh, w0) - tau_e, 0.0) * k;
         const double dn = w0 - (tau_e + hev_engine_access_torque(eng, w0)) * k;
+        if (st->shifting) {
+            /* through a shift's torque dip the tied torque falls to nothing,
+            ** and P/tau would race the engine toward the motor's speed
+            ** window: the speed rises no further than the operating line's
+            ** for the request (documented choice, docs/dynamic.md) */
+            const double cap = hev_fmax(w0, hev_pt_op_speed(veh, p));
+            if (tau_e <= 0.0 || w > cap)
+                w = lo <= hi ? hev_clamp(cap, lo, hi) : hi;
+        }
         if (w < dn || w > up)
             ev->flags |= HEV_PT_ENGINE_LIMIT;
         w = hev_clamp(w, dn, up);
@@ -632,7 +641,16 @@ static hev_status par_eval(const hev_vehicle *veh, const hev_pt_state *st, const
                              &x);
         else
             tc_machine_limit(veh, tmax_mot_tx, ev_tx_speed_max(veh), &x);
-        if (on && x.tau_p > 0.0 && !x.open) {
+        /* a shift's torque dip (a dynamic run) passes nothing at mid-shift:
+        ** an engine engaged with the set (its rotor tied to the engine, so
+        ** the simulation books it: 111 or 101) stays engaged at the set's
+        ** tied torque, zero; the sign of round-off in that zero demand must
+        ** not declutch it and send the rotor to 011's speed and back */
+        const bool dip = on && st->shifting && st->engine_inertial && st->rotor_booked &&
+                         !st->cranking && !x.open && d->wheel_force > -1e-6 && x.tau_p <= 0.0;
+        if (dip)
+            x.tau_p = 0.0;
+        if (on && (x.tau_p > 0.0 || dip) && !x.open) {
             s = par_engine_drive(veh, st, d, p, &x, ev);
             if (s == HEV_ERR_INFEASIBLE) {
                 /* no engine point carries this load: EV with the engine idling */
