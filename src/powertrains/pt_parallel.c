@@ -35,7 +35,9 @@
 **       envelope, store limits) -> 101, engine only (sun held):
 **       w_eng = N_R/(N_S+N_R) w_tx, if w_eng >= w_idle.
 **     - engine on, braking or coasting: the engine idles declutched (clutch 1
-**       open, idle fuel), the set regenerates in 011.
+**       open, idle fuel), the set regenerates in 011. A dynamic run's shift
+**       torque dip is neither: an engaged engine stays in 111 through it
+**       (par_eval, par_engine_drive).
 ** Losses: engine from its fuel map, motor from its map, transmission =
 ** converter + gearbox + planetary mesh, final drive from the driveline.
 ** Bus balance (W, > 0 drawn): p_mot_elec + P_acc + p_batt = 0.
