@@ -491,10 +491,48 @@ static void errors_are_located(void **state)
     assert_string_equal(err.key, "drag_coef");
 }
 
+/*
+** A database CSV of many rows: each row's vehicle keeps its own values and
+** line in the file's order (the vehicles' array grows by doubling; it grew
+** by one vehicle, about 93 kB, per row, and a fuzzed file of 1 800 rows took
+** minutes to read), and one row beyond HEV_FS_MAX_VEHICLES is refused at
+** that row, located.
+*/
+static void many_rows(void **state)
+{
+    (void)state;
+    const int n = HEV_FS_MAX_VEHICLES;
+    const size_t cap = 64 + (size_t)(n + 1) * 32;
+    char *text = malloc(cap);
+    assert_non_null(text);
+    size_t len = (size_t)snprintf(text, cap, "selection,Scenario name\n");
+    for (int i = 1; i <= n; ++i)
+        len += (size_t)snprintf(text + len, cap - len, "%d,car %d\n", i, i);
+    const size_t len_max = len;
+    len += (size_t)snprintf(text + len, cap - len, "%d,car %d\n", n + 1, n + 1);
+    hev_fs_file f;
+    hev_error err;
+    assert_int_equal(hev_fs_parse("many.csv", text, len_max, false, &f, &err), HEV_OK);
+    assert_int_equal(f.n, n);
+    for (int i = 0; i < n; ++i) {
+        const hev_fs_value *v = hev_fs_get(&f.veh[i], "selection");
+        assert_non_null(v);
+        assert_int_equal(atoi(v->text), i + 1);
+        assert_int_equal(f.veh[i].line, i + 2);
+    }
+    hev_fs_file_free(&f);
+    assert_int_equal(hev_fs_parse("many.csv", text, len, false, &f, &err), HEV_ERR_PARSE);
+    assert_int_equal(err.line, n + 2);
+    assert_non_null(strstr(err.message, "vehicles (rows)"));
+    assert_null(f.veh);
+    free(text);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(errors_are_located),
+        cmocka_unit_test(many_rows),
         cmocka_unit_test(three_formats_agree),
         cmocka_unit_test(conv_and_bev_rows),
         cmocka_unit_test(engine_curve_is_fastsim),

@@ -13,6 +13,10 @@
 
 #define HEV_FS_MAX_KEYS 160
 #define HEV_FS_MAX_LIST 32
+/* Vehicles (rows) of one database CSV: each holds HEV_FS_MAX_KEYS values
+** (about 93 kB), so a short file of many rows cannot take gigabytes
+** (FASTSim's own database has 26 rows). */
+#define HEV_FS_MAX_VEHICLES 4096
 
 /* One named value as the file gives it, with where it is. */
 typedef struct hev_fs_value {
@@ -31,8 +35,8 @@ typedef struct hev_fs_vehicle {
 
 /* The vehicles of a file, in its order. */
 typedef struct hev_fs_file {
-    int n;
-    hev_fs_vehicle *veh; /* n, malloc'ed */
+    int n, cap;
+    hev_fs_vehicle *veh; /* n of cap, malloc'ed */
     char format[24];     /* "database CSV", "vehicle CSV", "YAML" */
 } hev_fs_file;
 

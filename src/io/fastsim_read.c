@@ -140,12 +140,21 @@ static hev_status add_value(hev_fs_vehicle *v, const char *key, const char *text
     return HEV_OK;
 }
 
-static hev_status grow(hev_fs_file *f, const char *path, hev_error *err)
+/* One more vehicle at (line, 1), its capacity doubled when full (a row at a
+** time made the reading quadratic: 1 800 rows took minutes). */
+static hev_status grow(hev_fs_file *f, const char *path, int line, hev_error *err)
 {
-    hev_fs_vehicle *nv = realloc(f->veh, (size_t)(f->n + 1) * sizeof *nv);
-    if (!nv)
-        return hev_error_set(err, HEV_ERR_NOMEM, path, 0, 0, "", "out of memory");
-    f->veh = nv;
+    if (f->n == HEV_FS_MAX_VEHICLES)
+        return hev_error_set(err, HEV_ERR_PARSE, path, line, 1, "",
+                             "more than %d vehicles (rows) in one file", HEV_FS_MAX_VEHICLES);
+    if (f->n == f->cap) {
+        const int cap = f->cap ? 2 * f->cap : 4;
+        hev_fs_vehicle *nv = realloc(f->veh, (size_t)cap * sizeof *nv);
+        if (!nv)
+            return hev_error_set(err, HEV_ERR_NOMEM, path, line, 1, "", "out of memory");
+        f->veh = nv;
+        f->cap = cap;
+    }
     memset(&f->veh[f->n], 0, sizeof f->veh[f->n]);
     f->veh[f->n].file = path;
     f->n++;
@@ -172,7 +181,7 @@ static hev_status read_db(const char *path, const char *p, const char *end, fs_l
                               "%d fields, the header has %d", l.nf, hdr->nf);
             break;
         }
-        if ((s = grow(f, path, err)))
+        if ((s = grow(f, path, lineno, err)))
             break;
         hev_fs_vehicle *v = &f->veh[f->n - 1];
         v->line = lineno;
@@ -188,7 +197,7 @@ static hev_status read_db(const char *path, const char *p, const char *end, fs_l
 static hev_status read_single(const char *path, const char *p, const char *end, int kcol,
                               hev_fs_file *f, hev_error *err)
 {
-    hev_status s = grow(f, path, err);
+    hev_status s = grow(f, path, 1, err);
     if (s)
         return s;
     hev_fs_vehicle *v = &f->veh[0];
@@ -322,7 +331,7 @@ static hev_status read_yaml(const char *path, const char *text, size_t len, hev_
     if (!root || !fy_node_is_mapping(root)) {
         s = hev_error_set(err, HEV_ERR_PARSE, path, 1, 1, "",
                           "a FASTSim vehicle YAML is a mapping of its parameters");
-    } else if (!(s = grow(f, path, err))) {
+    } else if (!(s = grow(f, path, 1, err))) {
         hev_fs_vehicle *v = &f->veh[0];
         v->line = 1;
         void *it = NULL;
@@ -380,7 +389,7 @@ void hev_fs_file_free(hev_fs_file *f)
 {
     free(f->veh);
     f->veh = NULL;
-    f->n = 0;
+    f->n = f->cap = 0;
 }
 
 const hev_fs_value *hev_fs_get(const hev_fs_vehicle *v, const char *key)
