@@ -13,9 +13,9 @@
 
 #define HEV_FS_MAX_KEYS 160
 #define HEV_FS_MAX_LIST 32
-/* Vehicles (rows) of one database CSV: each holds HEV_FS_MAX_KEYS values
-** (about 93 kB), so a short file of many rows cannot take gigabytes
-** (FASTSim's own database has 26 rows). */
+/* Vehicles (rows) of one database CSV (FASTSim's own has 26): a row holds
+** room for its fields only, at most HEV_FS_MAX_KEYS values of 584 bytes,
+** so a file's vehicles take at most about 380 MB. */
 #define HEV_FS_MAX_VEHICLES 4096
 
 /* One named value as the file gives it, with where it is. */
@@ -28,8 +28,9 @@ typedef struct hev_fs_value {
 /* One vehicle: its values and the file they came from. */
 typedef struct hev_fs_vehicle {
     const char *file;
-    int nval;
-    hev_fs_value val[HEV_FS_MAX_KEYS];
+    int nval, cap;       /* values held, and room for (at most HEV_FS_MAX_KEYS) */
+    hev_fs_value *val;   /* cap, malloc'ed: a database row's fields, else
+                            HEV_FS_MAX_KEYS */
     int line; /* the row's (DB CSV) or the file's first line */
 } hev_fs_vehicle;
 

@@ -127,7 +127,7 @@ static hev_status add_value(hev_fs_vehicle *v, const char *key, const char *text
         if (strcmp(v->val[i].key, key) == 0)
             return hev_error_set(err, HEV_ERR_PARSE, v->file, line, col, key,
                                  "given twice (first at line %d)", v->val[i].line);
-    if (v->nval == HEV_FS_MAX_KEYS)
+    if (v->nval == v->cap)
         return hev_error_set(err, HEV_ERR_PARSE, v->file, line, col, key,
                              "more than %d parameters", HEV_FS_MAX_KEYS);
     if (strlen(key) >= sizeof v->val[0].key || strlen(text) >= sizeof v->val[0].text)
@@ -140,9 +140,11 @@ static hev_status add_value(hev_fs_vehicle *v, const char *key, const char *text
     return HEV_OK;
 }
 
-/* One more vehicle at (line, 1), its capacity doubled when full (a row at a
-** time made the reading quadratic: 1 800 rows took minutes). */
-static hev_status grow(hev_fs_file *f, const char *path, int line, hev_error *err)
+/* One more vehicle at (line, 1) with room for nval values (at most
+** HEV_FS_MAX_KEYS); the file's capacity doubles when full (one vehicle of
+** HEV_FS_MAX_KEYS slots a row at a time made a reading quadratic: a 21 kB
+** file of 1 800 rows took minutes). */
+static hev_status grow(hev_fs_file *f, const char *path, int line, int nval, hev_error *err)
 {
     if (f->n == HEV_FS_MAX_VEHICLES)
         return hev_error_set(err, HEV_ERR_PARSE, path, line, 1, "",
@@ -155,8 +157,13 @@ static hev_status grow(hev_fs_file *f, const char *path, int line, hev_error *er
         f->veh = nv;
         f->cap = cap;
     }
-    memset(&f->veh[f->n], 0, sizeof f->veh[f->n]);
-    f->veh[f->n].file = path;
+    hev_fs_vehicle *v = &f->veh[f->n];
+    memset(v, 0, sizeof *v);
+    v->cap = nval < HEV_FS_MAX_KEYS ? (nval > 0 ? nval : 1) : HEV_FS_MAX_KEYS;
+    v->val = malloc((size_t)v->cap * sizeof *v->val);
+    if (!v->val)
+        return hev_error_set(err, HEV_ERR_NOMEM, path, line, 1, "", "out of memory");
+    v->file = path;
     f->n++;
     return HEV_OK;
 }
@@ -181,7 +188,7 @@ static hev_status read_db(const char *path, const char *p, const char *end, fs_l
                               "%d fields, the header has %d", l.nf, hdr->nf);
             break;
         }
-        if ((s = grow(f, path, lineno, err)))
+        if ((s = grow(f, path, lineno, l.nf, err)))
             break;
         hev_fs_vehicle *v = &f->veh[f->n - 1];
         v->line = lineno;
@@ -197,7 +204,7 @@ static hev_status read_db(const char *path, const char *p, const char *end, fs_l
 static hev_status read_single(const char *path, const char *p, const char *end, int kcol,
                               hev_fs_file *f, hev_error *err)
 {
-    hev_status s = grow(f, path, 1, err);
+    hev_status s = grow(f, path, 1, HEV_FS_MAX_KEYS, err);
     if (s)
         return s;
     hev_fs_vehicle *v = &f->veh[0];
@@ -331,7 +338,7 @@ static hev_status read_yaml(const char *path, const char *text, size_t len, hev_
     if (!root || !fy_node_is_mapping(root)) {
         s = hev_error_set(err, HEV_ERR_PARSE, path, 1, 1, "",
                           "a FASTSim vehicle YAML is a mapping of its parameters");
-    } else if (!(s = grow(f, path, 1, err))) {
+    } else if (!(s = grow(f, path, 1, HEV_FS_MAX_KEYS, err))) {
         hev_fs_vehicle *v = &f->veh[0];
         v->line = 1;
         void *it = NULL;
@@ -387,6 +394,8 @@ hev_status hev_fs_read(const char *path, hev_fs_file *f, hev_error *err)
 
 void hev_fs_file_free(hev_fs_file *f)
 {
+    for (int i = 0; i < f->n; ++i)
+        free(f->veh[i].val);
     free(f->veh);
     f->veh = NULL;
     f->n = f->cap = 0;
