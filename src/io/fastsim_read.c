@@ -159,7 +159,7 @@ static hev_status grow(hev_fs_file *f, const char *path, int line, int nval, hev
     }
     hev_fs_vehicle *v = &f->veh[f->n];
     memset(v, 0, sizeof *v);
-    v->cap = nval < HEV_FS_MAX_KEYS ? (nval > 0 ? nval : 1) : HEV_FS_MAX_KEYS;
+    v->cap = nval < 1 ? 1 : (nval > HEV_FS_MAX_KEYS ? HEV_FS_MAX_KEYS : nval);
     v->val = malloc((size_t)v->cap * sizeof *v->val);
     if (!v->val)
         return hev_error_set(err, HEV_ERR_NOMEM, path, line, 1, "", "out of memory");

@@ -643,13 +643,14 @@ static hev_status par_eval(const hev_vehicle *veh, const hev_pt_state *st, const
                              &x);
         else
             tc_machine_limit(veh, tmax_mot_tx, ev_tx_speed_max(veh), &x);
-        /* a shift's torque dip (a dynamic run) passes nothing at mid-shift:
-        ** an engine engaged with the set (its rotor tied to the engine, so
-        ** the simulation books it: 111 or 101) stays engaged at the set's
-        ** tied torque, zero; the sign of round-off in that zero demand must
+        /* a shift's torque dip (shifting: a dynamic run) passes nothing at
+        ** mid-shift: an engine engaged with the set (its rotor tied to the
+        ** engine, so the simulation books it: 111 or 101) stays engaged at
+        ** the set's tied torque, zero, in the step's evaluation and the
+        ** strategy's alike; the sign of round-off in that zero demand must
         ** not declutch it and send the rotor to 011's speed and back */
-        const bool dip = on && st->shifting && st->engine_inertial && st->rotor_booked &&
-                         !st->cranking && !x.open && d->wheel_force > -1e-6 && x.tau_p <= 0.0;
+        const bool dip = on && st->shifting && st->rotor_booked && !st->cranking && !x.open &&
+                         d->wheel_force > -1e-6 && x.tau_p <= 0.0;
         if (dip)
             x.tau_p = 0.0;
         if (on && (x.tau_p > 0.0 || dip) && !x.open) {
